@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.16)
+project(atb VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ATB_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED)
+
+file(GLOB_RECURSE ATB_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
+add_library(atbcore STATIC ${ATB_LIB_SOURCES})
+target_include_directories(atbcore PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_link_libraries(atbcore PUBLIC SimTKsimbody yaml-cpp)
+target_compile_options(atbcore PRIVATE -Wall -Wextra)
+# Debian's libSimTK* was built without NDEBUG, and StateImpl's layout depends on it: code that
+# includes Simbody headers with -DNDEBUG crashes inside realizeTopology (shared/notes, section 0).
+# -UNDEBUG comes after CMake's -DNDEBUG on the command line and so wins, for every target that
+# links atbcore. tests/build_flags_test.cpp fails if this regresses.
+target_compile_options(atbcore PUBLIC -UNDEBUG)
+target_compile_definitions(atbcore PUBLIC ATB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+file(GLOB ATB_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
+add_executable(atb ${ATB_APP_SOURCES})
+target_link_libraries(atb PRIVATE atbcore)
+target_compile_options(atb PRIVATE -Wall -Wextra)
+
+if(ATB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
