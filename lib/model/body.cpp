@@ -1,0 +1,49 @@
+#include "model/body.h"
+
+#include <algorithm>
+#include <set>
+
+namespace atb {
+
+namespace {
+template <class T, class Pred>
+const T* findIf(const std::vector<T>& items, Pred pred) {
+    const auto it = std::find_if(items.begin(), items.end(), pred);
+    return it == items.end() ? nullptr : &*it;
+}
+}  // namespace
+
+const Segment* Body::findSegment(const std::string& n) const {
+    return findIf(segments, [&](const Segment& s) { return s.name == n; });
+}
+
+const Joint* Body::findJoint(const std::string& n) const {
+    return findIf(joints, [&](const Joint& j) { return j.name == n; });
+}
+
+const Joint* Body::findJointToParent(const std::string& segment) const {
+    return findIf(joints, [&](const Joint& j) { return j.distal == segment; });
+}
+
+std::vector<std::string> Body::findDisconnected(const std::vector<std::string>& members,
+                                                const std::string& base) const {
+    const std::set<std::string> allowed(members.begin(), members.end());
+    std::set<std::string> reached{base};
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const Joint& j : joints) {
+            if (!allowed.count(j.proximal) || !allowed.count(j.distal)) continue;
+            if (reached.count(j.proximal) != reached.count(j.distal)) {
+                reached.insert(j.proximal);
+                reached.insert(j.distal);
+                grew = true;
+            }
+        }
+    }
+    std::vector<std::string> out;
+    for (const std::string& s : members)
+        if (!reached.count(s)) out.push_back(s);
+    return out;
+}
+
+}  // namespace atb

@@ -1,0 +1,84 @@
+#pragma once
+// The articulated body as plain data: segments, joints and their passive properties, in SI.
+// Frames follow ATB: each segment frame has its origin at the segment's centre of mass, x forward,
+// y to the body's right and z down when standing. Angles are in radians.
+
+#include <string>
+#include <vector>
+
+#include "model/vector3.h"
+
+namespace atb {
+
+// A contact ellipsoid fixed in its segment, axes parallel to the segment axes.
+struct Ellipsoid {
+    Vector3 semi_axes_m{};
+    Vector3 p_S_center_m{};  // centre in the segment frame S
+};
+
+struct Segment {
+    std::string name;         // short ATB name, e.g. "RUA"
+    int number = 0;           // ATB segment number (1..15 for the standard body)
+    std::string description;  // e.g. "right upper arm"
+    std::string mirror;       // name of the contralateral segment; empty on the midline
+    double mass_kg = 0;
+    Vector3 principal_inertia_kgm2{};  // about the centre of mass, along the principal axes
+    // Orientation of the principal axes in the segment frame as ATB yaw, pitch, roll (z-y-x
+    // body-fixed sequence): R_SP = Rz(yaw) Ry(pitch) Rx(roll).
+    Vector3 principal_axes_ypr_rad{};
+    Ellipsoid contact_ellipsoid;
+};
+
+enum class JointType { Ball, Pin };
+
+// ATB spring with a stop (B.4 card): T = K1 theta inside the stop angle, plus
+// X (K2 + K3 z) z^2 beyond it, z = |theta| - stop; X = 1 loading, energy_dissipation unloading.
+struct JointSpring {
+    double k1_Nm_per_rad = 0;
+    double k2_Nm_per_rad2 = 0;
+    double k3_Nm_per_rad3 = 0;
+    double energy_dissipation = 1;  // ED: unloading factor, 1 = elastic
+    double stop_angle_rad = 0;
+};
+
+// ATB viscous and smoothed Coulomb joint damping (B.5 card).
+struct JointDamping {
+    double viscous_Nms_per_rad = 0;
+    double coulomb_Nm = 0;
+    double coulomb_full_velocity_rad_per_s = 1;  // angular speed at which full friction applies
+};
+
+struct Joint {
+    std::string name;      // e.g. "RE"
+    int number = 0;        // ATB joint number
+    std::string proximal;  // segment names
+    std::string distal;
+    JointType type = JointType::Ball;
+    Vector3 p_P_J_m{};  // joint centre in the proximal segment frame P
+    Vector3 p_D_J_m{};  // joint centre in the distal segment frame D
+    // Joint axes in each segment as ATB yaw, pitch, roll. The joint z axis is the flexure
+    // reference axis; a pin rotates about the joint y axis.
+    Vector3 ypr_P_J_rad{};
+    Vector3 ypr_D_J_rad{};
+    JointSpring flexure;
+    JointSpring torsion;  // unused for pins
+    JointDamping damping;
+};
+
+struct Body {
+    std::string name;
+    std::string description;
+    std::string source_file;
+    std::vector<Segment> segments;
+    std::vector<Joint> joints;
+
+    const Segment* findSegment(const std::string& name) const;
+    const Joint* findJoint(const std::string& name) const;
+    // The joint whose distal segment is `segment`, or nullptr for a root.
+    const Joint* findJointToParent(const std::string& segment) const;
+    // Of `segments`, those not connected to `base` through joints between members of `segments`.
+    std::vector<std::string> findDisconnected(const std::vector<std::string>& segments,
+                                              const std::string& base) const;
+};
+
+}  // namespace atb

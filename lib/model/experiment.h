@@ -1,0 +1,109 @@
+#pragma once
+// One experiment as plain data: which body and muscles, the posture, the loading, how to
+// integrate, what to output and which metrics to report. All values SI.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/body.h"
+#include "model/musculature.h"
+#include "model/vector3.h"
+
+namespace atb {
+
+enum class BaseJoint { Weld, Free };
+
+// Which part of the body is simulated and how it is held.
+struct BodySelection {
+    std::vector<std::string> segments;   // simulated segments; the rest are frozen in Ground
+    std::string base;                    // root segment of the simulated tree
+    BaseJoint base_joint = BaseJoint::Weld;
+    std::vector<std::string> locked_joints;  // joints held at their initial angle (isometric)
+};
+
+// ATB yaw, pitch, roll of a segment frame relative to Ground (G.3-style absolute angles).
+struct SegmentOrientation {
+    Vector3 ypr_rad{};
+};
+
+// Segments not listed keep the standing reference orientation (parallel to Ground).
+struct Posture {
+    Vector3 p_G_base_m{};  // base segment's centre of mass in Ground
+    std::map<std::string, SegmentOrientation> segments;
+};
+
+// A point mass rigidly held by a segment, e.g. a weight in the hand.
+struct AddedMass {
+    std::string name;
+    std::string segment;
+    Vector3 p_S_m{};
+    double mass_kg = 0;
+};
+
+struct Loading {
+    Vector3 gravity_G_m_per_s2{0, 0, 9.80665};  // Ground z points down, as in ATB
+    std::vector<AddedMass> added_masses;
+};
+
+enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, RungeKuttaFeldberg, CPodes };
+
+struct SimulationSettings {
+    double duration_s = 0.5;
+    double output_interval_s = 0.001;
+    IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
+    double accuracy = 1e-6;
+    double max_step_s = 0;  // 0: no limit
+};
+
+// The angle between one axis of two segments, e.g. the included elbow angle.
+struct SegmentAngleOutput {
+    std::string name;  // column name
+    std::string segment_a;
+    std::string segment_b;
+    int axis = 2;           // 0 x, 1 y, 2 z
+    bool included = false;  // report 180 deg minus the angle between the axes
+};
+
+// The sum of several time-series columns, e.g. the force of a chosen set of muscles.
+struct SumOutput {
+    std::string name;  // column name
+    std::vector<std::string> columns;
+};
+
+enum class MetricKind { AtTime, Max, Min, AtCondition };
+enum class CrossingDirection { RisesAbove, FallsBelow };
+
+// A named number taken from the time series: a quantity at a time, its peak, or its value at the
+// first time another quantity crosses a threshold.
+struct MetricSpec {
+    std::string name;
+    std::string quantity;  // a time-series column, or "time"
+    MetricKind kind = MetricKind::AtTime;
+    double time_s = 0;
+    std::string condition_quantity;
+    CrossingDirection direction = CrossingDirection::RisesAbove;
+    double threshold = 0;
+    std::optional<double> reference;  // the report's value, for the summary
+    std::string reference_note;
+    std::string source_location;  // "file:line:col" of its definition, for later errors
+};
+
+struct Experiment {
+    std::string name;
+    std::string description;
+    std::string source_file;
+    Body body;
+    BodySelection selection;
+    Posture posture;
+    Musculature musculature;
+    std::vector<std::string> voluntary_groups;  // agonist groups for reciprocal inhibition
+    Loading loading;
+    SimulationSettings simulation;
+    std::vector<SegmentAngleOutput> segment_angles;
+    std::vector<SumOutput> sums;
+    std::vector<MetricSpec> metrics;
+};
+
+}  // namespace atb
