@@ -1,0 +1,150 @@
+#include "io/body_loader.h"
+
+#include <set>
+
+#include "io/did_you_mean.h"
+#include "io/input_error.h"
+#include "io/quantity.h"
+
+namespace atb::io {
+
+namespace {
+
+Vector3 scale(const Vector3& v, double factor) {
+    return {v[0] * factor, v[1] * factor, v[2] * factor};
+}
+
+Vector3 parsePositiveVector3(const YamlNode& node, double factor) {
+    const Vector3 v = node.asVector3();
+    for (double x : v)
+        if (!(x > 0)) node.fail("every component must be > 0");
+    return scale(v, factor);
+}
+
+Segment parseSegment(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys({"name", "number", "description", "mirror", "weight", "principal_inertia",
+                    "principal_axes_ypr", "contact_ellipsoid"});
+    Segment s;
+    s.name = node.at("name").asString();
+    s.number = node.at("number").asInt();
+    if (auto d = node.find("description")) s.description = d->asString();
+    if (auto m = node.find("mirror")) s.mirror = m->asString();
+    s.mass_kg = node.at("weight").asDoubleIn(1e-9, 1e9) * u.mass();
+    s.principal_inertia_kgm2 = parsePositiveVector3(node.at("principal_inertia"), u.inertia());
+    if (auto ypr = node.find("principal_axes_ypr"))
+        s.principal_axes_ypr_rad = scale(ypr->asVector3(), u.angle_rad);
+    const YamlNode ellipsoid = node.at("contact_ellipsoid");
+    ellipsoid.checkKeys({"semi_axes", "center"});
+    s.contact_ellipsoid.semi_axes_m = parsePositiveVector3(ellipsoid.at("semi_axes"), u.length_m);
+    s.contact_ellipsoid.p_S_center_m = scale(ellipsoid.at("center").asVector3(), u.length_m);
+    return s;
+}
+
+JointSpring parseSpring(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys({"k1", "k2", "k3", "energy_dissipation", "stop"});
+    JointSpring s;
+    s.k1_Nm_per_rad = node.at("k1").asDouble() * u.torquePerAngle(1);
+    s.k2_Nm_per_rad2 = node.at("k2").asDouble() * u.torquePerAngle(2);
+    s.k3_Nm_per_rad3 = node.at("k3").asDouble() * u.torquePerAngle(3);
+    s.energy_dissipation = node.at("energy_dissipation").asDoubleIn(0, 1);
+    const YamlNode stop = node.at("stop");
+    s.stop_angle_rad = stop.asDouble() * u.angle_rad;
+    if (s.stop_angle_rad < 0 || s.stop_angle_rad > 3.14159265358979323846)
+        stop.fail("out of range: the stop angle must be within [0, 180] deg");
+    return s;
+}
+
+JointDamping parseDamping(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys({"viscous", "coulomb", "coulomb_full_velocity"});
+    JointDamping d;
+    d.viscous_Nms_per_rad = node.at("viscous").asDoubleIn(0, 1e12) * u.viscousTorque();
+    d.coulomb_Nm = node.at("coulomb").asDoubleIn(0, 1e12) * u.torque();
+    const YamlNode full = node.at("coulomb_full_velocity");
+    d.coulomb_full_velocity_rad_per_s = full.asDouble() * u.angularVelocity();
+    if (!(d.coulomb_full_velocity_rad_per_s > 0)) full.fail("must be > 0 (ATB stops with error 294)");
+    return d;
+}
+
+JointType parseJointType(const YamlNode& node) {
+    const std::string type = node.asString();
+    if (type == "ball") return JointType::Ball;
+    if (type == "pin") return JointType::Pin;
+    node.fail("unknown joint type" + didYouMean(type, {"ball", "pin"}) + "; known: ball, pin");
+}
+
+Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys({"name", "number", "description", "proximal", "distal", "type",
+                    "location_in_proximal", "location_in_distal", "axes_ypr_in_proximal",
+                    "axes_ypr_in_distal", "flexure", "torsion", "damping"});
+    Joint j;
+    j.name = node.at("name").asString();
+    j.number = node.at("number").asInt();
+    j.proximal = node.at("proximal").asString();
+    j.distal = node.at("distal").asString();
+    j.type = parseJointType(node.at("type"));
+    j.p_P_J_m = scale(node.at("location_in_proximal").asVector3(), u.length_m);
+    j.p_D_J_m = scale(node.at("location_in_distal").asVector3(), u.length_m);
+    j.ypr_P_J_rad = scale(node.at("axes_ypr_in_proximal").asVector3(), u.angle_rad);
+    j.ypr_D_J_rad = scale(node.at("axes_ypr_in_distal").asVector3(), u.angle_rad);
+    j.flexure = parseSpring(node.at("flexure"), u);
+    if (j.type == JointType::Ball) j.torsion = parseSpring(node.at("torsion"), u);
+    else if (auto t = node.find("torsion")) t->fail("a pin joint has no torsion spring");
+    j.damping = parseDamping(node.at("damping"), u);
+    return j;
+}
+
+std::vector<std::string> getSegmentNames(const Body& body) {
+    std::vector<std::string> names;
+    for (const Segment& s : body.segments) names.push_back(s.name);
+    return names;
+}
+
+void checkSegmentName(const Body& body, const YamlNode& field) {
+    const std::string name = field.asString();
+    if (!body.findSegment(name))
+        field.fail("unknown segment" + didYouMean(name, getSegmentNames(body)));
+}
+
+// Each segment is the distal end of at most one joint, names are unique, and every joint and
+// mirror names existing segments.
+void checkTopology(const Body& body, const YamlNode& root) {
+    std::set<std::string> names;
+    const std::vector<YamlNode> segments = root.at("segments").elements();
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        if (!names.insert(body.segments[i].name).second)
+            segments[i].at("name").fail("duplicate segment name");
+        if (auto m = segments[i].find("mirror")) checkSegmentName(body, *m);
+    }
+    std::set<std::string> distal, jointNames;
+    const std::vector<YamlNode> joints = root.at("joints").elements();
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+        const Joint& j = body.joints[i];
+        if (!jointNames.insert(j.name).second) joints[i].at("name").fail("duplicate joint name");
+        checkSegmentName(body, joints[i].at("proximal"));
+        checkSegmentName(body, joints[i].at("distal"));
+        if (!distal.insert(j.distal).second)
+            joints[i].at("distal").fail("segment is already the distal segment of another joint");
+        if (j.proximal == j.distal) joints[i].at("distal").fail("a joint must connect two segments");
+    }
+}
+
+}  // namespace
+
+Body loadBody(const YamlNode& root) {
+    root.checkKeys({"name", "description", "source", "units", "segments", "joints"});
+    const UnitSystem units = UnitSystem::parse(root.at("units"));
+    Body body;
+    body.name = root.at("name").asString();
+    if (auto d = root.find("description")) body.description = d->asString();
+    body.source_file = root.file();
+    for (const YamlNode& s : root.at("segments").elements())
+        body.segments.push_back(parseSegment(s, units));
+    for (const YamlNode& j : root.at("joints").elements())
+        body.joints.push_back(parseJoint(j, units));
+    checkTopology(body, root);
+    return body;
+}
+
+Body loadBodyFile(const std::string& path) { return loadBody(YamlNode::loadFile(path)); }
+
+}  // namespace atb::io

@@ -1,0 +1,308 @@
+#include "io/experiment_loader.h"
+
+#include <algorithm>
+#include <set>
+
+#include "io/body_loader.h"
+#include "io/did_you_mean.h"
+#include "io/input_error.h"
+#include "io/musculature_loader.h"
+#include "io/quantity.h"
+
+namespace atb::io {
+
+namespace {
+
+std::vector<std::string> getSegmentNames(const Body& body) {
+    std::vector<std::string> names;
+    for (const Segment& s : body.segments) names.push_back(s.name);
+    return names;
+}
+
+std::string parseSegmentName(const YamlNode& node, const Body& body) {
+    const std::string name = node.asString();
+    if (!body.findSegment(name)) node.fail("unknown segment" + didYouMean(name, getSegmentNames(body)));
+    return name;
+}
+
+bool contains(const std::vector<std::string>& items, const std::string& item) {
+    return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+Body parseBodySource(const YamlNode& node) {
+    if (auto inlineBody = node.find("inline")) return loadBody(*inlineBody);
+    const YamlNode file = node.at("file");
+    return loadBody(YamlNode::loadFile(file.resolveRelativePath(file.asString())));
+}
+
+BodySelection parseSelection(const YamlNode& node, const Body& body) {
+    BodySelection sel;
+    if (auto segments = node.find("segments")) {
+        std::set<std::string> seen;
+        for (const YamlNode& s : segments->elements()) {
+            sel.segments.push_back(parseSegmentName(s, body));
+            if (!seen.insert(sel.segments.back()).second) s.fail("segment listed twice");
+        }
+    } else {
+        sel.segments = getSegmentNames(body);
+    }
+    const YamlNode base = node.at("base");
+    sel.base = parseSegmentName(base, body);
+    if (!contains(sel.segments, sel.base)) base.fail("the base segment must be one of body.segments");
+    if (auto joint = node.find("base_joint")) {
+        const std::string kind = joint->asString();
+        if (kind == "weld") sel.base_joint = BaseJoint::Weld;
+        else if (kind == "free") sel.base_joint = BaseJoint::Free;
+        else joint->fail("unknown base joint" + didYouMean(kind, {"weld", "free"}) + "; known: weld, free");
+    }
+    if (auto locked = node.find("locked_joints")) {
+        for (const YamlNode& j : locked->elements()) {
+            const std::string name = j.asString();
+            const Joint* joint = body.findJoint(name);
+            if (!joint) {
+                std::vector<std::string> names;
+                for (const Joint& b : body.joints) names.push_back(b.name);
+                j.fail("unknown joint" + didYouMean(name, names));
+            }
+            if (!contains(sel.segments, joint->proximal) || !contains(sel.segments, joint->distal))
+                j.fail("a locked joint must connect two simulated segments");
+            sel.locked_joints.push_back(name);
+        }
+    }
+    return sel;
+}
+
+// The simulated segments must form one tree through the base.
+void checkSimulatedTree(const YamlNode& node, const Body& body, const BodySelection& sel) {
+    const std::vector<std::string> loose = body.findDisconnected(sel.segments, sel.base);
+    if (!loose.empty())
+        node.find("segments").value_or(node).fail("segment " + loose.front() + " is not connected to the base " +
+                                 sel.base + " through simulated segments");
+}
+
+Posture parsePosture(const YamlNode& node, const Body& body) {
+    node.checkKeys({"base_position", "segments"});
+    Posture p;
+    if (auto pos = node.find("base_position")) p.p_G_base_m = parseVector3Quantity(*pos, Dimension::Length);
+    if (auto segments = node.find("segments")) {
+        for (const auto& [name, angles] : segments->entries()) {
+            if (!body.findSegment(name))
+                angles.fail("unknown segment '" + name + "'" + didYouMean(name, getSegmentNames(body)));
+            angles.checkKeys({"yaw", "pitch", "roll"});
+            SegmentOrientation o;
+            const char* keys[] = {"yaw", "pitch", "roll"};
+            for (int i = 0; i < 3; ++i)
+                if (auto a = angles.find(keys[i])) o.ypr_rad[i] = parseQuantity(*a, Dimension::Angle);
+            p.segments[name] = o;
+        }
+    }
+    return p;
+}
+
+MuscleFileSelection parseMuscleSelection(const YamlNode& node) {
+    MuscleFileSelection sel;
+    if (auto side = node.find("side")) {
+        const std::string s = side->asString();
+        if (s == "right") sel.sides = {Side::Right};
+        else if (s == "left") sel.sides = {Side::Left};
+        else if (s == "both") sel.sides = {Side::Right, Side::Left};
+        else side->fail("unknown side" + didYouMean(s, {"right", "left", "both"}) + "; known: right, left, both");
+    }
+    if (auto include = node.find("include")) sel.include = include->asStringList();
+    if (auto corrections = node.find("corrections"))
+        for (const auto& [id, names] : corrections->entries())
+            sel.corrections[id] = names.isSequence() ? names.asStringList()
+                                                     : std::vector<std::string>{names.asString()};
+    return sel;
+}
+
+void appendMusculature(Musculature& into, Musculature more, const YamlNode& where) {
+    for (MuscleSpec& m : more.muscles) {
+        for (const MuscleSpec& existing : into.muscles)
+            if (existing.id == m.id) where.fail("duplicate muscle id '" + m.id + "'");
+        into.muscles.push_back(std::move(m));
+    }
+    for (MuscleGroup& g : more.groups) {
+        const bool known = std::any_of(into.groups.begin(), into.groups.end(),
+                                       [&](const MuscleGroup& e) { return e.name == g.name; });
+        if (!known) into.groups.push_back(std::move(g));
+    }
+}
+
+Musculature parseMusculature(const YamlNode& list, const Body& body) {
+    Musculature out;
+    for (const YamlNode& entry : list.elements()) {
+        entry.checkKeys({"file", "inline", "side", "include", "corrections"});
+        const MuscleFileSelection selection = parseMuscleSelection(entry);
+        const YamlNode file = entry.find("inline") ? entry.at("inline") : YamlNode::loadFile(
+            entry.at("file").resolveRelativePath(entry.at("file").asString()));
+        appendMusculature(out, loadMuscleFile(file, body, selection, entry), entry);
+    }
+    return out;
+}
+
+std::vector<std::string> parseVoluntaryGroups(const YamlNode& node, const Musculature& m) {
+    std::vector<std::string> names;
+    for (const MuscleGroup& g : m.groups) names.push_back(g.name);
+    std::vector<std::string> out;
+    for (const YamlNode& g : node.elements()) {
+        const std::string name = g.asString();
+        if (!contains(names, name)) g.fail("unknown muscle group" + didYouMean(name, names));
+        out.push_back(name);
+    }
+    return out;
+}
+
+Loading parseLoading(const YamlNode& node, const Body& body) {
+    node.checkKeys({"gravity", "added_masses"});
+    Loading l;
+    if (auto g = node.find("gravity")) l.gravity_G_m_per_s2 = parseVector3Quantity(*g, Dimension::Acceleration);
+    if (auto masses = node.find("added_masses")) {
+        for (const YamlNode& m : masses->elements()) {
+            m.checkKeys({"name", "segment", "point", "mass"});
+            AddedMass a;
+            a.name = m.at("name").asString();
+            a.segment = parseSegmentName(m.at("segment"), body);
+            a.p_S_m = parseVector3Quantity(m.at("point"), Dimension::Length);
+            a.mass_kg = parseQuantity(m.at("mass"), Dimension::Mass);
+            if (!(a.mass_kg > 0)) m.at("mass").fail("must be > 0");
+            l.added_masses.push_back(a);
+        }
+    }
+    return l;
+}
+
+IntegratorKind parseIntegrator(const YamlNode& node) {
+    const std::string name = node.asString();
+    if (name == "rk_merson") return IntegratorKind::RungeKuttaMerson;
+    if (name == "rk3") return IntegratorKind::RungeKutta3;
+    if (name == "rk_feldberg") return IntegratorKind::RungeKuttaFeldberg;
+    if (name == "cpodes") return IntegratorKind::CPodes;
+    const std::vector<std::string> known{"rk_merson", "rk3", "rk_feldberg", "cpodes"};
+    node.fail("unknown integrator" + didYouMean(name, known) + "; known: rk_merson, rk3, rk_feldberg, cpodes");
+}
+
+double parsePositiveTime(const YamlNode& node) {
+    const double t = parseQuantity(node, Dimension::Time);
+    if (!(t > 0)) node.fail("must be > 0 s");
+    return t;
+}
+
+SimulationSettings parseSimulation(const YamlNode& node) {
+    node.checkKeys({"duration", "output_interval", "integrator", "accuracy", "max_step"});
+    SimulationSettings s;
+    s.duration_s = parsePositiveTime(node.at("duration"));
+    if (auto o = node.find("output_interval")) s.output_interval_s = parsePositiveTime(*o);
+    if (s.output_interval_s > s.duration_s)
+        node.at("output_interval").fail("must not exceed the duration");
+    if (auto i = node.find("integrator")) s.integrator = parseIntegrator(*i);
+    if (auto a = node.find("accuracy")) s.accuracy = a->asDoubleIn(1e-12, 0.1);
+    if (auto m = node.find("max_step")) s.max_step_s = parsePositiveTime(*m);
+    return s;
+}
+
+int parseAxis(const YamlNode& node) {
+    const std::string a = node.asString();
+    if (a == "x") return 0;
+    if (a == "y") return 1;
+    if (a == "z") return 2;
+    node.fail("unknown axis; known: x, y, z");
+}
+
+std::vector<SumOutput> parseSums(const YamlNode& node) {
+    std::vector<SumOutput> out;
+    for (const YamlNode& s : node.elements()) {
+        s.checkKeys({"name", "columns"});
+        out.push_back({s.at("name").asString(), s.at("columns").asStringList()});
+        if (out.back().columns.empty()) s.at("columns").fail("expected at least one column");
+    }
+    return out;
+}
+
+std::vector<SegmentAngleOutput> parseSegmentAngles(const YamlNode& node, const Body& body) {
+    std::vector<SegmentAngleOutput> out;
+    for (const YamlNode& a : node.elements()) {
+        a.checkKeys({"name", "segments", "axis", "included"});
+        SegmentAngleOutput o;
+        o.name = a.at("name").asString();
+        const std::vector<YamlNode> segs = a.at("segments").elements();
+        if (segs.size() != 2) a.at("segments").fail("expected two segments [A, B]");
+        o.segment_a = parseSegmentName(segs[0], body);
+        o.segment_b = parseSegmentName(segs[1], body);
+        if (auto axis = a.find("axis")) o.axis = parseAxis(*axis);
+        if (auto inc = a.find("included")) o.included = inc->asBool();
+        out.push_back(o);
+    }
+    return out;
+}
+
+MetricSpec parseMetric(const YamlNode& node) {
+    node.checkKeys({"name", "quantity", "at", "peak", "when", "reference", "reference_note"});
+    MetricSpec m;
+    m.name = node.at("name").asString();
+    m.quantity = node.at("quantity").asString();
+    m.source_location = node.at("quantity").location();
+    const int kinds = node.has("at") + node.has("peak") + node.has("when");
+    if (kinds != 1) node.fail("a metric needs exactly one of 'at', 'peak' or 'when'");
+    if (auto at = node.find("at")) {
+        m.kind = MetricKind::AtTime;
+        m.time_s = parseQuantity(*at, Dimension::Time);
+    } else if (auto peak = node.find("peak")) {
+        const std::string p = peak->asString();
+        if (p == "max") m.kind = MetricKind::Max;
+        else if (p == "min") m.kind = MetricKind::Min;
+        else peak->fail("expected max or min");
+    } else {
+        const YamlNode when = node.at("when");
+        when.checkKeys({"quantity", "rises_above", "falls_below"});
+        m.kind = MetricKind::AtCondition;
+        m.condition_quantity = when.at("quantity").asString();
+        if (when.has("rises_above") == when.has("falls_below"))
+            when.fail("give exactly one of rises_above or falls_below");
+        m.direction = when.has("rises_above") ? CrossingDirection::RisesAbove : CrossingDirection::FallsBelow;
+        m.threshold = when.at(when.has("rises_above") ? "rises_above" : "falls_below").asDouble();
+    }
+    if (auto r = node.find("reference")) m.reference = r->asDouble();
+    if (auto n = node.find("reference_note")) m.reference_note = n->asString();
+    return m;
+}
+
+}  // namespace
+
+Experiment loadExperiment(const YamlNode& root) {
+    root.checkKeys({"name", "description", "body", "posture", "musculature", "muscle_parameters",
+                    "voluntary_groups", "loading", "simulation", "outputs", "metrics"});
+    Experiment e;
+    e.name = root.at("name").asString();
+    if (e.name.empty() || e.name.find_first_of("/\\ ") != std::string::npos)
+        root.at("name").fail("the name is used as a folder name: no spaces or slashes");
+    if (auto d = root.find("description")) e.description = d->asString();
+    e.source_file = root.file();
+    const YamlNode bodyNode = root.at("body");
+    bodyNode.checkKeys({"file", "inline", "segments", "base", "base_joint", "locked_joints"});
+    e.body = parseBodySource(bodyNode);
+    e.selection = parseSelection(bodyNode, e.body);
+    checkSimulatedTree(bodyNode, e.body, e.selection);
+    if (auto p = root.find("posture")) e.posture = parsePosture(*p, e.body);
+    if (auto m = root.find("musculature")) e.musculature = parseMusculature(*m, e.body);
+    if (auto params = root.find("muscle_parameters")) applyMuscleParameters(*params, e.musculature);
+    if (auto v = root.find("voluntary_groups")) e.voluntary_groups = parseVoluntaryGroups(*v, e.musculature);
+    if (auto l = root.find("loading")) e.loading = parseLoading(*l, e.body);
+    e.simulation = parseSimulation(root.at("simulation"));
+    if (auto o = root.find("outputs")) {
+        o->checkKeys({"segment_angles", "sums"});
+        if (auto a = o->find("segment_angles")) e.segment_angles = parseSegmentAngles(*a, e.body);
+        if (auto s = o->find("sums")) e.sums = parseSums(*s);
+    }
+    if (auto metrics = root.find("metrics"))
+        for (const YamlNode& m : metrics->elements()) e.metrics.push_back(parseMetric(m));
+    return e;
+}
+
+Experiment loadExperimentFile(const std::string& path, const std::vector<std::string>& overrides) {
+    YamlNode root = YamlNode::loadFile(path);
+    for (const std::string& o : overrides) root.applyOverride(o);
+    return loadExperiment(root);
+}
+
+}  // namespace atb::io

@@ -1,0 +1,264 @@
+#include "io/musculature_loader.h"
+
+#include <algorithm>
+#include <set>
+
+#include "io/did_you_mean.h"
+#include "io/input_error.h"
+#include "io/quantity.h"
+
+namespace atb::io {
+
+namespace {
+
+// A published alternative for one muscle (shared/spec/musculature-notes.md), chosen by name.
+struct Correction {
+    std::string name;
+    std::optional<PathPoint> origin;
+    std::optional<PathPoint> insertion;
+    std::optional<double> fscale_N;
+};
+
+struct FileMuscle {
+    MuscleSpec spec;  // as published, without side
+    std::vector<Correction> corrections;
+    YamlNode node;
+};
+
+MuscleVariant parseVariant(const YamlNode& node) {
+    const std::string v = node.asString();
+    if (v == "freivalds") return MuscleVariant::Freivalds;
+    if (v == "atb1989") return MuscleVariant::Atb1989;
+    node.fail("unknown muscle model variant" + didYouMean(v, {"freivalds", "atb1989"}) +
+              "; known: freivalds, atb1989");
+}
+
+// A number in the file's time unit, or a quantity with its own unit.
+double parseTime(const YamlNode& node, double time_unit_s) {
+    const std::string text = node.asString();
+    if (text.find(' ') == std::string::npos) return node.asDouble() * time_unit_s;
+    return parseQuantity(node, Dimension::Time);
+}
+
+PathPoint parsePoint(const YamlNode& node, const Body& body, double length_unit_m) {
+    node.checkKeys({"segment", "point"});
+    PathPoint p;
+    const YamlNode segment = node.at("segment");
+    p.segment = segment.asString();
+    if (p.segment != "ground" && !body.findSegment(p.segment)) {
+        std::vector<std::string> names{"ground"};
+        for (const Segment& s : body.segments) names.push_back(s.name);
+        segment.fail("unknown segment" + didYouMean(p.segment, names));
+    }
+    const Vector3 v = node.at("point").asVector3();
+    p.p_S_m = {v[0] * length_unit_m, v[1] * length_unit_m, v[2] * length_unit_m};
+    return p;
+}
+
+Correction parseCorrection(const YamlNode& node, const Body& body, const UnitSystem& u) {
+    node.checkKeys({"name", "reason", "origin", "insertion", "fscale"});
+    Correction c;
+    c.name = node.at("name").asString();
+    node.at("reason").asString();
+    if (auto o = node.find("origin")) c.origin = parsePoint(*o, body, u.length_m);
+    if (auto i = node.find("insertion")) c.insertion = parsePoint(*i, body, u.length_m);
+    if (auto f = node.find("fscale")) c.fscale_N = f->asDoubleIn(0, 1e9) * u.force_N;
+    return c;
+}
+
+std::vector<std::string> getFileMuscleKeys() {
+    std::vector<std::string> keys{"muscle", "section", "table_row", "group", "fscale", "origin",
+                                  "via", "insertion", "note", "corrections"};
+    for (const std::string& k : getMuscleParameterKeys()) keys.push_back(k);
+    return keys;
+}
+
+FileMuscle parseFileMuscle(const YamlNode& node, const Body& body, const UnitSystem& u,
+                           const MuscleSpec& defaults) {
+    node.checkKeys(getFileMuscleKeys());
+    FileMuscle m{defaults, {}, node};
+    m.spec.muscle = node.at("muscle").asString();
+    if (auto s = node.find("section")) m.spec.section = s->asString();
+    if (auto g = node.find("group")) m.spec.group = g->asString();
+    m.spec.fscale_N = node.at("fscale").asDoubleIn(0, 1e9) * u.force_N;
+    m.spec.path.push_back(parsePoint(node.at("origin"), body, u.length_m));
+    if (auto via = node.find("via"))
+        for (const YamlNode& p : via->elements()) m.spec.path.push_back(parsePoint(p, body, u.length_m));
+    m.spec.path.push_back(parsePoint(node.at("insertion"), body, u.length_m));
+    if (auto n = node.find("note")) m.spec.note = n->asString();
+    parseMuscleParameters(node, m.spec, u.time_s);
+    if (auto cs = node.find("corrections"))
+        for (const YamlNode& c : cs->elements()) m.corrections.push_back(parseCorrection(c, body, u));
+    return m;
+}
+
+Side parseSide(const YamlNode& node) {
+    const std::string s = node.asString();
+    if (s == "right") return Side::Right;
+    if (s == "left") return Side::Left;
+    node.fail("unknown side" + didYouMean(s, {"right", "left"}) + "; known: right, left");
+}
+
+PathPoint mirrorPoint(const PathPoint& p, const Body& body) {
+    PathPoint m = p;
+    m.p_S_m[1] = -p.p_S_m[1];
+    if (const Segment* s = body.findSegment(p.segment); s && !s->mirror.empty()) m.segment = s->mirror;
+    return m;
+}
+
+MuscleSpec makeSided(const FileMuscle& m, Side published, Side wanted, const Body& body) {
+    MuscleSpec spec = m.spec;
+    spec.side = getSideSuffix(wanted);
+    spec.id = spec.muscle + (spec.section.empty() ? "" : "_" + spec.section) + "_" + spec.side;
+    if (wanted != published)
+        for (PathPoint& p : spec.path) p = mirrorPoint(p, body);
+    return spec;
+}
+
+void applyCorrection(const FileMuscle& m, const std::string& name, const YamlNode& where,
+                     MuscleSpec& spec, const Body& body, bool mirrored) {
+    std::vector<std::string> names;
+    for (const Correction& c : m.corrections) {
+        names.push_back(c.name);
+        if (c.name != name) continue;
+        const auto side = [&](const PathPoint& p) { return mirrored ? mirrorPoint(p, body) : p; };
+        if (c.origin) spec.path.front() = side(*c.origin);
+        if (c.insertion) spec.path.back() = side(*c.insertion);
+        if (c.fscale_N) spec.fscale_N = *c.fscale_N;
+        spec.note += (spec.note.empty() ? "" : " ") + std::string("[correction '") + name + "' applied]";
+        return;
+    }
+    where.fail("muscle " + spec.id + " has no correction '" + name + "'" + didYouMean(name, names));
+}
+
+std::vector<MuscleGroup> parseGroups(const YamlNode& root) {
+    std::vector<MuscleGroup> groups;
+    const std::optional<YamlNode> node = root.find("groups");
+    if (!node) return groups;
+    for (const YamlNode& g : node->elements()) {
+        g.checkKeys({"name", "action", "antagonists"});
+        MuscleGroup group{g.at("name").asString(), {}};
+        if (auto a = g.find("antagonists")) group.antagonists = a->asStringList();
+        groups.push_back(group);
+    }
+    return groups;
+}
+
+MuscleSpec parseDefaults(const YamlNode& root, const UnitSystem& u) {
+    MuscleSpec defaults;
+    defaults.region = root.at("region").asString();
+    if (auto d = root.find("defaults")) {
+        d->checkKeys(getMuscleParameterKeys());
+        parseMuscleParameters(*d, defaults, u.time_s);
+    }
+    return defaults;
+}
+
+}  // namespace
+
+std::string getSideSuffix(Side side) { return side == Side::Right ? "r" : "l"; }
+
+const std::vector<std::string>& getMuscleParameterKeys() {
+    static const std::vector<std::string> keys{"variant", "ftyp1", "fmu", "rectim", "del",
+                                               "start_recruited", "rest_length", "pre_strain",
+                                               "latch_release"};
+    return keys;
+}
+
+void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, double time_unit_s) {
+    if (auto v = node.find("variant")) spec.variant = parseVariant(*v);
+    if (auto f = node.find("ftyp1")) spec.motor_units.ftyp1_percent = f->asDoubleIn(0, 100);
+    if (auto f = node.find("fmu")) spec.motor_units.fmu_percent = f->asDoubleIn(0, 100);
+    if (auto r = node.find("rectim")) {
+        spec.motor_units.rectim_s = parseTime(*r, time_unit_s);
+        if (!(spec.motor_units.rectim_s > 0)) r->fail("RECTIM must be > 0 s");
+    }
+    if (auto d = node.find("del")) {
+        spec.motor_units.del_s = parseTime(*d, time_unit_s);
+        if (spec.motor_units.del_s < 0) d->fail("DEL must be >= 0 s");
+    }
+    if (auto s = node.find("start_recruited")) spec.start_recruited = s->asBool();
+    if (auto l = node.find("rest_length")) {
+        spec.rest_length_m = parseQuantity(*l, Dimension::Length);
+        if (!(*spec.rest_length_m > 0)) l->fail("rest length must be > 0");
+    }
+    if (auto p = node.find("pre_strain")) spec.pre_strain = p->asDoubleIn(-0.9, 10);
+    if (auto r = node.find("latch_release")) {
+        spec.latch_release_s = parseTime(*r, time_unit_s);
+        if (!(*spec.latch_release_s > 0)) r->fail("latch release time must be > 0 s");
+    }
+}
+
+Musculature loadMuscleFile(const YamlNode& root, const Body& body,
+                           const MuscleFileSelection& selection, const YamlNode& selectionNode) {
+    root.checkKeys({"region", "table", "source", "units", "side", "defaults", "groups", "muscles"});
+    const UnitSystem u = UnitSystem::parse(root.at("units"));
+    const Side published = parseSide(root.at("side"));
+    const MuscleSpec defaults = parseDefaults(root, u);
+    std::vector<FileMuscle> fileMuscles;
+    for (const YamlNode& m : root.at("muscles").elements())
+        fileMuscles.push_back(parseFileMuscle(m, body, u, defaults));
+
+    Musculature out;
+    out.groups = parseGroups(root);
+    std::set<std::string> known;
+    std::vector<std::string> allIds;
+    for (Side side : selection.sides) {
+        for (const FileMuscle& m : fileMuscles) {
+            MuscleSpec spec = makeSided(m, published, side, body);
+            if (!known.insert(spec.id).second) m.node.fail("duplicate muscle id '" + spec.id + "'");
+            allIds.push_back(spec.id);
+            const bool wanted = selection.include.empty() ||
+                std::find(selection.include.begin(), selection.include.end(), spec.id) !=
+                    selection.include.end();
+            if (!wanted) continue;
+            if (auto c = selection.corrections.find(spec.id); c != selection.corrections.end())
+                for (const std::string& name : c->second)
+                    applyCorrection(m, name, selectionNode, spec, body, side != published);
+            out.muscles.push_back(spec);
+        }
+    }
+    const auto checkId = [&](const std::string& id, const std::string& field) {
+        if (known.count(id)) return;
+        const YamlNode where = selectionNode.find(field).value_or(selectionNode);
+        where.fail("unknown muscle id '" + id + "' in " + root.file() + didYouMean(id, allIds));
+    };
+    for (const std::string& id : selection.include) checkId(id, "include");
+    for (const auto& [id, names] : selection.corrections) checkId(id, "corrections");
+    return out;
+}
+
+void applyMuscleParameters(const YamlNode& node, Musculature& musculature) {
+    node.checkKeys({"all", "groups", "muscles"});
+    const std::vector<std::string>& keys = getMuscleParameterKeys();
+    if (auto all = node.find("all")) {
+        all->checkKeys(keys);
+        for (MuscleSpec& m : musculature.muscles) parseMuscleParameters(*all, m, 1.0);
+    }
+    if (auto groups = node.find("groups")) {
+        for (const auto& [name, params] : groups->entries()) {
+            params.checkKeys(keys);
+            bool any = false;
+            for (MuscleSpec& m : musculature.muscles)
+                if (m.group == name) {
+                    parseMuscleParameters(params, m, 1.0);
+                    any = true;
+                }
+            if (!any) params.fail("no selected muscle belongs to group '" + name + "'");
+        }
+    }
+    if (auto muscles = node.find("muscles")) {
+        std::vector<std::string> ids;
+        for (const MuscleSpec& m : musculature.muscles) ids.push_back(m.id);
+        for (const auto& [id, params] : muscles->entries()) {
+            params.checkKeys(keys);
+            auto it = std::find_if(musculature.muscles.begin(), musculature.muscles.end(),
+                                   [&](const MuscleSpec& m) { return m.id == id; });
+            if (it == musculature.muscles.end())
+                params.fail("unknown muscle id '" + id + "'" + didYouMean(id, ids));
+            parseMuscleParameters(params, *it, 1.0);
+        }
+    }
+}
+
+}  // namespace atb::io

@@ -1,0 +1,38 @@
+#pragma once
+// muscles/*.yaml -> MuscleSpecs (SI), mirrored to the side asked for, with the experiment's
+// choice of muscles, corrections and parameter overrides applied.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/yaml_node.h"
+#include "model/body.h"
+#include "model/musculature.h"
+
+namespace atb::io {
+
+enum class Side { Right, Left };
+
+// One musculature entry of an experiment.
+struct MuscleFileSelection {
+    std::vector<Side> sides{Side::Right};
+    std::vector<std::string> include;  // full ids; empty = every muscle of the chosen sides
+    std::map<std::string, std::vector<std::string>> corrections;  // muscle id -> correction names
+};
+
+// Reads one muscle file (its published side, mirrored as asked) and returns the selected
+// muscles and the file's groups. Errors name the file, line and field.
+Musculature loadMuscleFile(const YamlNode& root, const Body& body,
+                           const MuscleFileSelection& selection, const YamlNode& selectionNode);
+
+// Applies `muscle_parameters: {all: {...}, groups: {name: {...}}, muscles: {id: {...}}}`.
+void applyMuscleParameters(const YamlNode& node, Musculature& musculature);
+
+// The per-muscle keys shared by muscle files and experiment overrides.
+void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, double time_unit_s);
+const std::vector<std::string>& getMuscleParameterKeys();
+
+std::string getSideSuffix(Side side);
+
+}  // namespace atb::io

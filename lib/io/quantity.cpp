@@ -1,0 +1,152 @@
+#include "io/quantity.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "io/did_you_mean.h"
+
+namespace atb::io {
+
+namespace {
+
+constexpr double kInch_m = 0.0254;
+constexpr double kPoundMass_kg = 0.45359237;
+constexpr double kStandardGravity_m_per_s2 = 9.80665;
+constexpr double kPoundForce_N = kPoundMass_kg * kStandardGravity_m_per_s2;
+constexpr double kDegree_rad = 3.14159265358979323846 / 180.0;
+
+using UnitTable = std::map<std::string, double>;
+
+const UnitTable& getUnits(Dimension d) {
+    static const std::map<Dimension, UnitTable> tables = {
+        {Dimension::Dimensionless, {{"", 1.0}, {"%", 0.01}}},
+        {Dimension::Length, {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", kInch_m},
+                             {"ft", 12 * kInch_m}}},
+        {Dimension::Mass, {{"kg", 1.0}, {"g", 0.001}, {"lb", kPoundMass_kg}}},
+        {Dimension::Time, {{"s", 1.0}, {"ms", 0.001}, {"min", 60.0}}},
+        {Dimension::Angle, {{"rad", 1.0}, {"deg", kDegree_rad}}},
+        {Dimension::Force, {{"N", 1.0}, {"kN", 1000.0}, {"lbf", kPoundForce_N}}},
+        {Dimension::Acceleration, {{"m/s^2", 1.0}, {"g", kStandardGravity_m_per_s2},
+                                   {"in/s^2", kInch_m}}},
+        {Dimension::Torque, {{"N*m", 1.0}, {"N.m", 1.0}, {"Nm", 1.0},
+                             {"lbf*in", kPoundForce_N * kInch_m}}},
+        {Dimension::Rate, {{"1/s", 1.0}, {"/s", 1.0}, {"Hz", 1.0}}},
+    };
+    return tables.at(d);
+}
+
+std::vector<std::string> getUnitNames(Dimension d) {
+    std::vector<std::string> names;
+    for (const auto& [name, factor] : getUnits(d))
+        if (!name.empty()) names.push_back(name);
+    return names;
+}
+
+std::string listUnits(Dimension d) {
+    std::string out;
+    for (const std::string& n : getUnitNames(d)) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+double parseBaseUnit(const YamlNode& units, const std::string& key, Dimension d) {
+    const std::optional<YamlNode> node = units.find(key);
+    if (!node) return 1.0;
+    const std::string name = node->asString();
+    const double factor = findUnitFactor(name, d);
+    if (factor == 0)
+        node->fail("unknown " + getDimensionName(d) + " unit" + didYouMean(name, getUnitNames(d)) +
+                   "; known: " + listUnits(d));
+    return factor;
+}
+
+}  // namespace
+
+std::string getDimensionName(Dimension d) {
+    switch (d) {
+        case Dimension::Dimensionless: return "dimensionless";
+        case Dimension::Length: return "length";
+        case Dimension::Mass: return "mass";
+        case Dimension::Time: return "time";
+        case Dimension::Angle: return "angle";
+        case Dimension::Force: return "force";
+        case Dimension::Acceleration: return "acceleration";
+        case Dimension::Torque: return "torque";
+        case Dimension::Rate: return "rate";
+    }
+    return "";
+}
+
+double findUnitFactor(const std::string& unit, Dimension d) {
+    const UnitTable& table = getUnits(d);
+    const auto it = table.find(unit);
+    return it == table.end() ? 0.0 : it->second;
+}
+
+std::string getSIUnitName(Dimension d) {
+    switch (d) {
+        case Dimension::Length: return "m";
+        case Dimension::Mass: return "kg";
+        case Dimension::Time: return "s";
+        case Dimension::Angle: return "rad";
+        case Dimension::Force: return "N";
+        case Dimension::Acceleration: return "m/s^2";
+        case Dimension::Torque: return "N*m";
+        case Dimension::Rate: return "1/s";
+        case Dimension::Dimensionless: return "";
+    }
+    return "";
+}
+
+double parseQuantity(const YamlNode& node, Dimension d) {
+    const std::string text = node.asString();
+    std::istringstream in(text);
+    double value = 0;
+    if (!(in >> value) || !std::isfinite(value))
+        node.fail("expected a " + getDimensionName(d) + " such as '" +
+                  (d == Dimension::Angle ? std::string("90 deg") : "1.5 " + getSIUnitName(d)) + "'");
+    std::string unit, extra;
+    in >> unit;
+    if (in >> extra) node.fail("expected 'value unit' with one unit");
+    if (unit.empty()) {
+        if (d == Dimension::Angle) node.fail("an angle needs its unit, e.g. '90 deg' or '1.57 rad'");
+        return value;
+    }
+    const double factor = findUnitFactor(unit, d);
+    if (factor == 0)
+        node.fail("unknown " + getDimensionName(d) + " unit '" + unit + "'" +
+                  didYouMean(unit, getUnitNames(d)) + "; known: " + listUnits(d));
+    return value * factor;
+}
+
+Vector3 parseVector3Quantity(const YamlNode& node, Dimension d) {
+    const std::vector<YamlNode> items = node.elements();
+    if (items.size() != 3)
+        node.fail("expected a list of 3 " + getDimensionName(d) + " values [x, y, z]");
+    return {parseQuantity(items[0], d), parseQuantity(items[1], d), parseQuantity(items[2], d)};
+}
+
+UnitSystem UnitSystem::parse(const YamlNode& units) {
+    units.checkKeys({"length", "force", "time", "angle"});
+    UnitSystem u;
+    u.length_m = parseBaseUnit(units, "length", Dimension::Length);
+    u.force_N = parseBaseUnit(units, "force", Dimension::Force);
+    u.time_s = parseBaseUnit(units, "time", Dimension::Time);
+    u.angle_rad = parseBaseUnit(units, "angle", Dimension::Angle);
+    return u;
+}
+
+double UnitSystem::mass() const { return force_N / kStandardGravity_m_per_s2; }
+
+double UnitSystem::inertia() const { return force_N * time_s * time_s * length_m; }
+
+double UnitSystem::torquePerAngle(int power) const {
+    return force_N * length_m / std::pow(angle_rad, power);
+}
+
+double UnitSystem::viscousTorque() const { return force_N * length_m * time_s / angle_rad; }
+
+std::string describeSIUnitSystem() { return "{length: m, force: N, time: s, angle: rad}"; }
+
+}  // namespace atb::io

@@ -1,0 +1,47 @@
+#pragma once
+// Physical quantities in input files: a plain number means SI, or "value unit" names its unit
+// ("60 lb", "90 deg", "1 ms"). Angles must always carry a unit, since a bare 90 is ambiguous.
+// Data files (bodies, muscles) instead declare one unit system for all their numbers.
+
+#include <string>
+
+#include "io/yaml_node.h"
+#include "model/vector3.h"
+
+namespace atb::io {
+
+enum class Dimension { Dimensionless, Length, Mass, Time, Angle, Force, Acceleration, Torque, Rate };
+
+std::string getDimensionName(Dimension d);
+
+// Factor from `unit` to SI for dimension d, or 0 if the unit is unknown for it.
+double findUnitFactor(const std::string& unit, Dimension d);
+
+double parseQuantity(const YamlNode& node, Dimension d);
+// A list of three quantities, e.g. [0.39 in, 0 in, 5.5 in] or [0, 0, 0.1] (SI).
+Vector3 parseVector3Quantity(const YamlNode& node, Dimension d);
+
+// The SI unit written by the resolved-experiment writer.
+std::string getSIUnitName(Dimension d);
+
+// The base units a data file declares: `units: {length: in, force: lbf, time: s, angle: deg}`.
+// Each derived quantity's factor to SI follows from the four.
+struct UnitSystem {
+    double length_m = 1;
+    double force_N = 1;
+    double time_s = 1;
+    double angle_rad = 1;
+
+    static UnitSystem parse(const YamlNode& units);
+    double mass() const;     // weight given as a force: mass = weight / g0
+    double inertia() const;  // force * time^2 * length
+    double torquePerAngle(int power) const;  // force * length / angle^power
+    double viscousTorque() const;  // force * length * time / angle
+    double torque() const { return force_N * length_m; }
+    double angularVelocity() const { return angle_rad / time_s; }
+};
+
+// The SI system, as written to resolved files.
+std::string describeSIUnitSystem();
+
+}  // namespace atb::io

@@ -1,0 +1,257 @@
+#include "io/yaml_node.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "io/did_you_mean.h"
+#include "io/input_error.h"
+
+namespace atb::io {
+
+namespace {
+
+std::string joinPath(const std::string& parent, const std::string& key) {
+    return parent.empty() ? key : parent + "." + key;
+}
+
+std::string formatMark(const std::string& file, const YAML::Mark& mark) {
+    if (mark.is_null() || mark.line < 0) return file;
+    return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::string joinWords(const std::vector<std::string>& words) {
+    std::string out;
+    for (const std::string& w : words) out += (out.empty() ? "" : ", ") + w;
+    return out;
+}
+
+// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
+std::vector<std::string> splitOverridePath(const std::string& path) {
+    std::vector<std::string> parts;
+    std::string current;
+    for (char c : path) {
+        if (c == '.' || c == '[') {
+            if (!current.empty()) parts.push_back(current);
+            current = c == '[' ? "[" : "";
+        } else {
+            current += c;
+        }
+    }
+    if (!current.empty()) parts.push_back(current);
+    return parts;
+}
+
+}  // namespace
+
+YamlNode::YamlNode(std::shared_ptr<Source> source, YAML::Node node, std::string path,
+                   YAML::Mark key)
+    : source_(std::move(source)), node_(std::move(node)), path_(std::move(path)), keyMark_(key) {}
+
+YamlNode YamlNode::loadFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parse(text.str(), path);
+}
+
+YamlNode YamlNode::parse(const std::string& text, const std::string& source_name) {
+    auto source = std::make_shared<Source>();
+    source->file = source_name;
+    try {
+        return YamlNode(source, YAML::Load(text), "", YAML::Mark::null_mark());
+    } catch (const YAML::Exception& e) {
+        throw InputError(formatMark(source_name, e.mark) + ": YAML syntax error: " + e.msg);
+    }
+}
+
+void YamlNode::applyOverride(const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError("--set " + assignment + ": expected PATH=VALUE, e.g. simulation.duration=0.2 s");
+    const std::string path = assignment.substr(0, eq);
+    YAML::Node value;
+    try {
+        value = YAML::Load(assignment.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+        throw InputError("--set " + assignment + ": value is not valid YAML: " + e.msg);
+    }
+    YAML::Node target = node_;
+    for (const std::string& part : splitOverridePath(path)) {
+        if (part.front() == '[') {
+            const std::size_t index = std::stoul(part.substr(1, part.size() - 2));
+            if (!target.IsSequence() || index >= target.size())
+                throw InputError("--set " + assignment + ": '" + path + "' has no element " +
+                                 part + " in " + source_->file);
+            target.reset(target[index]);
+        } else {
+            if (!target.IsMap() && !target.IsNull())
+                throw InputError("--set " + assignment + ": '" + path + "' does not name a field of " +
+                                 source_->file);
+            target.reset(target[part]);
+        }
+    }
+    target = value;
+    std::string normalized;
+    for (const std::string& part : splitOverridePath(path))
+        normalized += part.front() == '[' ? part : (normalized.empty() ? part : "." + part);
+    source_->overrides.emplace_back(normalized, assignment);
+}
+
+const std::string& YamlNode::file() const { return source_->file; }
+
+const std::string* YamlNode::findOverride() const {
+    for (const auto& [path, assignment] : source_->overrides)
+        if (path_ == path || path_.rfind(path + ".", 0) == 0 || path_.rfind(path + "[", 0) == 0)
+            return &assignment;
+    return nullptr;
+}
+
+std::string YamlNode::location() const {
+    if (const std::string* assignment = findOverride())
+        return source_->file + " (--set " + *assignment + ")";
+    const YAML::Mark mark = node_.IsDefined() && !node_.Mark().is_null() ? node_.Mark() : keyMark_;
+    return formatMark(source_->file, mark);
+}
+
+std::string YamlNode::text() const {
+    if (!node_.IsDefined() || node_.IsNull()) return "";
+    if (node_.IsScalar()) return node_.Scalar();
+    YAML::Emitter out;
+    out << YAML::Flow << node_;
+    return out.c_str();
+}
+
+void YamlNode::fail(const std::string& why) const {
+    std::string message = location() + ": field '" + path_ + "'";
+    if (node_.IsDefined() && !node_.IsNull()) {
+        std::string value = text();
+        if (value.size() > 60) value = value.substr(0, 57) + "...";
+        message += " = '" + value + "'";
+    }
+    throw InputError(message + ": " + why);
+}
+
+YamlNode YamlNode::child(const std::string& key, YAML::Node node, YAML::Mark keyMark) const {
+    return YamlNode(source_, std::move(node), joinPath(path_, key), keyMark);
+}
+
+bool YamlNode::has(const std::string& key) const {
+    return node_.IsMap() && node_[key].IsDefined();
+}
+
+std::optional<YamlNode> YamlNode::find(const std::string& key) const {
+    if (!node_.IsMap()) return std::nullopt;
+    for (auto it = node_.begin(); it != node_.end(); ++it)
+        if (it->first.Scalar() == key) return child(key, it->second, it->first.Mark());
+    return std::nullopt;
+}
+
+YamlNode YamlNode::at(const std::string& key) const {
+    if (!node_.IsMap()) fail("expected a map with the field '" + key + "'");
+    if (auto found = find(key)) return *found;
+    throw InputError(location() + ": field '" + path_ + "': missing required field '" + key + "'" +
+                     didYouMean(key, keys()));
+}
+
+std::vector<YamlNode> YamlNode::elements() const {
+    if (!node_.IsSequence()) fail("expected a list");
+    std::vector<YamlNode> out;
+    for (std::size_t i = 0; i < node_.size(); ++i)
+        out.push_back(YamlNode(source_, node_[i], path_ + "[" + std::to_string(i) + "]", node_.Mark()));
+    return out;
+}
+
+std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
+    if (!node_.IsMap()) fail("expected a map");
+    std::vector<std::pair<std::string, YamlNode>> out;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+        const std::string key = it->first.Scalar();
+        out.emplace_back(key, child(key, it->second, it->first.Mark()));
+    }
+    return out;
+}
+
+std::vector<std::string> YamlNode::keys() const {
+    std::vector<std::string> out;
+    if (node_.IsMap())
+        for (auto it = node_.begin(); it != node_.end(); ++it) out.push_back(it->first.Scalar());
+    return out;
+}
+
+void YamlNode::checkKeys(const std::vector<std::string>& allowed) const {
+    for (const auto& [key, value] : entries()) {
+        bool known = false;
+        for (const std::string& a : allowed) known = known || a == key;
+        if (!known) {
+            const std::string hint = didYouMean(key, allowed);
+            throw InputError(value.location() + ": field '" + value.path() + "': unknown key '" +
+                             key + "'" + (hint.empty() ? "; allowed keys: " + joinWords(allowed) : hint));
+        }
+    }
+}
+
+std::string YamlNode::asString() const {
+    if (!node_.IsScalar()) fail("expected a text value");
+    return node_.Scalar();
+}
+
+double YamlNode::asDouble() const {
+    if (!node_.IsScalar()) fail("expected a number");
+    const std::string s = node_.Scalar();
+    std::size_t used = 0;
+    double value = 0;
+    try {
+        value = std::stod(s, &used);
+    } catch (const std::exception&) {
+        fail("expected a number");
+    }
+    if (used != s.size()) fail("expected a number");
+    if (!std::isfinite(value)) fail("expected a finite number");
+    return value;
+}
+
+int YamlNode::asInt() const {
+    const double value = asDouble();
+    if (value != std::floor(value) || std::abs(value) > 1e9) fail("expected a whole number");
+    return static_cast<int>(value);
+}
+
+bool YamlNode::asBool() const {
+    if (!node_.IsScalar()) fail("expected true or false");
+    const std::string s = node_.Scalar();
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+    fail("expected true or false");
+}
+
+double YamlNode::asDoubleIn(double lo, double hi) const {
+    const double value = asDouble();
+    if (value < lo || value > hi) {
+        std::ostringstream range;
+        range << "out of range: must be within [" << lo << ", " << hi << "]";
+        fail(range.str());
+    }
+    return value;
+}
+
+std::vector<std::string> YamlNode::asStringList() const {
+    std::vector<std::string> out;
+    for (const YamlNode& e : elements()) out.push_back(e.asString());
+    return out;
+}
+
+Vector3 YamlNode::asVector3() const {
+    const std::vector<YamlNode> items = elements();
+    if (items.size() != 3) fail("expected a list of 3 numbers [x, y, z]");
+    return {items[0].asDouble(), items[1].asDouble(), items[2].asDouble()};
+}
+
+std::string YamlNode::resolveRelativePath(const std::string& relative) const {
+    if (relative.empty() || relative.front() == '/') return relative;
+    const auto slash = source_->file.find_last_of('/');
+    return slash == std::string::npos ? relative : source_->file.substr(0, slash + 1) + relative;
+}
+
+}  // namespace atb::io
