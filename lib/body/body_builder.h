@@ -1,0 +1,61 @@
+#pragma once
+// Body + selection + posture -> Simbody MobilizedBodies: the simulated segments as a tree from
+// the base (welded to Ground or free), pin and ball joints at the GEBOD locations and axes,
+// segment inertias with their rotated principal axes, added masses, passive joint torques.
+// Segments that are not simulated stay where the posture puts them, fixed in Ground.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "body/joint_resistance.h"
+#include "model/experiment.h"
+
+namespace atb::body {
+
+struct SimulatedJoint {
+    JointFrames frames;
+    SimTK::MobilizedBody mobilizer;  // the mobilized body created for this joint
+    bool locked = false;
+};
+
+class BuiltBody {
+public:
+    // The segment's mobilized body and the point's station in it; a segment that is not
+    // simulated maps to Ground at its posture pose.
+    std::pair<SimTK::MobilizedBody, SimTK::Vec3> findStation(const std::string& segment,
+                                                             const SimTK::Vec3& p_S) const;
+    bool isSimulated(const std::string& segment) const { return m_mobods.count(segment) > 0; }
+    const SimTK::MobilizedBody& getMobilizedBody(const std::string& segment) const;
+    const SimTK::Transform& getPosturePose(const std::string& segment) const;
+    const std::vector<SimulatedJoint>& getJoints() const { return m_joints; }
+
+    // Sets the generalized coordinates of a default State to the posture. Throws InputError
+    // if a joint cannot reach it (e.g. a pin asked to twist), naming the segment and the miss.
+    void setPosture(SimTK::State& s) const;
+
+private:
+    friend BuiltBody buildBody(SimTK::SimbodyMatterSubsystem&, SimTK::GeneralForceSubsystem&,
+                               const Experiment&);
+    const std::string& findSegmentName(const SimTK::MobilizedBody& b) const;
+    void checkPosture(const SimTK::State& s) const;
+
+    SimTK::MobilizedBody m_ground;
+    std::map<std::string, SimTK::MobilizedBody> m_mobods;
+    std::map<std::string, SimTK::Transform> m_X_GS;
+    std::vector<SimulatedJoint> m_joints;
+    BaseJoint m_baseJoint = BaseJoint::Weld;
+    std::string m_base;
+};
+
+BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
+                    const Experiment& experiment);
+
+// The segment's mass properties about its frame origin (its centre of mass), with the principal
+// inertia rotated into the segment frame, plus any added point masses.
+SimTK::MassProperties calcSegmentMassProperties(const Segment& segment,
+                                                const std::vector<AddedMass>& added);
+
+}  // namespace atb::body

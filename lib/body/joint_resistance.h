@@ -1,0 +1,52 @@
+#pragma once
+// ATB passive joint torques as one Simbody force element: for every simulated joint the
+// flexure spring with its stop about unit(zJ1 x zJ2), the torsion spring about zJ2 (ball joints),
+// and viscous plus smoothed Coulomb damping on the relative angular velocity (ATB Vispr).
+// Equal and opposite torques act on the two segments.
+
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "body/joint_torque_laws.h"
+#include "model/body.h"
+
+namespace atb::body {
+
+// A joint between two mobilized bodies, with its joint frames fixed in each.
+struct JointFrames {
+    const Joint* joint = nullptr;
+    SimTK::MobilizedBody proximal;
+    SimTK::MobilizedBody distal;
+    SimTK::Rotation R_P_J1;  // proximal joint frame in the proximal segment
+    SimTK::Rotation R_D_J2;  // distal joint frame in the distal segment
+};
+
+// The relative orientation R_J1J2 and angular velocity of J2 in J1 (expressed in J1).
+struct JointKinematics {
+    SimTK::Rotation R_J1J2;
+    SimTK::Vec3 w_J1J2_J1;
+    FlexureTorsion angles;
+};
+
+JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j);
+
+// The torque on the distal segment, expressed in J1 (the proximal gets its negative).
+SimTK::Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint);
+
+class JointResistance : public SimTK::Force::Custom::Implementation {
+public:
+    explicit JointResistance(std::vector<JointFrames> joints) : m_joints(std::move(joints)) {}
+
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    // The elastic energy of the springs taken with ED = 1 (exact when every ED is 1).
+    SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+    bool dependsOnlyOnPositions() const override { return false; }
+
+private:
+    std::vector<JointFrames> m_joints;
+};
+
+}  // namespace atb::body

@@ -1,0 +1,190 @@
+#include "muscle/muscle_force.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "muscle/fatigue.h"
+
+namespace atb::muscle {
+
+using SimTK::State;
+using SimTK::Vec3;
+
+MuscleForceImpl::MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces,
+                                 MuscleForceConfig config)
+    : m_forces(forces), m_config(std::move(config)) {}
+
+void MuscleForceImpl::realizeTopology(State& s) const {
+    const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
+    m_z0 = s.allocateZ(sx, SimTK::Vector(kNumZ, 0.0));
+    m_latched = s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics, new SimTK::Value<int>(0));
+    m_latchTime = s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics,
+                                             new SimTK::Value<double>(0.0));
+    m_dynamics = s.allocateLazyCacheEntry(sx, SimTK::Stage::Dynamics,
+                                          new SimTK::Value<MuscleDynamics>());
+}
+
+double MuscleForceImpl::getZ(const State& s, ZSlot slot) const {
+    return s.getZ(m_forces.getMySubsystemIndex())[m_z0 + slot];
+}
+
+bool MuscleForceImpl::isLatched(const State& s) const {
+    return SimTK::Value<int>::downcast(
+               s.getDiscreteVariable(m_forces.getMySubsystemIndex(), m_latched)) != 0;
+}
+
+double MuscleForceImpl::getLatchTime(const State& s) const {
+    return SimTK::Value<double>::downcast(
+        s.getDiscreteVariable(m_forces.getMySubsystemIndex(), m_latchTime));
+}
+
+void MuscleForceImpl::setLatched(State& s, bool latched) const {
+    const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
+    SimTK::Value<int>::updDowncast(s.updDiscreteVariable(sx, m_latched)) = latched ? 1 : 0;
+    SimTK::Value<double>::updDowncast(s.updDiscreteVariable(sx, m_latchTime)) = s.getTime();
+}
+
+// The voluntary command n*: FMU after the delay DEL, 0 while an agonist inhibits the muscle.
+double MuscleForceImpl::calcCommand(double time_s) const {
+    if (m_config.start_recruited) return time_s < m_config.inhibited_from_s ? m_config.command.fmu : 0;
+    if (time_s < m_config.command.del_s || time_s >= m_config.inhibited_from_s) return 0;
+    return m_config.command.fmu;
+}
+
+// The relative stimulation rate v of eq. 26: 1 while the muscle is commanded (constant rate,
+// section III.C), 0 otherwise.
+double MuscleForceImpl::calcStimulation(double time_s) const {
+    return calcCommand(time_s) > 0 ? 1.0 : 0.0;
+}
+
+double MuscleForceImpl::calcPathLength(const State& s) const {
+    double length = 0;
+    for (std::size_t i = 0; i + 1 < m_config.path.size(); ++i) {
+        const PathStation& a = m_config.path[i];
+        const PathStation& b = m_config.path[i + 1];
+        length += (b.body.findStationLocationInGround(s, b.p_B) -
+                   a.body.findStationLocationInGround(s, a.p_B)).norm();
+    }
+    return length;
+}
+
+void MuscleForceImpl::calcPathKinematics(const State& s, MuscleDynamics& d) const {
+    d.length_m = 0;
+    d.lengthening_speed_m_per_s = 0;
+    for (std::size_t i = 0; i + 1 < m_config.path.size(); ++i) {
+        const PathStation& a = m_config.path[i];
+        const PathStation& b = m_config.path[i + 1];
+        const Vec3 p_AB_G = b.body.findStationLocationInGround(s, b.p_B) -
+                            a.body.findStationLocationInGround(s, a.p_B);
+        const double segmentLength = p_AB_G.norm();
+        const Vec3 v_AB_G = b.body.findStationVelocityInGround(s, b.p_B) -
+                            a.body.findStationVelocityInGround(s, a.p_B);
+        d.length_m += segmentLength;
+        if (segmentLength > 0) d.lengthening_speed_m_per_s += ~p_AB_G * v_AB_G / segmentLength;
+    }
+    const double l0 = m_config.rest_length_m;
+    d.strain = (d.length_m - l0) / l0;                  // eq. 3
+    d.strain_rate_per_s = d.lengthening_speed_m_per_s / l0;
+}
+
+void MuscleForceImpl::calcDynamics(const State& s, MuscleDynamics& d) const {
+    calcPathKinematics(s, d);
+    const double t = s.getTime();
+    d.command = calcCommand(t);
+    d.stimulation = calcStimulation(t);
+    d.n = std::clamp(getRawRecruitment(s), kRecruitmentFloor, 1.0);
+    d.t_c_s = calcContractionTime(d.n, m_config.command.n1, m_config.variant);
+    d.m_per_s = calcActivationRateConstant(d.t_c_s);
+    d.strain_rate_max_per_s = calcMaxStrainRate(d.t_c_s);
+    const double g = std::clamp(getActivation(s), 0.0, 1.0);
+    d.terms = calcForceTerms(m_config.variant, d.strain, d.strain_rate_per_s,
+                             d.strain_rate_max_per_s, g, d.n);
+    d.f_unfatigued = combineForce(d.terms, m_config.variant);
+    d.endurance_time_s = calcEnduranceTime(d.f_unfatigued);
+    const double fatigued = applyFatigue(d.f_unfatigued, getTimePastEndurance(s));
+    d.f = isLatched(s) ? 0.0 : fatigued;
+    d.force_N = m_config.fscale_N * d.f;
+    d.force_rate_per_s = (d.f - getFilteredForce(s)) / m_config.state_params.force_filter_time_s;
+}
+
+const MuscleDynamics& MuscleForceImpl::getDynamics(const State& s) const {
+    const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
+    auto& cache = SimTK::Value<MuscleDynamics>::updDowncast(s.updCacheEntry(sx, m_dynamics));
+    if (!s.isCacheValueRealized(sx, m_dynamics)) {
+        calcDynamics(s, cache);
+        s.markCacheValueRealized(sx, m_dynamics);
+    }
+    return cache;
+}
+
+// Each straight segment of the path pulls its two end points towards each other; segments whose
+// ends lie on the same body exert no net force on it and are skipped.
+void MuscleForceImpl::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+    const double tension = getDynamics(s).force_N;
+    if (tension == 0) return;
+    for (std::size_t i = 0; i + 1 < m_config.path.size(); ++i) {
+        const PathStation& a = m_config.path[i];
+        const PathStation& b = m_config.path[i + 1];
+        if (a.body.getMobilizedBodyIndex() == b.body.getMobilizedBodyIndex()) continue;
+        const Vec3 p_AB_G = b.body.findStationLocationInGround(s, b.p_B) -
+                            a.body.findStationLocationInGround(s, a.p_B);
+        const double segmentLength = p_AB_G.norm();
+        if (segmentLength == 0) continue;
+        const Vec3 f_A_G = tension * p_AB_G / segmentLength;
+        a.body.applyForceToBodyPoint(s, a.p_B, f_A_G, bodyForces);
+        b.body.applyForceToBodyPoint(s, b.p_B, -f_A_G, bodyForces);
+    }
+}
+
+void MuscleForceImpl::realizeDynamics(const State& s) const {
+    const MuscleDynamics& d = getDynamics(s);
+    const MuscleStateParams& p = m_config.state_params;
+    const double rectim = m_config.command.rectim_s;
+    SimTK::Vector& zdot = s.updZDot(m_forces.getMySubsystemIndex());
+    // Recruitment rises and falls at 1/RECTIM (100 % in RECTIM, as the listing's FN = TIME/RECTIM).
+    const double gap = d.command - getRawRecruitment(s);
+    zdot[m_z0 + kRecruitment] = std::clamp(gap / p.recruitment_corner, -1.0, 1.0) / rectim;
+    // Normalised Ca++ (eq. 26 divided by C): gdot = m (v - g), m from the current n (eq. 51).
+    zdot[m_z0 + kActivation] = d.m_per_s * (d.stimulation - getActivation(s));
+    // Endurance (eq. 55) is reached when the dose of 1/T_end(f) accumulated above 15 % reaches 1.
+    zdot[m_z0 + kFatigueDose] = std::isfinite(d.endurance_time_s) ? 1.0 / d.endurance_time_s : 0.0;
+    zdot[m_z0 + kTimePastEndurance] = getFatigueDose(s) >= 1.0 ? 1.0 : 0.0;
+    zdot[m_z0 + kFilteredForce] = d.force_rate_per_s;
+    // The work done by the muscle on the bodies, -F ldot (the listing's ELOSS bookkeeping).
+    zdot[m_z0 + kWork] = -d.force_N * d.lengthening_speed_m_per_s;
+}
+
+void MuscleForceImpl::initializeState(State& s) const {
+    SimTK::Vector& z = s.updZ(m_forces.getMySubsystemIndex());
+    const double command = m_config.start_recruited ? m_config.command.fmu : 0.0;
+    z[m_z0 + kRecruitment] = command;
+    z[m_z0 + kActivation] = m_config.start_recruited && command > 0 ? 1.0 : 0.0;
+    z[m_z0 + kFatigueDose] = 0;
+    z[m_z0 + kTimePastEndurance] = 0;
+    z[m_z0 + kWork] = 0;
+    z[m_z0 + kFilteredForce] = 0;
+    setLatched(s, false);
+    resetFilteredForce(s);
+}
+
+void MuscleForceImpl::restartAfterRelease(State& s) const {
+    SimTK::Vector& z = s.updZ(m_forces.getMySubsystemIndex());
+    z[m_z0 + kRecruitment] = 0;
+    z[m_z0 + kActivation] = 0;
+    resetFilteredForce(s);
+}
+
+void MuscleForceImpl::resetFilteredForce(State& s) const {
+    m_forces.getSystem().realize(s, SimTK::Stage::Dynamics);
+    const double f = getDynamics(s).f;
+    s.updZ(m_forces.getMySubsystemIndex())[m_z0 + kFilteredForce] = f;
+}
+
+const MuscleForceImpl& addMuscleForce(SimTK::GeneralForceSubsystem& forces, MuscleForceConfig config) {
+    auto* impl = new MuscleForceImpl(forces, std::move(config));
+    SimTK::Force::Custom element(forces, impl);
+    return *impl;
+}
+
+}  // namespace atb::muscle
