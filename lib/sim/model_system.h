@@ -1,0 +1,58 @@
+#pragma once
+// An Experiment assembled into one Simbody system: the body, gravity, the muscles with their
+// reflex events, ready to produce its initial State.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "body/body_builder.h"
+#include "model/experiment.h"
+#include "muscle/clasp_knife_reflex.h"
+#include "muscle/muscle_force.h"
+
+namespace atb::sim {
+
+class ModelSystem {
+public:
+    explicit ModelSystem(const Experiment& experiment);
+    ModelSystem(const ModelSystem&) = delete;
+    ModelSystem& operator=(const ModelSystem&) = delete;
+
+    // The posture, the muscles at rest or recruited, realized to Stage::Dynamics.
+    SimTK::State makeInitialState() const;
+
+    const Experiment& getExperiment() const { return m_experiment; }
+    const SimTK::MultibodySystem& getSystem() const { return m_system; }
+    const SimTK::SimbodyMatterSubsystem& getMatter() const { return m_matter; }
+    const body::BuiltBody& getBody() const { return m_body; }
+    const std::vector<const muscle::MuscleForceImpl*>& getMuscles() const { return m_muscles; }
+    const std::vector<const muscle::ClaspKnifeReflex*>& getReflexes() const { return m_reflexes; }
+    // HINPUT's input-rule changes and other notes about the model as built.
+    const std::vector<std::string>& getWarnings() const { return m_warnings; }
+
+    // The sum of all muscles' forces as generalized forces (one per mobility).
+    SimTK::Vector calcMuscleGeneralizedForces(const SimTK::State& s) const;
+
+private:
+    void addMuscles();
+    muscle::MuscleForceConfig makeMuscleConfig(const MuscleSpec& spec);
+    double calcInhibitionTime(const MuscleSpec& spec) const;
+
+    Experiment m_experiment;
+    SimTK::MultibodySystem m_system;
+    SimTK::SimbodyMatterSubsystem m_matter;
+    SimTK::GeneralForceSubsystem m_forces;
+    body::BuiltBody m_body;
+    std::vector<const muscle::MuscleForceImpl*> m_muscles;
+    std::vector<const muscle::ClaspKnifeReflex*> m_reflexes;
+    std::vector<std::string> m_warnings;
+};
+
+// The rest length l0 of a muscle (spec section 1): rest_length if given, else the path length in
+// the posture divided by (1 + pre-strain).
+double calcRestLength(const MuscleSpec& spec, const body::BuiltBody& body);
+
+}  // namespace atb::sim

@@ -1,0 +1,148 @@
+#include "sim/output_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "body/joint_resistance.h"
+#include "io/did_you_mean.h"
+#include "model/input_error.h"
+
+namespace atb::sim {
+
+using SimTK::State;
+
+namespace {
+constexpr double kDegreesPerRadian = 57.295779513082320876798;
+}
+
+OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
+    add("time", [](const State& s) { return s.getTime(); });
+    for (const muscle::MuscleForceImpl* m : model.getMuscles()) addMuscleColumns(*m);
+    addGroupColumns();
+    for (const body::SimulatedJoint& j : model.getBody().getJoints()) addJointColumns(j);
+    for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
+    addEnergyColumns();
+    for (const SumOutput& sum : model.getExperiment().sums) addSum(sum);
+}
+
+void OutputSampler::add(const std::string& column, Probe probe) {
+    m_columns.push_back(column);
+    m_probes.push_back(std::move(probe));
+}
+
+void OutputSampler::addMuscleColumns(const muscle::MuscleForceImpl& m) {
+    const std::string p = "muscle." + m.getConfig().id + ".";
+    const auto dyn = [&m](const State& s) -> const muscle::MuscleDynamics& { return m.getDynamics(s); };
+    add(p + "force", [dyn](const State& s) { return dyn(s).force_N; });
+    add(p + "length", [dyn](const State& s) { return dyn(s).length_m; });
+    add(p + "strain", [dyn](const State& s) { return dyn(s).strain; });
+    add(p + "strain_rate", [dyn](const State& s) { return dyn(s).strain_rate_per_s; });
+    add(p + "recruitment", [dyn](const State& s) { return dyn(s).n; });
+    add(p + "activation", [&m](const State& s) { return m.getActivation(s); });
+    add(p + "f_l", [dyn](const State& s) { return dyn(s).terms.f_l; });
+    add(p + "f_v", [dyn](const State& s) { return dyn(s).terms.f_v; });
+    add(p + "f_pe", [dyn](const State& s) { return dyn(s).terms.f_pe; });
+    add(p + "f_de", [dyn](const State& s) { return dyn(s).terms.f_de; });
+    add(p + "f", [dyn](const State& s) { return dyn(s).f; });
+    add(p + "latched", [&m](const State& s) { return m.isLatched(s) ? 1.0 : 0.0; });
+    add(p + "fatigue_dose", [&m](const State& s) { return m.getFatigueDose(s); });
+    add(p + "time_past_endurance", [&m](const State& s) { return m.getTimePastEndurance(s); });
+    add(p + "work", [&m](const State& s) { return m.getWork(s); });
+}
+
+void OutputSampler::addGroupColumns() {
+    for (const MuscleGroup& g : m_model.getExperiment().musculature.groups) {
+        std::vector<const muscle::MuscleForceImpl*> members;
+        for (const muscle::MuscleForceImpl* m : m_model.getMuscles())
+            for (const MuscleSpec& spec : m_model.getExperiment().musculature.muscles)
+                if (spec.id == m->getConfig().id && spec.group == g.name) members.push_back(m);
+        if (members.empty()) continue;
+        add("group." + g.name + ".force", [members](const State& s) {
+            double sum = 0;
+            for (const muscle::MuscleForceImpl* m : members) sum += m->getDynamics(s).force_N;
+            return sum;
+        });
+    }
+}
+
+void OutputSampler::addJointColumns(const body::SimulatedJoint& j) {
+    const std::string p = "joint." + j.frames.joint->name + ".";
+    const body::JointFrames frames = j.frames;
+    if (j.frames.joint->type == JointType::Pin) {
+        // The pin angle about the joint y axis from the joint's neutral, positive when the
+        // distal z axis turns towards the proximal +x (flexion for knee and elbow).
+        add(p + "angle_deg", [frames](const State& s) {
+            const SimTK::Rotation R = body::calcJointKinematics(s, frames).R_J1J2;
+            return std::atan2(R[0][2], R[2][2]) * kDegreesPerRadian;
+        });
+        const SimTK::MobilizedBody mobilizer = j.mobilizer;
+        const ModelSystem* model = &m_model;
+        // Generalized force of all muscles on the pin: their torque about the pin axis.
+        add(p + "muscle_torque", [mobilizer, model](const State& s) {
+            return model->calcMuscleGeneralizedForces(s)[mobilizer.getFirstUIndex(s)];
+        });
+        return;
+    }
+    add(p + "flexure_deg", [frames](const State& s) {
+        return body::calcJointKinematics(s, frames).angles.flexure_rad * kDegreesPerRadian;
+    });
+    add(p + "azimuth_deg", [frames](const State& s) {
+        return body::calcJointKinematics(s, frames).angles.azimuth_rad * kDegreesPerRadian;
+    });
+    add(p + "torsion_deg", [frames](const State& s) {
+        return body::calcJointKinematics(s, frames).angles.torsion_rad * kDegreesPerRadian;
+    });
+}
+
+void OutputSampler::addSegmentAngle(const SegmentAngleOutput& a) {
+    const body::BuiltBody& b = m_model.getBody();
+    const auto axisInGround = [&b](const std::string& segment, int axis, const State& s) {
+        const SimTK::Rotation R_GS = b.isSimulated(segment)
+            ? b.getMobilizedBody(segment).getBodyRotation(s) : b.getPosturePose(segment).R();
+        return SimTK::UnitVec3(R_GS.col(axis));
+    };
+    add(a.name, [a, axisInGround](const State& s) {
+        const double c = ~axisInGround(a.segment_a, a.axis, s) * axisInGround(a.segment_b, a.axis, s);
+        const double angle = std::acos(std::clamp(c, -1.0, 1.0)) * kDegreesPerRadian;
+        return a.included ? 180.0 - angle : angle;
+    });
+}
+
+void OutputSampler::addEnergyColumns() {
+    const SimTK::MultibodySystem& system = m_model.getSystem();
+    add("energy.kinetic", [&system](const State& s) { return system.calcKineticEnergy(s); });
+    add("energy.potential", [&system](const State& s) { return system.calcPotentialEnergy(s); });
+    const auto& muscles = m_model.getMuscles();
+    add("energy.muscle_work", [&muscles](const State& s) {
+        double sum = 0;
+        for (const muscle::MuscleForceImpl* m : muscles) sum += m->getWork(s);
+        return sum;
+    });
+}
+
+void OutputSampler::addSum(const SumOutput& sum) {
+    std::vector<std::size_t> parts;
+    for (const std::string& column : sum.columns) {
+        const auto it = std::find(m_columns.begin(), m_columns.end(), column);
+        if (it == m_columns.end())
+            throw InputError(m_model.getExperiment().source_file + ": outputs.sums '" + sum.name +
+                             "': unknown column '" + column + "'" + io::didYouMean(column, m_columns));
+        parts.push_back(static_cast<std::size_t>(it - m_columns.begin()));
+    }
+    std::vector<Probe> probes;
+    for (std::size_t i : parts) probes.push_back(m_probes[i]);
+    add(sum.name, [probes](const State& s) {
+        double total = 0;
+        for (const Probe& p : probes) total += p(s);
+        return total;
+    });
+}
+
+std::vector<double> OutputSampler::sample(const State& s) const {
+    std::vector<double> row;
+    row.reserve(m_probes.size());
+    for (const Probe& p : m_probes) row.push_back(p(s));
+    return row;
+}
+
+}  // namespace atb::sim

@@ -1,0 +1,39 @@
+#pragma once
+// What a run records at each output time: muscle states and forces, joint angles and the
+// muscles' torques about the pins, segment angles, energies. Column names are documented in
+// README.md (Outputs).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "sim/model_system.h"
+
+namespace atb::sim {
+
+class OutputSampler {
+public:
+    explicit OutputSampler(const ModelSystem& model);
+
+    const std::vector<std::string>& getColumns() const { return m_columns; }
+    // One row; the State must be realized to Stage::Dynamics.
+    std::vector<double> sample(const SimTK::State& s) const;
+
+private:
+    using Probe = std::function<double(const SimTK::State&)>;
+    void add(const std::string& column, Probe probe);
+    void addMuscleColumns(const muscle::MuscleForceImpl& m);
+    void addJointColumns(const body::SimulatedJoint& j);
+    void addSegmentAngle(const SegmentAngleOutput& a);
+    void addGroupColumns();
+    void addEnergyColumns();
+    void addSum(const SumOutput& sum);
+
+    const ModelSystem& m_model;
+    std::vector<std::string> m_columns;
+    std::vector<Probe> m_probes;
+};
+
+}  // namespace atb::sim

@@ -1,0 +1,79 @@
+#include "sim/run_outputs.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "io/csv_writer.h"
+#include "io/output_folder.h"
+
+namespace atb::sim {
+
+using io::JsonValue;
+
+namespace {
+
+double findPeak(const TimeSeries& series, const std::string& column) {
+    const int index = series.findColumn(column);
+    double peak = 0;
+    for (const std::vector<double>& row : series.rows) peak = std::max(peak, row[index]);
+    return peak;
+}
+
+JsonValue makeMuscles(const Experiment& e, const SimulationResult& r) {
+    JsonValue::Array muscles;
+    for (std::size_t i = 0; i < e.musculature.muscles.size(); ++i) {
+        const MuscleSpec& m = e.musculature.muscles[i];
+        JsonValue::Object o{{"id", m.id},
+                            {"fscale_N", m.fscale_N},
+                            {"peak_force_N", findPeak(r.series, "muscle." + m.id + ".force")}};
+        if (i < r.statistics.reflex_trips.size())
+            o.emplace_back("clasp_knife_trips", r.statistics.reflex_trips[i].second);
+        if (!m.note.empty()) o.emplace_back("note", m.note);
+        muscles.emplace_back(std::move(o));
+    }
+    return JsonValue(std::move(muscles));
+}
+
+JsonValue makeMetrics(const SimulationResult& r) {
+    JsonValue::Object metrics;
+    for (const MetricValue& m : r.metrics) {
+        JsonValue::Object o{{"value", m.value}};
+        if (m.reference) o.emplace_back("reference", *m.reference);
+        if (!m.reference_note.empty()) o.emplace_back("reference_note", m.reference_note);
+        if (!m.note.empty()) o.emplace_back("note", m.note);
+        metrics.emplace_back(m.name, JsonValue(std::move(o)));
+    }
+    return JsonValue(std::move(metrics));
+}
+
+}  // namespace
+
+JsonValue makeSummary(const Experiment& e, const SimulationResult& r) {
+    JsonValue::Object o{{"experiment", e.name},
+                        {"description", e.description},
+                        {"source_file", e.source_file},
+                        {"status", r.completed ? "completed" : "failed"}};
+    if (!r.completed) o.emplace_back("error", r.error);
+    o.emplace_back("requested_duration_s", e.simulation.duration_s);
+    o.emplace_back("simulated_time_s", r.statistics.simulated_s);
+    o.emplace_back("wall_time_s", r.statistics.wall_s);
+    o.emplace_back("integrator_steps", r.statistics.steps);
+    o.emplace_back("realizations", r.statistics.realizations);
+    o.emplace_back("muscles", makeMuscles(e, r));
+    o.emplace_back("metrics", makeMetrics(r));
+    o.emplace_back("warnings", JsonValue::fromStrings(r.warnings));
+    return JsonValue(std::move(o));
+}
+
+std::string writeRunFolder(const std::string& parent, const Experiment& e,
+                           const SimulationResult& r, const std::string& resolved_yaml) {
+    io::OutputFolder folder(parent, e.name);
+    std::ostringstream csv;
+    io::writeCsv(csv, r.series.columns, r.series.rows);
+    folder.writeFile("timeseries.csv", csv.str());
+    folder.writeFile("experiment.resolved.yaml", resolved_yaml);
+    folder.writeFile("summary.json", makeSummary(e, r).dump() + "\n");
+    return folder.commit();
+}
+
+}  // namespace atb::sim

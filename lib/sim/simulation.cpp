@@ -1,0 +1,68 @@
+#include "sim/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "sim/output_sampler.h"
+
+namespace atb::sim {
+
+namespace {
+
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::MultibodySystem& system,
+                                                  const SimulationSettings& settings) {
+    std::unique_ptr<SimTK::Integrator> integ;
+    switch (settings.integrator) {
+        case IntegratorKind::RungeKuttaMerson: integ.reset(new SimTK::RungeKuttaMersonIntegrator(system)); break;
+        case IntegratorKind::RungeKutta3: integ.reset(new SimTK::RungeKutta3Integrator(system)); break;
+        case IntegratorKind::RungeKuttaFeldberg: integ.reset(new SimTK::RungeKuttaFeldbergIntegrator(system)); break;
+        case IntegratorKind::CPodes: integ.reset(new SimTK::CPodesIntegrator(system)); break;
+    }
+    integ->setAccuracy(settings.accuracy);
+    if (settings.max_step_s > 0) integ->setMaximumStepSize(settings.max_step_s);
+    return integ;
+}
+
+}  // namespace
+
+SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    const Experiment& e = model.getExperiment();
+    const OutputSampler sampler(model);
+    checkMetricQuantities(e.metrics, sampler.getColumns());
+
+    SimulationResult result;
+    result.warnings = model.getWarnings();
+    result.series.columns = sampler.getColumns();
+    std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(model.getSystem(), e.simulation);
+    SimTK::TimeStepper stepper(model.getSystem(), *integ);
+    try {
+        stepper.initialize(model.makeInitialState());
+        result.series.rows.push_back(sampler.sample(integ->getState()));
+        const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
+        for (long k = 1; k <= outputs; ++k) {
+            const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
+            stepper.stepTo(t);
+            const SimTK::State& s = integ->getState();
+            model.getSystem().realize(s, SimTK::Stage::Dynamics);
+            result.series.rows.push_back(sampler.sample(s));
+            if (progress) progress(s.getTime());
+        }
+        result.completed = true;
+    } catch (const std::exception& ex) {
+        result.error = ex.what();
+    }
+    result.statistics.simulated_s = result.series.rows.empty() ? 0 : result.series.rows.back()[0];
+    result.statistics.steps = integ->getNumStepsTaken();
+    result.statistics.realizations = integ->getNumRealizations();
+    for (std::size_t i = 0; i < model.getMuscles().size(); ++i)
+        result.statistics.reflex_trips.emplace_back(model.getMuscles()[i]->getConfig().id,
+                                                    model.getReflexes()[i]->getNumberOfTrips());
+    result.metrics = evaluateMetrics(e.metrics, result.series);
+    result.statistics.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace atb::sim
