@@ -1,0 +1,62 @@
+#include <chrono>
+#include <cstdio>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "io/experiment_loader.h"
+#include "muscle/force_terms.h"
+#include "muscle/motor_units.h"
+#include "sim/simulation.h"
+
+namespace atb::app {
+
+namespace {
+
+const char* kHelp =
+    "usage: atb bench [--experiment FILE] [--evaluations N]\n"
+    "\n"
+    "Measures (1) one muscle force evaluation of the pure laws, in ns, and (2) the wall time\n"
+    "per simulated second and the integrator steps of an experiment (default\n"
+    "experiments/elbow_eccentric_60lb.yaml).\n";
+
+// The laws evaluated on a sweep of strains and rates, the work the force element does per call.
+double benchmarkForceEvaluation(long evaluations) {
+    const muscle::RecruitmentCommand command;
+    volatile double sink = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (long i = 0; i < evaluations; ++i) {
+        const double strain = -0.3 + 0.6 * static_cast<double>(i % 1000) / 1000.0;
+        const double rate = -2.0 + 4.0 * static_cast<double>(i % 977) / 977.0;
+        const double n = 0.2 + 0.8 * static_cast<double>(i % 101) / 101.0;
+        const double tc = muscle::calcContractionTime(n, command.n1, MuscleVariant::Freivalds);
+        const muscle::ForceTerms terms = muscle::calcForceTerms(
+            MuscleVariant::Freivalds, strain, rate, muscle::calcMaxStrainRate(tc), 0.9, n);
+        sink = sink + muscle::combineForce(terms, MuscleVariant::Freivalds);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return seconds / static_cast<double>(evaluations) * 1e9;
+}
+
+}  // namespace
+
+int benchCommand(const std::vector<std::string>& args) {
+    const CliArgs cli(args, {"--experiment", "--evaluations"}, {"--help"});
+    if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
+    const long evaluations = static_cast<long>(cli.getNumber("--evaluations", 2e6));
+    if (evaluations < 1) throw UsageError("--evaluations must be >= 1");
+    std::printf("muscle force evaluation (pure laws): %.1f ns per call (%ld calls)\n",
+                benchmarkForceEvaluation(evaluations), evaluations);
+    const std::string file = cli.get("--experiment").value_or("experiments/elbow_eccentric_60lb.yaml");
+    const Experiment experiment = io::loadExperimentFile(file);
+    const sim::ModelSystem model(experiment);
+    const sim::SimulationResult r = sim::runSimulation(model);
+    const sim::RunStatistics& st = r.statistics;
+    std::printf("%s: %s, %.3f s simulated in %.3f s wall = %.3f s wall per simulated s, "
+                "%ld steps, %ld realizations (%.1f us each)\n",
+                experiment.name.c_str(), r.completed ? "completed" : "FAILED", st.simulated_s,
+                st.wall_s, st.wall_s / st.simulated_s, st.steps, st.realizations,
+                st.wall_s / static_cast<double>(st.realizations) * 1e6);
+    return r.completed ? 0 : 1;
+}
+
+}  // namespace atb::app

@@ -1,0 +1,40 @@
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "io/csv_writer.h"
+#include "muscle/curve_tables.h"
+
+namespace atb::app {
+
+namespace {
+const char* kHelp =
+    "usage: atb curves -o DIR\n"
+    "\n"
+    "Writes the report's characteristic curves (Figs. 5-10 and 12, and the mean contraction\n"
+    "time) as CSV files into DIR, one file per figure, for plotting.\n";
+}
+
+int curvesCommand(const std::vector<std::string>& args) {
+    const CliArgs cli(args, {"-o"}, {"--help"});
+    if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
+    const std::optional<std::string> dir = cli.get("-o");
+    if (!dir || !cli.positionals().empty()) throw UsageError("expected -o DIR and nothing else");
+    std::filesystem::create_directories(*dir);
+    for (const muscle::CurveTable& table : muscle::makeCharacteristicCurves()) {
+        const std::string path = (std::filesystem::path(*dir) / table.file_name).string();
+        std::ofstream out(path);
+        out << "# " << table.title << '\n';
+        io::writeCsv(out, table.columns, table.rows);
+        if (!out) {
+            std::fprintf(stderr, "atb curves: cannot write %s\n", path.c_str());
+            return 1;
+        }
+        std::printf("%s  (%s)\n", path.c_str(), table.title.c_str());
+    }
+    return 0;
+}
+
+}  // namespace atb::app

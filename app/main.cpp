@@ -1,0 +1,63 @@
+// atb: run ATB-style human body experiments with active Freivalds/Hatze musculature.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "io/did_you_mean.h"
+#include "model/input_error.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: atb <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run FILE.yaml        run an experiment and write its results\n"
+    "  muscle-eval          evaluate the closed-form muscle model at one instant (JSON)\n"
+    "  curves -o DIR        write the report's characteristic curves as CSV files\n"
+    "  bench                measure muscle evaluation cost and the eccentric elbow run\n"
+    "\n"
+    "'atb <command> --help' describes each command. Exit codes: 0 success, 1 simulation failed,\n"
+    "2 bad input or usage.\n";
+
+struct Command {
+    const char* name;
+    int (*run)(const std::vector<std::string>&);
+};
+
+const Command kCommands[] = {
+    {"run", atb::app::runCommand},
+    {"muscle-eval", atb::app::muscleEvalCommand},
+    {"curves", atb::app::curvesCommand},
+    {"bench", atb::app::benchCommand},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::fputs(kUsage, args.empty() ? stderr : stdout);
+        return args.empty() ? 2 : 0;
+    }
+    std::vector<std::string> names;
+    for (const Command& c : kCommands) {
+        names.push_back(c.name);
+        if (args[0] != c.name) continue;
+        try {
+            return c.run({args.begin() + 1, args.end()});
+        } catch (const atb::app::UsageError& e) {
+            std::fprintf(stderr, "atb %s: %s\n(see 'atb %s --help')\n", c.name, e.what(), c.name);
+        } catch (const atb::InputError& e) {
+            std::fprintf(stderr, "atb %s: error: %s\n", c.name, e.what());
+        }
+        return 2;
+    }
+    std::fprintf(stderr, "atb: unknown command '%s'%s\n\n%s", args[0].c_str(),
+                 atb::io::didYouMean(args[0], names).c_str(), kUsage);
+    return 2;
+}
