@@ -1,0 +1,48 @@
+# Fatigue check (report section IV.D, eqs. 55-56; spec validation-studies.md D): a sustained
+# isometric elbow flexion at a fixed fraction of maximum. FMU 90 % recruits units whose area is
+# u = 0.00673^0.1 = 0.607 of the muscle, so f = F/FSCALE is about 0.61 and eq. 55 gives an
+# endurance time of 1236.5/(61 - 15)^0.618 - 72.5 = 43.6 s. The force holds until then and
+# decays by eq. 56 (to 76 % after one more minute, to its floor of 23 % after 6.3 min).
+name: elbow_fatigue
+description: Sustained isometric flexion at about 61 % of maximum until past endurance
+body:
+  file: ../bodies/gebod_50th_male.yaml
+  segments: [RUA, RLA]
+  base: RUA
+  base_joint: weld
+  locked_joints: [RE]
+posture:
+  segments:
+    RLA: {pitch: 90 deg}
+musculature:
+  - file: ../muscles/elbow.yaml
+    side: right
+    include: [brachialis_r, biceps_brachii_long_head_r]
+    corrections:
+      brachialis_r: insertion_from_report_elbow
+      biceps_brachii_long_head_r: insertion_from_report_elbow
+muscle_parameters:
+  all: {ftyp1: 50, fmu: 90, rectim: 0.1 s, del: 0 s, start_recruited: false}
+voluntary_groups: [elbow_flexors]
+loading:
+  gravity: [0, 0, 1 g]
+simulation:
+  duration: 150 s
+  output_interval: 0.1 s
+  integrator: rk_merson
+  accuracy: 1.0e-6
+metrics:
+  - name: brachialis_f_held
+    quantity: muscle.brachialis_r.f
+    at: 30 s
+  - name: endurance_time_s
+    quantity: time
+    when: {quantity: muscle.brachialis_r.fatigue_dose, rises_above: 1}
+    reference: 43.6
+    reference_note: "eq. 55 at f = 0.607 (FMU 90 %)"
+  - name: brachialis_f_1min_past_endurance
+    quantity: muscle.brachialis_r.f
+    at: 103.6 s
+  - name: brachialis_f_150s
+    quantity: muscle.brachialis_r.f
+    at: 150 s
