@@ -1,8 +1,10 @@
 # Fatigue check (report section IV.D, eqs. 55-56; spec validation-studies.md D): a sustained
 # isometric elbow flexion at a fixed fraction of maximum. FMU 90 % recruits units whose area is
-# u = 0.00673^0.1 = 0.607 of the muscle, so f = F/FSCALE is about 0.61 and eq. 55 gives an
-# endurance time of 1236.5/(61 - 15)^0.618 - 72.5 = 43.6 s. The force holds until then and
-# decays by eq. 56 (to 76 % after one more minute, to its floor of 23 % after 6.3 min).
+# u = 0.00673^0.1 = 0.6065 of the muscle, so f = F/FSCALE = u f_q f_l f_v = 0.6065 x 0.9881 x
+# 1.0003 x 1.0057 = 0.6028 (atb muscle-eval --fmu 90 --time 30), and eq. 55 gives an endurance
+# time of 1236.5/(60.28 - 15)^0.618 - 72.5 = 44.68 s, counted from when f exceeds 15 % early in
+# the 0.09 s recruitment ramp. The force holds until then and decays by eq. 56: to 76.5 % of the
+# held force 58.8 s later, to 62.0 % at 150 s, to its floor of 23 % 6.3 min past endurance.
 name: elbow_fatigue
 description: Sustained isometric flexion at about 61 % of maximum until past endurance
 body:
@@ -38,11 +40,15 @@ metrics:
   - name: endurance_time_s
     quantity: time
     when: {quantity: muscle.brachialis_r.fatigue_dose, rises_above: 1}
-    reference: 43.6
-    reference_note: "eq. 55 at f = 0.607 (FMU 90 %)"
-  - name: brachialis_f_1min_past_endurance
+    reference: 44.7
+    reference_note: "eq. 55 at f = 0.6028, plus the ramp"
+  - name: brachialis_f_104s
     quantity: muscle.brachialis_r.f
     at: 103.6 s
+    reference: 0.4611
+    reference_note: "eq. 56: 0.6028 x 0.765 (0.981 min past endurance)"
   - name: brachialis_f_150s
     quantity: muscle.brachialis_r.f
     at: 150 s
+    reference: 0.3739
+    reference_note: "eq. 56: 0.6028 x 0.620 (1.754 min past endurance)"

@@ -6,10 +6,9 @@
 #include <cmath>
 #include <memory>
 
-#include "muscle/clasp_knife_reflex.h"
 #include "muscle/closed_form.h"
 #include "muscle/fatigue.h"
-#include "muscle/muscle_force.h"
+#include "muscle/muscle.h"
 
 namespace atb::muscle {
 namespace {
@@ -33,8 +32,9 @@ struct SliderRig {
                  SimTK::Body::Rigid(SimTK::MassProperties(mass_kg, Vec3(0), SimTK::UnitInertia(1))),
                  SimTK::Transform()) {
         config.path = {{matter.Ground(), Vec3(0)}, {slider, Vec3(0)}};
-        muscle = &addMuscleForce(forces, config);
-        reflex = &addClaspKnifeReflex(system, *muscle);
+        const AddedMuscle added = addMuscle(system, forces, config);
+        muscle = &added.force;
+        reflex = &added.reflex;
         if (locked) SimTK::Motion::Steady(slider, 0);
         if (pullForce_N != 0) SimTK::Force::ConstantForce(forces, slider, Vec3(0), Vec3(pullForce_N, 0, 0));
         system.realizeTopology();
@@ -108,7 +108,7 @@ TEST(MuscleForce, ForcesAreEqualAndOpposite) {
     MobilizedBody::Free c(matter.Ground(), SimTK::Transform(Vec3(0.5, -0.2, 0.1)), body, SimTK::Transform());
     MuscleForceConfig config = makeConfig(500.0, 0.5, true);
     config.path = {{a, Vec3(0.02, 0, 0)}, {b, Vec3(0, 0.03, 0)}, {c, Vec3(0, 0, -0.01)}};
-    const MuscleForceImpl& m = addMuscleForce(forces, config);
+    const MuscleForceImpl& m = addMuscle(system, forces, config).force;
     system.realizeTopology();
     State s = system.getDefaultState();
     m.initializeState(s);
@@ -141,7 +141,7 @@ TEST(MuscleForce, PowerBalanceOnPendulum) {
     MobilizedBody::Pin pendulum(matter.Ground(), SimTK::Transform(), bob, SimTK::Transform(Vec3(0, 0.3, 0)));
     MuscleForceConfig config = makeConfig(30.0, 0.25, false);
     config.path = {{matter.Ground(), Vec3(0.2, 0.1, 0)}, {pendulum, Vec3(0)}};
-    const MuscleForceImpl& m = addMuscleForce(forces, config);
+    const MuscleForceImpl& m = addMuscle(system, forces, config).force;
     system.realizeTopology();
     State s0 = system.getDefaultState();
     pendulum.setOneQ(s0, 0, 0.6);

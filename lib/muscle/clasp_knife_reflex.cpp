@@ -25,11 +25,4 @@ void ClaspKnifeReflex::handleEvent(SimTK::State& s, SimTK::Real, bool& shouldTer
     shouldTerminate = false;
 }
 
-const ClaspKnifeReflex& addClaspKnifeReflex(SimTK::MultibodySystem& system,
-                                            const MuscleForceImpl& muscle) {
-    auto* handler = new ClaspKnifeReflex(muscle);
-    system.addEventHandler(handler);
-    return *handler;
-}
-
 }  // namespace atb::muscle

@@ -26,8 +26,4 @@ private:
     mutable int m_trips = 0;
 };
 
-// Registers the reflex of `muscle` with `system` (which owns it) and returns it.
-const ClaspKnifeReflex& addClaspKnifeReflex(SimTK::MultibodySystem& system,
-                                            const MuscleForceImpl& muscle);
-
 }  // namespace atb::muscle

@@ -10,6 +10,13 @@ namespace atb::muscle {
 using SimTK::State;
 using SimTK::Vec3;
 
+namespace {
+// A holding recruitment restarts when its command moves by more than this.
+constexpr double kRecruitmentReached = 1e-9;
+// At an event, a recruitment this close to its command is set onto it and holds.
+constexpr double kRecruitmentSnap = 1e-6;
+}  // namespace
+
 MuscleForceImpl::MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces,
                                  MuscleForceConfig config)
     : m_forces(forces), m_config(std::move(config)) {}
@@ -17,6 +24,7 @@ MuscleForceImpl::MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces,
 void MuscleForceImpl::realizeTopology(State& s) const {
     const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
     m_z0 = s.allocateZ(sx, SimTK::Vector(kNumZ, 0.0));
+    m_recruitDirection = s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics, new SimTK::Value<int>(0));
     m_latched = s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics, new SimTK::Value<int>(0));
     m_latchTime = s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics,
                                              new SimTK::Value<double>(0.0));
@@ -26,6 +34,32 @@ void MuscleForceImpl::realizeTopology(State& s) const {
 
 double MuscleForceImpl::getZ(const State& s, ZSlot slot) const {
     return s.getZ(m_forces.getMySubsystemIndex())[m_z0 + slot];
+}
+
+int MuscleForceImpl::getRecruitmentDirection(const State& s) const {
+    return SimTK::Value<int>::downcast(
+        s.getDiscreteVariable(m_forces.getMySubsystemIndex(), m_recruitDirection));
+}
+
+// Rises through zero when a moving recruitment reaches its command, or when the command of a
+// holding one changes (the command is piecewise constant in time).
+double MuscleForceImpl::calcRecruitmentWitness(const State& s) const {
+    const double gap = calcCommand(s.getTime()) - getRawRecruitment(s);
+    const int direction = getRecruitmentDirection(s);
+    return direction == 0 ? std::abs(gap) - kRecruitmentReached : -direction * gap;
+}
+
+void MuscleForceImpl::updateRecruitmentDirection(State& s) const {
+    const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
+    const double command = calcCommand(s.getTime());
+    const double gap = command - getRawRecruitment(s);
+    int& direction = SimTK::Value<int>::updDowncast(s.updDiscreteVariable(sx, m_recruitDirection));
+    if (std::abs(gap) <= kRecruitmentSnap) {
+        s.updZ(sx)[m_z0 + kRecruitment] = command;
+        direction = 0;
+    } else {
+        direction = gap > 0 ? 1 : -1;
+    }
 }
 
 bool MuscleForceImpl::isLatched(const State& s) const {
@@ -139,12 +173,9 @@ void MuscleForceImpl::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec
 
 void MuscleForceImpl::realizeDynamics(const State& s) const {
     const MuscleDynamics& d = getDynamics(s);
-    const MuscleStateParams& p = m_config.state_params;
-    const double rectim = m_config.command.rectim_s;
     SimTK::Vector& zdot = s.updZDot(m_forces.getMySubsystemIndex());
     // Recruitment rises and falls at 1/RECTIM (100 % in RECTIM, as the listing's FN = TIME/RECTIM).
-    const double gap = d.command - getRawRecruitment(s);
-    zdot[m_z0 + kRecruitment] = std::clamp(gap / p.recruitment_corner, -1.0, 1.0) / rectim;
+    zdot[m_z0 + kRecruitment] = getRecruitmentDirection(s) / m_config.command.rectim_s;
     // Normalised Ca++ (eq. 26 divided by C): gdot = m (v - g), m from the current n (eq. 51).
     zdot[m_z0 + kActivation] = d.m_per_s * (d.stimulation - getActivation(s));
     // Endurance (eq. 55) is reached when the dose of 1/T_end(f) accumulated above 15 % reaches 1.
@@ -165,6 +196,7 @@ void MuscleForceImpl::initializeState(State& s) const {
     z[m_z0 + kWork] = 0;
     z[m_z0 + kFilteredForce] = 0;
     setLatched(s, false);
+    updateRecruitmentDirection(s);
     resetFilteredForce(s);
 }
 
@@ -172,6 +204,7 @@ void MuscleForceImpl::restartAfterRelease(State& s) const {
     SimTK::Vector& z = s.updZ(m_forces.getMySubsystemIndex());
     z[m_z0 + kRecruitment] = 0;
     z[m_z0 + kActivation] = 0;
+    updateRecruitmentDirection(s);
     resetFilteredForce(s);
 }
 
@@ -179,12 +212,6 @@ void MuscleForceImpl::resetFilteredForce(State& s) const {
     m_forces.getSystem().realize(s, SimTK::Stage::Dynamics);
     const double f = getDynamics(s).f;
     s.updZ(m_forces.getMySubsystemIndex())[m_z0 + kFilteredForce] = f;
-}
-
-const MuscleForceImpl& addMuscleForce(SimTK::GeneralForceSubsystem& forces, MuscleForceConfig config) {
-    auto* impl = new MuscleForceImpl(forces, std::move(config));
-    SimTK::Force::Custom element(forces, impl);
-    return *impl;
 }
 
 }  // namespace atb::muscle

@@ -24,12 +24,8 @@ struct PathStation {
     SimTK::Vec3 p_B;
 };
 
-// How the recruitment and reflex states evolve; the defaults are the report's.
+// How the reflex state evolves; the defaults are the report's.
 struct MuscleStateParams {
-    // n is rate limited at 1/RECTIM towards its command; within this fraction of the command
-    // the rate falls off linearly, so the corner of the ramp is a 0.5 ms (RECTIM = 0.1 s)
-    // exponential instead of a kink the integrator would have to step through.
-    double recruitment_corner = 0.005;
     double force_filter_time_s = 0.005;       // tau_f of the filtered force phi
     double clasp_knife_rate_per_s = 50;       // FMAX/s rise that trips the Golgi reflex (IV.C)
 };
@@ -81,6 +77,12 @@ public:
     double getTimePastEndurance(const SimTK::State& s) const { return getZ(s, kTimePastEndurance); }
     double getFilteredForce(const SimTK::State& s) const { return getZ(s, kFilteredForce); }
     double getWork(const SimTK::State& s) const { return getZ(s, kWork); }
+    // Recruitment moves at exactly 1/RECTIM towards its command (+1 up, -1 down) or holds (0);
+    // RecruitmentEvent switches the direction when the command is reached or changes, so the
+    // ramp is the report's straight line with no smoothing and no stiffness.
+    int getRecruitmentDirection(const SimTK::State& s) const;
+    double calcRecruitmentWitness(const SimTK::State& s) const;
+    void updateRecruitmentDirection(SimTK::State& s) const;
     bool isLatched(const SimTK::State& s) const;
     double getLatchTime(const SimTK::State& s) const;
     void setLatched(SimTK::State& s, bool latched) const;
@@ -123,13 +125,10 @@ private:
 
     // TOPOLOGY CACHE: indices allocated in realizeTopology().
     mutable SimTK::ZIndex m_z0;
+    mutable SimTK::DiscreteVariableIndex m_recruitDirection;
     mutable SimTK::DiscreteVariableIndex m_latched;
     mutable SimTK::DiscreteVariableIndex m_latchTime;
     mutable SimTK::CacheEntryIndex m_dynamics;
 };
-
-// Adds a muscle to `forces`; the force element owns the implementation, the reference stays
-// valid as long as the System lives.
-const MuscleForceImpl& addMuscleForce(SimTK::GeneralForceSubsystem& forces, MuscleForceConfig config);
 
 }  // namespace atb::muscle

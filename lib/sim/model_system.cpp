@@ -5,6 +5,7 @@
 
 #include "body/frames.h"
 #include "model/input_error.h"
+#include "muscle/muscle.h"
 
 namespace atb::sim {
 
@@ -75,9 +76,9 @@ muscle::MuscleForceConfig ModelSystem::makeMuscleConfig(const MuscleSpec& spec) 
 
 void ModelSystem::addMuscles() {
     for (const MuscleSpec& spec : m_experiment.musculature.muscles) {
-        const muscle::MuscleForceImpl& m = muscle::addMuscleForce(m_forces, makeMuscleConfig(spec));
-        m_muscles.push_back(&m);
-        m_reflexes.push_back(&muscle::addClaspKnifeReflex(m_system, m));
+        const muscle::AddedMuscle added = muscle::addMuscle(m_system, m_forces, makeMuscleConfig(spec));
+        m_muscles.push_back(&added.force);
+        m_reflexes.push_back(&added.reflex);
     }
 }
 
