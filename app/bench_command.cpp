@@ -15,12 +15,12 @@ namespace {
 const char* kHelp =
     "usage: atb bench [--experiment FILE] [--evaluations N]\n"
     "\n"
-    "Measures (1) one muscle force evaluation of the pure laws, in ns, and (2) the wall time\n"
-    "per simulated second and the integrator steps of an experiment (default\n"
-    "experiments/elbow_eccentric_60lb.yaml).\n";
+    "Measures (1) one evaluation of the pure muscle laws and (2) of a whole muscle force element\n"
+    "(path, laws, body forces), in ns, and (3) the wall time per simulated second, integrator\n"
+    "steps and realizations of an experiment (default experiments/elbow_eccentric_60lb.yaml).\n";
 
-// The laws evaluated on a sweep of strains and rates, the work the force element does per call.
-double benchmarkForceEvaluation(long evaluations) {
+// The pure laws alone, evaluated on a sweep of strains, rates and recruitments.
+double benchmarkLawEvaluation(long evaluations) {
     const muscle::RecruitmentCommand command;
     volatile double sink = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -37,6 +37,24 @@ double benchmarkForceEvaluation(long evaluations) {
     return seconds / static_cast<double>(evaluations) * 1e9;
 }
 
+// The whole force element on the experiment's initial State: path kinematics, the laws and
+// applying the forces to the bodies (the Dynamics-stage cache is invalidated between calls).
+double benchmarkForceElement(const sim::ModelSystem& model, long evaluations) {
+    const SimTK::State s = model.makeInitialState();
+    const muscle::MuscleForceImpl& m = *model.getMuscles().front();
+    SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.getMatter().getNumBodies());
+    SimTK::Vector_<SimTK::Vec3> particleForces;
+    SimTK::Vector mobilityForces(s.getNU());
+    const auto start = std::chrono::steady_clock::now();
+    for (long i = 0; i < evaluations; ++i) {
+        s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+        bodyForces.setToZero();
+        m.calcForce(s, bodyForces, particleForces, mobilityForces);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return seconds / static_cast<double>(evaluations) * 1e9;
+}
+
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
@@ -44,11 +62,17 @@ int benchCommand(const std::vector<std::string>& args) {
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     const long evaluations = static_cast<long>(cli.getNumber("--evaluations", 2e6));
     if (evaluations < 1) throw UsageError("--evaluations must be >= 1");
-    std::printf("muscle force evaluation (pure laws): %.1f ns per call (%ld calls)\n",
-                benchmarkForceEvaluation(evaluations), evaluations);
-    const std::string file = cli.get("--experiment").value_or("experiments/elbow_eccentric_60lb.yaml");
+    std::printf("muscle laws (pure functions): %.1f ns per evaluation (%ld calls)\n",
+                benchmarkLawEvaluation(evaluations), evaluations);
+    const std::string file = cli.get("--experiment")
+        .value_or(std::string(ATB_SOURCE_DIR) + "/experiments/elbow_eccentric_60lb.yaml");
+    std::fflush(stdout);
     const Experiment experiment = io::loadExperimentFile(file);
     const sim::ModelSystem model(experiment);
+    if (!model.getMuscles().empty())
+        std::printf("muscle force element (%s, path + laws + body forces): %.1f ns per evaluation\n",
+                    model.getMuscles().front()->getConfig().id.c_str(),
+                    benchmarkForceElement(model, evaluations / 4));
     const sim::SimulationResult r = sim::runSimulation(model);
     const sim::RunStatistics& st = r.statistics;
     std::printf("%s: %s, %.3f s simulated in %.3f s wall = %.3f s wall per simulated s, "
