@@ -5,6 +5,7 @@
 
 #include "io/body_loader.h"
 #include "io/did_you_mean.h"
+#include "io/environment_loader.h"
 #include "io/input_error.h"
 #include "io/musculature_loader.h"
 #include "io/quantity.h"
@@ -27,6 +28,34 @@ std::string parseSegmentName(const YamlNode& node, const Body& body) {
 
 bool contains(const std::vector<std::string>& items, const std::string& item) {
     return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+std::string parseSimulatedSegment(const YamlNode& node, const Body& body, const BodySelection& sel) {
+    const std::string name = parseSegmentName(node, body);
+    if (!contains(sel.segments, name)) node.fail("segment is not simulated (see body.segments)");
+    return name;
+}
+
+// Contacts and fixed segments act on simulated segments only.
+void checkEnvironmentSegments(const YamlNode& node, const Experiment& e) {
+    for (const PlaneContact& c : e.environment.contacts)
+        if (!contains(e.selection.segments, c.segment))
+            node.at("contacts").fail("contact segment " + c.segment + " is not simulated");
+    for (const std::string& s : e.environment.fixed_segments) {
+        if (!contains(e.selection.segments, s))
+            node.at("fixed_segments").fail("segment " + s + " is not simulated");
+        if (s == e.selection.base && e.selection.base_joint == BaseJoint::Weld)
+            node.at("fixed_segments").fail("the base " + s + " is already welded to the vehicle");
+    }
+}
+
+void checkSeatingPlanes(const YamlNode& node, const Experiment& e) {
+    std::vector<std::string> names;
+    for (const Plane& p : e.environment.planes) names.push_back(p.name);
+    const std::vector<YamlNode> planes = node.at("planes").elements();
+    for (std::size_t i = 0; i < planes.size(); ++i)
+        if (!contains(names, e.posture.seating->planes[i]))
+            planes[i].fail("unknown plane" + didYouMean(e.posture.seating->planes[i], names));
 }
 
 Body parseBodySource(const YamlNode& node) {
@@ -80,9 +109,19 @@ void checkSimulatedTree(const YamlNode& node, const Body& body, const BodySelect
                                  sel.base + " through simulated segments");
 }
 
+Seating parseSeating(const YamlNode& node) {
+    node.checkKeys({"planes", "clearance"});
+    Seating s;
+    s.planes = node.at("planes").asStringList();
+    if (s.planes.empty() || s.planes.size() > 2) node.at("planes").fail("name one or two planes");
+    if (auto c = node.find("clearance")) s.clearance_m = parseQuantity(*c, Dimension::Length);
+    return s;
+}
+
 Posture parsePosture(const YamlNode& node, const Body& body) {
-    node.checkKeys({"base_position", "segments"});
+    node.checkKeys({"base_position", "segments", "seat_on"});
     Posture p;
+    if (auto seat = node.find("seat_on")) p.seating = parseSeating(*seat);
     if (auto pos = node.find("base_position")) p.p_G_base_m = parseVector3Quantity(*pos, Dimension::Length);
     if (auto segments = node.find("segments")) {
         for (const auto& [name, angles] : segments->entries()) {
@@ -237,7 +276,8 @@ std::vector<SegmentAngleOutput> parseSegmentAngles(const YamlNode& node, const B
 }
 
 MetricSpec parseMetric(const YamlNode& node) {
-    node.checkKeys({"name", "quantity", "at", "peak", "when", "reference", "reference_note"});
+    node.checkKeys({"name", "quantity", "at", "peak", "when", "relative_to_initial", "scale",
+                    "reference", "reference_note"});
     MetricSpec m;
     m.name = node.at("name").asString();
     m.quantity = node.at("quantity").asString();
@@ -262,6 +302,8 @@ MetricSpec parseMetric(const YamlNode& node) {
         m.direction = when.has("rises_above") ? CrossingDirection::RisesAbove : CrossingDirection::FallsBelow;
         m.threshold = when.at(when.has("rises_above") ? "rises_above" : "falls_below").asDouble();
     }
+    if (auto r = node.find("relative_to_initial")) m.relative_to_initial = r->asBool();
+    if (auto sc = node.find("scale")) m.scale = sc->asDouble();
     if (auto r = node.find("reference")) m.reference = r->asDouble();
     if (auto n = node.find("reference_note")) m.reference_note = n->asString();
     return m;
@@ -271,7 +313,8 @@ MetricSpec parseMetric(const YamlNode& node) {
 
 Experiment loadExperiment(const YamlNode& root) {
     root.checkKeys({"name", "description", "body", "posture", "musculature", "muscle_parameters",
-                    "voluntary_groups", "loading", "simulation", "outputs", "metrics"});
+                    "voluntary_groups", "loading", "environment", "simulation", "outputs", "metrics",
+                    "control", "comparisons"});
     Experiment e;
     e.name = root.at("name").asString();
     if (e.name.empty() || e.name.find_first_of("/\\ ") != std::string::npos)
@@ -288,15 +331,76 @@ Experiment loadExperiment(const YamlNode& root) {
     if (auto params = root.find("muscle_parameters")) applyMuscleParameters(*params, e.musculature);
     if (auto v = root.find("voluntary_groups")) e.voluntary_groups = parseVoluntaryGroups(*v, e.musculature);
     if (auto l = root.find("loading")) e.loading = parseLoading(*l, e.body);
+    if (auto env = root.find("environment")) {
+        e.environment = loadEnvironment(*env, e.body);
+        checkEnvironmentSegments(*env, e);
+    }
+    if (e.posture.seating) checkSeatingPlanes(root.at("posture").at("seat_on"), e);
     e.simulation = parseSimulation(root.at("simulation"));
     if (auto o = root.find("outputs")) {
-        o->checkKeys({"segment_angles", "sums"});
+        o->checkKeys({"segments", "segment_angles", "sums"});
+        if (auto segs = o->find("segments"))
+            for (const YamlNode& seg : segs->elements())
+                e.segment_outputs.push_back(parseSimulatedSegment(seg, e.body, e.selection));
         if (auto a = o->find("segment_angles")) e.segment_angles = parseSegmentAngles(*a, e.body);
         if (auto s = o->find("sums")) e.sums = parseSums(*s);
     }
     if (auto metrics = root.find("metrics"))
         for (const YamlNode& m : metrics->elements()) e.metrics.push_back(parseMetric(m));
     return e;
+}
+
+namespace {
+
+Experiment loadControl(const YamlNode& root, const YamlNode& control) {
+    control.checkKeys({"name", "description", "set"});
+    YamlNode copy = root.clone();
+    copy.applyOverride("name=" + control.at("name").asString());
+    if (auto d = control.find("description")) copy.applyOverride("description=" + d->text());
+    if (auto set = control.find("set"))
+        for (const auto& [path, value] : set->entries()) copy.applyOverride(path + "=" + value.text());
+    return loadExperiment(copy);
+}
+
+ComparisonSpec parseComparison(const YamlNode& node, const Experiment& main) {
+    node.checkKeys({"name", "difference", "lag", "reference", "reference_note"});
+    ComparisonSpec c;
+    c.name = node.at("name").asString();
+    if (node.has("difference") == node.has("lag")) node.fail("give exactly one of difference or lag");
+    if (auto d = node.find("difference")) {
+        c.kind = ComparisonSpec::Kind::Difference;
+        c.metric = d->asString();
+        std::vector<std::string> names;
+        for (const MetricSpec& m : main.metrics) names.push_back(m.name);
+        if (!contains(names, c.metric)) d->fail("unknown metric" + didYouMean(c.metric, names));
+    } else {
+        const YamlNode lag = node.at("lag");
+        lag.checkKeys({"quantity", "until", "max_shift"});
+        c.kind = ComparisonSpec::Kind::Lag;
+        c.quantity = lag.at("quantity").asString();
+        c.until_s = parseQuantity(lag.at("until"), Dimension::Time);
+        if (auto m = lag.find("max_shift")) c.max_shift_s = parseQuantity(*m, Dimension::Time);
+        if (!(c.max_shift_s > 0) || !(c.until_s > c.max_shift_s))
+            lag.fail("need 0 < max_shift < until");
+    }
+    if (auto r = node.find("reference")) c.reference = r->asDouble();
+    if (auto n = node.find("reference_note")) c.reference_note = n->asString();
+    return c;
+}
+
+}  // namespace
+
+ExperimentPlan loadExperimentPlan(const std::string& path, const std::vector<std::string>& overrides) {
+    YamlNode root = YamlNode::loadFile(path);
+    for (const std::string& o : overrides) root.applyOverride(o);
+    ExperimentPlan plan{loadExperiment(root), std::nullopt, {}};
+    if (auto control = root.find("control")) plan.control = loadControl(root, *control);
+    if (auto comparisons = root.find("comparisons")) {
+        if (!plan.control) comparisons->fail("comparisons need a control case (control:)");
+        for (const YamlNode& c : comparisons->elements())
+            plan.comparisons.push_back(parseComparison(c, plan.main));
+    }
+    return plan;
 }
 
 Experiment loadExperimentFile(const std::string& path, const std::vector<std::string>& overrides) {

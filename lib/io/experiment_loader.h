@@ -15,4 +15,9 @@ Experiment loadExperimentFile(const std::string& path,
                               const std::vector<std::string>& overrides = {});
 Experiment loadExperiment(const YamlNode& root);
 
+// The experiment and, if the file has a `control:` section (a name and values to `set`), its
+// control case, with the file's `comparisons:`.
+ExperimentPlan loadExperimentPlan(const std::string& path,
+                                  const std::vector<std::string>& overrides = {});
+
 }  // namespace atb::io

@@ -33,6 +33,7 @@ const UnitTable& getUnits(Dimension d) {
         {Dimension::Torque, {{"N*m", 1.0}, {"N.m", 1.0}, {"Nm", 1.0},
                              {"lbf*in", kPoundForce_N * kInch_m}}},
         {Dimension::Rate, {{"1/s", 1.0}, {"/s", 1.0}, {"Hz", 1.0}}},
+        {Dimension::Velocity, {{"m/s", 1.0}, {"mm/s", 0.001}, {"in/s", kInch_m}}},
     };
     return tables.at(d);
 }
@@ -74,6 +75,7 @@ std::string getDimensionName(Dimension d) {
         case Dimension::Acceleration: return "acceleration";
         case Dimension::Torque: return "torque";
         case Dimension::Rate: return "rate";
+        case Dimension::Velocity: return "velocity";
     }
     return "";
 }
@@ -82,6 +84,20 @@ double findUnitFactor(const std::string& unit, Dimension d) {
     const UnitTable& table = getUnits(d);
     const auto it = table.find(unit);
     return it == table.end() ? 0.0 : it->second;
+}
+
+bool findUnit(const std::string& unit, Dimension& d, double& factor) {
+    for (Dimension candidate : {Dimension::Dimensionless, Dimension::Length, Dimension::Velocity,
+                                Dimension::Acceleration, Dimension::Time, Dimension::Force,
+                                Dimension::Mass, Dimension::Angle, Dimension::Torque, Dimension::Rate}) {
+        const double f = findUnitFactor(unit, candidate);
+        if (f != 0) {
+            d = candidate;
+            factor = f;
+            return true;
+        }
+    }
+    return false;
 }
 
 std::string getSIUnitName(Dimension d) {
@@ -94,6 +110,7 @@ std::string getSIUnitName(Dimension d) {
         case Dimension::Acceleration: return "m/s^2";
         case Dimension::Torque: return "N*m";
         case Dimension::Rate: return "1/s";
+        case Dimension::Velocity: return "m/s";
         case Dimension::Dimensionless: return "";
     }
     return "";

@@ -10,12 +10,18 @@
 
 namespace atb::io {
 
-enum class Dimension { Dimensionless, Length, Mass, Time, Angle, Force, Acceleration, Torque, Rate };
+enum class Dimension { Dimensionless, Length, Mass, Time, Angle, Force, Acceleration, Torque, Rate,
+                       Velocity };
 
 std::string getDimensionName(Dimension d);
 
 // Factor from `unit` to SI for dimension d, or 0 if the unit is unknown for it.
 double findUnitFactor(const std::string& unit, Dimension d);
+
+// The dimension and factor of a unit name on its own (as in a function's x_unit); the first
+// dimension that knows the name wins, so "g" is an acceleration here and "" dimensionless.
+// Returns false if no dimension knows it.
+bool findUnit(const std::string& unit, Dimension& d, double& factor);
 
 double parseQuantity(const YamlNode& node, Dimension d);
 // A list of three quantities, e.g. [0.39 in, 0 in, 5.5 in] or [0, 0, 0.1] (SI).

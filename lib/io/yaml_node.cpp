@@ -99,6 +99,10 @@ void YamlNode::applyOverride(const std::string& assignment) {
     source_->overrides.emplace_back(normalized, assignment);
 }
 
+YamlNode YamlNode::clone() const {
+    return YamlNode(std::make_shared<Source>(*source_), YAML::Clone(node_), path_, keyMark_);
+}
+
 const std::string& YamlNode::file() const { return source_->file; }
 
 const std::string* YamlNode::findOverride() const {

@@ -24,6 +24,9 @@ public:
     // Missing map keys are created, so the loader's key check still sees unknown ones.
     void applyOverride(const std::string& assignment);
 
+    // A deep copy of this document, whose overrides do not touch the original.
+    YamlNode clone() const;
+
     const std::string& file() const;
     const std::string& path() const { return path_; }  // e.g. "musculature[0].include"
     // "file:line:col" of this value (or of its key when the value has no position).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/body.h"
+#include "model/environment.h"
 #include "model/musculature.h"
 #include "model/vector3.h"
 
@@ -28,10 +29,18 @@ struct SegmentOrientation {
     Vector3 ypr_rad{};
 };
 
+// Seating: the whole posed body is moved (in the x-z plane of Ground) until its deepest
+// penetration into each named plane equals -clearance, i.e. it just rests on them.
+struct Seating {
+    std::vector<std::string> planes;
+    double clearance_m = 0;
+};
+
 // Segments not listed keep the standing reference orientation (parallel to Ground).
 struct Posture {
     Vector3 p_G_base_m{};  // base segment's centre of mass in Ground
     std::map<std::string, SegmentOrientation> segments;
+    std::optional<Seating> seating;
 };
 
 // A point mass rigidly held by a segment, e.g. a weight in the hand.
@@ -85,6 +94,8 @@ struct MetricSpec {
     std::string condition_quantity;
     CrossingDirection direction = CrossingDirection::RisesAbove;
     double threshold = 0;
+    bool relative_to_initial = false;  // subtract the quantity's value at t = 0 first
+    double scale = 1;                  // then multiply, e.g. -1000 for mm towards -y
     std::optional<double> reference;  // the report's value, for the summary
     std::string reference_note;
     std::string source_location;  // "file:line:col" of its definition, for later errors
@@ -101,9 +112,32 @@ struct Experiment {
     std::vector<std::string> voluntary_groups;  // agonist groups for reciprocal inhibition
     Loading loading;
     SimulationSettings simulation;
+    Environment environment;
+    std::vector<std::string> segment_outputs;  // segments whose kinematics are recorded
     std::vector<SegmentAngleOutput> segment_angles;
     std::vector<SumOutput> sums;
     std::vector<MetricSpec> metrics;
+};
+
+// A number computed from the main case and its control.
+struct ComparisonSpec {
+    enum class Kind { Difference, Lag };
+    std::string name;
+    Kind kind = Kind::Difference;
+    std::string metric;    // Difference: the control's value minus the case's
+    std::string quantity;  // Lag: a time-series column of both runs
+    double until_s = 0;          // Lag: compare up to this time
+    double max_shift_s = 0.1;    // Lag: shifts tried, 0..max_shift
+    std::optional<double> reference;
+    std::string reference_note;
+};
+
+// What one experiment file asks to run: the case itself and, if the file declares one, its
+// control (the same file with some values replaced), with the comparisons between them.
+struct ExperimentPlan {
+    Experiment main;
+    std::optional<Experiment> control;
+    std::vector<ComparisonSpec> comparisons;
 };
 
 }  // namespace atb

@@ -63,7 +63,9 @@ std::vector<MetricValue> evaluateMetrics(const std::vector<MetricSpec>& metrics,
     std::vector<MetricValue> out;
     const std::vector<double> t = series.getColumn(0);
     for (const MetricSpec& m : metrics) {
-        const std::vector<double> q = series.getColumn(series.findColumn(m.quantity));
+        std::vector<double> q = series.getColumn(series.findColumn(m.quantity));
+        const double offset = m.relative_to_initial && !q.empty() ? q.front() : 0.0;
+        for (double& v : q) v = (v - offset) * m.scale;
         switch (m.kind) {
             case MetricKind::AtTime: out.push_back(evaluateAtTime(m, t, q)); break;
             case MetricKind::Max:

@@ -20,6 +20,7 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     for (const muscle::MuscleForceImpl* m : model.getMuscles()) addMuscleColumns(*m);
     addGroupColumns();
     for (const body::SimulatedJoint& j : model.getBody().getJoints()) addJointColumns(j);
+    for (const std::string& segment : model.getExperiment().segment_outputs) addSegmentKinematics(segment);
     for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
     addEnergyColumns();
     for (const SumOutput& sum : model.getExperiment().sums) addSum(sum);
@@ -106,6 +107,26 @@ void OutputSampler::addSegmentAngle(const SegmentAngleOutput& a) {
         const double angle = std::acos(std::clamp(c, -1.0, 1.0)) * kDegreesPerRadian;
         return a.included ? 180.0 - angle : angle;
     });
+}
+
+// The segment frame's origin (its anatomical centre of mass) relative to the vehicle, its ATB
+// yaw, pitch and roll, and the origin's velocity and acceleration.
+void OutputSampler::addSegmentKinematics(const std::string& segment) {
+    const std::string p = "segment." + segment + ".";
+    const SimTK::MobilizedBody body = m_model.getBody().getMobilizedBody(segment);
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+        add(p + axes[i], [body, i](const State& s) { return body.getBodyOriginLocation(s)[i]; });
+        add(p + "v" + axes[i], [body, i](const State& s) { return body.getBodyOriginVelocity(s)[i]; });
+        add(p + "a" + axes[i], [body, i](const State& s) { return body.getBodyOriginAcceleration(s)[i]; });
+    }
+    const char* angles[] = {"yaw_deg", "pitch_deg", "roll_deg"};
+    for (int i = 0; i < 3; ++i)
+        add(p + angles[i], [body, i](const State& s) {
+            const SimTK::Vec3 ypr = body.getBodyRotation(s).convertThreeAxesRotationToThreeAngles(
+                SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
+            return ypr[i] * kDegreesPerRadian;
+        });
 }
 
 void OutputSampler::addEnergyColumns() {

@@ -18,7 +18,7 @@ public:
     explicit OutputSampler(const ModelSystem& model);
 
     const std::vector<std::string>& getColumns() const { return m_columns; }
-    // One row; the State must be realized to Stage::Dynamics.
+    // One row; the State must be realized to Stage::Acceleration.
     std::vector<double> sample(const SimTK::State& s) const;
 
 private:
@@ -27,6 +27,7 @@ private:
     void addMuscleColumns(const muscle::MuscleForceImpl& m);
     void addJointColumns(const body::SimulatedJoint& j);
     void addSegmentAngle(const SegmentAngleOutput& a);
+    void addSegmentKinematics(const std::string& segment);
     void addGroupColumns();
     void addEnergyColumns();
     void addSum(const SumOutput& sum);

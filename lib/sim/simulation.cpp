@@ -39,13 +39,14 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     SimTK::TimeStepper stepper(model.getSystem(), *integ);
     try {
         stepper.initialize(model.makeInitialState());
+        model.getSystem().realize(integ->getState(), SimTK::Stage::Acceleration);
         result.series.rows.push_back(sampler.sample(integ->getState()));
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
         for (long k = 1; k <= outputs; ++k) {
             const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
             stepper.stepTo(t);
             const SimTK::State& s = integ->getState();
-            model.getSystem().realize(s, SimTK::Stage::Dynamics);
+            model.getSystem().realize(s, SimTK::Stage::Acceleration);
             result.series.rows.push_back(sampler.sample(s));
             if (progress) progress(s.getTime());
         }

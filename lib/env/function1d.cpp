@@ -1,0 +1,97 @@
+#include "env/function1d.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace atb::env {
+
+namespace {
+
+double clampToRange(const Function1D& f, double x) {
+    if (f.kind == Function1D::Kind::Table)
+        return std::clamp(x, f.points.front().first, f.points.back().first);
+    return std::clamp(x, f.x_min, f.x_max);
+}
+
+double evaluatePolynomial(const std::vector<double>& c, double x) {
+    double value = 0;
+    for (auto it = c.rbegin(); it != c.rend(); ++it) value = value * x + *it;  // Horner
+    return value;
+}
+
+// The table segment [i, i+1] holding x (x within the table's range).
+std::size_t findSegment(const Function1D& f, double x) {
+    const auto it = std::upper_bound(f.points.begin(), f.points.end(), x,
+                                     [](double v, const std::pair<double, double>& p) { return v < p.first; });
+    const std::size_t upper = static_cast<std::size_t>(it - f.points.begin());
+    return std::min(upper == 0 ? 0 : upper - 1, f.points.size() - 2);
+}
+
+// The antiderivative of the unheld function from its range start to x (x within range).
+double integrateWithinRange(const Function1D& f, double x) {
+    switch (f.kind) {
+        case Function1D::Kind::Constant: return 0;
+        case Function1D::Kind::Polynomial: {
+            double a = 0, b = 0;
+            for (std::size_t k = 0; k < f.coefficients.size(); ++k) {
+                a += f.coefficients[k] * std::pow(f.x_min, k + 1) / (k + 1);
+                b += f.coefficients[k] * std::pow(x, k + 1) / (k + 1);
+            }
+            return b - a;
+        }
+        case Function1D::Kind::Table: {
+            double area = 0;
+            for (std::size_t i = 0; i + 1 < f.points.size() && f.points[i].first < x; ++i) {
+                const double x1 = std::min(x, f.points[i + 1].first);
+                area += 0.5 * (f.points[i].second + evaluateFunction(f, x1)) * (x1 - f.points[i].first);
+            }
+            return area;
+        }
+    }
+    return 0;
+}
+
+// Integral of the held function from the range start to any x.
+double calcPrimitive(const Function1D& f, double x) {
+    if (f.kind == Function1D::Kind::Constant) return f.constant * x;
+    const double lo = f.kind == Function1D::Kind::Table ? f.points.front().first : f.x_min;
+    const double hi = f.kind == Function1D::Kind::Table ? f.points.back().first : f.x_max;
+    if (x < lo) return evaluateFunction(f, lo) * (x - lo);
+    if (x <= hi) return integrateWithinRange(f, x);
+    return integrateWithinRange(f, hi) + evaluateFunction(f, hi) * (x - hi);
+}
+
+}  // namespace
+
+double evaluateFunction(const Function1D& f, double x) {
+    switch (f.kind) {
+        case Function1D::Kind::Constant: return f.constant;
+        case Function1D::Kind::Polynomial: return evaluatePolynomial(f.coefficients, clampToRange(f, x));
+        case Function1D::Kind::Table: {
+            const double xc = clampToRange(f, x);
+            const std::size_t i = findSegment(f, xc);
+            const auto& [x0, y0] = f.points[i];
+            const auto& [x1, y1] = f.points[i + 1];
+            return y0 + (y1 - y0) * (xc - x0) / (x1 - x0);
+        }
+    }
+    return 0;
+}
+
+double evaluateSlope(const Function1D& f, double x) {
+    if (f.kind == Function1D::Kind::Constant || clampToRange(f, x) != x) return 0;
+    if (f.kind == Function1D::Kind::Polynomial) {
+        double slope = 0;
+        for (std::size_t k = 1; k < f.coefficients.size(); ++k)
+            slope += k * f.coefficients[k] * std::pow(x, k - 1);
+        return slope;
+    }
+    const std::size_t i = findSegment(f, x);
+    return (f.points[i + 1].second - f.points[i].second) / (f.points[i + 1].first - f.points[i].first);
+}
+
+double integrateFunction(const Function1D& f, double from, double to) {
+    return calcPrimitive(f, to) - calcPrimitive(f, from);
+}
+
+}  // namespace atb::env

@@ -1,0 +1,220 @@
+#include "io/environment_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "io/did_you_mean.h"
+#include "io/quantity.h"
+
+namespace atb::io {
+
+namespace {
+
+// A function as read, with the dimensions of its argument and value for checking its uses.
+struct TypedFunction {
+    NamedFunction named;
+    Dimension x_dimension = Dimension::Dimensionless;
+    Dimension y_dimension = Dimension::Dimensionless;
+};
+
+using FunctionTable = std::map<std::string, TypedFunction>;
+
+void parseUnit(const YamlNode& node, const std::string& key, Dimension& d, double& factor) {
+    d = Dimension::Dimensionless;
+    factor = 1;
+    const std::optional<YamlNode> unit = node.find(key);
+    if (unit && !findUnit(unit->asString(), d, factor))
+        unit->fail("unknown unit (for example in, mm, m, s, ms, in/s, lbf, N, g)");
+}
+
+std::vector<std::pair<double, double>> parseTable(const YamlNode& node, double xs, double ys) {
+    std::vector<std::pair<double, double>> points;
+    for (const YamlNode& p : node.elements()) {
+        const std::vector<YamlNode> xy = p.elements();
+        if (xy.size() != 2) p.fail("expected a point [x, F]");
+        points.emplace_back(xy[0].asDouble() * xs, xy[1].asDouble() * ys);
+        if (points.size() > 1 && !(points.back().first > points[points.size() - 2].first))
+            xy[0].fail("table x values must increase");
+    }
+    if (points.size() < 2) node.fail("a table needs at least two points");
+    return points;
+}
+
+// c_k x^k with x in file units: c_k,SI = c_k ys / xs^k.
+std::vector<double> parsePolynomial(const YamlNode& node, double xs, double ys) {
+    std::vector<double> c;
+    for (const YamlNode& v : node.elements()) c.push_back(v.asDouble() * ys / std::pow(xs, c.size()));
+    if (c.empty()) node.fail("a polynomial needs at least one coefficient");
+    return c;
+}
+
+TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
+    node.checkKeys({"constant", "table", "polynomial", "range", "x_unit", "y_unit", "note"});
+    TypedFunction t;
+    t.named.name = name;
+    double xs = 1, ys = 1;
+    parseUnit(node, "x_unit", t.x_dimension, xs);
+    parseUnit(node, "y_unit", t.y_dimension, ys);
+    Function1D& f = t.named.function;
+    const int kinds = node.has("constant") + node.has("table") + node.has("polynomial");
+    if (kinds != 1) node.fail("a function needs exactly one of constant, table or polynomial");
+    if (auto c = node.find("constant")) {
+        f.kind = Function1D::Kind::Constant;
+        f.constant = c->asDouble() * ys;
+    } else if (auto table = node.find("table")) {
+        f.kind = Function1D::Kind::Table;
+        f.points = parseTable(*table, xs, ys);
+    } else {
+        f.kind = Function1D::Kind::Polynomial;
+        f.coefficients = parsePolynomial(node.at("polynomial"), xs, ys);
+        if (auto range = node.find("range")) {
+            const std::vector<YamlNode> r = range->elements();
+            if (r.size() != 2) range->fail("expected [x_min, x_max]");
+            f.x_min = r[0].asDouble() * xs;
+            f.x_max = r[1].asDouble() * xs;
+            if (!(f.x_max > f.x_min)) range->fail("x_max must exceed x_min");
+        }
+    }
+    return t;
+}
+
+FunctionTable parseFunctions(const YamlNode& root) {
+    FunctionTable table;
+    if (auto functions = root.find("functions"))
+        for (const auto& [name, node] : functions->entries()) table[name] = parseFunction(name, node);
+    return table;
+}
+
+// A reference to a function of the expected argument and value dimensions.
+NamedFunction resolveFunction(const YamlNode& ref, const FunctionTable& table, Dimension x, Dimension y) {
+    const std::string name = ref.asString();
+    const auto it = table.find(name);
+    if (it == table.end()) {
+        std::vector<std::string> names;
+        for (const auto& [n, f] : table) names.push_back(n);
+        ref.fail("unknown function" + didYouMean(name, names) + " (define it under environment.functions)");
+    }
+    const TypedFunction& t = it->second;
+    const bool xOk = t.named.function.kind == Function1D::Kind::Constant || t.x_dimension == x;
+    if (!xOk || t.y_dimension != y)
+        ref.fail("function '" + name + "' maps " + getDimensionName(t.x_dimension) + " to " +
+                 getDimensionName(t.y_dimension) + ", but this needs " + getDimensionName(x) +
+                 " to " + getDimensionName(y));
+    return t.named;
+}
+
+std::string parseSegment(const YamlNode& node, const Body& body, bool vehicleAllowed) {
+    const std::string name = node.asString();
+    if ((vehicleAllowed && name == "vehicle") || body.findSegment(name)) return name;
+    std::vector<std::string> names;
+    if (vehicleAllowed) names.push_back("vehicle");
+    for (const Segment& s : body.segments) names.push_back(s.name);
+    node.fail("unknown segment" + didYouMean(name, names));
+}
+
+Vector3 parsePoint(const YamlNode& node, double unit) {
+    const Vector3 v = node.asVector3();
+    return {v[0] * unit, v[1] * unit, v[2] * unit};
+}
+
+double parseLengthUnit(const YamlNode& node) {
+    const std::optional<YamlNode> unit = node.find("unit");
+    if (!unit) return 1.0;
+    const double factor = findUnitFactor(unit->asString(), Dimension::Length);
+    if (factor == 0) unit->fail("unknown length unit; known: m, cm, mm, in, ft");
+    return factor;
+}
+
+Plane parsePlane(const YamlNode& node, const Body& body) {
+    node.checkKeys({"name", "segment", "points", "unit", "bounded"});
+    Plane p;
+    p.name = node.at("name").asString();
+    if (auto s = node.find("segment")) p.segment = parseSegment(*s, body, true);
+    const double unit = parseLengthUnit(node);
+    const std::vector<YamlNode> points = node.at("points").elements();
+    if (points.size() != 3) node.at("points").fail("expected three points [P1, P2, P3]");
+    p.p1_m = parsePoint(points[0], unit);
+    p.p2_m = parsePoint(points[1], unit);
+    p.p3_m = parsePoint(points[2], unit);
+    if (auto b = node.find("bounded")) p.bounded = b->asBool();
+    return p;
+}
+
+std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
+                                        const std::vector<Plane>& planes, const FunctionTable& f) {
+    node.checkKeys({"plane", "segments", "force", "damping", "rate_factor", "friction",
+                    "friction_velocity", "contact_point_fraction"});
+    PlaneContact c;
+    const YamlNode planeNode = node.at("plane");
+    c.plane = planeNode.asString();
+    std::vector<std::string> names;
+    for (const Plane& p : planes) names.push_back(p.name);
+    if (std::find(names.begin(), names.end(), c.plane) == names.end())
+        planeNode.fail("unknown plane" + didYouMean(c.plane, names));
+    c.force = resolveFunction(node.at("force"), f, Dimension::Length, Dimension::Force);
+    if (node.has("damping") != node.has("rate_factor"))
+        node.fail("damping C(d) and rate_factor h(ddot) go together (F = F(d) + C(d) h(ddot))");
+    if (auto d = node.find("damping")) c.damping = resolveFunction(*d, f, Dimension::Length, Dimension::Force);
+    if (auto h = node.find("rate_factor"))
+        c.rate_factor = resolveFunction(*h, f, Dimension::Velocity, Dimension::Dimensionless);
+    c.friction = resolveFunction(node.at("friction"), f, Dimension::Length, Dimension::Dimensionless);
+    if (auto v = node.find("friction_velocity")) {
+        c.friction_velocity_m_per_s = parseQuantity(*v, Dimension::Velocity);
+        if (!(c.friction_velocity_m_per_s > 0)) v->fail("must be > 0");
+    }
+    if (auto r = node.find("contact_point_fraction")) c.contact_point_fraction = r->asDoubleIn(0, 1);
+    std::vector<PlaneContact> out;
+    for (const YamlNode& s : node.at("segments").elements()) {
+        c.segment = parseSegment(s, body, false);
+        out.push_back(c);
+    }
+    return out;
+}
+
+Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
+    node.checkKeys({"name", "force", "slack", "unit", "points"});
+    Belt b;
+    b.name = node.at("name").asString();
+    b.force = resolveFunction(node.at("force"), f, Dimension::Dimensionless, Dimension::Force);
+    if (auto s = node.find("slack")) b.slack_m = parseQuantity(*s, Dimension::Length);
+    const double unit = parseLengthUnit(node);
+    for (const YamlNode& p : node.at("points").elements()) {
+        p.checkKeys({"segment", "point"});
+        b.points.push_back({parseSegment(p.at("segment"), body, true), parsePoint(p.at("point"), unit)});
+    }
+    if (b.points.size() < 2) node.at("points").fail("a belt needs at least two points");
+    return b;
+}
+
+VehiclePulse parsePulse(const YamlNode& node, const FunctionTable& f) {
+    node.checkKeys({"direction", "acceleration"});
+    VehiclePulse p;
+    const Vector3 d = node.at("direction").asVector3();
+    const double norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(norm > 0)) node.at("direction").fail("the direction must not be zero");
+    p.direction_G = {d[0] / norm, d[1] / norm, d[2] / norm};
+    p.acceleration = resolveFunction(node.at("acceleration"), f, Dimension::Time, Dimension::Acceleration);
+    return p;
+}
+
+}  // namespace
+
+Environment loadEnvironment(const YamlNode& node, const Body& body) {
+    node.checkKeys({"functions", "planes", "contacts", "belts", "pulse", "fixed_segments"});
+    const FunctionTable functions = parseFunctions(node);
+    Environment e;
+    if (auto planes = node.find("planes"))
+        for (const YamlNode& p : planes->elements()) e.planes.push_back(parsePlane(p, body));
+    if (auto contacts = node.find("contacts"))
+        for (const YamlNode& c : contacts->elements())
+            for (PlaneContact& pc : parseContacts(c, body, e.planes, functions)) e.contacts.push_back(pc);
+    if (auto belts = node.find("belts"))
+        for (const YamlNode& b : belts->elements()) e.belts.push_back(parseBelt(b, body, functions));
+    if (auto pulse = node.find("pulse")) e.pulse = parsePulse(*pulse, functions);
+    if (auto fixed = node.find("fixed_segments"))
+        for (const YamlNode& s : fixed->elements()) e.fixed_segments.push_back(parseSegment(s, body, false));
+    return e;
+}
+
+}  // namespace atb::io

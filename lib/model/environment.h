@@ -1,0 +1,88 @@
+#pragma once
+// The surroundings of the body as plain data, in SI: ATB-style functions, planes with their
+// contacts, belts, a vehicle acceleration pulse and segments held fixed in the vehicle.
+// The vehicle frame is Ground (the pulse acts as an inertial load, shared/notes section 4), so
+// its segment name is "vehicle" (an alias of "ground").
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/musculature.h"
+#include "model/vector3.h"
+
+namespace atb {
+
+// An ATB E-card function of one variable, in SI: a constant, a table interpolated linearly, or a
+// polynomial F = c0 + c1 x + ... valid on [x_min, x_max]. Outside its range a function keeps its
+// value at the nearest end (ATB: "held").
+struct Function1D {
+    enum class Kind { Constant, Table, Polynomial };
+    Kind kind = Kind::Constant;
+    double constant = 0;
+    std::vector<std::pair<double, double>> points;  // (x, F), x strictly increasing
+    std::vector<double> coefficients;               // c0, c1, ...
+    double x_min = 0;
+    double x_max = std::numeric_limits<double>::infinity();
+};
+
+// A function with the name the input gave it, kept for outputs and the resolved file.
+struct NamedFunction {
+    std::string name;
+    Function1D function;
+};
+
+// The parallelogram with corner p1 and edges p1->p2, p1->p3, fixed in `segment` (its frame), or
+// the unbounded plane through them. Outward normal n = unit((p2 - p1) x (p3 - p1)): the side
+// where the body belongs.
+struct Plane {
+    std::string name;
+    std::string segment = "vehicle";
+    Vector3 p1_m{}, p2_m{}, p3_m{};
+    bool bounded = true;
+};
+
+// A segment's contact ellipsoid against a plane (ATB F.1): normal force
+// F_n = F(d) + C(d) h(ddot) along n for a deflection d > 0, friction mu(d) F_n against the sliding
+// velocity, reaching full strength at friction_velocity.
+struct PlaneContact {
+    std::string plane;
+    std::string segment;
+    NamedFunction force;                       // F(d): N against deflection in m
+    std::optional<NamedFunction> damping;      // C(d): N against deflection in m
+    std::optional<NamedFunction> rate_factor;  // h(ddot): factor against deflection rate in m/s
+    NamedFunction friction;                    // mu(d), against deflection in m
+    double friction_velocity_m_per_s = 0.0508;  // ATB: 2 in/s
+    // Where the force acts on the line of penetration: 0 at the ellipsoid's deepest point,
+    // 1 on the plane's surface (ATB's D4 = rho of the force function).
+    double contact_point_fraction = 1;
+};
+
+// A belt (ATB F.8 harness belt without sliding): straight spans from an anchor over points fixed
+// on segments to an anchor. The span lengths at the start, with the slack shared out in
+// proportion to their length, are the reference; a span's strain is length/reference - 1 and it
+// carries F(strain) only when stretched. Negative slack is pre-stretch.
+struct Belt {
+    std::string name;
+    std::vector<PathPoint> points;  // first and last usually on "vehicle"
+    NamedFunction force;            // N against strain
+    double slack_m = 0;
+};
+
+// The vehicle's acceleration a(t) along `direction_G`; the body feels -m a(t) at every centre of
+// mass and all kinematics are relative to the vehicle.
+struct VehiclePulse {
+    Vector3 direction_G{1, 0, 0};  // unit vector in the vehicle (Ground) frame
+    NamedFunction acceleration;    // m/s^2 against time in s
+};
+
+struct Environment {
+    std::vector<Plane> planes;
+    std::vector<PlaneContact> contacts;
+    std::vector<Belt> belts;
+    std::optional<VehiclePulse> pulse;
+    std::vector<std::string> fixed_segments;  // welded to the vehicle in their posture pose
+};
+
+}  // namespace atb
