@@ -1,10 +1,13 @@
 #include <cstdio>
+#include <future>
+#include <optional>
 #include <unistd.h>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "io/experiment_loader.h"
 #include "io/experiment_writer.h"
+#include "sim/comparisons.h"
 #include "sim/run_outputs.h"
 #include "sim/run_report.h"
 #include "sim/simulation.h"
@@ -17,20 +20,27 @@ const char* kHelp =
     "usage: atb run FILE.yaml [-o DIR] [--set PATH=VALUE ...]\n"
     "\n"
     "Runs the experiment and writes DIR/<experiment name>/ with timeseries.csv, summary.json and\n"
-    "experiment.resolved.yaml (default DIR: results). The folder appears only when complete; a\n"
-    "failed run still writes what it computed, with status \"failed\" in summary.json.\n"
+    "experiment.resolved.yaml (default DIR: results). If the file declares a control case, it\n"
+    "runs too (in parallel), its files go to control/ and summary.json adds the comparisons.\n"
+    "The folder appears only when complete; a failed run still writes what it computed, with\n"
+    "status \"failed\" in summary.json, and exits 1.\n"
     "\n"
     "  -o DIR             parent folder of the results\n"
     "  --set PATH=VALUE   override one value of the file, e.g. --set simulation.duration='0.2 s'\n"
     "                     or --set muscle_parameters.all.fmu=80 (repeatable)\n";
 
 // A one-line progress display on a terminal, nothing otherwise.
-sim::ProgressCallback makeProgress(double duration_s) {
-    if (!isatty(fileno(stderr))) return {};
+sim::ProgressCallback makeProgress(double duration_s, bool show) {
+    if (!show || !isatty(fileno(stderr))) return {};
     return [duration_s](double t) {
         std::fprintf(stderr, "\r  t = %.3f / %.3f s", t, duration_s);
         if (t >= duration_s) std::fputs("\r\033[K", stderr);
     };
+}
+
+sim::SimulationResult runCase(const Experiment& experiment, bool showProgress) {
+    const sim::ModelSystem model(experiment);
+    return sim::runSimulation(model, makeProgress(experiment.simulation.duration_s, showProgress));
 }
 
 }  // namespace
@@ -39,15 +49,27 @@ int runCommand(const std::vector<std::string>& args) {
     const CliArgs cli(args, {"-o"}, {"--help"}, {"--set"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     if (cli.positionals().size() != 1) throw UsageError("expected one experiment file");
-    const Experiment experiment =
-        io::loadExperimentFile(cli.positionals()[0], cli.getAll("--set"));
-    const sim::ModelSystem model(experiment);
-    const sim::SimulationResult result =
-        sim::runSimulation(model, makeProgress(experiment.simulation.duration_s));
-    const std::string folder = sim::writeRunFolder(cli.get("-o").value_or("results"), experiment,
-                                                   result, io::writeResolvedExperiment(experiment));
-    std::fputs(sim::formatRunReport(experiment, result, folder).c_str(), stdout);
-    return result.completed ? 0 : 1;
+    const ExperimentPlan plan = io::loadExperimentPlan(cli.positionals()[0], cli.getAll("--set"));
+    std::future<sim::SimulationResult> control;
+    if (plan.control) control = std::async(std::launch::async, runCase, *plan.control, false);
+    const sim::SimulationResult mainResult = runCase(plan.main, true);
+    const sim::CaseOutput main{plan.main, mainResult, io::writeResolvedExperiment(plan.main)};
+    std::optional<sim::SimulationResult> controlResult;
+    if (control.valid()) controlResult = control.get();
+    std::optional<sim::CaseOutput> controlOutput;
+    std::vector<sim::MetricValue> comparisons;
+    if (controlResult) {
+        controlOutput.emplace(sim::CaseOutput{*plan.control, *controlResult,
+                                              io::writeResolvedExperiment(*plan.control)});
+        comparisons = sim::evaluateComparisons(plan.comparisons, mainResult.metrics, controlResult->metrics,
+                                               mainResult.series, controlResult->series);
+    }
+    const sim::CaseOutput* controlCase = controlOutput ? &*controlOutput : nullptr;
+    const std::string folder = sim::writeRunFolder(cli.get("-o").value_or("results"), main,
+                                                   controlCase, comparisons);
+    std::fputs(sim::formatRunReport(main, controlCase, comparisons, folder).c_str(), stdout);
+    const bool completed = mainResult.completed && (!controlResult || controlResult->completed);
+    return completed ? 0 : 1;
 }
 
 }  // namespace atb::app

@@ -197,6 +197,7 @@ void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
     expectClose(a.pre_strain, b.pre_strain, "pre_strain");
     EXPECT_EQ(a.start_recruited, b.start_recruited);
     expectClose(a.latch_release_s, b.latch_release_s, "latch_release");
+    expectClose(a.clasp_knife_rate_per_s, b.clasp_knife_rate_per_s, "clasp_knife_rate");
     EXPECT_EQ(a.note, b.note);
 }
 

@@ -1,6 +1,7 @@
 #include "io/experiment_loader.h"
 
 #include <algorithm>
+#include <fstream>
 #include <set>
 
 #include "io/body_loader.h"
@@ -58,10 +59,17 @@ void checkSeatingPlanes(const YamlNode& node, const Experiment& e) {
             planes[i].fail("unknown plane" + didYouMean(e.posture.seating->planes[i], names));
 }
 
+// The file a `file:` field names, relative to the experiment; a missing file is an error at
+// that field.
+YamlNode loadReferencedFile(const YamlNode& field) {
+    const std::string path = field.resolveRelativePath(field.asString());
+    if (!std::ifstream(path)) field.fail("cannot open file " + path + " (missing or unreadable)");
+    return YamlNode::loadFile(path);
+}
+
 Body parseBodySource(const YamlNode& node) {
     if (auto inlineBody = node.find("inline")) return loadBody(*inlineBody);
-    const YamlNode file = node.at("file");
-    return loadBody(YamlNode::loadFile(file.resolveRelativePath(file.asString())));
+    return loadBody(loadReferencedFile(node.at("file")));
 }
 
 BodySelection parseSelection(const YamlNode& node, const Body& body) {
@@ -173,8 +181,7 @@ Musculature parseMusculature(const YamlNode& list, const Body& body) {
     for (const YamlNode& entry : list.elements()) {
         entry.checkKeys({"file", "inline", "side", "include", "corrections"});
         const MuscleFileSelection selection = parseMuscleSelection(entry);
-        const YamlNode file = entry.find("inline") ? entry.at("inline") : YamlNode::loadFile(
-            entry.at("file").resolveRelativePath(entry.at("file").asString()));
+        const YamlNode file = entry.find("inline") ? entry.at("inline") : loadReferencedFile(entry.at("file"));
         appendMusculature(out, loadMuscleFile(file, body, selection, entry), entry);
     }
     return out;

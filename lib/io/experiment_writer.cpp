@@ -195,6 +195,7 @@ void writeMuscleParameters(YAML::Emitter& out, const MuscleSpec& m) {
     if (m.rest_length_m) writeQuantity(out, "rest_length", *m.rest_length_m, Dimension::Length);
     if (m.pre_strain) writeNumber(out, "pre_strain", *m.pre_strain);
     if (m.latch_release_s) writeNumber(out, "latch_release", *m.latch_release_s);
+    writeNumber(out, "clasp_knife_rate", m.clasp_knife_rate_per_s);
 }
 
 void writeMuscle(YAML::Emitter& out, const MuscleSpec& m) {

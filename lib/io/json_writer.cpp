@@ -53,6 +53,12 @@ JsonValue JsonValue::fromStrings(const std::vector<std::string>& items) {
     return JsonValue(std::move(a));
 }
 
+JsonValue JsonValue::with(const std::string& key, JsonValue value) const {
+    Object copy = *std::get<std::shared_ptr<Object>>(m_value);
+    copy.emplace_back(key, std::move(value));
+    return JsonValue(std::move(copy));
+}
+
 std::string JsonValue::dump(int indent) const {
     std::string out;
     write(out, indent, 0);

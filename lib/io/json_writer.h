@@ -27,6 +27,9 @@ public:
 
     static JsonValue fromStrings(const std::vector<std::string>& items);
 
+    // This object with one more key (requires an object).
+    JsonValue with(const std::string& key, JsonValue value) const;
+
     // Pretty-printed with `indent` spaces per level; indent 0 writes one line.
     std::string dump(int indent = 2) const;
 

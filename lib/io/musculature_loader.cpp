@@ -115,6 +115,17 @@ MuscleSpec makeSided(const FileMuscle& m, Side published, Side wanted, const Bod
     return spec;
 }
 
+// The selection's field that names `id` (an include element, or its corrections entry), for
+// error messages; the entry itself if there is none.
+YamlNode findSelectionField(const YamlNode& selection, const std::string& field, const std::string& id) {
+    const std::optional<YamlNode> list = selection.find(field);
+    if (!list) return selection;
+    if (list->isMap()) return list->find(id).value_or(*list);
+    for (const YamlNode& e : list->elements())
+        if (e.isScalar() && e.asString() == id) return e;
+    return *list;
+}
+
 void applyCorrection(const FileMuscle& m, const std::string& name, const YamlNode& where,
                      MuscleSpec& spec, const Body& body, bool mirrored) {
     std::vector<std::string> names;
@@ -161,7 +172,7 @@ std::string getSideSuffix(Side side) { return side == Side::Right ? "r" : "l"; }
 const std::vector<std::string>& getMuscleParameterKeys() {
     static const std::vector<std::string> keys{"variant", "ftyp1", "fmu", "rectim", "del",
                                                "start_recruited", "rest_length", "pre_strain",
-                                               "latch_release"};
+                                               "latch_release", "clasp_knife_rate"};
     return keys;
 }
 
@@ -183,6 +194,10 @@ void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, double time_u
         if (!(*spec.rest_length_m > 0)) l->fail("rest length must be > 0");
     }
     if (auto p = node.find("pre_strain")) spec.pre_strain = p->asDoubleIn(-0.9, 10);
+    if (auto c = node.find("clasp_knife_rate")) {
+        spec.clasp_knife_rate_per_s = parseQuantity(*c, Dimension::Rate);
+        if (!(spec.clasp_knife_rate_per_s > 0)) c->fail("must be > 0 /s");
+    }
     if (auto r = node.find("latch_release")) {
         spec.latch_release_s = parseTime(*r, time_unit_s);
         if (!(*spec.latch_release_s > 0)) r->fail("latch release time must be > 0 s");
@@ -214,14 +229,15 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
             if (!wanted) continue;
             if (auto c = selection.corrections.find(spec.id); c != selection.corrections.end())
                 for (const std::string& name : c->second)
-                    applyCorrection(m, name, selectionNode, spec, body, side != published);
+                    applyCorrection(m, name, findSelectionField(selectionNode, "corrections", spec.id),
+                                    spec, body, side != published);
             out.muscles.push_back(spec);
         }
     }
     const auto checkId = [&](const std::string& id, const std::string& field) {
         if (known.count(id)) return;
-        const YamlNode where = selectionNode.find(field).value_or(selectionNode);
-        where.fail("unknown muscle id '" + id + "' in " + root.file() + didYouMean(id, allIds));
+        findSelectionField(selectionNode, field, id)
+            .fail("unknown muscle id '" + id + "' in " + root.file() + didYouMean(id, allIds));
     };
     for (const std::string& id : selection.include) checkId(id, "include");
     for (const auto& [id, names] : selection.corrections) checkId(id, "corrections");

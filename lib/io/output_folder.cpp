@@ -17,7 +17,8 @@ OutputFolder::OutputFolder(const std::string& parent, const std::string& name)
 
 void OutputFolder::writeFile(const std::string& file_name, const std::string& text) const {
     const fs::path target = fs::path(m_partial) / file_name;
-    const fs::path temp = fs::path(m_partial) / ("." + file_name + ".tmp");
+    const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp");
+    fs::create_directories(target.parent_path());
     {
         std::ofstream out(temp, std::ios::binary);
         out << text;

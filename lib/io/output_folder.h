@@ -11,7 +11,8 @@ class OutputFolder {
 public:
     OutputFolder(const std::string& parent, const std::string& name);
 
-    // Writes `text` to a file in the folder (atomically: temp file, then rename).
+    // Writes `text` to a file in the folder (atomically: temp file, then rename); the name may
+    // include a subfolder, e.g. "control/timeseries.csv".
     void writeFile(const std::string& file_name, const std::string& text) const;
     // Moves the folder to its final name and returns that path.
     std::string commit();

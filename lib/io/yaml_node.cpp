@@ -123,7 +123,9 @@ std::string YamlNode::text() const {
     if (!node_.IsDefined() || node_.IsNull()) return "";
     if (node_.IsScalar()) return node_.Scalar();
     YAML::Emitter out;
-    out << YAML::Flow << node_;
+    out.SetMapFormat(YAML::Flow);
+    out.SetSeqFormat(YAML::Flow);
+    out << node_;
     return out.c_str();
 }
 
@@ -147,8 +149,8 @@ bool YamlNode::has(const std::string& key) const {
 
 std::optional<YamlNode> YamlNode::find(const std::string& key) const {
     if (!node_.IsMap()) return std::nullopt;
-    for (auto it = node_.begin(); it != node_.end(); ++it)
-        if (it->first.Scalar() == key) return child(key, it->second, it->first.Mark());
+    for (auto& [name, value] : entries())
+        if (name == key) return value;
     return std::nullopt;
 }
 
@@ -172,7 +174,12 @@ std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
     std::vector<std::pair<std::string, YamlNode>> out;
     for (auto it = node_.begin(); it != node_.end(); ++it) {
         const std::string key = it->first.Scalar();
-        out.emplace_back(key, child(key, it->second, it->first.Mark()));
+        YamlNode value = child(key, it->second, it->first.Mark());
+        for (const auto& [seen, first] : out)
+            if (seen == key)
+                throw InputError(value.location() + ": field '" + value.path() + "': duplicate key '" +
+                                 key + "' (first given at " + first.location() + ")");
+        out.emplace_back(key, std::move(value));
     }
     return out;
 }

@@ -39,6 +39,7 @@ struct MuscleSpec {
     std::optional<double> pre_strain;     // e' : l0 = l_initial / (1 + e')
     bool start_recruited = false;  // start at the steady state of the command instead of at rest
     std::optional<double> latch_release_s;  // clasp-knife latch release time; none = never
+    double clasp_knife_rate_per_s = 50;     // F/FSCALE rise that trips the reflex (report IV.C)
     std::string note;  // data caveats shown to the user
 };
 

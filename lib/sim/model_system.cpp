@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "body/frames.h"
+#include "env/vehicle_pulse.h"
+#include "sim/seating.h"
 #include "model/input_error.h"
 #include "muscle/muscle.h"
 
@@ -11,24 +13,41 @@ namespace atb::sim {
 
 using SimTK::Vec3;
 
+namespace {
+
+Experiment withSeatedPosture(Experiment e) {
+    e.posture = calcSeatedPosture(e);
+    return e;
+}
+
+bool isVehicle(const std::string& segment) { return segment == "ground" || segment == "vehicle"; }
+
+}  // namespace
+
 ModelSystem::ModelSystem(const Experiment& experiment)
-    : m_experiment(experiment), m_matter(m_system), m_forces(m_system),
+    : m_experiment(withSeatedPosture(experiment)), m_matter(m_system), m_forces(m_system),
       m_body(body::buildBody(m_matter, m_forces, m_experiment)) {
     SimTK::Force::Gravity(m_forces, m_matter, body::toVec3(m_experiment.loading.gravity_G_m_per_s2));
     addMuscles();
+    addEnvironment();
     m_system.realizeTopology();
+}
+
+std::vector<double> calcPostureSpanLengths(const std::vector<PathPoint>& points, const body::BuiltBody& body) {
+    const auto posed = [&](const PathPoint& p) {
+        const Vec3 p_S = body::toVec3(p.p_S_m);
+        return isVehicle(p.segment) ? p_S : body.getPosturePose(p.segment) * p_S;
+    };
+    std::vector<double> lengths;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        lengths.push_back((posed(points[i + 1]) - posed(points[i])).norm());
+    return lengths;
 }
 
 double calcRestLength(const MuscleSpec& spec, const body::BuiltBody& body) {
     if (spec.rest_length_m) return *spec.rest_length_m;
     double length = 0;
-    for (std::size_t i = 0; i + 1 < spec.path.size(); ++i) {
-        const auto posed = [&](const PathPoint& p) {
-            const Vec3 p_S = body::toVec3(p.p_S_m);
-            return p.segment == "ground" ? p_S : body.getPosturePose(p.segment) * p_S;
-        };
-        length += (posed(spec.path[i + 1]) - posed(spec.path[i])).norm();
-    }
+    for (double span : calcPostureSpanLengths(spec.path, body)) length += span;
     if (!(length > 0))
         throw InputError("muscle " + spec.id + ": its path has zero length in the posture");
     return length / (1 + spec.pre_strain.value_or(0));
@@ -54,10 +73,7 @@ muscle::MuscleForceConfig ModelSystem::makeMuscleConfig(const MuscleSpec& spec) 
     muscle::MuscleForceConfig config;
     config.id = spec.id;
     config.fscale_N = spec.fscale_N;
-    for (const PathPoint& p : spec.path) {
-        const auto [mobod, p_B] = m_body.findStation(p.segment, body::toVec3(p.p_S_m));
-        config.path.push_back({mobod, p_B});
-    }
+    for (const PathPoint& p : spec.path) config.path.push_back(findStation(p));
     config.variant = spec.variant;
     try {
         config.command = muscle::applyInputRules(spec.id, spec.motor_units, m_warnings);
@@ -67,6 +83,7 @@ muscle::MuscleForceConfig ModelSystem::makeMuscleConfig(const MuscleSpec& spec) 
     config.rest_length_m = calcRestLength(spec, m_body);
     config.start_recruited = spec.start_recruited;
     config.latch_release_s = spec.latch_release_s;
+    config.state_params.clasp_knife_rate_per_s = spec.clasp_knife_rate_per_s;
     config.inhibited_from_s = calcInhibitionTime(spec);
     if (spec.start_recruited && spec.motor_units.del_s > 0)
         m_warnings.push_back(spec.id + ": starts recruited, so its delay DEL " +
@@ -79,6 +96,60 @@ void ModelSystem::addMuscles() {
         const muscle::AddedMuscle added = muscle::addMuscle(m_system, m_forces, makeMuscleConfig(spec));
         m_muscles.push_back(&added.force);
         m_reflexes.push_back(&added.reflex);
+    }
+}
+
+muscle::PathStation ModelSystem::findStation(const PathPoint& point) const {
+    const auto [mobod, p_B] =
+        m_body.findStation(isVehicle(point.segment) ? "ground" : point.segment, body::toVec3(point.p_S_m));
+    return {mobod, p_B};
+}
+
+void ModelSystem::addEnvironment() {
+    const Environment& env = m_experiment.environment;
+    for (const std::string& segment : env.fixed_segments) {
+        SimTK::MobilizedBody fixed = m_body.getMobilizedBody(segment);  // a handle to the same body
+        SimTK::Constraint::Weld(m_matter.updGround(), m_body.getPosturePose(segment), fixed,
+                                SimTK::Transform());
+    }
+    if (env.pulse) SimTK::Force::Custom(m_forces, new env::VehiclePulseForce(m_matter, *env.pulse));
+    addContacts();
+    addBelts();
+}
+
+void ModelSystem::addContacts() {
+    const Environment& env = m_experiment.environment;
+    if (env.contacts.empty()) return;
+    std::vector<env::ContactPair> pairs;
+    for (const PlaneContact& c : env.contacts) {
+        const Plane& plane = *std::find_if(env.planes.begin(), env.planes.end(),
+                                           [&](const Plane& p) { return p.name == c.plane; });
+        const Segment& segment = *m_experiment.body.findSegment(c.segment);
+        env::ContactPair pair;
+        pair.spec = &c;
+        pair.plane = env::makePlaneGeometry(plane);
+        const muscle::PathStation origin = findStation({plane.segment, {0, 0, 0}});
+        pair.plane_body = origin.body;
+        pair.X_B_P = isVehicle(plane.segment) || m_body.isSimulated(plane.segment)
+                         ? SimTK::Transform() : m_body.getPosturePose(plane.segment);
+        pair.segment_body = m_body.getMobilizedBody(c.segment);
+        pair.semi_axes = body::toVec3(segment.contact_ellipsoid.semi_axes_m);
+        pair.p_S_center = body::toVec3(segment.contact_ellipsoid.p_S_center_m);
+        pairs.push_back(pair);
+    }
+    auto* contacts = new env::PlaneContactForce(std::move(pairs));
+    SimTK::Force::Custom(m_forces, contacts);
+    m_contacts = contacts;
+}
+
+void ModelSystem::addBelts() {
+    for (const Belt& belt : m_experiment.environment.belts) {
+        std::vector<muscle::PathStation> path;
+        for (const PathPoint& p : belt.points) path.push_back(findStation(p));
+        auto* force = new env::BeltForce(belt, std::move(path),
+            env::calcBeltReferenceLengths(calcPostureSpanLengths(belt.points, m_body), belt.slack_m));
+        SimTK::Force::Custom(m_forces, force);
+        m_belts.push_back(force);
     }
 }
 

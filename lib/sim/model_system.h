@@ -9,6 +9,8 @@
 #include "simbody_headers.h"
 
 #include "body/body_builder.h"
+#include "env/belt_force.h"
+#include "env/plane_contact_force.h"
 #include "model/experiment.h"
 #include "muscle/clasp_knife_reflex.h"
 #include "muscle/muscle_force.h"
@@ -33,11 +35,19 @@ public:
     // HINPUT's input-rule changes and other notes about the model as built.
     const std::vector<std::string>& getWarnings() const { return m_warnings; }
 
+    // The contact force element (nullptr without contacts) and the belts, in input order.
+    const env::PlaneContactForce* getContacts() const { return m_contacts; }
+    const std::vector<const env::BeltForce*>& getBelts() const { return m_belts; }
+
     // The sum of all muscles' forces as generalized forces (one per mobility).
     SimTK::Vector calcMuscleGeneralizedForces(const SimTK::State& s) const;
 
 private:
     void addMuscles();
+    void addEnvironment();
+    void addContacts();
+    void addBelts();
+    muscle::PathStation findStation(const PathPoint& point) const;
     muscle::MuscleForceConfig makeMuscleConfig(const MuscleSpec& spec);
     double calcInhibitionTime(const MuscleSpec& spec) const;
 
@@ -48,11 +58,16 @@ private:
     body::BuiltBody m_body;
     std::vector<const muscle::MuscleForceImpl*> m_muscles;
     std::vector<const muscle::ClaspKnifeReflex*> m_reflexes;
+    const env::PlaneContactForce* m_contacts = nullptr;
+    std::vector<const env::BeltForce*> m_belts;
     std::vector<std::string> m_warnings;
 };
 
 // The rest length l0 of a muscle (spec section 1): rest_length if given, else the path length in
 // the posture divided by (1 + pre-strain).
 double calcRestLength(const MuscleSpec& spec, const body::BuiltBody& body);
+
+// The lengths of the straight spans between successive points, in the posture.
+std::vector<double> calcPostureSpanLengths(const std::vector<PathPoint>& points, const body::BuiltBody& body);
 
 }  // namespace atb::sim

@@ -22,6 +22,8 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     for (const body::SimulatedJoint& j : model.getBody().getJoints()) addJointColumns(j);
     for (const std::string& segment : model.getExperiment().segment_outputs) addSegmentKinematics(segment);
     for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
+    addContactColumns();
+    addBeltColumns();
     addEnergyColumns();
     for (const SumOutput& sum : model.getExperiment().sums) addSum(sum);
 }
@@ -127,6 +129,30 @@ void OutputSampler::addSegmentKinematics(const std::string& segment) {
                 SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
             return ypr[i] * kDegreesPerRadian;
         });
+}
+
+// Per plane contact: the normal force (N) and deflection (m).
+void OutputSampler::addContactColumns() {
+    const env::PlaneContactForce* contacts = m_model.getContacts();
+    if (!contacts) return;
+    for (std::size_t i = 0; i < contacts->getPairs().size(); ++i) {
+        const PlaneContact& c = *contacts->getPairs()[i].spec;
+        const std::string p = "contact." + c.plane + "." + c.segment + ".";
+        add(p + "force", [contacts, i](const State& s) { return contacts->calcContactStates(s)[i].normal_force_N; });
+        add(p + "deflection", [contacts, i](const State& s) { return contacts->calcContactStates(s)[i].deflection_m; });
+    }
+}
+
+// Per belt: the largest span tension and the end spans' tensions (N), as ATB reports them.
+void OutputSampler::addBeltColumns() {
+    const auto& belts = m_model.getBelts();
+    for (std::size_t i = 0; i < belts.size(); ++i) {
+        const env::BeltForce* belt = belts[i];
+        const std::string p = "belt." + m_model.getExperiment().environment.belts[i].name + ".";
+        add(p + "max_force", [belt](const State& s) { return belt->calcBeltState(s).max_tension_N; });
+        add(p + "first_force", [belt](const State& s) { return belt->calcBeltState(s).span_tension_N.front(); });
+        add(p + "last_force", [belt](const State& s) { return belt->calcBeltState(s).span_tension_N.back(); });
+    }
 }
 
 void OutputSampler::addEnergyColumns() {

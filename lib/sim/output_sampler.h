@@ -30,6 +30,8 @@ private:
     void addSegmentKinematics(const std::string& segment);
     void addGroupColumns();
     void addEnergyColumns();
+    void addContactColumns();
+    void addBeltColumns();
     void addSum(const SumOutput& sum);
 
     const ModelSystem& m_model;

@@ -34,9 +34,9 @@ JsonValue makeMuscles(const Experiment& e, const SimulationResult& r) {
     return JsonValue(std::move(muscles));
 }
 
-JsonValue makeMetrics(const SimulationResult& r) {
+JsonValue makeMetrics(const std::vector<MetricValue>& values) {
     JsonValue::Object metrics;
-    for (const MetricValue& m : r.metrics) {
+    for (const MetricValue& m : values) {
         JsonValue::Object o{{"value", m.value}};
         if (m.reference) o.emplace_back("reference", *m.reference);
         if (!m.reference_note.empty()) o.emplace_back("reference_note", m.reference_note);
@@ -60,19 +60,37 @@ JsonValue makeSummary(const Experiment& e, const SimulationResult& r) {
     o.emplace_back("integrator_steps", r.statistics.steps);
     o.emplace_back("realizations", r.statistics.realizations);
     o.emplace_back("muscles", makeMuscles(e, r));
-    o.emplace_back("metrics", makeMetrics(r));
+    o.emplace_back("metrics", makeMetrics(r.metrics));
     o.emplace_back("warnings", JsonValue::fromStrings(r.warnings));
     return JsonValue(std::move(o));
 }
 
-std::string writeRunFolder(const std::string& parent, const Experiment& e,
-                           const SimulationResult& r, const std::string& resolved_yaml) {
-    io::OutputFolder folder(parent, e.name);
+JsonValue makePlanSummary(const CaseOutput& main, const CaseOutput* control,
+                          const std::vector<MetricValue>& comparisons) {
+    JsonValue summary = makeSummary(main.experiment, main.result);
+    if (!control) return summary;
+    return summary.with("control", makeSummary(control->experiment, control->result))
+                  .with("comparisons", makeMetrics(comparisons));
+}
+
+namespace {
+
+void writeCase(const io::OutputFolder& folder, const std::string& prefix, const CaseOutput& c,
+               const JsonValue& summary) {
     std::ostringstream csv;
-    io::writeCsv(csv, r.series.columns, r.series.rows);
-    folder.writeFile("timeseries.csv", csv.str());
-    folder.writeFile("experiment.resolved.yaml", resolved_yaml);
-    folder.writeFile("summary.json", makeSummary(e, r).dump() + "\n");
+    io::writeCsv(csv, c.result.series.columns, c.result.series.rows);
+    folder.writeFile(prefix + "timeseries.csv", csv.str());
+    folder.writeFile(prefix + "experiment.resolved.yaml", c.resolved_yaml);
+    folder.writeFile(prefix + "summary.json", summary.dump() + "\n");
+}
+
+}  // namespace
+
+std::string writeRunFolder(const std::string& parent, const CaseOutput& main, const CaseOutput* control,
+                           const std::vector<MetricValue>& comparisons) {
+    io::OutputFolder folder(parent, main.experiment.name);
+    if (control) writeCase(folder, "control/", *control, makeSummary(control->experiment, control->result));
+    writeCase(folder, "", main, makePlanSummary(main, control, comparisons));
     return folder.commit();
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // The files of one run: DIR/<experiment>/timeseries.csv, summary.json (written last) and
-// experiment.resolved.yaml, published together only once all are written (io/OutputFolder).
+// experiment.resolved.yaml, and for a plan with a control case the same three files of the
+// control under control/; all published together only once written (io/OutputFolder).
 
 #include <string>
+#include <vector>
 
 #include "io/json_writer.h"
 #include "model/experiment.h"
@@ -10,10 +12,21 @@
 
 namespace atb::sim {
 
+struct CaseOutput {
+    const Experiment& experiment;
+    const SimulationResult& result;
+    std::string resolved_yaml;
+};
+
 io::JsonValue makeSummary(const Experiment& experiment, const SimulationResult& result);
 
+// The main case's summary with, when there is a control, "control" and "comparisons" added.
+io::JsonValue makePlanSummary(const CaseOutput& main, const CaseOutput* control,
+                              const std::vector<MetricValue>& comparisons);
+
 // Returns the folder's final path.
-std::string writeRunFolder(const std::string& parent, const Experiment& experiment,
-                           const SimulationResult& result, const std::string& resolved_yaml);
+std::string writeRunFolder(const std::string& parent, const CaseOutput& main,
+                           const CaseOutput* control = nullptr,
+                           const std::vector<MetricValue>& comparisons = {});
 
 }  // namespace atb::sim

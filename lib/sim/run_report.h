@@ -3,12 +3,16 @@
 
 #include <string>
 
+#include <vector>
+
 #include "model/experiment.h"
+#include "sim/run_outputs.h"
 #include "sim/simulation.h"
 
 namespace atb::sim {
 
-std::string formatRunReport(const Experiment& experiment, const SimulationResult& result,
-                            const std::string& folder);
+// Each case's status and metrics, the comparisons beside the report's values, the folder.
+std::string formatRunReport(const CaseOutput& main, const CaseOutput* control,
+                            const std::vector<MetricValue>& comparisons, const std::string& folder);
 
 }  // namespace atb::sim

@@ -1,0 +1,88 @@
+#pragma once
+// An ATB harness belt (F.8 cards) as a Simbody force element: straight spans through points fixed
+// on segments or on the vehicle (Ground), each span pulling its two end points together with the
+// belt force F of its own strain. The reference (unstretched) span lengths are fixed once, from
+// the initial span lengths and the belt's SLACK, and the element is immutable after that.
+//
+// Not modelled (the Belt data does not carry them): belt sliding over the body with friction,
+// points leaving the path when the belt stops wrapping on them, and the F.9 unloading (R, G)
+// factors. The force is elastic: unloading follows the loading function F.
+
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "model/environment.h"
+#include "muscle/muscle_force.h"
+
+namespace atb::env {
+
+// The reference span lengths of ATB F.8 (SLACK card F.8.c), in m:
+//     BB_k = (1 + SLACK/L) l_k,   L = sum_k l_k,
+// where l_k are the initial span lengths. The slack is shared out in proportion to span length
+// (sum BB_k = L + SLACK); a negative slack is a pre-stretch, giving every span the same initial
+// strain l_k/BB_k - 1 = -SLACK/(L + SLACK). ATB replaces SLACK = 0 by a tiny epsilon to keep its
+// own bookkeeping apart; here 0 simply makes BB_k = l_k.
+// Throws InputError if there is no span, a span length is negative or not finite, L = 0, or
+// SLACK <= -L (a reference length would not be positive).
+std::vector<double> calcBeltReferenceLengths(const std::vector<double>& initial_span_lengths,
+                                             double slack_m);
+
+// The lengths |p_G(k+1) - p_G(k)| of the spans between successive path stations, in m.
+// The State must be realized to Stage::Position.
+std::vector<double> calcBeltSpanLengths(const SimTK::State& s,
+                                        const std::vector<atb::muscle::PathStation>& path);
+
+// What the belt carries at one instant. span_strain is the signed geometric strain
+// l_k/BB_k - 1 (negative while the span is slack); the tension is F(strain) for a positive
+// strain and exactly 0 otherwise.
+struct BeltState {
+    std::vector<double> span_strain;
+    std::vector<double> span_tension_N;
+    double max_tension_N = 0;
+};
+
+class BeltForce : public SimTK::Force::Custom::Implementation {
+public:
+    // `path` holds the belt's points as stations (Ground for vehicle anchors), in belt order;
+    // `reference_lengths_m` are the BB_k of calcBeltReferenceLengths, one per span.
+    // belt.force is F(e) in N against strain, expected >= 0 for e > 0 (a polynomial is not
+    // checked). Throws InputError if the path has fewer than two points, the counts do not
+    // match, a reference length is not positive, or F is a constant or table with a negative
+    // value.
+    BeltForce(const Belt& belt, std::vector<atb::muscle::PathStation> path,
+              std::vector<double> reference_lengths_m);
+
+    const std::vector<double>& getReferenceLengths() const { return m_referenceLengths; }
+
+    // Needs the State realized to Stage::Position.
+    BeltState calcBeltState(const SimTK::State& s) const;
+
+    // Force::Custom::Implementation
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    // The elastic energy sum_k BB_k * integral of F(e) de from 0 to e_k over the stretched spans
+    // (dl_k = BB_k de_k), the exact potential of the applied tensions.
+    SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+    bool dependsOnlyOnPositions() const override { return true; }
+
+private:
+    // One span at one instant: its unit vector from its first to its second station, in Ground
+    // (zero for a span of zero length).
+    struct Span {
+        SimTK::Vec3 u_G{0};
+        double strain = 0;
+        double tension_N = 0;
+    };
+
+    std::vector<Span> calcSpans(const SimTK::State& s) const;
+    double calcTension(double strain) const;
+    bool isWithinOneBody(std::size_t span) const;
+
+    Function1D m_force;  // N against strain
+    std::vector<atb::muscle::PathStation> m_path;
+    std::vector<double> m_referenceLengths;  // BB_k, m
+};
+
+}  // namespace atb::env

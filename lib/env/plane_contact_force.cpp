@@ -1,0 +1,118 @@
+#include "env/plane_contact_force.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "env/function1d.h"
+
+namespace atb::env {
+
+using SimTK::MobilizedBody;
+using SimTK::State;
+using SimTK::Vec3;
+
+namespace {
+
+// Where a pair's ellipsoid stands against its plane: the position-level part of the evaluation.
+struct PairGeometry {
+    Penetration penetration;
+    bool in_contact = false;  // d > 0 and, on a bounded plane, inside the parallelogram
+    Vec3 normal_G;
+    Vec3 p_G_deepest;
+};
+
+void validatePair(const ContactPair& pair) {
+    if (pair.spec == nullptr) throw std::invalid_argument("plane contact pair without a spec");
+    const std::string name =
+        "plane contact '" + pair.spec->plane + "'/'" + pair.spec->segment + "'";
+    if (!(pair.semi_axes[0] > 0 && pair.semi_axes[1] > 0 && pair.semi_axes[2] > 0))
+        throw std::invalid_argument(name + ": ellipsoid semi-axes must be > 0");
+    if (!(pair.spec->friction_velocity_m_per_s > 0))
+        throw std::invalid_argument(name + ": friction velocity must be > 0");
+    const double fraction = pair.spec->contact_point_fraction;
+    if (!(fraction >= 0 && fraction <= 1))
+        throw std::invalid_argument(name + ": contact point fraction must be in [0, 1]");
+}
+
+PairGeometry calcPairGeometry(const State& s, const ContactPair& pair) {
+    const SimTK::Transform X_GP = pair.plane_body.getBodyTransform(s) * pair.X_B_P;
+    const SimTK::Rotation& R_GS = pair.segment_body.getBodyRotation(s);
+    const Vec3 p_G_center = pair.segment_body.findStationLocationInGround(s, pair.p_S_center);
+    PairGeometry g;
+    // The ellipsoid axes E are the segment axes S, so R_PE = R_PG R_GS.
+    g.penetration = calcPenetration(pair.semi_axes, ~X_GP.R() * R_GS, ~X_GP * p_G_center,
+                                    pair.plane);
+    g.in_contact = g.penetration.deflection_m > 0 && g.penetration.inside;
+    g.normal_G = X_GP.R() * pair.plane.normal_P;
+    g.p_G_deepest = p_G_center + R_GS * g.penetration.deepest_point_E;
+    return g;
+}
+
+// The velocity of the segment's material point at p_G minus that of the plane body's [m/s].
+Vec3 calcRelativeVelocity(const State& s, const ContactPair& pair, const Vec3& p_G) {
+    const MobilizedBody& S = pair.segment_body;
+    const MobilizedBody& B = pair.plane_body;
+    return S.findStationVelocityInGround(s, S.findStationAtGroundPoint(s, p_G)) -
+           B.findStationVelocityInGround(s, B.findStationAtGroundPoint(s, p_G));
+}
+
+// The one per-pair evaluation behind calcForce and calcContactStates.
+ContactState calcPairState(const State& s, const ContactPair& pair) {
+    const PlaneContact& spec = *pair.spec;
+    const PairGeometry g = calcPairGeometry(s, pair);
+    ContactState c;
+    c.deflection_m = g.penetration.deflection_m;
+    // Envelope theorem (header): ddot = -n . (v_S - v_B) at the deepest point.
+    c.deflection_rate_m_per_s = -~g.normal_G * calcRelativeVelocity(s, pair, g.p_G_deepest);
+    // F.1: the contact point on the penetration line, from the deepest point (fraction 0) to
+    // the plane's surface (fraction 1), which lies d above it along n.
+    c.point_G = g.p_G_deepest + spec.contact_point_fraction * c.deflection_m * g.normal_G;
+    if (!g.in_contact) return c;
+    c.normal_force_N = calcNormalForce(spec, c.deflection_m, c.deflection_rate_m_per_s);
+    const Vec3 v_G = calcRelativeVelocity(s, pair, c.point_G);
+    const Vec3 v_slip_G = v_G - (~g.normal_G * v_G) * g.normal_G;  // tangential part
+    const double mu = evaluateFunction(spec.friction.function, c.deflection_m);
+    c.force_G = c.normal_force_N * g.normal_G +
+                calcFrictionForce(mu, c.normal_force_N, v_slip_G, spec.friction_velocity_m_per_s);
+    return c;
+}
+
+void applyForceAtGroundPoint(const State& s, const MobilizedBody& body, const Vec3& p_G,
+                             const Vec3& force_G, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
+    body.applyForceToBodyPoint(s, body.findStationAtGroundPoint(s, p_G), force_G, bodyForces);
+}
+
+}  // namespace
+
+PlaneContactForce::PlaneContactForce(std::vector<ContactPair> pairs) : m_pairs(std::move(pairs)) {
+    for (const ContactPair& pair : m_pairs) validatePair(pair);
+}
+
+std::vector<ContactState> PlaneContactForce::calcContactStates(const State& s) const {
+    std::vector<ContactState> states;
+    states.reserve(m_pairs.size());
+    for (const ContactPair& pair : m_pairs) states.push_back(calcPairState(s, pair));
+    return states;
+}
+
+void PlaneContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                  SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+    for (const ContactPair& pair : m_pairs) {
+        const ContactState c = calcPairState(s, pair);
+        if (c.normal_force_N == 0) continue;  // no normal force means no friction either
+        applyForceAtGroundPoint(s, pair.segment_body, c.point_G, c.force_G, bodyForces);
+        applyForceAtGroundPoint(s, pair.plane_body, c.point_G, -c.force_G, bodyForces);
+    }
+}
+
+SimTK::Real PlaneContactForce::calcPotentialEnergy(const State& s) const {
+    double energy = 0;
+    for (const ContactPair& pair : m_pairs) {
+        const PairGeometry g = calcPairGeometry(s, pair);
+        if (g.in_contact) energy += calcElasticEnergy(*pair.spec, g.penetration.deflection_m);
+    }
+    return energy;
+}
+
+}  // namespace atb::env

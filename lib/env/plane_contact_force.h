@@ -1,0 +1,66 @@
+#pragma once
+// ATB plane-segment contacts (F.1) as one Simbody force element: for every pair in contact, the
+// normal force F_n n and the friction F_t act on the segment at the contact point, and their
+// opposite on the plane's body at the same point (Ground is fine). The laws are the pure
+// functions of plane_contact_law.h.
+//
+// The deflection rate is exact, not ATB's backward difference: d = max over the ellipsoid's
+// points x of n . (p1 - x), attained at the deepest point x*. By the envelope (Danskin) theorem
+// its rate is that of n . (p1 - x) with x held at the body-fixed station at x*, which is
+// ddot = -n . (v_S(x*) - v_B(x*)), the velocity of that station on the segment minus that of the
+// plane body's point at the same place.
+
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "env/plane_contact_law.h"
+#include "model/environment.h"
+
+namespace atb::env {
+
+// A segment's contact ellipsoid against a plane fixed in a mobilized body.
+struct ContactPair {
+    const PlaneContact* spec = nullptr;  // laws and contact-point fraction; must outlive the force
+    PlaneGeometry plane;                 // in the plane frame P
+    SimTK::MobilizedBody plane_body;     // B, the body the plane is fixed in
+    SimTK::Transform X_B_P;              // identity if the plane's points are given in B's frame
+    SimTK::MobilizedBody segment_body;   // S, with the ellipsoid's axes parallel to S's
+    SimTK::Vec3 semi_axes;               // [m]
+    SimTK::Vec3 p_S_center;              // the ellipsoid's centre in S [m]
+};
+
+// One pair at one instant, in Ground. Out of contact (d <= 0 or, on a bounded plane, outside the
+// parallelogram) the forces are 0; the deflection and its rate are reported either way.
+struct ContactState {
+    double deflection_m = 0;
+    double deflection_rate_m_per_s = 0;
+    double normal_force_N = 0;
+    SimTK::Vec3 force_G{0};  // the total force on the segment (normal plus friction) [N]
+    SimTK::Vec3 point_G{0};  // where it acts: the deepest point + fraction d n [m]
+};
+
+class PlaneContactForce : public SimTK::Force::Custom::Implementation {
+public:
+    // @throws std::invalid_argument for a pair without a spec, with a semi-axis <= 0, a friction
+    // velocity <= 0 or a contact-point fraction outside [0, 1].
+    explicit PlaneContactForce(std::vector<ContactPair> pairs);
+
+    const std::vector<ContactPair>& getPairs() const { return m_pairs; }
+
+    // One entry per pair, in order; the State must be realized to Stage::Velocity at least.
+    std::vector<ContactState> calcContactStates(const SimTK::State& s) const;
+
+    // Force::Custom::Implementation
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    // The sum of the elastic energies of F(d) (exact when there is no damping or friction).
+    SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+    bool dependsOnlyOnPositions() const override { return false; }
+
+private:
+    std::vector<ContactPair> m_pairs;
+};
+
+}  // namespace atb::env

@@ -1,0 +1,68 @@
+#pragma once
+// ATB plane-segment contact (spec atb-deck-format.md D.2 and F.1) as pure functions: the plane's
+// geometry, the penetration of a contact ellipsoid, and the normal, friction and elastic-energy
+// laws. No Simbody State here; plane_contact_force.h applies them to mobilized bodies.
+//
+// Frames: P is the frame the plane's points are given in (the axes of the segment it is attached
+// to), E the ellipsoid's axes (parallel to its segment's axes, model/body.h).
+
+#include "simbody_headers.h"
+
+#include "model/environment.h"
+
+namespace atb::env {
+
+// A plane from its D.2 points, in P: corner p1, edges p1->p2 and p1->p3, and the outward unit
+// normal n = unit(edge1 x edge2), pointing to the side where the body belongs.
+struct PlaneGeometry {
+    SimTK::Vec3 p1_P;
+    SimTK::Vec3 edge1_P;
+    SimTK::Vec3 edge2_P;
+    SimTK::Vec3 normal_P;
+    bool bounded = true;  // the parallelogram p1 + a edge1 + b edge2, a, b in [0, 1]
+};
+
+// @throws std::invalid_argument naming the plane if its points are coincident or collinear.
+PlaneGeometry makePlaneGeometry(const Plane& plane);
+
+// The penetration of an ellipsoid into a plane (F.1).
+struct Penetration {
+    // d = s - h [m]: s = sqrt(n_E^T diag(a^2) n_E), the ellipsoid's half-extent along n, and
+    // h = n . (centre - p1), the centre's height above the plane. Contact when d > 0.
+    double deflection_m = 0;
+    // The deepest point (support point along -n), from the ellipsoid's centre, in E:
+    // -diag(a^2) n_E / s. It lies on the ellipsoid's surface at the height -d.
+    SimTK::Vec3 deepest_point_E;
+    // Bounded planes (ATB NX = 0): the contact point's projection onto the plane lies within the
+    // parallelogram, otherwise the contact gives no force. Always true for unbounded planes.
+    bool inside = true;
+};
+
+// @param semi_axes_m  the ellipsoid's semi-axes a (> 0), along E's axes
+// @param R_PE         the ellipsoid's axes E in the plane frame P
+// @param p_P_center   the ellipsoid's centre in P [m]
+Penetration calcPenetration(const SimTK::Vec3& semi_axes_m, const SimTK::Rotation& R_PE,
+                            const SimTK::Vec3& p_P_center, const PlaneGeometry& plane);
+
+// The normal force magnitude [N] along +n on the segment (F.1): 0 for d <= 0, otherwise
+// F_n = F(d) + C(d) h(ddot), the damping term only when both C and h are given, clipped at
+// F_n >= 0 so the contact never pulls. ATB's decks give h = 0 for ddot <= 0, so the damping acts
+// while loading only and unloading runs back down F(d).
+// @param d_m             deflection [m]
+// @param ddot_m_per_s    deflection rate [m/s], > 0 while loading
+double calcNormalForce(const PlaneContact& contact, double d_m, double ddot_m_per_s);
+
+// The friction force [N] on the segment (F.1): F_t = -mu |F_n| v_t / vt~, with vt~ = |v_t| for
+// |v_t| >= v_full and vt~ = v_full / (2 - |v_t| / v_full) below it. Its magnitude
+// mu |F_n| x (2 - x), x = |v_t| / v_full, rises from 0 and meets mu |F_n| at v_full with zero
+// slope (continuous in value and slope). ATB's stick-correction term is not modelled.
+// @param v_slip  the tangential sliding velocity of the segment relative to the plane [m/s]
+// @param v_full  the speed at which full friction applies, > 0 [m/s]
+SimTK::Vec3 calcFrictionForce(double mu, double normal_force_N, const SimTK::Vec3& v_slip,
+                              double v_full);
+
+// The elastic energy [J] stored at deflection d: the integral of F from 0 to d, 0 for d <= 0.
+// Damping and friction are excluded.
+double calcElasticEnergy(const PlaneContact& contact, double d_m);
+
+}  // namespace atb::env

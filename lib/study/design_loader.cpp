@@ -1,0 +1,171 @@
+#include "study/design_loader.h"
+
+#include <algorithm>
+
+#include "io/did_you_mean.h"
+#include "io/musculature_loader.h"
+#include "study/muscle_selector.h"
+
+namespace atb::study {
+
+namespace {
+
+const std::vector<std::string> kDesignKinds{"grid", "latin_hypercube", "random"};
+
+DesignKind parseKind(const io::YamlNode& node) {
+    const std::string kind = node.asString();
+    if (kind == "grid") return DesignKind::Grid;
+    if (kind == "latin_hypercube") return DesignKind::LatinHypercube;
+    if (kind == "random") return DesignKind::Random;
+    node.fail("unknown design kind" + io::didYouMean(kind, kDesignKinds) +
+              "; known: grid, latin_hypercube, random");
+}
+
+std::uint64_t parseSeed(const io::YamlNode& node) {
+    const std::string text = node.asString();
+    std::size_t used = 0;
+    unsigned long long seed = 0;
+    try {
+        seed = std::stoull(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || text.front() == '-')
+        node.fail("expected a whole number >= 0");
+    return seed;
+}
+
+// The shorthand's paths: one layer of muscle_parameters for all or a group, else one per muscle.
+std::vector<std::string> makeParameterPaths(const std::string& parameter, const MuscleSelection& s) {
+    if (s.kind == MuscleSelection::Kind::All) return {"muscle_parameters.all." + parameter};
+    if (s.kind == MuscleSelection::Kind::Group)
+        return {"muscle_parameters.groups." + s.group + "." + parameter};
+    std::vector<std::string> paths;
+    for (const std::string& id : s.ids) paths.push_back("muscle_parameters.muscles." + id + "." + parameter);
+    return paths;
+}
+
+// The default column name's muscle part, e.g. all, group:elbow_flexors, brachialis_r+biceps_r.
+std::string describeSelection(const std::optional<io::YamlNode>& muscles) {
+    if (!muscles) return "all";
+    if (!muscles->isSequence()) return muscles->asString();
+    std::string joined;
+    for (const std::string& id : muscles->asStringList()) joined += (joined.empty() ? "" : "+") + id;
+    return joined;
+}
+
+void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Factor& f) {
+    if (node.has("path") == node.has("parameter")) node.fail("a factor needs exactly one of 'path' or 'parameter'");
+    if (auto path = node.find("path")) {
+        f.paths = path->isSequence() ? path->asStringList() : std::vector<std::string>{path->asString()};
+        if (f.paths.empty()) path->fail("expected at least one path");
+        if (node.has("muscles")) node.at("muscles").fail("'muscles' goes with 'parameter', not 'path'");
+        f.name = f.paths.front();
+        if (f.paths.size() > 1 && !node.has("name")) node.fail("a factor with several paths needs a 'name'");
+        return;
+    }
+    const io::YamlNode parameter = node.at("parameter");
+    f.name = parameter.asString();
+    const std::vector<std::string>& keys = io::getMuscleParameterKeys();
+    if (std::find(keys.begin(), keys.end(), f.name) == keys.end())
+        parameter.fail("unknown muscle parameter" + io::didYouMean(f.name, keys));
+    const std::optional<io::YamlNode> muscles = node.find("muscles");
+    const MuscleSelection selection =
+        muscles ? parseMuscleSelection(*muscles, base.experiment) : MuscleSelection{};
+    f.paths = makeParameterPaths(f.name, selection);
+    f.name += "[" + describeSelection(muscles) + "]";
+}
+
+// "0.05 s" -> 0.05 and "s"; a plain number has no unit.
+std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node) {
+    const std::string text = node.asString();
+    const std::size_t space = text.find(' ');
+    const std::string number = text.substr(0, space);
+    std::size_t used = 0;
+    double value = 0;
+    try {
+        value = std::stod(number, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != number.size()) node.fail("expected a number, optionally with a unit");
+    const std::size_t unit = space == std::string::npos ? text.size() : text.find_first_not_of(' ', space);
+    return {value, text.substr(std::min(unit, text.size()))};
+}
+
+void parseFactorValues(const io::YamlNode& node, DesignKind kind, Factor& f) {
+    if (kind == DesignKind::Grid) {
+        if (node.has("min") || node.has("max")) node.fail("a grid factor takes 'values', not 'min'/'max'");
+        for (const io::YamlNode& v : node.at("values").elements()) f.values.push_back(v.text());
+        if (f.values.empty()) node.at("values").fail("expected at least one value");
+        return;
+    }
+    if (node.has("values")) node.at("values").fail("a sampled factor takes 'min' and 'max', not 'values'");
+    const auto [lo, loUnit] = parseNumberAndUnit(node.at("min"));
+    const auto [hi, hiUnit] = parseNumberAndUnit(node.at("max"));
+    if (loUnit != hiUnit) node.at("max").fail("must have the same unit as min ('" + loUnit + "')");
+    if (!(hi > lo)) node.at("max").fail("must be greater than min");
+    f.min = lo;
+    f.max = hi;
+    f.unit = loUnit;
+}
+
+// The values tried, in order, to show that the factor's paths can be set at all.
+std::vector<std::string> getProbeValues(const Factor& f, DesignKind kind) {
+    if (kind == DesignKind::Grid) return f.values;
+    const std::string unit = f.unit.empty() ? "" : " " + f.unit;
+    return {std::to_string(f.min) + unit, std::to_string(f.max) + unit};
+}
+
+void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind, const BaseExperiment& base) {
+    std::optional<std::string> firstError;
+    for (const std::string& value : getProbeValues(f, kind)) {
+        std::vector<std::string> overrides;
+        for (const std::string& path : f.paths) overrides.push_back(path + "=" + value);
+        const std::optional<std::string> error = findLoadError(base, overrides);
+        if (!error) return;
+        if (!firstError) firstError = error;
+    }
+    node.fail("no value of this factor gives a valid experiment; with the first: " + *firstError);
+}
+
+Factor parseFactor(const io::YamlNode& node, DesignKind kind, const BaseExperiment& base) {
+    node.checkKeys({"name", "path", "parameter", "muscles", "values", "min", "max"});
+    Factor f;
+    f.source_location = node.location();
+    parseFactorTarget(node, base, f);
+    if (auto name = node.find("name")) f.name = name->asString();
+    if (f.name.empty() || f.name.find_first_of(",\"\n") != std::string::npos)
+        node.fail("a factor name is a CSV column: not empty, no commas, quotes or line breaks");
+    parseFactorValues(node, kind, f);
+    checkFactorLoads(node, f, kind, base);
+    return f;
+}
+
+}  // namespace
+
+Design parseDesign(const io::YamlNode& node, const BaseExperiment& base) {
+    node.checkKeys({"kind", "samples", "seed", "factors"});
+    Design d;
+    d.kind = parseKind(node.at("kind"));
+    if (d.kind == DesignKind::Grid) {
+        for (const char* key : {"samples", "seed"})
+            if (node.has(key)) node.at(key).fail("a grid has no " + std::string(key));
+    } else {
+        d.samples = node.at("samples").asInt();
+        if (d.samples < 1) node.at("samples").fail("expected at least 1 sample");
+        d.seed = parseSeed(node.at("seed"));
+    }
+    const io::YamlNode factors = node.at("factors");
+    std::vector<std::string> names;
+    for (const io::YamlNode& f : factors.elements()) {
+        d.factors.push_back(parseFactor(f, d.kind, base));
+        if (std::find(names.begin(), names.end(), d.factors.back().name) != names.end())
+            f.fail("two factors named '" + d.factors.back().name + "'; give one a 'name'");
+        names.push_back(d.factors.back().name);
+    }
+    if (d.factors.empty()) factors.fail("expected at least one factor");
+    return d;
+}
+
+}  // namespace atb::study

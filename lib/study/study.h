@@ -1,0 +1,86 @@
+#pragma once
+// A study as plain data: a base experiment, how to vary it (a design over experiment values, or
+// the report's origin/insertion displacements), and what to collect from each case.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace atb::study {
+
+enum class DesignKind { Grid, LatinHypercube, Random };
+
+// One varied quantity. Every path gets the same value, as a --set assignment PATH=VALUE on the
+// base experiment, so one factor can set e.g. FMU of several muscles at once.
+struct Factor {
+    std::string name;                 // its column in summary.csv
+    std::vector<std::string> paths;   // experiment paths, e.g. muscle_parameters.all.fmu
+    std::vector<std::string> values;  // grid: the values as written, e.g. "0.1 s"
+    double min = 0;                   // sampled: the range, in `unit`
+    double max = 0;
+    std::string unit;                 // sampled: written after each value, e.g. "s"; may be ""
+    std::string source_location;      // "file:line:col" of its definition
+};
+
+struct Design {
+    DesignKind kind = DesignKind::Grid;
+    int samples = 0;         // sampled designs
+    std::uint64_t seed = 0;  // sampled designs
+    std::vector<Factor> factors;
+};
+
+// Moves muscle attachment points along the line from a joint centre through the point, by a
+// fraction of their distance from it (> 0 away from the joint, < 0 towards it).
+struct AttachmentDisplacement {
+    std::string joint;
+    std::vector<std::string> muscles;  // ids
+    double origin_fraction = 0;
+    double insertion_fraction = 0;
+};
+
+struct SensitivityCase {
+    std::string id;
+    double origin_fraction = 0;     // as written: positive, the direction is the study's
+    double insertion_fraction = 0;
+};
+
+// Report VII.B: cases displacing origins and/or insertions, compared with a control by each
+// muscle's force against a joint angle (shared/spec/validation-studies.md B).
+struct Sensitivity {
+    std::string joint;
+    std::vector<std::string> muscles;
+    bool towards_joint = false;
+    std::string angle_column;  // the x of the force curves, a time-series column
+    std::string control;       // a case id
+    std::vector<SensitivityCase> cases;
+    std::optional<double> reference_average_percent;
+    std::optional<double> reference_max_percent;
+    std::string reference_note;
+};
+
+struct Study {
+    std::string name;  // the results folder name
+    std::string description;
+    std::string source_file;
+    std::string base_file;  // the base experiment, as a path usable from the working folder
+    std::uint64_t base_text_hash = 0;  // of the base file's text, to detect edits on resume
+    std::vector<std::string> common_overrides;  // PATH=VALUE for every case (set:, --set)
+    std::optional<Design> design;
+    std::optional<Sensitivity> sensitivity;
+    std::vector<std::string> metrics;        // the base experiment's metrics to collect
+    bool per_case_outputs = false;           // each case's run folder under cases/
+    std::vector<std::string> curve_columns;  // time-series columns saved per case under curves/
+};
+
+// One run of the base experiment with its changes.
+struct StudyCase {
+    int index = 0;
+    std::string id;  // folder-safe, e.g. c007 or case2
+    std::vector<std::string> varied_values;  // one per Study varied column, as text
+    std::vector<std::string> overrides;      // PATH=VALUE, after the common ones
+    std::optional<AttachmentDisplacement> displacement;
+    std::string definition_hash;  // of everything that defines the case, hex
+};
+
+}  // namespace atb::study

@@ -1,0 +1,120 @@
+#include "study/study_loader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/did_you_mean.h"
+#include "io/yaml_node.h"
+#include "model/input_error.h"
+#include "study/base_experiment.h"
+#include "study/design_loader.h"
+#include "study/sensitivity_loader.h"
+#include "study/text_hash.h"
+
+namespace atb::study {
+
+namespace {
+
+bool contains(const std::vector<std::string>& items, const std::string& item) {
+    return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+void appendUnique(std::vector<std::string>& items, const std::string& item) {
+    if (!contains(items, item)) items.push_back(item);
+}
+
+std::string parseName(const io::YamlNode& root) {
+    const std::optional<io::YamlNode> node = root.find("name");
+    const std::string name = node ? node->asString()
+                                  : std::filesystem::path(root.file()).stem().string();
+    if (name.empty() || name.find_first_of("/\\ ") != std::string::npos) {
+        if (node) node->fail("the name is used as a folder name: no spaces or slashes");
+        throw InputError(root.file() + ": the file name is used as the study's folder name: "
+                         "give a 'name' without spaces");
+    }
+    return name;
+}
+
+std::uint64_t hashFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return calcTextHash(text.str());
+}
+
+// `set: {PATH: VALUE, ...}` as PATH=VALUE assignments.
+std::vector<std::string> parseCommonOverrides(const io::YamlNode& node) {
+    std::vector<std::string> out;
+    for (const auto& [path, value] : node.entries()) out.push_back(path + "=" + value.text());
+    return out;
+}
+
+std::vector<std::string> parseMetrics(const std::optional<io::YamlNode>& node, const Experiment& base) {
+    std::vector<std::string> known;
+    for (const MetricSpec& m : base.metrics) known.push_back(m.name);
+    if (!node) return known;
+    std::vector<std::string> out;
+    for (const io::YamlNode& m : node->elements()) {
+        const std::string name = m.asString();
+        if (!contains(known, name))
+            m.fail("not a metric of " + base.name + io::didYouMean(name, known));
+        out.push_back(name);
+    }
+    return out;
+}
+
+void parseOutputs(const io::YamlNode& node, const BaseExperiment& base, Study& study) {
+    node.checkKeys({"per_case", "columns"});
+    if (auto p = node.find("per_case")) study.per_case_outputs = p->asBool();
+    if (auto columns = node.find("columns"))
+        for (const io::YamlNode& c : columns->elements()) {
+            checkColumn(c, base);
+            appendUnique(study.curve_columns, c.asString());
+        }
+}
+
+// A sensitivity study always keeps the force of each displaced muscle against the angle.
+std::vector<std::string> getSensitivityColumns(const Sensitivity& s) {
+    std::vector<std::string> columns{"time", s.angle_column};
+    for (const std::string& id : s.muscles) columns.push_back("muscle." + id + ".force");
+    return columns;
+}
+
+void parseVariation(const io::YamlNode& root, const BaseExperiment& base, Study& study) {
+    if (root.has("design") == root.has("sensitivity"))
+        throw InputError(root.file() + ": a study needs exactly one of 'design' or 'sensitivity'");
+    if (auto d = root.find("design")) study.design = parseDesign(*d, base);
+    if (auto s = root.find("sensitivity")) {
+        study.sensitivity = parseSensitivity(*s, base);
+        study.curve_columns = getSensitivityColumns(*study.sensitivity);
+    }
+}
+
+}  // namespace
+
+Study loadStudyFile(const std::string& path, const std::vector<std::string>& overrides) {
+    const io::YamlNode root = io::YamlNode::loadFile(path);
+    root.checkKeys({"name", "description", "base", "set", "design", "sensitivity", "metrics", "outputs"});
+    Study study;
+    study.name = parseName(root);
+    if (auto d = root.find("description")) study.description = d->asString();
+    study.source_file = path;
+    const io::YamlNode baseNode = root.at("base");
+    study.base_file = baseNode.resolveRelativePath(baseNode.asString());
+    if (!std::filesystem::is_regular_file(study.base_file))
+        baseNode.fail("no such experiment file: " + study.base_file);
+    study.base_text_hash = hashFile(study.base_file);
+    if (auto set = root.find("set")) study.common_overrides = parseCommonOverrides(*set);
+    study.common_overrides.insert(study.common_overrides.end(), overrides.begin(), overrides.end());
+    const BaseExperiment base = loadBaseExperiment(study.base_file, study.common_overrides);
+    parseVariation(root, base, study);
+    study.metrics = parseMetrics(root.find("metrics"), base.experiment);
+    if (auto o = root.find("outputs")) parseOutputs(*o, base, study);
+    if (!study.curve_columns.empty() && !contains(study.curve_columns, "time"))
+        study.curve_columns.insert(study.curve_columns.begin(), "time");
+    return study;
+}
+
+}  // namespace atb::study

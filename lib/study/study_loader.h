@@ -1,0 +1,24 @@
+#pragma once
+// Study files (YAML) -> Study, checked against the base experiment. Errors name the file, line,
+// field and value, with a did-you-mean for unknown keys and names.
+//
+//   name: elbow_eccentric_sweep        # the results folder; default: the file name's stem
+//   description: ...
+//   base: elbow_eccentric_60lb.yaml    # the experiment varied, relative to this file
+//   set: {simulation.duration: 0.4 s}  # applied to every case, like --set
+//   design: {...}                      # see design_loader.h; or
+//   sensitivity: {...}                 # see sensitivity_loader.h
+//   metrics: [peak_force_brachialis_N] # the base experiment's metrics to collect; default all
+//   outputs: {per_case: false, columns: [elbow_included_angle_deg]}
+
+#include <string>
+#include <vector>
+
+#include "study/study.h"
+
+namespace atb::study {
+
+// `overrides` are the command line's --set assignments, applied to the base after `set:`.
+Study loadStudyFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace atb::study
