@@ -13,7 +13,7 @@ namespace atb::app {
 namespace {
 
 const char* kHelp =
-    "usage: atb bench [--experiment FILE] [--evaluations N]\n"
+    "usage: atb bench [--experiment FILE] [--set PATH=VALUE ...] [--evaluations N]\n"
     "\n"
     "Measures (1) one evaluation of the pure muscle laws and (2) of a whole muscle force element\n"
     "(path, laws, body forces), in ns, and (3) the wall time per simulated second, integrator\n"
@@ -58,7 +58,7 @@ double benchmarkForceElement(const sim::ModelSystem& model, long evaluations) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"--experiment", "--evaluations"}, {"--help"});
+    const CliArgs cli(args, {"--experiment", "--evaluations"}, {"--help"}, {"--set"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     const long evaluations = static_cast<long>(cli.getNumber("--evaluations", 2e6));
     if (evaluations < 1) throw UsageError("--evaluations must be >= 1");
@@ -67,7 +67,7 @@ int benchCommand(const std::vector<std::string>& args) {
     const std::string file = cli.get("--experiment")
         .value_or(std::string(ATB_SOURCE_DIR) + "/experiments/elbow_eccentric_60lb.yaml");
     std::fflush(stdout);
-    const Experiment experiment = io::loadExperimentFile(file);
+    const Experiment experiment = io::loadExperimentFile(file, cli.getAll("--set"));
     const sim::ModelSystem model(experiment);
     if (!model.getMuscles().empty())
         std::printf("muscle force element (%s, path + laws + body forces): %.1f ns per evaluation\n",

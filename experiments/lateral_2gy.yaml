@@ -15,9 +15,20 @@
 # - posture: the ejection deck's G.3 segment pitch angles; the body is then moved to rest on the
 #   seat pan and back (posture.seat_on) from human.lin's pelvis position;
 # - muscles: FTYP1 50 %, FMU 100 %, RECTIM 0.1 s, DEL 0 (validation-studies.md C: a project
-#   choice until identified by fitting), recruited from rest at t = 0, no reciprocal inhibition;
-#   the levator scapulae inserts on the neck (segment N, anatomically C1-C3) and interspinales a
-#   arises posteriorly, the two named corrections of musculature-notes.md items 2 and 3.
+#   choice until identified by fitting), recruited from rest at t = 0, no reciprocal inhibition,
+#   the clasp-knife reflex at the report's 50 FMAX/s; the attachment points as published, as the
+#   report ran them (levator scapulae inserting on CT, so spanning the waist). The anatomical
+#   corrections of musculature-notes.md items 2 and 3 are one option away:
+#     --set 'musculature[0].corrections={levator_scapulae_r: insertion_on_neck}'
+#     --set 'musculature[1].corrections={interspinales_a_r: origin_x_sign}'
+#
+# What comes out (README, "The whole body under 2 g lateral"): the neck muscles keep the head
+# nearer the seat centre, but the upper-torso roll is not reduced. Two reasons: (1) ATB's upper
+# torso carries the shoulders, so the right trapezius, levator scapulae and scalenus, pulling the
+# right shoulder towards the head, roll the upper torso towards the left; (2) most of Table 10's
+# force (obliques, quadratus lumborum) spans only the lower-torso/centre-torso joint, and the
+# recruitment ramp at the ballistic limit plus the stretch trips the clasp-knife reflex in about
+# half the sections.
 name: lateral_2gy
 description: Seated 50th-percentile male, lap belt, 2 g lateral (+y vehicle), right neck and trunk muscles
 body:
@@ -46,10 +57,8 @@ posture:
 musculature:
   - file: ../muscles/neck.yaml
     side: right
-    corrections: {levator_scapulae_r: insertion_on_neck}
   - file: ../muscles/trunk.yaml
     side: right
-    corrections: {interspinales_a_r: origin_x_sign}
 muscle_parameters:
   all: {ftyp1: 50, fmu: 100, rectim: 0.1 s, del: 0 s, start_recruited: false}
 loading:

@@ -127,7 +127,7 @@ struct ComparisonSpec {
     std::string metric;    // Difference: the control's value minus the case's
     std::string quantity;  // Lag: a time-series column of both runs
     double until_s = 0;          // Lag: compare up to this time
-    double max_shift_s = 0.1;    // Lag: shifts tried, 0..max_shift
+    double max_shift_s = 0.1;    // Lag: shifts tried, -max_shift..max_shift
     std::optional<double> reference;
     std::string reference_note;
 };

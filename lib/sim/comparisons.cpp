@@ -47,12 +47,12 @@ double calcBestLag(const std::vector<double>& t, const std::vector<double>& case
                    const std::vector<double>& controlTime, const std::vector<double>& controlValues,
                    double until_s, double max_shift_s) {
     double best = 0, bestError = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < t.size() && t[k] - t.front() <= max_shift_s + 1e-12; ++k) {
-        const double tau = t[k] - t.front();
+    for (std::size_t k = 0; k < t.size() && t[k] - t.front() <= 2 * max_shift_s + 1e-12; ++k) {
+        const double tau = t[k] - t.front() - max_shift_s;
         double error = 0;
         int count = 0;
         for (std::size_t i = 0; i < t.size() && t[i] <= until_s + 1e-12; ++i) {
-            if (t[i] < tau) continue;
+            if (t[i] < std::max(tau, 0.0) || t[i] - tau > until_s + 1e-12) continue;
             const double d = caseValues[i] - interpolateAt(controlTime, controlValues, t[i] - tau);
             error += d * d;
             ++count;

@@ -16,8 +16,9 @@ std::vector<MetricValue> evaluateComparisons(const std::vector<ComparisonSpec>& 
                                              const TimeSeries& caseSeries,
                                              const TimeSeries& controlSeries);
 
-// The shift tau in [0, max_shift] (on the case's sample times) that best aligns case(t) with
-// control(t - tau) over tau <= t <= until, in the least-squares sense.
+// The shift tau in [-max_shift, max_shift] (on the case's sample spacing) that best aligns
+// case(t) with control(t - tau) where both t and t - tau lie in [0, until], in the least-squares
+// sense. Positive: the case lags the control; negative: it leads.
 double calcBestLag(const std::vector<double>& t, const std::vector<double>& caseValues,
                    const std::vector<double>& controlTime, const std::vector<double>& controlValues,
                    double until_s, double max_shift_s);

@@ -41,8 +41,13 @@ std::string formatCase(const Experiment& e, const SimulationResult& r) {
                       std::to_string(r.statistics.steps) + " integrator steps\n";
     if (!r.completed) out += "  error: " + r.error + "\n";
     out += formatMetrics(r.metrics, "metric");
+    std::string tripped;
+    int count = 0;
     for (const auto& [id, trips] : r.statistics.reflex_trips)
-        if (trips > 0) out += "  clasp-knife reflex tripped in " + id + " (" + std::to_string(trips) + "x)\n";
+        if (trips > 0) tripped += (count++ ? ", " : "") + id;
+    if (count > 0)
+        out += "  clasp-knife reflex tripped in " + std::to_string(count) + " of " +
+               std::to_string(r.statistics.reflex_trips.size()) + " muscles: " + tripped + "\n";
     if (!r.warnings.empty()) {
         out += "  " + std::to_string(r.warnings.size()) + " warning(s):\n";
         for (const std::string& w : r.warnings) out += "    " + w + "\n";

@@ -1,0 +1,116 @@
+// The seated whole body of experiments/lateral_2gy.yaml: it settles stably under gravity, keeps
+// its energy when every element is elastic, loses it when dissipation is on, and the 2 g study
+// runs both cases to the end with finite metrics.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/experiment_loader.h"
+#include "sim/comparisons.h"
+#include "sim/model_system.h"
+#include "sim/simulation.h"
+
+namespace atb::sim {
+namespace {
+
+const std::string kLateral = std::string(ATB_SOURCE_DIR) + "/experiments/lateral_2gy.yaml";
+
+// The seated body without muscles and without the pulse, gravity only.
+Experiment loadSeatedPassiveBody(const std::string& duration) {
+    return io::loadExperimentPlan(kLateral, {"musculature=[]", "simulation.duration=" + duration,
+                                             "environment.functions.lateral_2g.table=[[0, 0], [1, 0]]"})
+        .main;
+}
+
+// Every element elastic: no joint damping, ED = 1, no contact damping or friction.
+void makeElastic(Experiment& e) {
+    for (Joint& j : e.body.joints) {
+        j.damping = JointDamping{};
+        j.flexure.energy_dissipation = 1;
+        j.torsion.energy_dissipation = 1;
+    }
+    for (PlaneContact& c : e.environment.contacts) {
+        c.damping.reset();
+        c.rate_factor.reset();
+        c.friction.function = Function1D{};  // constant 0
+    }
+}
+
+// Energy (KE + gravity + elastic potentials) at each output time, and the largest KE.
+std::vector<double> runAndRecordEnergy(const Experiment& e, double accuracy, double interval,
+                                       double& maxKinetic) {
+    Experiment run = e;
+    run.simulation.accuracy = accuracy;
+    run.simulation.output_interval_s = interval;
+    const ModelSystem model(run);
+    const SimulationResult r = runSimulation(model);
+    EXPECT_TRUE(r.completed) << r.error;
+    const int ke = r.series.findColumn("energy.kinetic"), pe = r.series.findColumn("energy.potential");
+    std::vector<double> energy;
+    maxKinetic = 0;
+    for (const std::vector<double>& row : r.series.rows) {
+        energy.push_back(row[ke] + row[pe]);
+        maxKinetic = std::max(maxKinetic, row[ke]);
+    }
+    return energy;
+}
+
+// Verify the seated body settles under 1 g: after 0.5 s the pelvis has moved less than 3 cm, the
+// seat pan carries it, and the mechanical energy never rose above its start.
+TEST(WholeBody, SettlesStablyInTheSeat) {
+    const Experiment e = loadSeatedPassiveBody("0.5 s");
+    const ModelSystem model(e);
+    const SimulationResult r = runSimulation(model);
+    ASSERT_TRUE(r.completed) << r.error;
+    const auto& first = r.series.rows.front();
+    const auto& last = r.series.rows.back();
+    double moved2 = 0;
+    for (const char* axis : {"segment.LT.x", "segment.LT.y", "segment.LT.z"}) {
+        const int c = r.series.findColumn(axis);
+        moved2 += std::pow(last[c] - first[c], 2);
+    }
+    EXPECT_LT(std::sqrt(moved2), 0.03);
+    EXPECT_GT(last[r.series.findColumn("contact.seat_cushion.LT.force")], 50.0);
+    const int ke = r.series.findColumn("energy.kinetic"), pe = r.series.findColumn("energy.potential");
+    const double e0 = first[ke] + first[pe];
+    const double weight = 78.72 * 9.80665;  // N; energies compared at the scale of 1 mm of drop
+    for (const std::vector<double>& row : r.series.rows)
+        EXPECT_LE(row[ke] + row[pe], e0 + 1e-3 * weight * 1e-3) << "t = " << row[0];
+}
+
+// Verify that with every element elastic (joints, contacts, belt; feet welded) the energy is
+// conserved while the body drops into the seat and bounces.
+TEST(WholeBody, ConservesEnergyWhenEveryElementIsElastic) {
+    Experiment e = loadSeatedPassiveBody("0.15 s");
+    makeElastic(e);
+    double maxKinetic = 0;
+    const std::vector<double> energy = runAndRecordEnergy(e, 1e-8, 0.005, maxKinetic);
+    double maxDeviation = 0;
+    for (double v : energy) maxDeviation = std::max(maxDeviation, std::abs(v - energy.front()));
+    EXPECT_GT(maxKinetic, 0.5) << "the body must really move for the check to mean anything";
+    EXPECT_LT(maxDeviation, 1e-4 * maxKinetic) << "energy drift in J";
+}
+
+// Verify the 2 g study and its control run to the end, with finite metrics and comparisons.
+TEST(WholeBody, LateralStudyRunsBothCasesWithFiniteMetrics) {
+    const ExperimentPlan plan = io::loadExperimentPlan(kLateral);
+    ASSERT_TRUE(plan.control.has_value());
+    const SimulationResult main = runSimulation(ModelSystem(plan.main));
+    const SimulationResult control = runSimulation(ModelSystem(*plan.control));
+    ASSERT_TRUE(main.completed) << main.error;
+    ASSERT_TRUE(control.completed) << control.error;
+    EXPECT_EQ(plan.main.musculature.muscles.size(), 34u);
+    EXPECT_TRUE(plan.control->musculature.muscles.empty());
+    for (const SimulationResult* r : {&main, &control}) {
+        ASSERT_EQ(r->metrics.size(), 4u);
+        for (const MetricValue& m : r->metrics) EXPECT_TRUE(std::isfinite(m.value)) << m.name;
+    }
+    const std::vector<MetricValue> comparisons =
+        evaluateComparisons(plan.comparisons, main.metrics, control.metrics, main.series, control.series);
+    ASSERT_EQ(comparisons.size(), 2u);
+    for (const MetricValue& c : comparisons) EXPECT_TRUE(std::isfinite(c.value)) << c.name;
+}
+
+}  // namespace
+}  // namespace atb::sim
