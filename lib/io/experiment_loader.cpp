@@ -37,6 +37,12 @@ std::string parseSimulatedSegment(const YamlNode& node, const Body& body, const 
     return name;
 }
 
+PointOutput parsePointOutput(const YamlNode& node, const Experiment& e) {
+    node.checkKeys({"name", "segment", "point"});
+    return {node.at("name").asString(), parseSimulatedSegment(node.at("segment"), e.body, e.selection),
+            parseVector3Quantity(node.at("point"), Dimension::Length)};
+}
+
 // Contacts and fixed segments act on simulated segments only.
 void checkEnvironmentSegments(const YamlNode& node, const Experiment& e) {
     for (const PlaneContact& c : e.environment.contacts)
@@ -345,7 +351,9 @@ Experiment loadExperiment(const YamlNode& root) {
     if (e.posture.seating) checkSeatingPlanes(root.at("posture").at("seat_on"), e);
     e.simulation = parseSimulation(root.at("simulation"));
     if (auto o = root.find("outputs")) {
-        o->checkKeys({"segments", "segment_angles", "sums"});
+        o->checkKeys({"segments", "points", "segment_angles", "sums"});
+        if (auto points = o->find("points"))
+            for (const YamlNode& p : points->elements()) e.point_outputs.push_back(parsePointOutput(p, e));
         if (auto segs = o->find("segments"))
             for (const YamlNode& seg : segs->elements())
                 e.segment_outputs.push_back(parseSimulatedSegment(seg, e.body, e.selection));

@@ -75,6 +75,13 @@ struct SegmentAngleOutput {
     bool included = false;  // report 180 deg minus the angle between the axes
 };
 
+// A point fixed in a segment whose position, velocity and acceleration are recorded.
+struct PointOutput {
+    std::string name;
+    std::string segment;
+    Vector3 p_S_m{};
+};
+
 // The sum of several time-series columns, e.g. the force of a chosen set of muscles.
 struct SumOutput {
     std::string name;  // column name
@@ -114,6 +121,7 @@ struct Experiment {
     SimulationSettings simulation;
     Environment environment;
     std::vector<std::string> segment_outputs;  // segments whose kinematics are recorded
+    std::vector<PointOutput> point_outputs;
     std::vector<SegmentAngleOutput> segment_angles;
     std::vector<SumOutput> sums;
     std::vector<MetricSpec> metrics;

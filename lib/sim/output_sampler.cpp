@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "body/frames.h"
 #include "body/joint_resistance.h"
 #include "io/did_you_mean.h"
 #include "model/input_error.h"
@@ -21,6 +22,7 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     addGroupColumns();
     for (const body::SimulatedJoint& j : model.getBody().getJoints()) addJointColumns(j);
     for (const std::string& segment : model.getExperiment().segment_outputs) addSegmentKinematics(segment);
+    for (const PointOutput& point : model.getExperiment().point_outputs) addPointKinematics(point);
     for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
     addContactColumns();
     addBeltColumns();
@@ -84,8 +86,15 @@ void OutputSampler::addJointColumns(const body::SimulatedJoint& j) {
         add(p + "muscle_torque", [mobilizer, model](const State& s) {
             return model->calcMuscleGeneralizedForces(s)[mobilizer.getFirstUIndex(s)];
         });
+        // The passive torque on the distal segment about the pin axis (joint y).
+        add(p + "passive_torque", [frames](const State& s) {
+            return body::calcPassiveJointTorque(body::calcJointKinematics(s, frames), *frames.joint)[1];
+        });
         return;
     }
+    add(p + "passive_torque", [frames](const State& s) {
+        return body::calcPassiveJointTorque(body::calcJointKinematics(s, frames), *frames.joint).norm();
+    });
     add(p + "flexure_deg", [frames](const State& s) {
         return body::calcJointKinematics(s, frames).angles.flexure_rad * kDegreesPerRadian;
     });
@@ -116,12 +125,7 @@ void OutputSampler::addSegmentAngle(const SegmentAngleOutput& a) {
 void OutputSampler::addSegmentKinematics(const std::string& segment) {
     const std::string p = "segment." + segment + ".";
     const SimTK::MobilizedBody body = m_model.getBody().getMobilizedBody(segment);
-    const char* axes[] = {"x", "y", "z"};
-    for (int i = 0; i < 3; ++i) {
-        add(p + axes[i], [body, i](const State& s) { return body.getBodyOriginLocation(s)[i]; });
-        add(p + "v" + axes[i], [body, i](const State& s) { return body.getBodyOriginVelocity(s)[i]; });
-        add(p + "a" + axes[i], [body, i](const State& s) { return body.getBodyOriginAcceleration(s)[i]; });
-    }
+    addStationColumns(p, body, SimTK::Vec3(0));
     const char* angles[] = {"yaw_deg", "pitch_deg", "roll_deg"};
     for (int i = 0; i < 3; ++i)
         add(p + angles[i], [body, i](const State& s) {
@@ -152,6 +156,23 @@ void OutputSampler::addBeltColumns() {
         add(p + "max_force", [belt](const State& s) { return belt->calcBeltState(s).max_tension_N; });
         add(p + "first_force", [belt](const State& s) { return belt->calcBeltState(s).span_tension_N.front(); });
         add(p + "last_force", [belt](const State& s) { return belt->calcBeltState(s).span_tension_N.back(); });
+    }
+}
+
+void OutputSampler::addPointKinematics(const PointOutput& point) {
+    addStationColumns("point." + point.name + ".", m_model.getBody().getMobilizedBody(point.segment),
+                      body::toVec3(point.p_S_m));
+}
+
+// Position (m), velocity (m/s) and acceleration (m/s^2) of a station, relative to the vehicle.
+void OutputSampler::addStationColumns(const std::string& prefix, const SimTK::MobilizedBody& body,
+                                      const SimTK::Vec3& p_B) {
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+        add(prefix + axes[i], [body, p_B, i](const State& s) { return body.findStationLocationInGround(s, p_B)[i]; });
+        add(prefix + "v" + axes[i], [body, p_B, i](const State& s) { return body.findStationVelocityInGround(s, p_B)[i]; });
+        add(prefix + "a" + axes[i],
+            [body, p_B, i](const State& s) { return body.findStationAccelerationInGround(s, p_B)[i]; });
     }
 }
 

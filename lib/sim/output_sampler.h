@@ -28,6 +28,8 @@ private:
     void addJointColumns(const body::SimulatedJoint& j);
     void addSegmentAngle(const SegmentAngleOutput& a);
     void addSegmentKinematics(const std::string& segment);
+    void addPointKinematics(const PointOutput& point);
+    void addStationColumns(const std::string& prefix, const SimTK::MobilizedBody& body, const SimTK::Vec3& p_B);
     void addGroupColumns();
     void addEnergyColumns();
     void addContactColumns();
