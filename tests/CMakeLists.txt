@@ -3,6 +3,7 @@ include(GoogleTest)
 
 file(GLOB_RECURSE ATB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(atb_tests ${ATB_TEST_SOURCES})
+target_include_directories(atb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(atb_tests PRIVATE atbcore GTest::gtest_main)
 target_compile_definitions(atb_tests PRIVATE ATB_EXECUTABLE="$<TARGET_FILE:atb>")
 add_dependencies(atb_tests atb)

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_folder.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,32 +30,7 @@ const std::string kIsometric = kSource + "/experiments/elbow_isometric.yaml";
 constexpr double kIsometricDuration_s = 0.5;
 constexpr double kIsometricOutputInterval_s = 0.001;
 
-// A fresh folder under the system temporary directory, removed with everything in it.
-class TempFolder {
-public:
-    TempFolder() {
-        static std::atomic<int> counter{0};
-        const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = std::string("atb_cli_") + std::to_string(getpid()) + "_" +
-                           std::to_string(counter++) + "_" + (test ? test->name() : "none");
-        for (char& c : name)
-            if (c == '/') c = '_';
-        m_path = fs::temp_directory_path() / name;
-        fs::remove_all(m_path);
-        fs::create_directories(m_path);
-    }
-    ~TempFolder() {
-        std::error_code ignored;
-        fs::remove_all(m_path, ignored);
-    }
-    TempFolder(const TempFolder&) = delete;
-    TempFolder& operator=(const TempFolder&) = delete;
-
-    std::string path(const std::string& name = "") const { return (m_path / name).string(); }
-
-private:
-    fs::path m_path;
-};
+using atb::testing::TempFolder;
 
 std::string readFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

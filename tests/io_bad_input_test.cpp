@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_folder.h"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -130,38 +132,7 @@ std::string replaceOnce(std::string text, const std::string& from, const std::st
                                          << message;
 }
 
-// A fresh folder under the system temporary directory, removed with everything in it.
-class TempFolder {
-public:
-    TempFolder() {
-        static std::atomic<int> counter{0};
-        const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = std::string("atb_bad_input_") + std::to_string(getpid()) + "_" +
-                           std::to_string(counter++) + "_" + (test ? test->name() : "none");
-        for (char& c : name)
-            if (c == '/') c = '_';
-        m_path = fs::temp_directory_path() / name;
-        fs::remove_all(m_path);
-        fs::create_directories(m_path);
-    }
-    ~TempFolder() {
-        std::error_code ignored;
-        fs::remove_all(m_path, ignored);
-    }
-    TempFolder(const TempFolder&) = delete;
-    TempFolder& operator=(const TempFolder&) = delete;
-
-    // Writes `text` to `name` in the folder and returns the file's path.
-    std::string write(const std::string& name, const std::string& text) const {
-        const fs::path path = m_path / name;
-        std::ofstream(path) << text;
-        return path.string();
-    }
-    std::string path(const std::string& name) const { return (m_path / name).string(); }
-
-private:
-    fs::path m_path;
-};
+using atb::testing::TempFolder;
 
 // The message of the InputError that loading `path` throws; a test failure if it loads or throws
 // anything else.
