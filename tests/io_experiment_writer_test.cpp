@@ -1,11 +1,14 @@
 // lib/io/experiment_writer.h: the resolved experiment loads back to the same Experiment, field by
-// field, for every experiment in experiments/ and for one built to touch every field.
+// field, for every experiment in experiments/ (and its control case) and for one built to touch
+// every field.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <set>
 #include <string>
 
 #include "io/experiment_loader.h"
@@ -20,6 +23,11 @@ constexpr double kRelativeRoundoff = 1e-12;
 // Both sides of every musculature mechanism: a correction on the mirrored side, a second file
 // published on the left and mirrored to the right with a via point, a ground point, a repeated
 // group and file-level parameters in other units, and overrides on all, a group and a muscle.
+// An environment of every kind: functions of each kind in other units (a polynomial with and
+// without a range, a constant used as a force, a percentage, one function used several times),
+// bounded and unbounded planes on the vehicle and on a segment, contacts with and without damping
+// on several segments, two belts, a pulse along an oblique direction and a fixed segment; the
+// posture seated on two planes; and every kind of output.
 const std::string kExperimentYaml = std::string(R"(
 name: writer_round_trip
 description: "every field of the resolved writer: ~ null, true, #"
@@ -34,6 +42,7 @@ posture:
   segments:
     RUA: {yaw: 5 deg, pitch: -10 deg, roll: 0.1 rad}
     RLA: {pitch: -80 deg}
+  seat_on: {planes: [pan, back], clearance: 2 mm}
 musculature:
   - file: )" + ATB_SOURCE_DIR + R"(/muscles/elbow.yaml
     side: both
@@ -66,19 +75,80 @@ musculature:
           insertion: {segment: LUA, point: [-0.3, -0.7, 2]}
 muscle_parameters:
   all: {ftyp1: 40}
-  groups: {elbow_extensors: {fmu: 30, rectim: 0.05, del: 0.01}}
+  groups: {elbow_extensors: {fmu: 30, rectim: 0.05, del: 0.01, clasp_knife_rate: 65 /s}}
   muscles:
     brachialis_r: {rest_length: 12 cm, pre_strain: 0.05, latch_release: 0.2, start_recruited: true,
-                   variant: atb1989}
+                   variant: atb1989, clasp_knife_rate: 80 1/s}
 voluntary_groups: [elbow_flexors, shoulder_flexors]
 loading:
   gravity: [0, 0.5 in/s^2, 1 g]
   added_masses:
     - {name: dumbbell, segment: RLA, point: [0 in, 0.1 in, 8 in], mass: 10 lb}
     - {name: cuff, segment: RUA, point: [0.01, 0, 0], mass: 300 g}
+environment:
+  functions:
+    pad_fd:
+      table: [[0, 0], [0.5, 30], [2, 400]]
+      x_unit: in
+      y_unit: lbf
+    pad_damping:
+      polynomial: [1, 20, -0.5]
+      range: [0.1, 3]
+      x_unit: cm
+      y_unit: kN
+    open_polynomial:
+      polynomial: [0, 500]
+      x_unit: mm
+      y_unit: N
+    rate_ramp:
+      table: [[-10, 0], [0, 0], [4, 1]]
+      x_unit: in/s
+    damping_constant: {constant: 3, y_unit: lbf, note: a constant fits any deflection}
+    friction_table:
+      table: [[0, 0.3], [0.02, 0.6]]
+      x_unit: m
+    friction_half: {constant: 50, y_unit: "%"}
+    webbing:
+      table: [[0, 0], [0.1, 2], [1, 30]]
+      y_unit: kN
+    sled:
+      polynomial: [0, 2, -0.01]
+      range: [0, 100]
+      x_unit: ms
+      y_unit: g
+  planes:
+    - {name: pan, points: [[10, 8, -10], [28, 8, -12], [10, -8, -10]], unit: in}
+    - {name: back, segment: vehicle, points: [[0, 0, 0], [0.1, 0, -0.5], [0, -0.3, 0]], bounded: false}
+    - {name: cuff_plate, segment: UT, points: [[1, 2, 3], [4, 5, 7], [1, -2, 3]], unit: cm, bounded: no}
+  contacts:
+    - {plane: pan, segments: [RUA, RLA], force: pad_fd, damping: pad_damping, rate_factor: rate_ramp,
+       friction: friction_table, friction_velocity: 3 in/s, contact_point_fraction: 0.25}
+    - {plane: back, segments: [RLA], force: open_polynomial, damping: damping_constant,
+       rate_factor: rate_ramp, friction: friction_half}
+    - {plane: cuff_plate, segments: [RUA], force: pad_fd, friction: friction_half,
+       contact_point_fraction: 0}
+  belts:
+    - name: strap
+      force: webbing
+      slack: -5 mm
+      unit: cm
+      points:
+        - {segment: vehicle, point: [10, -20, -30]}
+        - {segment: RLA, point: [0, 1.5, 2]}
+        - {segment: UT, point: [3, 0, -4]}
+        - {segment: vehicle, point: [10, 20, -30]}
+    - name: loose
+      force: webbing
+      points: [{segment: vehicle, point: [0.1, 0, 0]}, {segment: RUA, point: [0, 0.05, 0]}]
+  pulse: {direction: [1, 2, -2], acceleration: sled}
+  fixed_segments: [RUA]
 simulation: {duration: 300 ms, output_interval: 1 ms, integrator: rk_feldberg, accuracy: 1e-7,
              max_step: 0.5 ms}
 outputs:
+  segments: [RLA, RUA]
+  points:
+    - {name: wrist, segment: RLA, point: [0, 0, 10 in]}
+    - {name: elbow_tip, segment: RUA, point: [-1 cm, 0, 0.15]}
   segment_angles:
     - {name: elbow_angle, segments: [RUA, RLA], axis: z, included: true}
     - {name: arm_x, segments: [UT, RUA], axis: x}
@@ -86,15 +156,18 @@ outputs:
     - {name: both_angles, columns: [elbow_angle, arm_x]}
 metrics:
   - {name: early, quantity: elbow_angle, at: 100 ms, reference: 12.5, reference_note: "Fig. 3: 12.5"}
-  - {name: highest, quantity: arm_x, peak: max}
+  - {name: highest, quantity: arm_x, peak: max, scale: 0.5}
   - {name: lowest, quantity: arm_x, peak: min, reference: -1}
+  - {name: wrist_drop_mm, quantity: point.wrist.z, at: 0.2 s, relative_to_initial: true, scale: -1000}
   - {name: lift_off, quantity: time, when: {quantity: elbow_angle, rises_above: 1.2}}
   - {name: drop, quantity: elbow_angle, when: {quantity: arm_x, falls_below: -0.3}}
 )";
 
+// Equal infinities (an open function range) are close too.
 void expectClose(double expected, double actual, const std::string& field) {
-    EXPECT_LE(std::abs(actual - expected),
-              kRelativeRoundoff * std::max(std::abs(expected), std::abs(actual)))
+    EXPECT_TRUE(actual == expected ||
+                std::abs(actual - expected) <=
+                    kRelativeRoundoff * std::max(std::abs(expected), std::abs(actual)))
         << field << ": expected " << expected << ", got " << actual;
 }
 
@@ -172,6 +245,11 @@ void expectPosturesEqual(const Posture& a, const Posture& b) {
         ASSERT_EQ(b.segments.count(name), 1u) << "posture segment " << name;
         expectClose(o.ypr_rad, b.segments.at(name).ypr_rad, "posture." + name);
     }
+    ASSERT_EQ(a.seating.has_value(), b.seating.has_value()) << "posture.seating";
+    if (a.seating) {
+        EXPECT_EQ(a.seating->planes, b.seating->planes);
+        expectClose(a.seating->clearance_m, b.seating->clearance_m, "posture.seating.clearance_m");
+    }
 }
 
 void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
@@ -232,6 +310,93 @@ void expectSimulationsEqual(const SimulationSettings& a, const SimulationSetting
     expectClose(a.max_step_s, b.max_step_s, "max_step");
 }
 
+void expectFunctionsEqual(const NamedFunction& a, const NamedFunction& b, const std::string& field) {
+    SCOPED_TRACE(field + " = function " + a.name);
+    EXPECT_EQ(a.name, b.name);
+    const Function1D& f = a.function;
+    const Function1D& g = b.function;
+    EXPECT_EQ(f.kind, g.kind);
+    expectClose(f.constant, g.constant, "constant");
+    ASSERT_EQ(f.points.size(), g.points.size());
+    for (std::size_t i = 0; i < f.points.size(); ++i) {
+        expectClose(f.points[i].first, g.points[i].first, "points[" + std::to_string(i) + "].x");
+        expectClose(f.points[i].second, g.points[i].second, "points[" + std::to_string(i) + "].F");
+    }
+    ASSERT_EQ(f.coefficients.size(), g.coefficients.size());
+    for (std::size_t i = 0; i < f.coefficients.size(); ++i)
+        expectClose(f.coefficients[i], g.coefficients[i], "coefficients[" + std::to_string(i) + "]");
+    expectClose(f.x_min, g.x_min, "x_min");
+    expectClose(f.x_max, g.x_max, "x_max");
+}
+
+void expectFunctionsEqual(const std::optional<NamedFunction>& a, const std::optional<NamedFunction>& b,
+                          const std::string& field) {
+    ASSERT_EQ(a.has_value(), b.has_value()) << field;
+    if (a) expectFunctionsEqual(*a, *b, field);
+}
+
+void expectPlanesEqual(const Plane& a, const Plane& b) {
+    SCOPED_TRACE("plane " + a.name);
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.segment, b.segment);
+    expectClose(a.p1_m, b.p1_m, "p1_m");
+    expectClose(a.p2_m, b.p2_m, "p2_m");
+    expectClose(a.p3_m, b.p3_m, "p3_m");
+    EXPECT_EQ(a.bounded, b.bounded);
+}
+
+void expectContactsEqual(const PlaneContact& a, const PlaneContact& b) {
+    SCOPED_TRACE("contact " + a.segment + " on " + a.plane);
+    EXPECT_EQ(a.plane, b.plane);
+    EXPECT_EQ(a.segment, b.segment);
+    expectFunctionsEqual(a.force, b.force, "force");
+    expectFunctionsEqual(a.damping, b.damping, "damping");
+    expectFunctionsEqual(a.rate_factor, b.rate_factor, "rate_factor");
+    expectFunctionsEqual(a.friction, b.friction, "friction");
+    expectClose(a.friction_velocity_m_per_s, b.friction_velocity_m_per_s, "friction_velocity");
+    expectClose(a.contact_point_fraction, b.contact_point_fraction, "contact_point_fraction");
+}
+
+void expectBeltsEqual(const Belt& a, const Belt& b) {
+    SCOPED_TRACE("belt " + a.name);
+    EXPECT_EQ(a.name, b.name);
+    ASSERT_EQ(a.points.size(), b.points.size());
+    for (std::size_t i = 0; i < a.points.size(); ++i) {
+        EXPECT_EQ(a.points[i].segment, b.points[i].segment) << "points[" << i << "]";
+        expectClose(a.points[i].p_S_m, b.points[i].p_S_m, "points[" + std::to_string(i) + "]");
+    }
+    expectFunctionsEqual(a.force, b.force, "force");
+    expectClose(a.slack_m, b.slack_m, "slack_m");
+}
+
+void expectPulsesEqual(const std::optional<VehiclePulse>& a, const std::optional<VehiclePulse>& b) {
+    ASSERT_EQ(a.has_value(), b.has_value()) << "pulse";
+    if (!a) return;
+    expectClose(a->direction_G, b->direction_G, "pulse.direction_G");
+    expectFunctionsEqual(a->acceleration, b->acceleration, "pulse.acceleration");
+}
+
+void expectEnvironmentsEqual(const Environment& a, const Environment& b) {
+    ASSERT_EQ(a.planes.size(), b.planes.size());
+    for (std::size_t i = 0; i < a.planes.size(); ++i) expectPlanesEqual(a.planes[i], b.planes[i]);
+    ASSERT_EQ(a.contacts.size(), b.contacts.size());
+    for (std::size_t i = 0; i < a.contacts.size(); ++i) expectContactsEqual(a.contacts[i], b.contacts[i]);
+    ASSERT_EQ(a.belts.size(), b.belts.size());
+    for (std::size_t i = 0; i < a.belts.size(); ++i) expectBeltsEqual(a.belts[i], b.belts[i]);
+    expectPulsesEqual(a.pulse, b.pulse);
+    EXPECT_EQ(a.fixed_segments, b.fixed_segments);
+}
+
+void expectPointOutputsEqual(const std::vector<PointOutput>& a, const std::vector<PointOutput>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        SCOPED_TRACE("point output " + a[i].name);
+        EXPECT_EQ(a[i].name, b[i].name);
+        EXPECT_EQ(a[i].segment, b[i].segment);
+        expectClose(a[i].p_S_m, b[i].p_S_m, "p_S_m");
+    }
+}
+
 void expectSegmentAnglesEqual(const std::vector<SegmentAngleOutput>& a,
                               const std::vector<SegmentAngleOutput>& b) {
     ASSERT_EQ(a.size(), b.size());
@@ -255,6 +420,8 @@ void expectMetricsEqual(const MetricSpec& a, const MetricSpec& b) {
     EXPECT_EQ(a.condition_quantity, b.condition_quantity);
     EXPECT_EQ(a.direction, b.direction);
     expectClose(a.threshold, b.threshold, "threshold");
+    EXPECT_EQ(a.relative_to_initial, b.relative_to_initial);
+    expectClose(a.scale, b.scale, "scale");
     expectClose(a.reference, b.reference, "reference");
     EXPECT_EQ(a.reference_note, b.reference_note);
 }
@@ -269,6 +436,9 @@ void expectExperimentsEqual(const Experiment& a, const Experiment& b) {
     EXPECT_EQ(a.voluntary_groups, b.voluntary_groups);
     expectLoadingsEqual(a.loading, b.loading);
     expectSimulationsEqual(a.simulation, b.simulation);
+    expectEnvironmentsEqual(a.environment, b.environment);
+    EXPECT_EQ(a.segment_outputs, b.segment_outputs);
+    expectPointOutputsEqual(a.point_outputs, b.point_outputs);
     expectSegmentAnglesEqual(a.segment_angles, b.segment_angles);
     ASSERT_EQ(a.sums.size(), b.sums.size());
     for (std::size_t i = 0; i < a.sums.size(); ++i) {
@@ -305,7 +475,57 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     EXPECT_EQ(deltoid.path[1].segment, "RUA");
     EXPECT_EQ(deltoid.variant, MuscleVariant::Atb1989);
     EXPECT_TRUE(deltoid.latch_release_s.has_value());
+    EXPECT_EQ(findMuscle(e, "brachialis_r").clasp_knife_rate_per_s, 80);
+    EXPECT_EQ(findMuscle(e, "triceps_brachii_long_head_r").clasp_knife_rate_per_s, 65);
+    EXPECT_EQ(findMuscle(e, "biceps_brachii_long_head_r").clasp_knife_rate_per_s, 50);
+    ASSERT_TRUE(e.posture.seating.has_value());
+    EXPECT_EQ(e.environment.planes.size(), 3u);
+    EXPECT_FALSE(e.environment.planes[1].bounded);
+    ASSERT_EQ(e.environment.contacts.size(), 4u);
+    EXPECT_TRUE(e.environment.contacts[0].damping.has_value());
+    EXPECT_FALSE(e.environment.contacts[3].damping.has_value());
+    EXPECT_EQ(e.environment.contacts[2].damping->function.kind, Function1D::Kind::Constant);
+    EXPECT_EQ(e.environment.contacts[0].damping->function.kind, Function1D::Kind::Polynomial);
+    EXPECT_NE(e.environment.contacts[0].damping->function.x_min, 0);
+    EXPECT_EQ(e.environment.contacts[2].force.function.x_max, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(e.environment.belts.size(), 2u);
+    ASSERT_TRUE(e.environment.pulse.has_value());
+    EXPECT_EQ(e.environment.fixed_segments.size(), 1u);
+    EXPECT_EQ(e.segment_outputs.size(), 2u);
+    EXPECT_EQ(e.point_outputs.size(), 2u);
+    EXPECT_TRUE(e.metrics[3].relative_to_initial);
     expectRoundTrip(e);
+}
+
+// Each function once, by its name, with SI units (or none) matching how it is used.
+TEST(ExperimentWriter, FunctionsAreWrittenOnceInSI) {
+    const Experiment e = loadExperiment(YamlNode::parse(kExperimentYaml, "writer_test.yaml"));
+    const YamlNode resolved = YamlNode::parse(writeResolvedExperiment(e), "resolved");
+    const YamlNode functions = resolved.at("environment").at("functions");
+    const std::vector<std::string> expected{"pad_fd", "pad_damping", "rate_ramp", "friction_table",
+                                            "open_polynomial", "damping_constant", "friction_half",
+                                            "webbing", "sled"};
+    EXPECT_EQ(functions.keys(), expected);
+    const std::set<std::string> si{"m", "m/s", "s", "N", "m/s^2"};
+    for (const auto& [name, f] : functions.entries()) {
+        SCOPED_TRACE("function " + name);
+        for (const char* key : {"x_unit", "y_unit"}) {
+            if (auto unit = f.find(key)) {
+                EXPECT_EQ(si.count(unit->asString()), 1u) << unit->asString();
+            }
+        }
+    }
+    EXPECT_EQ(functions.at("pad_fd").at("x_unit").asString(), "m");
+    EXPECT_EQ(functions.at("pad_fd").at("y_unit").asString(), "N");
+    EXPECT_EQ(functions.at("rate_ramp").at("x_unit").asString(), "m/s");
+    EXPECT_FALSE(functions.at("rate_ramp").has("y_unit"));
+    EXPECT_FALSE(functions.at("webbing").has("x_unit"));
+    EXPECT_EQ(functions.at("sled").at("x_unit").asString(), "s");
+    EXPECT_EQ(functions.at("sled").at("y_unit").asString(), "m/s^2");
+    EXPECT_FALSE(functions.at("damping_constant").has("x_unit"));
+    EXPECT_FALSE(functions.at("friction_half").has("y_unit"));
+    EXPECT_TRUE(functions.at("pad_damping").has("range"));
+    EXPECT_FALSE(functions.at("open_polynomial").has("range"));
 }
 
 TEST(ExperimentWriter, HeaderSaysGeneratedResolvedAndSI) {
@@ -316,19 +536,46 @@ TEST(ExperimentWriter, HeaderSaysGeneratedResolvedAndSI) {
     EXPECT_NE(text.find("SI"), std::string::npos);
 }
 
+// A study (sweep, sensitivity) names its base experiment and is no experiment itself.
+bool isStudyFile(const std::string& path) { return YamlNode::loadFile(path).has("base"); }
+
+// The main case as loadExperiment reads it (control: and comparisons: belong to the plan, not to
+// one case) and the control case, which a resolved file of its own re-runs.
 TEST(ExperimentWriter, ShippedExperimentsRoundTrip) {
     namespace fs = std::filesystem;
     const fs::path folder = fs::path(ATB_SOURCE_DIR) / "experiments";
     std::vector<fs::path> files;
     if (fs::is_directory(folder))
         for (const fs::directory_entry& f : fs::directory_iterator(folder))
-            if (f.path().extension() == ".yaml") files.push_back(f.path());
+            if (f.path().extension() == ".yaml" && !isStudyFile(f.path().string())) files.push_back(f.path());
     if (files.empty()) GTEST_SKIP() << "no experiments in " << folder;
     std::sort(files.begin(), files.end());
     for (const fs::path& file : files) {
         SCOPED_TRACE(file.string());
         expectRoundTrip(loadExperimentFile(file.string()));
+        const ExperimentPlan plan = loadExperimentPlan(file.string());
+        if (plan.control) {
+            SCOPED_TRACE("control " + plan.control->name);
+            expectRoundTrip(*plan.control);
+        }
     }
+}
+
+// The whole-body experiment keeps its seat, belt, pulse and fixed feet through the round trip.
+TEST(ExperimentWriter, ShippedLateralExperimentKeepsItsEnvironment) {
+    const std::string file = std::string(ATB_SOURCE_DIR) + "/experiments/lateral_2gy.yaml";
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+    const Experiment e = loadExperimentFile(file);
+    ASSERT_TRUE(e.posture.seating.has_value());
+    EXPECT_EQ(e.environment.planes.size(), 3u);
+    EXPECT_EQ(e.environment.contacts.size(), 9u);
+    EXPECT_EQ(e.environment.belts.size(), 1u);
+    EXPECT_TRUE(e.environment.pulse.has_value());
+    EXPECT_EQ(e.environment.fixed_segments.size(), 2u);
+    const Experiment reloaded = loadExperiment(YamlNode::parse(writeResolvedExperiment(e), "resolved"));
+    expectExperimentsEqual(e, reloaded);
+    EXPECT_EQ(reloaded.environment.contacts.size(), 9u);
+    EXPECT_TRUE(reloaded.posture.seating.has_value());
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
+#include <limits>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -43,6 +45,12 @@ void writeQuantity(YAML::Emitter& out, const std::string& key, double v, Dimensi
 void writeVector(YAML::Emitter& out, const std::string& key, const Vector3& v) {
     out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (double x : v) out << formatNumber(x);
+    out << YAML::EndSeq;
+}
+
+void writeNumbers(YAML::Emitter& out, const std::string& key, const std::vector<double>& values) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double x : values) out << formatNumber(x);
     out << YAML::EndSeq;
 }
 
@@ -155,7 +163,14 @@ void writePosture(YAML::Emitter& out, const Posture& p) {
         writeQuantity(out, "roll", o.ypr_rad[2], Dimension::Angle);
         out << YAML::EndMap;
     }
-    out << YAML::EndMap << YAML::EndMap;
+    out << YAML::EndMap;
+    if (p.seating) {
+        out << YAML::Key << "seat_on" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        writeStrings(out, "planes", p.seating->planes);
+        writeQuantity(out, "clearance", p.seating->clearance_m, Dimension::Length);
+        out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
 }
 
 // Consecutive muscles of one region and side, written as one inline muscle file; keeping them
@@ -271,6 +286,128 @@ void writeLoading(YAML::Emitter& out, const Loading& l) {
     out << YAML::EndSeq << YAML::EndMap;
 }
 
+// A function as written under environment.functions, with the dimensions of its argument and
+// value that its first use needs (the loader's resolveFunction checks each use against them).
+struct FunctionUse {
+    const NamedFunction* named;
+    Dimension x;
+    Dimension y;
+};
+
+// Each function name once, in order of first use. The loader accepts one name in several uses
+// only if their dimensions agree (for constants, their value dimensions).
+std::vector<FunctionUse> collectFunctions(const Environment& env) {
+    std::vector<FunctionUse> uses;
+    auto add = [&uses](const NamedFunction& f, Dimension x, Dimension y) {
+        for (const FunctionUse& u : uses)
+            if (u.named->name == f.name) return;
+        uses.push_back({&f, x, y});
+    };
+    for (const PlaneContact& c : env.contacts) {
+        add(c.force, Dimension::Length, Dimension::Force);
+        if (c.damping) add(*c.damping, Dimension::Length, Dimension::Force);
+        if (c.rate_factor) add(*c.rate_factor, Dimension::Velocity, Dimension::Dimensionless);
+        add(c.friction, Dimension::Length, Dimension::Dimensionless);
+    }
+    for (const Belt& b : env.belts) add(b.force, Dimension::Dimensionless, Dimension::Force);
+    if (env.pulse) add(env.pulse->acceleration, Dimension::Time, Dimension::Acceleration);
+    return uses;
+}
+
+// SI units, so the numbers are read as they are; a dimensionless side has no unit.
+void writeFunctionUnit(YAML::Emitter& out, const std::string& key, Dimension d) {
+    if (d != Dimension::Dimensionless) writeField(out, key, getSIUnitName(d));
+}
+
+void writeFunction(YAML::Emitter& out, const FunctionUse& use) {
+    const Function1D& f = use.named->function;
+    out << YAML::Key << use.named->name << YAML::Value << YAML::BeginMap;
+    switch (f.kind) {
+        case Function1D::Kind::Constant: writeNumber(out, "constant", f.constant); break;
+        case Function1D::Kind::Table:
+            out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+            for (const auto& [x, y] : f.points)
+                out << YAML::BeginSeq << formatNumber(x) << formatNumber(y) << YAML::EndSeq;
+            out << YAML::EndSeq;
+            break;
+        case Function1D::Kind::Polynomial:
+            writeNumbers(out, "polynomial", f.coefficients);
+            // The loader's default range when none is given.
+            if (f.x_min != 0 || f.x_max != std::numeric_limits<double>::infinity())
+                writeNumbers(out, "range", {f.x_min, f.x_max});
+            break;
+    }
+    // A constant's argument is not checked, so it fits any use.
+    if (f.kind != Function1D::Kind::Constant) writeFunctionUnit(out, "x_unit", use.x);
+    writeFunctionUnit(out, "y_unit", use.y);
+    out << YAML::EndMap;
+}
+
+void writePlane(YAML::Emitter& out, const Plane& p) {
+    out << YAML::Flow << YAML::BeginMap;
+    writeField(out, "name", p.name);
+    writeField(out, "segment", p.segment);
+    out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+    for (const Vector3* v : {&p.p1_m, &p.p2_m, &p.p3_m}) {
+        out << YAML::BeginSeq;
+        for (double x : *v) out << formatNumber(x);
+        out << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
+    writeField(out, "unit", getSIUnitName(Dimension::Length));
+    writeField(out, "bounded", p.bounded);
+    out << YAML::EndMap;
+}
+
+// One entry per segment, so each contact keeps its own functions.
+void writeContact(YAML::Emitter& out, const PlaneContact& c) {
+    out << YAML::Flow << YAML::BeginMap;
+    writeField(out, "plane", c.plane);
+    writeStrings(out, "segments", {c.segment});
+    writeField(out, "force", c.force.name);
+    if (c.damping) writeField(out, "damping", c.damping->name);
+    if (c.rate_factor) writeField(out, "rate_factor", c.rate_factor->name);
+    writeField(out, "friction", c.friction.name);
+    writeQuantity(out, "friction_velocity", c.friction_velocity_m_per_s, Dimension::Velocity);
+    writeNumber(out, "contact_point_fraction", c.contact_point_fraction);
+    out << YAML::EndMap;
+}
+
+void writeBelt(YAML::Emitter& out, const Belt& b) {
+    out << YAML::BeginMap;
+    writeField(out, "name", b.name);
+    writeField(out, "force", b.force.name);
+    writeQuantity(out, "slack", b.slack_m, Dimension::Length);
+    writeField(out, "unit", getSIUnitName(Dimension::Length));
+    out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+    for (const PathPoint& p : b.points) writePoint(out, p);
+    out << YAML::EndSeq << YAML::EndMap;
+}
+
+void writeEnvironment(YAML::Emitter& out, const Environment& env) {
+    out << YAML::Key << "environment" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "functions" << YAML::Value << YAML::BeginMap;
+    for (const FunctionUse& use : collectFunctions(env)) writeFunction(out, use);
+    out << YAML::EndMap;
+    out << YAML::Key << "planes" << YAML::Value << YAML::BeginSeq;
+    for (const Plane& p : env.planes) writePlane(out, p);
+    out << YAML::EndSeq;
+    out << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
+    for (const PlaneContact& c : env.contacts) writeContact(out, c);
+    out << YAML::EndSeq;
+    out << YAML::Key << "belts" << YAML::Value << YAML::BeginSeq;
+    for (const Belt& b : env.belts) writeBelt(out, b);
+    out << YAML::EndSeq;
+    if (env.pulse) {
+        out << YAML::Key << "pulse" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        writeVector(out, "direction", env.pulse->direction_G);
+        writeField(out, "acceleration", env.pulse->acceleration.name);
+        out << YAML::EndMap;
+    }
+    writeStrings(out, "fixed_segments", env.fixed_segments);
+    out << YAML::EndMap;
+}
+
 // The names parseIntegrator reads.
 const char* getIntegratorName(IntegratorKind kind) {
     switch (kind) {
@@ -295,6 +432,16 @@ void writeSimulation(YAML::Emitter& out, const SimulationSettings& s) {
 void writeOutputs(YAML::Emitter& out, const Experiment& e) {
     static const char* const kAxes[] = {"x", "y", "z"};
     out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
+    writeStrings(out, "segments", e.segment_outputs);
+    out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+    for (const PointOutput& p : e.point_outputs) {
+        out << YAML::Flow << YAML::BeginMap;
+        writeField(out, "name", p.name);
+        writeField(out, "segment", p.segment);
+        writeVector(out, "point", p.p_S_m);
+        out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
     out << YAML::Key << "segment_angles" << YAML::Value << YAML::BeginSeq;
     for (const SegmentAngleOutput& a : e.segment_angles) {
         out << YAML::Flow << YAML::BeginMap;
@@ -333,6 +480,8 @@ void writeMetric(YAML::Emitter& out, const MetricSpec& m) {
         case MetricKind::Min: writeField(out, "peak", "min"); break;
         case MetricKind::AtCondition: writeCondition(out, m); break;
     }
+    writeField(out, "relative_to_initial", m.relative_to_initial);
+    writeNumber(out, "scale", m.scale);
     if (m.reference) writeNumber(out, "reference", *m.reference);
     writeOptionalText(out, "reference_note", m.reference_note);
     out << YAML::EndMap;
@@ -356,6 +505,7 @@ std::string writeResolvedExperiment(const Experiment& e) {
     writeMusculature(out, e.musculature);
     writeStrings(out, "voluntary_groups", e.voluntary_groups);
     writeLoading(out, e.loading);
+    writeEnvironment(out, e.environment);
     writeSimulation(out, e.simulation);
     writeOutputs(out, e);
     writeMetrics(out, e.metrics);
