@@ -112,8 +112,7 @@ environment:
       table: [[0, 0], [0.1, 2], [1, 30]]
       y_unit: kN
     sled:
-      polynomial: [0, 2, -0.01]
-      range: [0, 100]
+      half_sine: {peak: 9.4, duration: 100}
       x_unit: ms
       y_unit: g
   planes:

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "simbody_headers.h"
+
 namespace atb::env {
 
 namespace {
@@ -30,7 +32,8 @@ std::size_t findSegment(const Function1D& f, double x) {
 // The antiderivative of the unheld function from its range start to x (x within range).
 double integrateWithinRange(const Function1D& f, double x) {
     switch (f.kind) {
-        case Function1D::Kind::Constant: return 0;
+        case Function1D::Kind::Constant:
+        case Function1D::Kind::HalfSine: return 0;
         case Function1D::Kind::Polynomial: {
             double a = 0, b = 0;
             for (std::size_t k = 0; k < f.coefficients.size(); ++k) {
@@ -51,9 +54,16 @@ double integrateWithinRange(const Function1D& f, double x) {
     return 0;
 }
 
+// The half-sine's integral from 0 to x: (peak T / pi)(1 - cos(pi x / T)), constant beyond T.
+double integrateHalfSine(const Function1D& f, double x) {
+    const double xc = std::clamp(x, 0.0, f.x_max);
+    return f.constant * f.x_max / SimTK::Pi * (1 - std::cos(SimTK::Pi * xc / f.x_max));
+}
+
 // Integral of the held function from the range start to any x.
 double calcPrimitive(const Function1D& f, double x) {
     if (f.kind == Function1D::Kind::Constant) return f.constant * x;
+    if (f.kind == Function1D::Kind::HalfSine) return integrateHalfSine(f, x);
     const double lo = f.kind == Function1D::Kind::Table ? f.points.front().first : f.x_min;
     const double hi = f.kind == Function1D::Kind::Table ? f.points.back().first : f.x_max;
     if (x < lo) return evaluateFunction(f, lo) * (x - lo);
@@ -66,6 +76,8 @@ double calcPrimitive(const Function1D& f, double x) {
 double evaluateFunction(const Function1D& f, double x) {
     switch (f.kind) {
         case Function1D::Kind::Constant: return f.constant;
+        case Function1D::Kind::HalfSine:
+            return x < 0 || x > f.x_max ? 0.0 : f.constant * std::sin(SimTK::Pi * x / f.x_max);
         case Function1D::Kind::Polynomial: return evaluatePolynomial(f.coefficients, clampToRange(f, x));
         case Function1D::Kind::Table: {
             const double xc = clampToRange(f, x);
@@ -79,6 +91,9 @@ double evaluateFunction(const Function1D& f, double x) {
 }
 
 double evaluateSlope(const Function1D& f, double x) {
+    if (f.kind == Function1D::Kind::HalfSine)
+        return x < 0 || x > f.x_max ? 0.0
+                                    : f.constant * SimTK::Pi / f.x_max * std::cos(SimTK::Pi * x / f.x_max);
     if (f.kind == Function1D::Kind::Constant || clampToRange(f, x) != x) return 0;
     if (f.kind == Function1D::Kind::Polynomial) {
         double slope = 0;

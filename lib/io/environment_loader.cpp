@@ -50,16 +50,22 @@ std::vector<double> parsePolynomial(const YamlNode& node, double xs, double ys) 
 }
 
 TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
-    node.checkKeys({"constant", "table", "polynomial", "range", "x_unit", "y_unit", "note"});
+    node.checkKeys({"constant", "table", "polynomial", "half_sine", "range", "x_unit", "y_unit", "note"});
     TypedFunction t;
     t.named.name = name;
     double xs = 1, ys = 1;
     parseUnit(node, "x_unit", t.x_dimension, xs);
     parseUnit(node, "y_unit", t.y_dimension, ys);
     Function1D& f = t.named.function;
-    const int kinds = node.has("constant") + node.has("table") + node.has("polynomial");
-    if (kinds != 1) node.fail("a function needs exactly one of constant, table or polynomial");
-    if (auto c = node.find("constant")) {
+    const int kinds = node.has("constant") + node.has("table") + node.has("polynomial") + node.has("half_sine");
+    if (kinds != 1) node.fail("a function needs exactly one of constant, table, polynomial or half_sine");
+    if (auto h = node.find("half_sine")) {
+        h->checkKeys({"peak", "duration"});
+        f.kind = Function1D::Kind::HalfSine;
+        f.constant = h->at("peak").asDouble() * ys;
+        f.x_max = h->at("duration").asDouble() * xs;
+        if (!(f.x_max > 0)) h->at("duration").fail("must be > 0");
+    } else if (auto c = node.find("constant")) {
         f.kind = Function1D::Kind::Constant;
         f.constant = c->asDouble() * ys;
     } else if (auto table = node.find("table")) {

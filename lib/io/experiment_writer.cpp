@@ -324,6 +324,12 @@ void writeFunction(YAML::Emitter& out, const FunctionUse& use) {
     out << YAML::Key << use.named->name << YAML::Value << YAML::BeginMap;
     switch (f.kind) {
         case Function1D::Kind::Constant: writeNumber(out, "constant", f.constant); break;
+        case Function1D::Kind::HalfSine:
+            out << YAML::Key << "half_sine" << YAML::Value << YAML::Flow << YAML::BeginMap;
+            writeNumber(out, "peak", f.constant);
+            writeNumber(out, "duration", f.x_max);
+            out << YAML::EndMap;
+            break;
         case Function1D::Kind::Table:
             out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginSeq;
             for (const auto& [x, y] : f.points)

@@ -14,17 +14,18 @@
 
 namespace atb {
 
-// An ATB E-card function of one variable, in SI: a constant, a table interpolated linearly, or a
-// polynomial F = c0 + c1 x + ... valid on [x_min, x_max]. Outside its range a function keeps its
-// value at the nearest end (ATB: "held").
+// An ATB E-card function of one variable, in SI: a constant, a table interpolated linearly, a
+// polynomial F = c0 + c1 x + ... valid on [x_min, x_max], or ATB's analytic half-sine pulse
+// F = constant sin(pi x / x_max) on [0, x_max] (C.2 option 1; 0 outside). Outside its range a
+// table or polynomial keeps its value at the nearest end (ATB: "held").
 struct Function1D {
-    enum class Kind { Constant, Table, Polynomial };
+    enum class Kind { Constant, Table, Polynomial, HalfSine };
     Kind kind = Kind::Constant;
-    double constant = 0;
+    double constant = 0;  // also the half-sine's peak
     std::vector<std::pair<double, double>> points;  // (x, F), x strictly increasing
     std::vector<double> coefficients;               // c0, c1, ...
     double x_min = 0;
-    double x_max = std::numeric_limits<double>::infinity();
+    double x_max = std::numeric_limits<double>::infinity();  // also the half-sine's duration
 };
 
 // A function with the name the input gave it, kept for outputs and the resolved file.
