@@ -48,6 +48,14 @@ YamlNode::YamlNode(std::shared_ptr<Source> source, YAML::Node node, std::string 
                    YAML::Mark key)
     : source_(std::move(source)), node_(std::move(node)), path_(std::move(path)), keyMark_(key) {}
 
+YamlNode& YamlNode::operator=(const YamlNode& other) {
+    source_ = other.source_;
+    node_.reset(other.node_);
+    path_ = other.path_;
+    keyMark_ = other.keyMark_;
+    return *this;
+}
+
 YamlNode YamlNode::loadFile(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
@@ -78,7 +86,9 @@ void YamlNode::applyOverride(const std::string& assignment) {
         throw InputError("--set " + assignment + ": value is not valid YAML: " + e.msg);
     }
     YAML::Node target = node_;
-    for (const std::string& part : splitOverridePath(path)) {
+    const std::vector<std::string> parts = splitOverridePath(path);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const std::string& part = parts[i];
         if (part.front() == '[') {
             const std::size_t index = std::stoul(part.substr(1, part.size() - 2));
             if (!target.IsSequence() || index >= target.size())
@@ -89,6 +99,9 @@ void YamlNode::applyOverride(const std::string& assignment) {
             if (!target.IsMap() && !target.IsNull())
                 throw InputError("--set " + assignment + ": '" + path + "' does not name a field of " +
                                  source_->file);
+            // A missing intermediate map is created, so deep paths can add new sections.
+            if (i + 1 < parts.size() && !target[part].IsDefined())
+                target[part] = YAML::Node(YAML::NodeType::Map);
             target.reset(target[part]);
         }
     }

@@ -20,6 +20,11 @@ public:
     static YamlNode loadFile(const std::string& path);
     static YamlNode parse(const std::string& text, const std::string& source_name);
 
+    YamlNode(const YamlNode&) = default;
+    // Rebinds this view to `other`'s node. (yaml-cpp's own Node::operator= would instead
+    // overwrite the viewed document's value.)
+    YamlNode& operator=(const YamlNode& other);
+
     // Applies "dotted.path[index].key=value" (the CLI's --set) to this root document.
     // Missing map keys are created, so the loader's key check still sees unknown ones.
     void applyOverride(const std::string& assignment);

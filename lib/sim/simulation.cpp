@@ -37,8 +37,10 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     result.series.columns = sampler.getColumns();
     std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(model.getSystem(), e.simulation);
     SimTK::TimeStepper stepper(model.getSystem(), *integ);
+    bool initialized = false;
     try {
         stepper.initialize(model.makeInitialState());
+        initialized = true;
         model.getSystem().realize(integ->getState(), SimTK::Stage::Acceleration);
         result.series.rows.push_back(sampler.sample(integ->getState()));
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
@@ -55,8 +57,10 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
         result.error = ex.what();
     }
     result.statistics.simulated_s = result.series.rows.empty() ? 0 : result.series.rows.back()[0];
-    result.statistics.steps = integ->getNumStepsTaken();
-    result.statistics.realizations = integ->getNumRealizations();
+    if (initialized) {  // an uninitialised integrator aborts on these queries
+        result.statistics.steps = integ->getNumStepsTaken();
+        result.statistics.realizations = integ->getNumRealizations();
+    }
     for (std::size_t i = 0; i < model.getMuscles().size(); ++i)
         result.statistics.reflex_trips.emplace_back(model.getMuscles()[i]->getConfig().id,
                                                     model.getReflexes()[i]->getNumberOfTrips());
