@@ -34,3 +34,16 @@ if(ATB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Studies over MPI ranks (lib/study/rank_group.cpp), optional: without it `atb sweep` uses the
+# threads of one machine. .ci/setup turns it on when OpenMPI (mpicxx) is installed.
+option(ATB_WITH_MPI "Distribute study cases over MPI ranks" OFF)
+if(ATB_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(atbcore PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(atbcore PUBLIC ATB_WITH_MPI)
+  if(TARGET atb_tests)
+    # tests/study_mpi_test.cpp runs `mpirun -n 2 atb sweep` against the threaded summary.
+    target_compile_definitions(atb_tests PRIVATE ATB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
+endif()

@@ -2,8 +2,11 @@
 // The atb subcommands. Each returns the process exit code: 0 success, 1 simulation failed,
 // 2 bad input or usage (thrown as UsageError or InputError and reported by main).
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "study/study_command.h"
 
 namespace atb::app {
 
@@ -11,5 +14,13 @@ int runCommand(const std::vector<std::string>& args);
 int muscleEvalCommand(const std::vector<std::string>& args);
 int curvesCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
+int importDeckCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args);
+int sensitivityCommand(const std::vector<std::string>& args);
+
+// The arguments `atb sweep` and `atb sensitivity` share (app/sweep_command.cpp); nothing when
+// --help is asked for.
+std::optional<study::StudyCommandOptions> parseStudyCommandOptions(
+    const std::vector<std::string>& args);
 
 }  // namespace atb::app

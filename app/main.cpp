@@ -20,6 +20,9 @@ const char* kUsage =
     "  muscle-eval          evaluate the closed-form muscle model at one instant (JSON)\n"
     "  curves -o DIR        write the report's characteristic curves as CSV files\n"
     "  bench                measure muscle evaluation cost and the eccentric elbow run\n"
+    "  import-deck DECK.lin convert an ATB input deck into an experiment YAML file\n"
+    "  sweep STUDY.yaml     run every case of a parameter study on all cores or MPI ranks\n"
+    "  sensitivity STUDY    run origin/insertion sensitivity cases, compare their forces\n"
     "\n"
     "'atb <command> --help' describes each command. Exit codes: 0 success, 1 simulation failed,\n"
     "2 bad input or usage.\n";
@@ -34,6 +37,9 @@ const Command kCommands[] = {
     {"muscle-eval", atb::app::muscleEvalCommand},
     {"curves", atb::app::curvesCommand},
     {"bench", atb::app::benchCommand},
+    {"import-deck", atb::app::importDeckCommand},
+    {"sweep", atb::app::sweepCommand},
+    {"sensitivity", atb::app::sensitivityCommand},
 };
 
 }  // namespace

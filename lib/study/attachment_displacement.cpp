@@ -26,7 +26,9 @@ Vector3 calcJointCentreIn(const Experiment& e, const Joint& joint, const std::st
 
 void displaceAttachments(Experiment& e, const AttachmentDisplacement& d) {
     const Joint* joint = e.body.findJoint(d.joint);
-    if (!joint) throw InputError(e.source_file + ": no joint '" + d.joint + "' to displace attachments from");
+    if (!joint)
+        throw InputError(e.source_file + ": no joint '" + d.joint +
+                         "' to displace attachments from");
     for (const std::string& id : d.muscles) {
         const auto muscle = std::find_if(e.musculature.muscles.begin(), e.musculature.muscles.end(),
                                          [&](const MuscleSpec& m) { return m.id == id; });
@@ -35,8 +37,8 @@ void displaceAttachments(Experiment& e, const AttachmentDisplacement& d) {
         for (auto [point, fraction] : {std::pair{&muscle->path.front(), d.origin_fraction},
                                        std::pair{&muscle->path.back(), d.insertion_fraction}}) {
             if (fraction == 0) continue;
-            point->p_S_m = calcDisplacedPoint(point->p_S_m, calcJointCentreIn(e, *joint, point->segment),
-                                              fraction);
+            point->p_S_m = calcDisplacedPoint(
+                point->p_S_m, calcJointCentreIn(e, *joint, point->segment), fraction);
         }
     }
 }

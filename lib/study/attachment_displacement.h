@@ -16,7 +16,8 @@ Vector3 calcDisplacedPoint(const Vector3& p_S_P, const Vector3& p_S_J, double fr
 // The centre of `joint` in the frame of `segment` ("ground" for Ground) with the body in the
 // experiment's posture: read from the joint for its own two segments, otherwise carried over
 // through the posture's segment poses.
-Vector3 calcJointCentreIn(const Experiment& experiment, const Joint& joint, const std::string& segment);
+Vector3 calcJointCentreIn(const Experiment& experiment, const Joint& joint,
+                          const std::string& segment);
 
 // Moves the origin (first path point) and insertion (last) of each listed muscle; via points
 // stay. The rest lengths follow, as they are taken from the path in the initial posture.

@@ -10,8 +10,11 @@
 
 namespace atb::study {
 
-BaseExperiment loadBaseExperiment(const std::string& file, const std::vector<std::string>& overrides) {
-    BaseExperiment base{file, overrides, io::loadExperimentFile(file, overrides), {}};
+BaseExperiment loadBaseExperiment(const std::string& file,
+                                  const std::vector<std::string>& overrides) {
+    io::YamlNode root = io::YamlNode::loadFile(file);
+    for (const std::string& o : overrides) root.applyOverride(o);
+    BaseExperiment base{file, overrides, root, io::loadExperiment(root), {}};
     // The columns exist only once the system is assembled; building it is cheap next to a run.
     const sim::ModelSystem model(base.experiment);
     base.columns = sim::OutputSampler(model).getColumns();

@@ -14,12 +14,14 @@ namespace atb::study {
 struct BaseExperiment {
     std::string file;
     std::vector<std::string> overrides;  // the study's common PATH=VALUE assignments
+    io::YamlNode root;                   // the file's YAML with them applied
     Experiment experiment;
     std::vector<std::string> columns;  // its time-series columns
 };
 
 // Throws InputError if the file or an override is invalid.
-BaseExperiment loadBaseExperiment(const std::string& file, const std::vector<std::string>& overrides);
+BaseExperiment loadBaseExperiment(const std::string& file,
+                                  const std::vector<std::string>& overrides);
 
 // The InputError message if the base with these extra overrides does not load, else nothing.
 std::optional<std::string> findLoadError(const BaseExperiment& base,

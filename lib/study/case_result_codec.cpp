@@ -41,7 +41,8 @@ public:
 
     std::vector<double> getDoubles() {
         const auto count = get<std::uint64_t>();
-        if (count > m_bytes.size() / sizeof(double)) throw std::runtime_error("corrupt case result");
+        if (count > m_bytes.size() / sizeof(double))
+            throw std::runtime_error("corrupt case result");
         std::vector<double> values(count);
         std::memcpy(values.data(), take(count * sizeof(double)), count * sizeof(double));
         return values;

@@ -25,7 +25,8 @@ std::vector<double> selectMetrics(const std::vector<std::string>& names,
     return out;
 }
 
-sim::TimeSeries selectColumns(const std::vector<std::string>& columns, const sim::TimeSeries& series) {
+sim::TimeSeries selectColumns(const std::vector<std::string>& columns,
+                              const sim::TimeSeries& series) {
     sim::TimeSeries out{columns, {}};
     std::vector<int> indices;
     for (const std::string& c : columns) indices.push_back(series.findColumn(c));

@@ -14,7 +14,8 @@ std::string formatCsvField(const std::string& field) {
 
 std::string formatCsvLine(const std::vector<std::string>& fields) {
     std::string line;
-    for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + formatCsvField(fields[i]);
+    for (std::size_t i = 0; i < fields.size(); ++i)
+        line += (i ? "," : "") + formatCsvField(fields[i]);
     return line + "\n";
 }
 
@@ -26,9 +27,12 @@ std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (quoted) {
-            if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += text[++i];
-            else if (c == '"') quoted = false;
-            else field += c;
+            if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+                field += text[++i];
+            else if (c == '"')
+                quoted = false;
+            else
+                field += c;
         } else if (c == '"') {
             quoted = any = true;
         } else if (c == ',') {

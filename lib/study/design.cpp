@@ -19,14 +19,14 @@ std::string formatNumber(double value) {
     return buf;
 }
 
+// c001, c002, ...: numbered from 1, zero-padded so that the ids sort in case order.
 std::string makeCaseId(std::size_t index, std::size_t count) {
-    const int width = std::max<int>(3, static_cast<int>(std::to_string(count).size()));
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "c%0*zu", width, index + 1);
-    return buf;
+    const std::size_t width = std::max<std::size_t>(3, std::to_string(count).size());
+    const std::string number = std::to_string(index + 1);
+    return "c" + std::string(width - number.size(), '0') + number;
 }
 
-// Every factor path set to the factor's value of this case.
+// Every factor path set to its value of this case (applyOverride creates missing maps).
 std::vector<std::string> makeOverrides(const std::vector<Factor>& factors,
                                        const std::vector<std::string>& values) {
     std::vector<std::string> out;
@@ -49,7 +49,8 @@ std::vector<std::vector<std::string>> makeDesignValues(const Design& d) {
     }
     const int k = static_cast<int>(d.factors.size());
     const std::vector<std::vector<double>> unit = d.kind == DesignKind::LatinHypercube
-        ? calcLatinHypercube(d.samples, k, d.seed) : calcRandomSamples(d.samples, k, d.seed);
+                                                      ? calcLatinHypercube(d.samples, k, d.seed)
+                                                      : calcRandomSamples(d.samples, k, d.seed);
     for (const std::vector<double>& u : unit) {
         std::vector<std::string>& values = cases.emplace_back();
         for (int f = 0; f < k; ++f) {
@@ -91,9 +92,11 @@ std::vector<StudyCase> expandSensitivity(const Sensitivity& s) {
     return cases;
 }
 
-// Everything a case's result depends on that the study file or the command line sets.
+// Everything a case's result depends on that the study file or the command line sets: the base
+// file's text (not its path, which depends on the working folder), the common overrides and the
+// case's own changes. Edits of the body and muscle files the base names are not seen.
 std::string calcDefinitionHash(const Study& study, const StudyCase& c) {
-    std::uint64_t h = calcTextHash(study.base_file + "\n" + std::to_string(study.base_text_hash));
+    std::uint64_t h = calcTextHash(std::to_string(study.base_text_hash) + "\n");
     for (const std::string& o : study.common_overrides) h = calcTextHash(o + "\n", h);
     for (const std::string& o : c.overrides) h = calcTextHash(o + "\n", h);
     if (c.displacement) {

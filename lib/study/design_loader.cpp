@@ -36,12 +36,14 @@ std::uint64_t parseSeed(const io::YamlNode& node) {
 }
 
 // The shorthand's paths: one layer of muscle_parameters for all or a group, else one per muscle.
-std::vector<std::string> makeParameterPaths(const std::string& parameter, const MuscleSelection& s) {
+std::vector<std::string> makeParameterPaths(const std::string& parameter,
+                                            const MuscleSelection& s) {
     if (s.kind == MuscleSelection::Kind::All) return {"muscle_parameters.all." + parameter};
     if (s.kind == MuscleSelection::Kind::Group)
         return {"muscle_parameters.groups." + s.group + "." + parameter};
     std::vector<std::string> paths;
-    for (const std::string& id : s.ids) paths.push_back("muscle_parameters.muscles." + id + "." + parameter);
+    for (const std::string& id : s.ids)
+        paths.push_back("muscle_parameters.muscles." + id + "." + parameter);
     return paths;
 }
 
@@ -50,18 +52,23 @@ std::string describeSelection(const std::optional<io::YamlNode>& muscles) {
     if (!muscles) return "all";
     if (!muscles->isSequence()) return muscles->asString();
     std::string joined;
-    for (const std::string& id : muscles->asStringList()) joined += (joined.empty() ? "" : "+") + id;
+    for (const std::string& id : muscles->asStringList())
+        joined += (joined.empty() ? "" : "+") + id;
     return joined;
 }
 
 void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Factor& f) {
-    if (node.has("path") == node.has("parameter")) node.fail("a factor needs exactly one of 'path' or 'parameter'");
+    if (node.has("path") == node.has("parameter"))
+        node.fail("a factor needs exactly one of 'path' or 'parameter'");
     if (auto path = node.find("path")) {
-        f.paths = path->isSequence() ? path->asStringList() : std::vector<std::string>{path->asString()};
+        f.paths =
+            path->isSequence() ? path->asStringList() : std::vector<std::string>{path->asString()};
         if (f.paths.empty()) path->fail("expected at least one path");
-        if (node.has("muscles")) node.at("muscles").fail("'muscles' goes with 'parameter', not 'path'");
+        if (node.has("muscles"))
+            node.at("muscles").fail("'muscles' goes with 'parameter', not 'path'");
         f.name = f.paths.front();
-        if (f.paths.size() > 1 && !node.has("name")) node.fail("a factor with several paths needs a 'name'");
+        if (f.paths.size() > 1 && !node.has("name"))
+            node.fail("a factor with several paths needs a 'name'");
         return;
     }
     const io::YamlNode parameter = node.at("parameter");
@@ -89,18 +96,21 @@ std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node) {
         used = 0;
     }
     if (used == 0 || used != number.size()) node.fail("expected a number, optionally with a unit");
-    const std::size_t unit = space == std::string::npos ? text.size() : text.find_first_not_of(' ', space);
+    const std::size_t unit =
+        space == std::string::npos ? text.size() : text.find_first_not_of(' ', space);
     return {value, text.substr(std::min(unit, text.size()))};
 }
 
 void parseFactorValues(const io::YamlNode& node, DesignKind kind, Factor& f) {
     if (kind == DesignKind::Grid) {
-        if (node.has("min") || node.has("max")) node.fail("a grid factor takes 'values', not 'min'/'max'");
+        if (node.has("min") || node.has("max"))
+            node.fail("a grid factor takes 'values', not 'min'/'max'");
         for (const io::YamlNode& v : node.at("values").elements()) f.values.push_back(v.text());
         if (f.values.empty()) node.at("values").fail("expected at least one value");
         return;
     }
-    if (node.has("values")) node.at("values").fail("a sampled factor takes 'min' and 'max', not 'values'");
+    if (node.has("values"))
+        node.at("values").fail("a sampled factor takes 'min' and 'max', not 'values'");
     const auto [lo, loUnit] = parseNumberAndUnit(node.at("min"));
     const auto [hi, hiUnit] = parseNumberAndUnit(node.at("max"));
     if (loUnit != hiUnit) node.at("max").fail("must have the same unit as min ('" + loUnit + "')");
@@ -117,7 +127,8 @@ std::vector<std::string> getProbeValues(const Factor& f, DesignKind kind) {
     return {std::to_string(f.min) + unit, std::to_string(f.max) + unit};
 }
 
-void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind, const BaseExperiment& base) {
+void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind,
+                      const BaseExperiment& base) {
     std::optional<std::string> firstError;
     for (const std::string& value : getProbeValues(f, kind)) {
         std::vector<std::string> overrides;
@@ -132,7 +143,6 @@ void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind
 Factor parseFactor(const io::YamlNode& node, DesignKind kind, const BaseExperiment& base) {
     node.checkKeys({"name", "path", "parameter", "muscles", "values", "min", "max"});
     Factor f;
-    f.source_location = node.location();
     parseFactorTarget(node, base, f);
     if (auto name = node.find("name")) f.name = name->asString();
     if (f.name.empty() || f.name.find_first_of(",\"\n") != std::string::npos)

@@ -8,8 +8,9 @@
 
 namespace atb::study {
 
-// design: {kind: grid, factors: [{path: P, values: [...]}, ...]}
-//         {kind: latin_hypercube | random, samples: N, seed: S, factors: [{path: P, min: a, max: b}]}
+// design: {kind: grid, factors: [{path: P, values: [...]}, ...]}, or
+//         {kind: latin_hypercube | random, samples: N, seed: S,
+//          factors: [{path: P, min: a, max: b}, ...]}
 // A factor may instead be {parameter: fmu | ftyp1 | rectim | del | ..., muscles: all |
 // group:<name> | region:<name> | <id> | [ids]}, which sets muscle_parameters.all, .groups.<name>
 // or .muscles.<id> of the base experiment. Each factor must load with at least one of its

@@ -25,8 +25,8 @@ std::vector<std::string> collect(const Experiment& e,
 }
 
 // The ids whose `field` equals `value`; fails naming the known values if there are none.
-std::vector<std::string> selectBy(const io::YamlNode& node, const Experiment& e, const std::string& what,
-                                  const std::string& value,
+std::vector<std::string> selectBy(const io::YamlNode& node, const Experiment& e,
+                                  const std::string& what, const std::string& value,
                                   const std::function<std::string(const MuscleSpec&)>& field) {
     std::vector<std::string> ids;
     for (const MuscleSpec& m : e.musculature.muscles)

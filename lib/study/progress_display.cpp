@@ -15,8 +15,8 @@ void ProgressDisplay::report(const StudyCase& c, const CaseResult& r) {
     if (m_terminal) {
         // A failure keeps its own line above the progress line, which then continues.
         if (!r.error.empty())
-            std::fprintf(m_out, "\r\033[K  %s %s: %s\n", c.id.c_str(), getStatusName(r.status).c_str(),
-                         r.error.c_str());
+            std::fprintf(m_out, "\r\033[K  %s %s: %s\n", c.id.c_str(),
+                         getStatusName(r.status).c_str(), r.error.c_str());
         std::fprintf(m_out, "\r\033[K  %d/%d cases done, %d failed, %s left", m_done, m_total,
                      m_failures, formatTimeLeft().c_str());
     } else {

@@ -32,9 +32,7 @@ std::uint64_t RandomGenerator::nextBits() {
     return result;
 }
 
-double RandomGenerator::nextUniform() {
-    return static_cast<double>(nextBits() >> 11) * 0x1.0p-53;
-}
+double RandomGenerator::nextUniform() { return static_cast<double>(nextBits() >> 11) * 0x1.0p-53; }
 
 std::uint64_t RandomGenerator::nextBelow(std::uint64_t n) {
     // Reject the top partial block of 2^64 so every residue is equally likely.

@@ -1,8 +1,10 @@
 #include "study/rank_group.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include "study/case_result_codec.h"
 
@@ -17,6 +19,15 @@ namespace atb::study {
 namespace {
 
 constexpr int kResultTag = 1;
+
+// Blocking MPI calls busy-wait (OpenMPI polls at full speed), taking a core from the worker
+// threads of a rank that shares it; waiting ranks check back every millisecond instead.
+constexpr std::chrono::milliseconds kIdlePoll{1};
+
+void waitFor(MPI_Request& request) {
+    for (int done = 0; MPI_Test(&request, &done, MPI_STATUS_IGNORE), !done;)
+        std::this_thread::sleep_for(kIdlePoll);
+}
 
 // Launchers set these in every rank's environment (OpenMPI, MPICH/Hydra and PMIx ones).
 bool isStartedByMpiLauncher() {
@@ -59,21 +70,28 @@ RankGroup::~RankGroup() {
 
 std::vector<int> RankGroup::broadcast(std::vector<int> values) const {
     if (m_size == 1) return values;
-    int count = static_cast<int>(values.size());
-    MPI_Bcast(&count, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    const int count = broadcast(static_cast<int>(values.size()));
     values.resize(static_cast<std::size_t>(count));
-    MPI_Bcast(values.data(), count, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Request request;
+    MPI_Ibcast(values.data(), count, MPI_INT, 0, MPI_COMM_WORLD, &request);
+    waitFor(request);
     return values;
 }
 
 int RankGroup::broadcast(int value) const {
-    if (m_size > 1) MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (m_size == 1) return value;
+    MPI_Request request;
+    MPI_Ibcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
+    waitFor(request);
     return value;
 }
 
 void RankGroup::sendResult(const CaseResult& result) const {
     const std::string bytes = encodeCaseResult(result);
-    MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kResultTag, MPI_COMM_WORLD);
+    MPI_Request request;
+    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kResultTag, MPI_COMM_WORLD,
+              &request);
+    waitFor(request);
 }
 
 std::optional<CaseResult> RankGroup::tryReceiveResult() const {
@@ -85,9 +103,10 @@ std::optional<CaseResult> RankGroup::tryReceiveResult() const {
 }
 
 CaseResult RankGroup::receiveResult() const {
-    MPI_Status status;
-    MPI_Probe(MPI_ANY_SOURCE, kResultTag, MPI_COMM_WORLD, &status);
-    return receiveFrom(status);
+    for (;;) {
+        if (std::optional<CaseResult> r = tryReceiveResult()) return std::move(*r);
+        std::this_thread::sleep_for(kIdlePoll);
+    }
 }
 
 void RankGroup::abortAll(const std::string& message, int exit_code) const {

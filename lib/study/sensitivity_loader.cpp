@@ -21,7 +21,8 @@ bool parseTowards(const io::YamlNode& node) {
     const std::string d = node.asString();
     if (d == "away") return false;
     if (d == "towards") return true;
-    node.fail("unknown direction" + io::didYouMean(d, {"away", "towards"}) + "; known: away, towards");
+    node.fail("unknown direction" + io::didYouMean(d, {"away", "towards"}) +
+              "; known: away, towards");
 }
 
 // A fraction of the distance from the joint; below 1 so that moving towards the joint never
@@ -37,13 +38,22 @@ std::vector<SensitivityCase> parseCases(const io::YamlNode& node) {
         SensitivityCase sc{c.at("id").asString(), parseFraction(c.find("origin")),
                            parseFraction(c.find("insertion"))};
         if (sc.id.empty() || sc.id.find_first_of("/\\ ,\"") != std::string::npos)
-            c.at("id").fail("the id is a folder name and a CSV field: no spaces, slashes, commas or quotes");
+            c.at("id").fail(
+                "the id is a folder name and a CSV field: no spaces, slashes, commas or quotes");
         for (const SensitivityCase& earlier : cases)
             if (earlier.id == sc.id) c.at("id").fail("two cases with this id");
         cases.push_back(sc);
     }
     if (cases.size() < 2) node.fail("expected at least two cases (one is the control)");
     return cases;
+}
+
+std::pair<double, double> parseAngleRange(const io::YamlNode& node) {
+    const std::vector<io::YamlNode> ends = node.elements();
+    if (ends.size() != 2) node.fail("expected [from, to] in the angle column's units");
+    const std::pair<double, double> range{ends[0].asDouble(), ends[1].asDouble()};
+    if (range.first == range.second) node.fail("the two ends must differ");
+    return range;
 }
 
 void parseReference(const io::YamlNode& node, Sensitivity& s) {
@@ -56,7 +66,8 @@ void parseReference(const io::YamlNode& node, Sensitivity& s) {
 }  // namespace
 
 Sensitivity parseSensitivity(const io::YamlNode& node, const BaseExperiment& base) {
-    node.checkKeys({"joint", "muscles", "direction", "angle", "control", "cases", "reference"});
+    node.checkKeys(
+        {"joint", "muscles", "direction", "angle", "control", "angle_range", "cases", "reference"});
     Sensitivity s;
     s.joint = parseJoint(node.at("joint"), base.experiment.body);
     const std::optional<io::YamlNode> muscles = node.find("muscles");
@@ -72,6 +83,7 @@ Sensitivity parseSensitivity(const io::YamlNode& node, const BaseExperiment& bas
     for (const SensitivityCase& c : s.cases) ids.push_back(c.id);
     if (std::find(ids.begin(), ids.end(), s.control) == ids.end())
         control.fail("not one of the cases" + io::didYouMean(s.control, ids));
+    if (auto r = node.find("angle_range")) s.angle_range = parseAngleRange(*r);
     if (auto r = node.find("reference")) parseReference(*r, s);
     return s;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace atb::study {
@@ -14,13 +15,12 @@ enum class DesignKind { Grid, LatinHypercube, Random };
 // One varied quantity. Every path gets the same value, as a --set assignment PATH=VALUE on the
 // base experiment, so one factor can set e.g. FMU of several muscles at once.
 struct Factor {
-    std::string name;                 // its column in summary.csv
-    std::vector<std::string> paths;   // experiment paths, e.g. muscle_parameters.all.fmu
-    std::vector<std::string> values;  // grid: the values as written, e.g. "0.1 s"
-    double min = 0;                   // sampled: the range, in `unit`
+    std::string name;                     // its column in summary.csv
+    std::vector<std::string> paths;       // experiment paths, e.g. muscle_parameters.all.fmu
+    std::vector<std::string> values;      // grid: the values as written, e.g. "0.1 s"
+    double min = 0;                       // sampled: the range, in `unit`
     double max = 0;
-    std::string unit;                 // sampled: written after each value, e.g. "s"; may be ""
-    std::string source_location;      // "file:line:col" of its definition
+    std::string unit;  // sampled: written after each value, e.g. "s"; may be ""
 };
 
 struct Design {
@@ -41,7 +41,7 @@ struct AttachmentDisplacement {
 
 struct SensitivityCase {
     std::string id;
-    double origin_fraction = 0;     // as written: positive, the direction is the study's
+    double origin_fraction = 0;  // as written: positive, the direction is the study's
     double insertion_fraction = 0;
 };
 
@@ -53,6 +53,9 @@ struct Sensitivity {
     bool towards_joint = false;
     std::string angle_column;  // the x of the force curves, a time-series column
     std::string control;       // a case id
+    // Compare only within this range of the angle (its column's units), e.g. to leave out the
+    // end of a motion stopped by a joint limit; nothing: the whole common range.
+    std::optional<std::pair<double, double>> angle_range;
     std::vector<SensitivityCase> cases;
     std::optional<double> reference_average_percent;
     std::optional<double> reference_max_percent;
@@ -62,7 +65,6 @@ struct Sensitivity {
 struct Study {
     std::string name;  // the results folder name
     std::string description;
-    std::string source_file;
     std::string base_file;  // the base experiment, as a path usable from the working folder
     std::uint64_t base_text_hash = 0;  // of the base file's text, to detect edits on resume
     std::vector<std::string> common_overrides;  // PATH=VALUE for every case (set:, --set)
@@ -76,7 +78,7 @@ struct Study {
 // One run of the base experiment with its changes.
 struct StudyCase {
     int index = 0;
-    std::string id;  // folder-safe, e.g. c007 or case2
+    std::string id;                          // folder-safe, e.g. c007 or case2
     std::vector<std::string> varied_values;  // one per Study varied column, as text
     std::vector<std::string> overrides;      // PATH=VALUE, after the common ones
     std::optional<AttachmentDisplacement> displacement;

@@ -27,11 +27,12 @@ void appendUnique(std::vector<std::string>& items, const std::string& item) {
 
 std::string parseName(const io::YamlNode& root) {
     const std::optional<io::YamlNode> node = root.find("name");
-    const std::string name = node ? node->asString()
-                                  : std::filesystem::path(root.file()).stem().string();
+    const std::string name =
+        node ? node->asString() : std::filesystem::path(root.file()).stem().string();
     if (name.empty() || name.find_first_of("/\\ ") != std::string::npos) {
         if (node) node->fail("the name is used as a folder name: no spaces or slashes");
-        throw InputError(root.file() + ": the file name is used as the study's folder name: "
+        throw InputError(root.file() +
+                         ": the file name is used as the study's folder name: "
                          "give a 'name' without spaces");
     }
     return name;
@@ -51,7 +52,8 @@ std::vector<std::string> parseCommonOverrides(const io::YamlNode& node) {
     return out;
 }
 
-std::vector<std::string> parseMetrics(const std::optional<io::YamlNode>& node, const Experiment& base) {
+std::vector<std::string> parseMetrics(const std::optional<io::YamlNode>& node,
+                                      const Experiment& base) {
     std::vector<std::string> known;
     for (const MetricSpec& m : base.metrics) known.push_back(m.name);
     if (!node) return known;
@@ -96,11 +98,11 @@ void parseVariation(const io::YamlNode& root, const BaseExperiment& base, Study&
 
 Study loadStudyFile(const std::string& path, const std::vector<std::string>& overrides) {
     const io::YamlNode root = io::YamlNode::loadFile(path);
-    root.checkKeys({"name", "description", "base", "set", "design", "sensitivity", "metrics", "outputs"});
+    root.checkKeys(
+        {"name", "description", "base", "set", "design", "sensitivity", "metrics", "outputs"});
     Study study;
     study.name = parseName(root);
     if (auto d = root.find("description")) study.description = d->asString();
-    study.source_file = path;
     const io::YamlNode baseNode = root.at("base");
     study.base_file = baseNode.resolveRelativePath(baseNode.asString());
     if (!std::filesystem::is_regular_file(study.base_file))

@@ -32,18 +32,20 @@ double getSecondsSince(Clock::time_point start) {
 
 // Rank 0: the rows an earlier run finished, for cases whose definition has not changed and
 // whose curve file (if the study keeps curves) still exists.
-void resumeSummary(const Study& study, const std::vector<StudyCase>& cases, const std::string& folder,
-                   SummaryTable& table) {
+void resumeSummary(const Study& study, const std::vector<StudyCase>& cases,
+                   const std::string& folder, SummaryTable& table) {
     const std::optional<std::string> earlier = readTextFile(folder + "/summary.csv");
     if (!earlier) return;
     if (!table.resumeFrom(*earlier, cases)) {
-        std::fprintf(stderr, "atb: %s/summary.csv has other columns than this study; running every case\n",
+        std::fprintf(stderr,
+                     "atb: %s/summary.csv has other columns than this study; running every case\n",
                      folder.c_str());
         return;
     }
     if (study.curve_columns.empty()) return;
     for (const StudyCase& c : cases)
-        if (table.hasRow(c.index) && !fs::exists(getCurvePath(folder, c.id))) table.eraseRow(c.index);
+        if (table.hasRow(c.index) && !fs::exists(getCurvePath(folder, c.id)))
+            table.eraseRow(c.index);
 }
 
 std::vector<int> findPending(const std::vector<StudyCase>& cases, const SummaryTable& table) {
@@ -56,7 +58,8 @@ std::vector<int> findPending(const std::vector<StudyCase>& cases, const SummaryT
 // This rank's share: every size-th unfinished case, so each rank gets a mix of the design.
 std::vector<int> selectShare(const std::vector<int>& pending, const RankGroup& ranks) {
     std::vector<int> mine;
-    for (std::size_t k = ranks.getRank(); k < pending.size(); k += ranks.getSize()) mine.push_back(pending[k]);
+    for (std::size_t k = ranks.getRank(); k < pending.size(); k += ranks.getSize())
+        mine.push_back(pending[k]);
     return mine;
 }
 
@@ -71,7 +74,11 @@ class Collector {
 public:
     Collector(const Study& study, const std::vector<StudyCase>& cases, std::string folder,
               SummaryTable& table, ProgressDisplay& progress)
-        : m_study(study), m_cases(cases), m_folder(std::move(folder)), m_table(table), m_progress(progress) {}
+        : m_study(study),
+          m_cases(cases),
+          m_folder(std::move(folder)),
+          m_table(table),
+          m_progress(progress) {}
 
     void collect(CaseResult&& r) {
         const StudyCase& c = m_cases.at(r.index);
@@ -110,6 +117,27 @@ void makeFolders(const Study& study, const std::string& folder) {
     if (study.per_case_outputs) fs::create_directories(folder + "/cases");
 }
 
+// Rank 0: runs its share on threads while taking the other ranks' results as they arrive, and
+// records them all.
+void runAndCollect(const Study& study, const std::vector<StudyCase>& cases,
+                   const std::vector<int>& mine, const std::function<CaseResult(int)>& run,
+                   const RunOptions& options, const RankGroup& ranks, StudyRunReport& report,
+                   SummaryTable& table) {
+    ProgressDisplay progress(report.total, report.resumed, options.show_progress ? stderr : nullptr,
+                             isatty(fileno(stderr)));
+    Collector collector(study, cases, report.folder, table, progress);
+    const auto collect = [&](CaseResult&& r) { collector.collect(std::move(r)); };
+    std::function<void()> poll;
+    if (ranks.getSize() > 1)
+        poll = [&] {
+            while (std::optional<CaseResult> r = ranks.tryReceiveResult()) collect(std::move(*r));
+        };
+    runOnThreads(mine, report.threads, run, collect, poll);
+    while (collector.getReceived() < report.run) collect(ranks.receiveResult());
+    collector.writeSummary();
+    progress.finish();
+}
+
 }  // namespace
 
 std::string getCurvePath(const std::string& study_folder, const std::string& case_id) {
@@ -133,23 +161,15 @@ StudyRunReport runStudy(const Study& study, const RunOptions& options, const Ran
 
     const auto start = Clock::now();
     const std::string casesFolder = study.per_case_outputs ? report.folder + "/cases" : "";
-    const auto run = [&](int i) { return runCase(study, cases.at(i), casesFolder); };
+    const std::function<CaseResult(int)> run = [&](int i) {
+        return runCase(study, cases.at(i), casesFolder);
+    };
     const std::vector<int> mine = selectShare(pending, ranks);
     if (!ranks.isRoot()) {
         runOnThreads(mine, report.threads, run, [&](CaseResult&& r) { ranks.sendResult(r); });
         return report;
     }
-    const bool terminal = isatty(fileno(stderr));
-    ProgressDisplay progress(report.total, report.resumed, options.show_progress ? stderr : nullptr, terminal);
-    Collector collector(study, cases, report.folder, table, progress);
-    const auto collect = [&](CaseResult&& r) { collector.collect(std::move(r)); };
-    std::function<void()> poll;
-    if (ranks.getSize() > 1)
-        poll = [&] { while (std::optional<CaseResult> r = ranks.tryReceiveResult()) collect(std::move(*r)); };
-    runOnThreads(mine, report.threads, run, collect, poll);
-    while (collector.getReceived() < report.run) collect(ranks.receiveResult());
-    collector.writeSummary();
-    progress.finish();
+    runAndCollect(study, cases, mine, run, options, ranks, report, table);
     report.wall_s = getSecondsSince(start);
     report.completed = table.countStatus(CaseStatus::Completed);
     report.failed = table.countStatus(CaseStatus::Failed);

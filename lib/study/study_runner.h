@@ -15,8 +15,8 @@ namespace atb::study {
 
 struct RunOptions {
     std::string output_dir = "results";
-    int threads = 0;      // per rank; 0: this machine's cores shared by its ranks
-    bool fresh = false;   // ignore an earlier summary and run every case
+    int threads = 0;     // per rank; 0: this machine's cores shared by its ranks
+    bool fresh = false;  // ignore an earlier summary and run every case
     bool show_progress = true;
 };
 

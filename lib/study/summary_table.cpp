@@ -17,7 +17,8 @@ std::string joinLines(std::string text) {
 
 }  // namespace
 
-SummaryTable::SummaryTable(std::vector<std::string> varied_columns, std::vector<std::string> metrics)
+SummaryTable::SummaryTable(std::vector<std::string> varied_columns,
+                           std::vector<std::string> metrics)
     : m_varied(std::move(varied_columns)), m_metrics(std::move(metrics)) {}
 
 std::vector<std::string> SummaryTable::getColumns() const {
@@ -45,8 +46,9 @@ void SummaryTable::eraseRow(int index) {
 }
 
 int SummaryTable::countStatus(CaseStatus status) const {
-    return static_cast<int>(std::count_if(m_status.begin(), m_status.end(),
-                                          [&](const auto& entry) { return entry.second == status; }));
+    return static_cast<int>(std::count_if(m_status.begin(), m_status.end(), [&](const auto& entry) {
+        return entry.second == status;
+    }));
 }
 
 bool SummaryTable::resumeFrom(const std::string& csv_text, const std::vector<StudyCase>& cases) {

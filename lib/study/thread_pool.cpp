@@ -37,8 +37,10 @@ public:
     std::deque<CaseResult> take(std::chrono::milliseconds timeout) {
         std::unique_lock<std::mutex> lock(m_mutex);
         const auto ready = [this] { return !m_results.empty() || m_error; };
-        if (timeout.count() > 0) m_ready.wait_for(lock, timeout, ready);
-        else m_ready.wait(lock, ready);
+        if (timeout.count() > 0)
+            m_ready.wait_for(lock, timeout, ready);
+        else
+            m_ready.wait(lock, ready);
         if (m_error) std::rethrow_exception(m_error);
         std::deque<CaseResult> out;
         out.swap(m_results);
@@ -56,9 +58,7 @@ constexpr std::chrono::milliseconds kPollInterval{5};
 
 }  // namespace
 
-int getHardwareThreads() {
-    return std::max(1u, std::thread::hardware_concurrency());
-}
+int getHardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 void runOnThreads(const std::vector<int>& indices, int threads,
                   const std::function<CaseResult(int)>& run,
@@ -69,7 +69,8 @@ void runOnThreads(const std::vector<int>& indices, int threads,
     std::atomic<bool> stop{false};
     const auto work = [&] {
         try {
-            for (std::size_t i; !stop && (i = next++) < indices.size();) queue.push(run(indices[i]));
+            for (std::size_t i; !stop && (i = next++) < indices.size();)
+                queue.push(run(indices[i]));
         } catch (...) {
             queue.fail(std::current_exception());
         }

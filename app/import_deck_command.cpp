@@ -1,0 +1,69 @@
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "deck/deck_converter.h"
+#include "deck/deck_reader.h"
+#include "deck/deck_yaml_writer.h"
+#include "model/input_error.h"
+
+namespace atb::app {
+
+namespace {
+
+const char* kHelp =
+        "usage: atb import-deck DECK.lin [-o DIR]\n"
+        "\n"
+        "Reads an ATB V.3 input deck in the list-directed .lin form "
+        "(shared/spec/atb-deck-format.md,\n"
+        "with Freivalds's F.8 muscle cards) and writes DIR/<deck name>.yaml (default DIR: .), an\n"
+        "experiment that 'atb run' accepts. Its header lists what was converted exactly, what was\n"
+        "approximated and how, and what the project cannot express yet; each item carries the "
+        "deck\n"
+        "card and line it came from as a comment.\n"
+        "\n"
+        "  -o DIR   folder for the YAML file (created if missing)\n";
+
+void writeFile(const std::filesystem::path& path, const std::string& text) {
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw InputError(path.string() + ": cannot write the file");
+}
+
+void printSummary(const deck::DeckConversion& c, const std::string& path) {
+    const Experiment& e = c.experiment;
+    std::printf(
+            "wrote %s: %zu segments, %zu joints, %zu planes, %zu contacts, %zu belts, %zu "
+            "muscles\n",
+            path.c_str(), e.body.segments.size(), e.body.joints.size(), e.environment.planes.size(),
+            e.environment.contacts.size(), e.environment.belts.size(),
+            e.musculature.muscles.size());
+    std::printf("  %zu notes exact, %zu approximated, %zu not converted:\n",
+                c.report.getNotes(deck::NoteKind::Exact).size(),
+                c.report.getNotes(deck::NoteKind::Approximated).size(),
+                c.report.getNotes(deck::NoteKind::Unsupported).size());
+    for (const deck::ConversionNote* n : c.report.getNotes(deck::NoteKind::Unsupported))
+        std::printf("  - %s [%s]\n", n->topic.c_str(), n->describeSources().c_str());
+}
+
+}  // namespace
+
+int importDeckCommand(const std::vector<std::string>& args) {
+    const CliArgs cli(args, {"-o"}, {"--help"});
+    if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
+    if (cli.positionals().size() != 1) throw UsageError("expected one deck file");
+    const std::string deckPath = cli.positionals()[0];
+    const deck::Deck deck = deck::readDeckFile(deckPath);
+    const deck::DeckConversion conversion =
+            deck::convertDeck(deck, deck::makeExperimentName(deckPath));
+    const std::filesystem::path out = std::filesystem::path(cli.get("-o").value_or(".")) /
+                                      (conversion.experiment.name + ".yaml");
+    writeFile(out, deck::writeDeckExperimentYaml(conversion));
+    printSummary(conversion, out.string());
+    return 0;
+}
+
+}  // namespace atb::app

@@ -1,0 +1,200 @@
+// C, D, E and F cards -> Environment: the vehicle pulse (C), planes (D.2) with their contacts
+// (F.1), segment-segment contacts (F.3, not expressible); the belts in convert_harness.cpp.
+
+#include <algorithm>
+#include <cmath>
+
+#include "deck/conversion_steps.h"
+#include "deck/function_registry.h"
+#include "deck/vehicle_pulse_table.h"
+
+namespace atb::deck {
+
+namespace {
+
+// A unit vector's components that are round-off of an exact zero (cos 90 deg), set to zero.
+Vector3 cleanDirection(Vector3 v) {
+    for (double& x : v)
+        if (std::abs(x) < 1e-15) x = 0;
+    return v;
+}
+
+void notePulseCards(const ConversionContext& c, const ResampledPulse& r) {
+    const VehicleCards& v = c.deck.c;
+    c.note(NoteKind::Exact, "C.2.a vehicle option 2",
+           "vehicle acceleration -G A(t) AX, i.e. G A(t) along -AX; VIPS and X0 only move the "
+           "frame the body is described in; VTIME and ANGLE(3) ignored",
+           v.motion_source);
+    if (r.max_deviation_g == 0)
+        c.note(NoteKind::Exact, "C.3 acceleration table",
+               "quadratic interpolation through point triples; every triple is straight, so the "
+               "linear table is the same",
+               v.table_source);
+    else
+        c.note(NoteKind::Approximated, "C.3 acceleration table",
+               "quadratic interpolation through point triples resampled onto a linear table, " +
+                       std::to_string(r.samples_per_step) + " points per ADT; largest deviation " +
+                       std::to_string(r.max_deviation_g) + " g",
+               v.table_source);
+    if (v.table_start != 0)
+        c.note(NoteKind::Approximated, "C.2.a AT0 != 0",
+               "times taken from AT0 throughout (ATB's interpolation mixes t and t - AT0 here, "
+               "spec C cards [U]); A_1 held before AT0",
+               v.motion_source);
+}
+
+void convertPulse(const ConversionContext& c) {
+    const VehicleCards& v = c.deck.c;
+    const ResampledPulse r = resampleVehiclePulse(v, c.units.getG(), c.units.time());
+    const Vector3 ax = calcPulseDirection(v);
+    VehiclePulse pulse;
+    pulse.direction_G = cleanDirection({-ax[0], -ax[1], -ax[2]});
+    pulse.acceleration = {"c3_vehicle_acceleration", r.table};
+    c.out.experiment.environment.pulse = pulse;
+    c.out.provenance.pulse = v.motion_source;
+    c.out.provenance.functions[pulse.acceleration.name] = v.table_source;
+    notePulseCards(c, r);
+}
+
+// NX: 0 or <= -3 the contact point must lie inside the parallelogram (bounded), -2 unbounded;
+// -1 and > 0 are approximated by these.
+bool isBounded(const ConversionContext& c, const PlaneContactCard& k) {
+    if (k.edge_option == -1)
+        c.note(NoteKind::Approximated, "F.1.b NX = -1",
+               "unbounded plane; ATB's ellipsoid-centre test that drops the contact is not "
+               "modelled",
+               k.source);
+    if (k.edge_option > 0)
+        c.note(NoteKind::Approximated, "F.1.b NX > 0",
+               "bounded plane (the contact point inside the parallelogram, as NX = 0); ATB's "
+               "ellipse-area edge routine is not modelled",
+               k.source);
+    return k.edge_option >= 0 || k.edge_option <= -3;
+}
+
+class PlaneNames {
+public:
+    explicit PlaneNames(const ConversionContext& c) : m_context(c) {}
+
+    // The plane `number` as seen from `segment`, bounded or not: one project plane per variant.
+    std::string get(int number, const std::string& segment, bool bounded) {
+        const PlaneCard& card = m_context.deck.d.planes[number - 1];
+        for (std::size_t i = 0; i < m_planes.size(); ++i)
+            if (m_numbers[i] == number && m_planes[i].segment == segment &&
+                m_planes[i].bounded == bounded)
+                return m_planes[i].name;
+        const int variants =
+                static_cast<int>(std::count(m_numbers.begin(), m_numbers.end(), number));
+        Plane p;
+        p.name = "plane" + std::to_string(number) +
+                 (makeSlug(card.title).empty() ? "" : "_" + makeSlug(card.title));
+        if (variants > 0) p.name += "_" + std::to_string(variants + 1);
+        p.segment = segment;
+        const double L = m_context.units.length();
+        p.p1_m = scale(card.p1, L);
+        p.p2_m = scale(card.p2, L);
+        p.p3_m = scale(card.p3, L);
+        p.bounded = bounded;
+        m_planes.push_back(p);
+        m_numbers.push_back(number);
+        m_context.out.provenance.planes[p.name] = card.source;
+        m_context.note(NoteKind::Exact, "D.2 planes",
+                       "corner P1, edges P1->P2 and P1->P3, normal (P2-P1)x(P3-P1), in the axes "
+                       "of the segment it is attached to (F.1.b KP)",
+                       card.source);
+        return p.name;
+    }
+
+    // The planes in deck order; one no contact uses is attached to the vehicle.
+    std::vector<Plane> takePlanes() {
+        for (int n = 1; n <= m_context.deck.d.getPlaneCount(); ++n)
+            if (std::count(m_numbers.begin(), m_numbers.end(), n) == 0) get(n, "vehicle", true);
+        std::vector<std::pair<int, Plane>> ordered;
+        for (std::size_t i = 0; i < m_planes.size(); ++i)
+            ordered.emplace_back(m_numbers[i], m_planes[i]);
+        std::stable_sort(ordered.begin(), ordered.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::vector<Plane> out;
+        for (auto& [n, p] : ordered) out.push_back(p);
+        return out;
+    }
+
+private:
+    const ConversionContext& m_context;
+    std::vector<Plane> m_planes;
+    std::vector<int> m_numbers;
+};
+
+void noteLeftOutContactTerms(const ConversionContext& c, const PlaneContactCard& k) {
+    const auto& nf = k.nf;
+    if (nf[1] > 0 || nf[2] > 0 || nf[3] > 0)
+        c.note(NoteKind::Unsupported, "F.1.b NF2/NF3/NF4 > 0 (inertial spike, R and G factors)",
+               "left out: unloading follows the loading curve; needs the F.9 R/G unloading rule",
+               k.source);
+    if (nf[3] < 0)
+        c.note(NoteKind::Unsupported, "F.1.b NF4 < 0 (additive rate force k(ddot))",
+               "left out; needs a rate-dependent force term in the contact law", k.source);
+    if ((nf[1] < 0) != (nf[2] < 0))
+        c.note(NoteKind::Unsupported, "F.1.b NF2 < 0 or NF3 < 0 alone",
+               "the damping term C(d) h(ddot) needs both functions; left out", k.source);
+}
+
+double getContactPointFraction(const ConversionContext& c, const DeckFunction& force) {
+    const double rho = force.d[4];
+    if (rho >= 0 && rho <= 1) return rho;
+    c.note(NoteKind::Approximated, "E.2 D4 (rho) outside 0..1", "clamped to 0..1", force.source);
+    return rho < 0 ? 0 : 1;
+}
+
+void convertContact(const ConversionContext& c, const PlaneContactCard& k, PlaneNames& planes,
+                    FunctionRegistry& f) {
+    if (k.nf[0] == 0 || k.ellipsoid != k.segment) {
+        c.note(NoteKind::Unsupported,
+               k.nf[0] == 0 ? "F.1.b NF1 = 0 (contact as a constraint)"
+                            : "F.1.b KE != KS (another segment's ellipsoid)",
+               "contact left out; needs plane constraints / ellipsoids apart from their segment",
+               k.source);
+        return;
+    }
+    PlaneContact pc;
+    pc.segment = c.getSegmentName(k.segment, k.source, "KS");
+    pc.plane = planes.get(k.plane, c.getSegmentName(k.plane_segment, k.source, "KP", "vehicle"),
+                          isBounded(c, k));
+    pc.force = f.get(k.nf[0], FunctionUse::ContactForce, k.source, "NF1");
+    pc.contact_point_fraction =
+            getContactPointFraction(c, f.getDeckFunction(k.nf[0], k.source, "NF1"));
+    if (k.nf[1] < 0 && k.nf[2] < 0) {
+        pc.damping = f.get(-k.nf[1], FunctionUse::ContactDamping, k.source, "NF2");
+        pc.rate_factor = f.get(-k.nf[2], FunctionUse::ContactRate, k.source, "NF3");
+    }
+    pc.friction = f.get(k.nf[4], FunctionUse::ContactFriction, k.source, "NF5");
+    pc.friction_velocity_m_per_s =
+            2 * c.units.velocity();  // ATB: full friction at 2 length units/s
+    c.note(NoteKind::Approximated, "F.1.b plane contacts",
+           "F(d) + C(d) h(ddot) with friction mu(d) reaching full strength at 2 length/s, at D4 "
+           "along the penetration; ddot is the exact rate (ATB: a backward difference) and ATB's "
+           "friction stick-correction term is not modelled",
+           k.source);
+    noteLeftOutContactTerms(c, k);
+    c.out.experiment.environment.contacts.push_back(pc);
+    c.out.provenance.contacts.push_back(k.source);
+}
+
+}  // namespace
+
+void convertEnvironment(const ConversionContext& c) {
+    convertPulse(c);
+    FunctionRegistry functions(c);
+    PlaneNames planes(c);
+    for (const PlaneContactCard& k : c.deck.f.plane_contacts)
+        convertContact(c, k, planes, functions);
+    c.out.experiment.environment.planes = planes.takePlanes();
+    for (const SegmentContactCard& k : c.deck.f.segment_contacts)
+        c.note(NoteKind::Unsupported, "F.3.b segment-segment contacts",
+               "left out; needs ellipsoid-ellipsoid contact with the F.9 R-factor unloading",
+               k.source);
+    convertBelts(c, functions);
+    functions.noteUnused();
+}
+
+}  // namespace atb::deck

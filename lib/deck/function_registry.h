@@ -1,0 +1,42 @@
+#pragma once
+// The deck's E functions as the environment uses them: each converted to SI once per use
+// (the use fixes the units of its argument and value) and named fn<N>_<title>, with a suffix
+// when one function serves uses of different units. Internal to the conversion.
+
+#include <map>
+#include <string>
+#include <utility>
+
+#include "deck/conversion_steps.h"
+#include "model/environment.h"
+
+namespace atb::deck {
+
+enum class FunctionUse {
+    ContactForce,     // F.1 NF1: force against deflection
+    ContactDamping,   // F.1 NF2 < 0: damping coefficient C(d), force against deflection
+    ContactRate,      // F.1 NF3 < 0: rate factor h(ddot), against deflection rate
+    ContactFriction,  // F.1 NF5: mu against deflection
+    BeltForce,        // F.8.c NF1: force against strain
+};
+
+class FunctionRegistry {
+public:
+    explicit FunctionRegistry(const ConversionContext& c) : m_context(c) {}
+
+    // Fails at `where`, `field` if the deck has no function `number`.
+    NamedFunction get(int number, FunctionUse use, const CardSource& where,
+                      const std::string& field);
+    const DeckFunction& getDeckFunction(int number, const CardSource& where,
+                                        const std::string& field) const;
+    // Notes the deck's functions that no converted card used (they are not written).
+    void noteUnused() const;
+
+private:
+    const ConversionContext& m_context;
+    std::map<std::pair<int, std::string>, NamedFunction>
+            m_converted;                      // (number, units) -> function
+    std::map<int, std::string> m_firstUnits;  // number -> units of its first use
+};
+
+}  // namespace atb::deck

@@ -1,0 +1,68 @@
+#include "study/study_command.h"
+
+#include <cstdio>
+
+#include "model/input_error.h"
+#include "study/sensitivity_report.h"
+#include "study/study_loader.h"
+
+namespace atb::study {
+
+namespace {
+
+std::string formatRunReport(const Study& study, const StudyRunReport& r) {
+    char text[1024];
+    std::snprintf(text, sizeof text, "%s: %d cases: %d completed, %d failed, %d invalid\n",
+                  study.name.c_str(), r.total, r.completed, r.failed, r.invalid);
+    std::string out = text;
+    if (r.run == 0) {
+        out += "  every case was finished by an earlier run (--fresh runs them again)\n";
+    } else {
+        std::snprintf(text, sizeof text,
+                      "  %d cases run (%d from an earlier run) in %.2f s on %d rank%s x %d thread%s"
+                      " = %.2f cases/s\n",
+                      r.run, r.resumed, r.wall_s, r.ranks, r.ranks == 1 ? "" : "s", r.threads,
+                      r.threads == 1 ? "" : "s", r.getCasesPerSecond());
+        out += text;
+    }
+    return out + "  summary: " + r.folder + "/summary.csv\n";
+}
+
+// Rank 0, after the run. Returns the exit code.
+int reportResults(const Study& study, const StudyRunReport& report) {
+    std::fputs(formatRunReport(study, report).c_str(), stdout);
+    int code = report.failed + report.invalid > 0 ? 1 : 0;
+    if (!study.sensitivity) return code;
+    try {
+        const SensitivityResult result = analyseSensitivity(study, report.folder);
+        std::fputs(formatSensitivityTable(study, result).c_str(), stdout);
+        std::printf("  curves: %s/force_vs_angle_<muscle>.csv, table: %s/deviation.csv\n",
+                    report.folder.c_str(), report.folder.c_str());
+    } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "atb: %s\n", e.what());
+        code = 1;
+    }
+    return code;
+}
+
+}  // namespace
+
+int runStudyCommand(const StudyCommandOptions& options, StudyCommandKind kind) {
+    const Study study = loadStudyFile(options.study_file, options.overrides);
+    if (kind == StudyCommandKind::Sensitivity && !study.sensitivity)
+        throw InputError(options.study_file +
+                         ": not a sensitivity study (it has no 'sensitivity:' "
+                         "section); run a design with atb sweep");
+    // MPI starts only once the study file is known to be good: a bad file ends every rank alike.
+    const RankGroup ranks;
+    try {
+        const StudyRunReport report = runStudy(study, options.run, ranks);
+        return ranks.broadcast(ranks.isRoot() ? reportResults(study, report) : 0);
+    } catch (const std::exception& e) {
+        if (ranks.getSize() > 1) ranks.abortAll(e.what(), 1);
+        std::fprintf(stderr, "atb: error: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace atb::study

@@ -1,0 +1,218 @@
+// lib/deck/deck_converter.h: a deck -> Experiment in SI. The small SI fixture is checked value by
+// value against hand-converted numbers; the two shared decks for what they contain; the muscle
+// fixture against the same muscles in muscles/neck.yaml.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "deck/deck_converter.h"
+#include "deck/deck_reader.h"
+#include "env/function1d.h"
+#include "io/musculature_loader.h"
+#include "io/yaml_node.h"
+#include "model/input_error.h"
+
+namespace atb::deck {
+namespace {
+
+const std::string kSource = ATB_SOURCE_DIR;
+const std::string kFixtures = kSource + "/tests/fixtures/decks/";
+const std::string kSharedDecks = kSource + "/../shared/data/atb-decks/";
+constexpr double kDegree = 3.14159265358979323846 / 180;
+constexpr double kInch = 0.0254;
+constexpr double kPound = 0.45359237 * 9.80665;
+
+DeckConversion convertFile(const std::string& path) {
+    return convertDeck(readDeckFile(path), makeExperimentName(path));
+}
+
+bool hasNote(const DeckConversion& c, NoteKind kind, const std::string& topic) {
+    const auto notes = c.report.getNotes(kind);
+    return std::any_of(notes.begin(), notes.end(), [&](const ConversionNote* n) {
+        return n->topic.find(topic) != std::string::npos;
+    });
+}
+
+// Verify the SI fixture's body: masses from weights and G, springs per degree -> per radian, the
+// pin's torsion half ignored, B.5 damping and the joint frame of YPR1.
+TEST(DeckConverter, ConvertsTheBodyOfAnSiDeck) {
+    const DeckConversion c = convertFile(kFixtures + "two_segments_si.lin");
+    const Experiment& e = c.experiment;
+    EXPECT_EQ(e.name, "two_segments_si");
+    EXPECT_EQ(e.description, "TWO SEGMENTS, SI UNITS / DECK READER \"FIXTURE\" (1 JAN 2000)");
+    ASSERT_EQ(e.body.segments.size(), 2u);
+    EXPECT_DOUBLE_EQ(e.body.segments[0].mass_kg, 10);
+    EXPECT_DOUBLE_EQ(e.body.segments[1].mass_kg, 5);
+    EXPECT_DOUBLE_EQ(e.body.segments[0].principal_axes_ypr_rad[1], 10 * kDegree);
+    EXPECT_DOUBLE_EQ(e.body.segments[1].contact_ellipsoid.p_S_center_m[2], 0.02);
+    ASSERT_EQ(e.body.joints.size(), 1u);
+    const Joint& k = e.body.joints[0];
+    EXPECT_EQ(k.type, JointType::Pin);
+    EXPECT_EQ(k.proximal, "LO");
+    EXPECT_EQ(k.distal, "UP");
+    EXPECT_DOUBLE_EQ(k.p_P_J_m[2], -0.3);
+    EXPECT_DOUBLE_EQ(k.ypr_P_J_rad[1], -30 * kDegree);
+    EXPECT_DOUBLE_EQ(k.flexure.k1_Nm_per_rad, 2 / kDegree);
+    EXPECT_DOUBLE_EQ(k.flexure.k2_Nm_per_rad2, 0.5 / (kDegree * kDegree));
+    EXPECT_DOUBLE_EQ(k.flexure.k3_Nm_per_rad3, 0.01 / std::pow(kDegree, 3));
+    EXPECT_DOUBLE_EQ(k.flexure.energy_dissipation, 0.7);
+    EXPECT_DOUBLE_EQ(k.flexure.stop_angle_rad, 20 * kDegree);
+    EXPECT_DOUBLE_EQ(k.torsion.k1_Nm_per_rad, JointSpring{}.k1_Nm_per_rad);
+    EXPECT_DOUBLE_EQ(k.damping.viscous_Nms_per_rad, 0.5 / kDegree);
+    EXPECT_DOUBLE_EQ(k.damping.coulomb_Nm, 1);
+    EXPECT_DOUBLE_EQ(k.damping.coulomb_full_velocity_rad_per_s, 30 * kDegree);
+    EXPECT_EQ(e.selection.base, "LO");
+    EXPECT_EQ(e.selection.base_joint, BaseJoint::Free);
+    EXPECT_DOUBLE_EQ(e.simulation.duration_s, 0.1);
+    EXPECT_DOUBLE_EQ(e.simulation.max_step_s, 0.001);
+}
+
+// Verify the posture: the root's position and an orientation relative to a reference segment
+// composed into one relative to the vehicle (pitch 5 deg, then -20 deg about the same y axis).
+TEST(DeckConverter, ComposesRelativeOrientations) {
+    const Experiment e = convertFile(kFixtures + "two_segments_si.lin").experiment;
+    EXPECT_DOUBLE_EQ(e.posture.p_G_base_m[2], -0.5);
+    EXPECT_DOUBLE_EQ(e.posture.segments.at("LO").ypr_rad[1], 5 * kDegree);
+    EXPECT_NEAR(e.posture.segments.at("UP").ypr_rad[1], -15 * kDegree, 1e-14);
+    EXPECT_NEAR(e.posture.segments.at("UP").ypr_rad[0], 0, 1e-14);
+}
+
+// Verify the environment: the pulse along -AX, plane variants for the two edge options, the
+// contact's functions in SI with D4 as the contact point, the belt's points on the ellipsoid
+// surface and with OFFSET, and the outputs.
+TEST(DeckConverter, ConvertsTheEnvironmentOfAnSiDeck) {
+    const DeckConversion c = convertFile(kFixtures + "two_segments_si.lin");
+    const Environment& env = c.experiment.environment;
+    ASSERT_TRUE(env.pulse.has_value());
+    EXPECT_EQ(env.pulse->direction_G, (Vector3{0, -1, 0}));
+    EXPECT_NEAR(env::evaluateFunction(env.pulse->acceleration.function, 0.01), 9.80665, 1e-12);
+    ASSERT_EQ(env.planes.size(), 2u);
+    EXPECT_EQ(env.planes[0].name, "plane1_floor");
+    EXPECT_FALSE(env.planes[0].bounded);  // NX = -2
+    EXPECT_EQ(env.planes[1].name, "plane1_floor_2");
+    EXPECT_TRUE(env.planes[1].bounded);  // NX = 0
+    ASSERT_EQ(env.contacts.size(), 2u);
+    const PlaneContact& lo = env.contacts[0];
+    EXPECT_EQ(lo.segment, "LO");
+    EXPECT_DOUBLE_EQ(lo.contact_point_fraction, 0.5);
+    EXPECT_DOUBLE_EQ(lo.friction_velocity_m_per_s, 2);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(lo.force.function, 0.03), 550);
+    ASSERT_TRUE(lo.damping && lo.rate_factor);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(lo.damping->function, 0.01), 5);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(lo.rate_factor->function, 1), 0.5);
+    EXPECT_DOUBLE_EQ(lo.friction.function.constant, 0.4);
+    EXPECT_FALSE(env.contacts[1].damping.has_value());
+    ASSERT_EQ(env.belts.size(), 1u);
+    const Belt& belt = env.belts[0];
+    EXPECT_DOUBLE_EQ(belt.slack_m, -0.01);
+    ASSERT_EQ(belt.points.size(), 3u);
+    EXPECT_EQ(belt.points[0].segment, "vehicle");
+    EXPECT_EQ(belt.points[1].segment, "LO");
+    EXPECT_DOUBLE_EQ(belt.points[1].p_S_m[0], 0.2);   // on the LO ellipsoid's surface
+    EXPECT_DOUBLE_EQ(belt.points[2].p_S_m[0], 0.01);  // P + OFFSET
+    EXPECT_EQ(c.experiment.segment_outputs, (std::vector<std::string>{"LO", "UP"}));
+    ASSERT_EQ(c.experiment.point_outputs.size(), 1u);
+    EXPECT_EQ(c.experiment.point_outputs[0].name, "UP_point1");
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "E function 5") ||
+                hasNote(c, NoteKind::Unsupported, "no converted card"));
+}
+
+// Verify a contact naming a function the deck does not define fails at its card and field.
+TEST(DeckConverter, UndefinedFunctionIsAnError) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    deck.f.plane_contacts[0].nf[0] = 50;
+    try {
+        convertDeck(deck, "x");
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(
+                          "two_segments_si.lin:60: card F.1.b (plane 1, segment 1), field NF1: "
+                          "function 50 is not defined"),
+                  std::string::npos)
+                << e.what();
+    }
+}
+
+// Verify lat2g.lin: the 167 lb body, the +2 g lateral pulse, lap belt, contacts and outputs, and
+// the report's unsupported cards (E.7 joint functions, segment-segment contacts).
+TEST(DeckConverter, ConvertsTheLateralDeck) {
+    const DeckConversion c = convertFile(kSharedDecks + "lat2g.lin");
+    const Experiment& e = c.experiment;
+    ASSERT_EQ(e.body.segments.size(), 15u);
+    EXPECT_DOUBLE_EQ(e.body.segments[0].mass_kg, 23.597 * kPound / (386.08801 * kInch));
+    double weight = 0;
+    for (const Segment& s : e.body.segments) weight += s.mass_kg * 386.08801 * kInch / kPound;
+    EXPECT_NEAR(weight, 167, 1);
+    EXPECT_EQ(e.environment.pulse->direction_G, (Vector3{0, 1, 0}));
+    EXPECT_NEAR(env::evaluateFunction(e.environment.pulse->acceleration.function, 0.2),
+                2 * 386.08801 * kInch, 1e-12);
+    EXPECT_EQ(e.environment.contacts.size(), 13u);
+    ASSERT_EQ(e.environment.belts.size(), 1u);
+    EXPECT_EQ(e.environment.belts[0].points.size(), 9u);
+    EXPECT_DOUBLE_EQ(e.environment.belts[0].slack_m, -0.2 * kInch);
+    EXPECT_DOUBLE_EQ(e.simulation.duration_s, 0.3);
+    EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.001);
+    EXPECT_EQ(e.segment_outputs, (std::vector<std::string>{"H", "UT", "LT"}));
+    EXPECT_DOUBLE_EQ(e.posture.p_G_base_m[0], 13.888 * kInch);
+    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "E.7 joint function"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.3.b segment-segment"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "pin joint RK"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "C.3 acceleration table"));
+    EXPECT_TRUE(e.musculature.muscles.empty());
+}
+
+// Verify human.lin: the frontal 9.42 g sled pulse (decelerating along +x) and the 4-belt harness.
+TEST(DeckConverter, ConvertsTheFrontalDeck) {
+    const DeckConversion c = convertFile(kSharedDecks + "human.lin");
+    const Experiment& e = c.experiment;
+    EXPECT_EQ(e.environment.pulse->direction_G, (Vector3{-1, 0, 0}));
+    double peak = 0;
+    for (const auto& [t, a] : e.environment.pulse->acceleration.function.points)
+        peak = std::max(peak, a);
+    EXPECT_NEAR(peak / (386.08801 * kInch), 9.42, 0.01);
+    ASSERT_EQ(e.environment.belts.size(), 4u);
+    EXPECT_EQ(e.environment.belts[1].points.size(), 18u);
+    EXPECT_DOUBLE_EQ(e.simulation.duration_s, 0.3);
+    EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.002);
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "C.3 acceleration table"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.8.c NF2/NF3/NF4"));
+}
+
+// Verify the F.8 muscle cards (NF(1) < 0) become the same muscles as muscles/neck.yaml gives for
+// longus capitis, sternocleidomastoideus and scalenus: FSCALE, points and motor-unit values.
+TEST(DeckConverter, MuscleCardsMatchTheMuscleFile) {
+    const Experiment e = convertFile(kFixtures + "lat2g_muscles.lin").experiment;
+    ASSERT_EQ(e.musculature.muscles.size(), 3u);
+    const io::YamlNode file = io::YamlNode::loadFile(kSource + "/muscles/neck.yaml");
+    const Musculature neck = io::loadMuscleFile(file, e.body, io::MuscleFileSelection{}, file);
+    const auto find = [&](const std::string& id) {
+        return *std::find_if(neck.muscles.begin(), neck.muscles.end(),
+                             [&](const MuscleSpec& m) { return m.id == id; });
+    };
+    const std::pair<std::string, std::string> pairs[] = {
+            {"muscle2_r", "longus_capitis_r"},
+            {"muscle3_section1_r", "sternocleidomastoideus_r"},
+            {"muscle3_section2_r", "scalenus_r"}};
+    for (std::size_t i = 0; i < 3; ++i) {
+        const MuscleSpec& deck = e.musculature.muscles[i];
+        const MuscleSpec yaml = find(pairs[i].second);
+        EXPECT_EQ(deck.id, pairs[i].first);
+        EXPECT_NEAR(deck.fscale_N, yaml.fscale_N, 1e-12 * yaml.fscale_N) << deck.id;
+        ASSERT_EQ(deck.path.size(), yaml.path.size());
+        for (std::size_t k = 0; k < deck.path.size(); ++k) {
+            EXPECT_EQ(deck.path[k].segment, yaml.path[k].segment) << deck.id;
+            for (int j = 0; j < 3; ++j)
+                EXPECT_NEAR(deck.path[k].p_S_m[j], yaml.path[k].p_S_m[j], 1e-15) << deck.id;
+        }
+        EXPECT_DOUBLE_EQ(deck.motor_units.ftyp1_percent, yaml.motor_units.ftyp1_percent);
+        EXPECT_DOUBLE_EQ(deck.motor_units.fmu_percent, yaml.motor_units.fmu_percent);
+        EXPECT_DOUBLE_EQ(deck.motor_units.rectim_s, yaml.motor_units.rectim_s);
+        EXPECT_DOUBLE_EQ(deck.motor_units.del_s, yaml.motor_units.del_s);
+        EXPECT_FALSE(deck.rest_length_m.has_value());
+    }
+}
+
+}  // namespace
+}  // namespace atb::deck

@@ -1,0 +1,235 @@
+#pragma once
+// Field-by-field comparison of two Experiments to round-off, for the deck tests: a converted deck
+// against the same experiment written as YAML and loaded back. Source files differ by design and
+// are not compared. Every mismatch names its field.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "model/experiment.h"
+
+namespace atb::testing {
+
+class ExperimentComparison {
+public:
+    explicit ExperimentComparison(double relative = 1e-12) : m_relative(relative) {}
+
+    void expectEqual(const Experiment& a, const Experiment& b) const {
+        EXPECT_EQ(a.name, b.name);
+        EXPECT_EQ(a.description, b.description);
+        expectBodies(a.body, b.body);
+        EXPECT_EQ(a.selection.segments, b.selection.segments);
+        EXPECT_EQ(a.selection.base, b.selection.base);
+        EXPECT_EQ(a.selection.base_joint, b.selection.base_joint);
+        EXPECT_EQ(a.selection.locked_joints, b.selection.locked_joints);
+        expectPostures(a.posture, b.posture);
+        expectMusculatures(a.musculature, b.musculature);
+        expectVectors(a.loading.gravity_G_m_per_s2, b.loading.gravity_G_m_per_s2, "gravity");
+        EXPECT_EQ(a.loading.added_masses.size(), b.loading.added_masses.size());
+        expectSimulations(a.simulation, b.simulation);
+        expectEnvironments(a.environment, b.environment);
+        expectOutputs(a, b);
+    }
+
+private:
+    void expectNumbers(double a, double b, const std::string& field) const {
+        if (a == b) return;  // also equal infinities
+        EXPECT_LE(std::abs(a - b), m_relative * std::max(std::abs(a), std::abs(b)))
+                << field << ": " << a << " vs " << b;
+    }
+
+    void expectVectors(const Vector3& a, const Vector3& b, const std::string& field) const {
+        for (int i = 0; i < 3; ++i)
+            expectNumbers(a[i], b[i], field + "[" + std::to_string(i) + "]");
+    }
+
+    void expectOptional(const std::optional<double>& a, const std::optional<double>& b,
+                        const std::string& field) const {
+        ASSERT_EQ(a.has_value(), b.has_value()) << field;
+        if (a) expectNumbers(*a, *b, field);
+    }
+
+    void expectSprings(const JointSpring& a, const JointSpring& b, const std::string& field) const {
+        expectNumbers(a.k1_Nm_per_rad, b.k1_Nm_per_rad, field + ".k1");
+        expectNumbers(a.k2_Nm_per_rad2, b.k2_Nm_per_rad2, field + ".k2");
+        expectNumbers(a.k3_Nm_per_rad3, b.k3_Nm_per_rad3, field + ".k3");
+        expectNumbers(a.energy_dissipation, b.energy_dissipation, field + ".energy_dissipation");
+        expectNumbers(a.stop_angle_rad, b.stop_angle_rad, field + ".stop");
+    }
+
+    void expectSegments(const Segment& a, const Segment& b) const {
+        const std::string f = "segment " + a.name;
+        EXPECT_EQ(a.name, b.name);
+        EXPECT_EQ(a.number, b.number) << f;
+        EXPECT_EQ(a.mirror, b.mirror) << f;
+        expectNumbers(a.mass_kg, b.mass_kg, f + ".mass");
+        expectVectors(a.principal_inertia_kgm2, b.principal_inertia_kgm2, f + ".inertia");
+        expectVectors(a.principal_axes_ypr_rad, b.principal_axes_ypr_rad, f + ".principal_axes");
+        expectVectors(a.contact_ellipsoid.semi_axes_m, b.contact_ellipsoid.semi_axes_m,
+                      f + ".semi_axes");
+        expectVectors(a.contact_ellipsoid.p_S_center_m, b.contact_ellipsoid.p_S_center_m,
+                      f + ".center");
+    }
+
+    void expectJoints(const Joint& a, const Joint& b) const {
+        const std::string f = "joint " + a.name;
+        EXPECT_EQ(a.name, b.name);
+        EXPECT_EQ(a.number, b.number) << f;
+        EXPECT_EQ(a.proximal, b.proximal) << f;
+        EXPECT_EQ(a.distal, b.distal) << f;
+        EXPECT_EQ(a.type, b.type) << f;
+        expectVectors(a.p_P_J_m, b.p_P_J_m, f + ".p_P_J");
+        expectVectors(a.p_D_J_m, b.p_D_J_m, f + ".p_D_J");
+        expectVectors(a.ypr_P_J_rad, b.ypr_P_J_rad, f + ".ypr_P_J");
+        expectVectors(a.ypr_D_J_rad, b.ypr_D_J_rad, f + ".ypr_D_J");
+        expectSprings(a.flexure, b.flexure, f + ".flexure");
+        expectSprings(a.torsion, b.torsion, f + ".torsion");
+        expectNumbers(a.damping.viscous_Nms_per_rad, b.damping.viscous_Nms_per_rad, f + ".viscous");
+        expectNumbers(a.damping.coulomb_Nm, b.damping.coulomb_Nm, f + ".coulomb");
+        expectNumbers(a.damping.coulomb_full_velocity_rad_per_s,
+                      b.damping.coulomb_full_velocity_rad_per_s, f + ".coulomb_full_velocity");
+    }
+
+    void expectBodies(const Body& a, const Body& b) const {
+        EXPECT_EQ(a.name, b.name);
+        EXPECT_EQ(a.description, b.description);
+        ASSERT_EQ(a.segments.size(), b.segments.size());
+        for (std::size_t i = 0; i < a.segments.size(); ++i)
+            expectSegments(a.segments[i], b.segments[i]);
+        ASSERT_EQ(a.joints.size(), b.joints.size());
+        for (std::size_t i = 0; i < a.joints.size(); ++i) expectJoints(a.joints[i], b.joints[i]);
+    }
+
+    void expectPostures(const Posture& a, const Posture& b) const {
+        expectVectors(a.p_G_base_m, b.p_G_base_m, "posture.base_position");
+        ASSERT_EQ(a.segments.size(), b.segments.size());
+        for (const auto& [name, o] : a.segments) {
+            ASSERT_EQ(b.segments.count(name), 1u) << "posture segment " << name;
+            expectVectors(o.ypr_rad, b.segments.at(name).ypr_rad, "posture." + name);
+        }
+        EXPECT_EQ(a.seating.has_value(), b.seating.has_value());
+    }
+
+    void expectPoints(const std::vector<PathPoint>& a, const std::vector<PathPoint>& b,
+                      const std::string& f) const {
+        ASSERT_EQ(a.size(), b.size()) << f;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_EQ(a[i].segment, b[i].segment) << f << "[" << i << "]";
+            expectVectors(a[i].p_S_m, b[i].p_S_m, f + "[" + std::to_string(i) + "]");
+        }
+    }
+
+    void expectMusculatures(const Musculature& a, const Musculature& b) const {
+        ASSERT_EQ(a.muscles.size(), b.muscles.size());
+        for (std::size_t i = 0; i < a.muscles.size(); ++i) {
+            const MuscleSpec& m = a.muscles[i];
+            const MuscleSpec& n = b.muscles[i];
+            const std::string f = "muscle " + m.id;
+            EXPECT_EQ(m.id, n.id);
+            EXPECT_EQ(m.side, n.side) << f;
+            EXPECT_EQ(m.region, n.region) << f;
+            expectNumbers(m.fscale_N, n.fscale_N, f + ".fscale");
+            expectPoints(m.path, n.path, f + ".path");
+            expectNumbers(m.motor_units.ftyp1_percent, n.motor_units.ftyp1_percent, f + ".ftyp1");
+            expectNumbers(m.motor_units.fmu_percent, n.motor_units.fmu_percent, f + ".fmu");
+            expectNumbers(m.motor_units.rectim_s, n.motor_units.rectim_s, f + ".rectim");
+            expectNumbers(m.motor_units.del_s, n.motor_units.del_s, f + ".del");
+            EXPECT_EQ(m.start_recruited, n.start_recruited) << f;
+            expectOptional(m.rest_length_m, n.rest_length_m, f + ".rest_length");
+        }
+    }
+
+    void expectSimulations(const SimulationSettings& a, const SimulationSettings& b) const {
+        expectNumbers(a.duration_s, b.duration_s, "simulation.duration");
+        expectNumbers(a.output_interval_s, b.output_interval_s, "simulation.output_interval");
+        EXPECT_EQ(a.integrator, b.integrator);
+        expectNumbers(a.accuracy, b.accuracy, "simulation.accuracy");
+        expectNumbers(a.max_step_s, b.max_step_s, "simulation.max_step");
+    }
+
+    void expectFunctions(const NamedFunction& a, const NamedFunction& b,
+                         const std::string& f) const {
+        EXPECT_EQ(a.name, b.name) << f;
+        const Function1D& x = a.function;
+        const Function1D& y = b.function;
+        ASSERT_EQ(x.kind, y.kind) << f;
+        expectNumbers(x.constant, y.constant, f + ".constant");
+        ASSERT_EQ(x.points.size(), y.points.size()) << f;
+        for (std::size_t i = 0; i < x.points.size(); ++i) {
+            expectNumbers(x.points[i].first, y.points[i].first, f + ".x");
+            expectNumbers(x.points[i].second, y.points[i].second, f + ".y");
+        }
+        ASSERT_EQ(x.coefficients.size(), y.coefficients.size()) << f;
+        for (std::size_t i = 0; i < x.coefficients.size(); ++i)
+            expectNumbers(x.coefficients[i], y.coefficients[i], f + ".c");
+        if (x.kind == Function1D::Kind::Polynomial) {
+            expectNumbers(x.x_min, y.x_min, f + ".x_min");
+            expectNumbers(x.x_max, y.x_max, f + ".x_max");
+        }
+    }
+
+    void expectContacts(const PlaneContact& a, const PlaneContact& b, const std::string& f) const {
+        EXPECT_EQ(a.plane, b.plane) << f;
+        EXPECT_EQ(a.segment, b.segment) << f;
+        expectFunctions(a.force, b.force, f + ".force");
+        ASSERT_EQ(a.damping.has_value(), b.damping.has_value()) << f;
+        if (a.damping) expectFunctions(*a.damping, *b.damping, f + ".damping");
+        ASSERT_EQ(a.rate_factor.has_value(), b.rate_factor.has_value()) << f;
+        if (a.rate_factor) expectFunctions(*a.rate_factor, *b.rate_factor, f + ".rate_factor");
+        expectFunctions(a.friction, b.friction, f + ".friction");
+        expectNumbers(a.friction_velocity_m_per_s, b.friction_velocity_m_per_s,
+                      f + ".friction_velocity");
+        expectNumbers(a.contact_point_fraction, b.contact_point_fraction,
+                      f + ".contact_point_fraction");
+    }
+
+    void expectEnvironments(const Environment& a, const Environment& b) const {
+        ASSERT_EQ(a.planes.size(), b.planes.size());
+        for (std::size_t i = 0; i < a.planes.size(); ++i) {
+            const std::string f = "plane " + a.planes[i].name;
+            EXPECT_EQ(a.planes[i].name, b.planes[i].name);
+            EXPECT_EQ(a.planes[i].segment, b.planes[i].segment) << f;
+            EXPECT_EQ(a.planes[i].bounded, b.planes[i].bounded) << f;
+            expectVectors(a.planes[i].p1_m, b.planes[i].p1_m, f + ".p1");
+            expectVectors(a.planes[i].p2_m, b.planes[i].p2_m, f + ".p2");
+            expectVectors(a.planes[i].p3_m, b.planes[i].p3_m, f + ".p3");
+        }
+        ASSERT_EQ(a.contacts.size(), b.contacts.size());
+        for (std::size_t i = 0; i < a.contacts.size(); ++i)
+            expectContacts(a.contacts[i], b.contacts[i], "contact " + std::to_string(i));
+        ASSERT_EQ(a.belts.size(), b.belts.size());
+        for (std::size_t i = 0; i < a.belts.size(); ++i) {
+            EXPECT_EQ(a.belts[i].name, b.belts[i].name);
+            expectFunctions(a.belts[i].force, b.belts[i].force, "belt " + a.belts[i].name);
+            expectNumbers(a.belts[i].slack_m, b.belts[i].slack_m, "belt slack");
+            expectPoints(a.belts[i].points, b.belts[i].points, "belt " + a.belts[i].name);
+        }
+        ASSERT_EQ(a.pulse.has_value(), b.pulse.has_value());
+        if (a.pulse) {
+            expectVectors(a.pulse->direction_G, b.pulse->direction_G, "pulse.direction");
+            expectFunctions(a.pulse->acceleration, b.pulse->acceleration, "pulse.acceleration");
+        }
+        EXPECT_EQ(a.fixed_segments, b.fixed_segments);
+    }
+
+    void expectOutputs(const Experiment& a, const Experiment& b) const {
+        EXPECT_EQ(a.segment_outputs, b.segment_outputs);
+        ASSERT_EQ(a.point_outputs.size(), b.point_outputs.size());
+        for (std::size_t i = 0; i < a.point_outputs.size(); ++i) {
+            EXPECT_EQ(a.point_outputs[i].name, b.point_outputs[i].name);
+            EXPECT_EQ(a.point_outputs[i].segment, b.point_outputs[i].segment);
+            expectVectors(a.point_outputs[i].p_S_m, b.point_outputs[i].p_S_m,
+                          "point " + a.point_outputs[i].name);
+        }
+        EXPECT_EQ(a.segment_angles.size(), b.segment_angles.size());
+        EXPECT_EQ(a.metrics.size(), b.metrics.size());
+    }
+
+    double m_relative;
+};
+
+}  // namespace atb::testing
