@@ -19,7 +19,7 @@ namespace {
 
 const std::string kSource = ATB_SOURCE_DIR;
 const std::string kFixtures = kSource + "/tests/fixtures/decks/";
-const std::string kSharedDecks = kSource + "/../shared/data/atb-decks/";
+const std::string kSharedDecks = kSource + "/experiments/atb_decks/";
 constexpr double kDegree = 3.14159265358979323846 / 180;
 constexpr double kInch = 0.0254;
 constexpr double kPound = 0.45359237 * 9.80665;

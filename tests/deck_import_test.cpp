@@ -27,7 +27,7 @@ namespace {
 
 const std::string kSource = ATB_SOURCE_DIR;
 const std::string kFixtures = kSource + "/tests/fixtures/decks/";
-const std::string kSharedDecks = kSource + "/../shared/data/atb-decks/";
+const std::string kSharedDecks = kSource + "/experiments/atb_decks/";
 
 using atb::testing::TempFolder;
 
