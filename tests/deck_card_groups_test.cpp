@@ -7,18 +7,14 @@
 
 #include "deck/card_group_readers.h"
 #include "model/input_error.h"
+#include "support/input_error_message.h"
 
 namespace atb::deck {
 namespace {
 
 template <class F>
 std::string getError(F f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
+    return atb::testing::getInputErrorMessage(f);
 }
 
 bool contains(const std::string& text, const std::string& part) {

@@ -7,19 +7,14 @@
 
 #include "deck/list_directed_reader.h"
 #include "model/input_error.h"
+#include "support/input_error_message.h"
 
 namespace atb::deck {
 namespace {
 
-// The message of the InputError `f` throws, or "" if it throws none.
 template <class F>
 std::string getError(F f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
+    return atb::testing::getInputErrorMessage(f);
 }
 
 // Verify one READ takes values from one line and drops the rest of it, the tag included.
