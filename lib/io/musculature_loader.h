@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/quantity.h"
 #include "io/yaml_node.h"
 #include "model/body.h"
 #include "model/musculature.h"
@@ -29,8 +30,9 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
 // Applies `muscle_parameters: {all: {...}, groups: {name: {...}}, muscles: {id: {...}}}`.
 void applyMuscleParameters(const YamlNode& node, Musculature& musculature);
 
-// The per-muscle keys shared by muscle files and experiment overrides.
-void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, double time_unit_s);
+// The per-muscle keys shared by muscle files and experiment overrides; plain numbers are in `u`
+// (the file's units; SI in experiments), values with a unit name are converted from it.
+void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSystem& u);
 const std::vector<std::string>& getMuscleParameterKeys();
 
 std::string getSideSuffix(Side side);
