@@ -5,6 +5,8 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "deck/deck_converter.h"
+#include "deck/deck_reader.h"
 #include "io/experiment_loader.h"
 #include "io/experiment_writer.h"
 #include "sim/comparisons.h"
@@ -17,9 +19,10 @@ namespace atb::app {
 namespace {
 
 const char* kHelp =
-    "usage: atb run FILE.yaml [-o DIR] [--set PATH=VALUE ...]\n"
+    "usage: atb run FILE.yaml|DECK.lin [-o DIR] [--set PATH=VALUE ...]\n"
     "\n"
-    "Runs the experiment and writes DIR/<experiment name>/ with timeseries.csv, summary.json and\n"
+    "Runs the experiment (or an ATB V.3 deck, converted as atb import-deck does; --set needs the\n"
+    "imported YAML) and writes DIR/<name>/ with timeseries.csv, summary.json and\n"
     "experiment.resolved.yaml (default DIR: results). If the file declares a control case, it\n"
     "runs too (in parallel), its files go to control/ and summary.json adds the comparisons.\n"
     "The folder appears only when complete; a failed run still writes what it computed, with\n"
@@ -38,6 +41,20 @@ sim::ProgressCallback makeProgress(double duration_s, bool show) {
     };
 }
 
+bool isDeckFile(const std::string& path) {
+    return path.size() > 4 && (path.compare(path.size() - 4, 4, ".lin") == 0 ||
+                               path.compare(path.size() - 4, 4, ".LIN") == 0);
+}
+
+// A deck converted for what the model expresses; what is not converted is said on stderr.
+ExperimentPlan loadDeckPlan(const std::string& path, const CliArgs& cli) {
+    if (cli.has("--set")) throw UsageError("--set needs a YAML experiment: run atb import-deck first");
+    const deck::DeckConversion c = deck::convertDeck(deck::readDeckFile(path), deck::makeExperimentName(path));
+    for (const deck::ConversionNote* n : c.report.getNotes(deck::NoteKind::Unsupported))
+        std::fprintf(stderr, "atb run: not converted: %s [%s]\n", n->topic.c_str(), n->describeSources().c_str());
+    return ExperimentPlan{c.experiment, std::nullopt, {}};
+}
+
 sim::SimulationResult runCase(const Experiment& experiment, bool showProgress) {
     const sim::ModelSystem model(experiment);
     return sim::runSimulation(model, makeProgress(experiment.simulation.duration_s, showProgress));
@@ -49,7 +66,9 @@ int runCommand(const std::vector<std::string>& args) {
     const CliArgs cli(args, {"-o"}, {"--help"}, {"--set"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     if (cli.positionals().size() != 1) throw UsageError("expected one experiment file");
-    const ExperimentPlan plan = io::loadExperimentPlan(cli.positionals()[0], cli.getAll("--set"));
+    const std::string& file = cli.positionals()[0];
+    const ExperimentPlan plan = isDeckFile(file) ? loadDeckPlan(file, cli)
+                                                 : io::loadExperimentPlan(file, cli.getAll("--set"));
     std::future<sim::SimulationResult> control;
     if (plan.control) control = std::async(std::launch::async, runCase, *plan.control, false);
     const sim::SimulationResult mainResult = runCase(plan.main, true);
