@@ -31,11 +31,16 @@
 # half the sections.
 name: lateral_2gy
 description: Seated 50th-percentile male, lap belt, 2 g lateral (+y vehicle), right neck and trunk muscles
+# The feet are fixed on the floor: the joint tree is rooted at the right foot, welded to the
+# vehicle, and the left foot is welded by a constraint. That is the same mechanism as a free pelvis
+# with both feet welded (the metrics agree to all printed digits) with one closed loop instead of
+# two, which makes a realization a third cheaper.
 body:
   file: ../bodies/gebod_50th_male.yaml
-  base: LT
-  base_joint: free
+  base: RF
+  base_joint: weld
 posture:
+  positioned_segment: LT
   base_position: [13.888 in, 0 in, -15.125 in]
   segments:
     LT:  {pitch: 12.9 deg}
@@ -128,7 +133,7 @@ environment:
         - {segment: LT, point: [2.57, 5.65, -0.381]}
         - {segment: vehicle, point: [7, 8, -8.5]}
   pulse: {direction: [0, 1, 0], acceleration: lateral_2g}
-  fixed_segments: [RF, LF]
+  fixed_segments: [LF]
 simulation:
   duration: 0.3 s
   output_interval: 1 ms

@@ -239,6 +239,7 @@ void expectSelectionsEqual(const BodySelection& a, const BodySelection& b) {
 
 void expectPosturesEqual(const Posture& a, const Posture& b) {
     expectClose(a.p_G_base_m, b.p_G_base_m, "posture.p_G_base_m");
+    EXPECT_EQ(a.positioned_segment, b.positioned_segment);
     ASSERT_EQ(a.segments.size(), b.segments.size());
     for (const auto& [name, o] : a.segments) {
         ASSERT_EQ(b.segments.count(name), 1u) << "posture segment " << name;
@@ -570,7 +571,9 @@ TEST(ExperimentWriter, ShippedLateralExperimentKeepsItsEnvironment) {
     EXPECT_EQ(e.environment.contacts.size(), 9u);
     EXPECT_EQ(e.environment.belts.size(), 1u);
     EXPECT_TRUE(e.environment.pulse.has_value());
-    EXPECT_EQ(e.environment.fixed_segments.size(), 2u);
+    EXPECT_EQ(e.environment.fixed_segments, std::vector<std::string>{"LF"});
+    EXPECT_EQ(e.selection.base, "RF");
+    EXPECT_EQ(e.posture.positioned_segment, "LT");
     const Experiment reloaded = loadExperiment(YamlNode::parse(writeResolvedExperiment(e), "resolved"));
     expectExperimentsEqual(e, reloaded);
     EXPECT_EQ(reloaded.environment.contacts.size(), 9u);

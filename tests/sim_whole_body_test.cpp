@@ -92,6 +92,27 @@ TEST(WholeBody, ConservesEnergyWhenEveryElementIsElastic) {
     EXPECT_LT(maxDeviation, 1e-4 * maxKinetic) << "energy drift in J";
 }
 
+// Verify the study's joint tree rooted at the welded right foot (joints up the right leg reversed,
+// the left foot welded by a constraint) moves exactly like a free pelvis with both feet welded.
+TEST(WholeBody, FootRootedTreeEqualsFreePelvisWithWeldedFeet) {
+    const std::vector<std::string> shortRun{"simulation.duration=0.1 s", "outputs.segments=[LT, UT, H]"};
+    const Experiment footRooted = io::loadExperimentPlan(kLateral, shortRun).main;
+    std::vector<std::string> freePelvis = shortRun;
+    for (const char* o : {"body.base=LT", "body.base_joint=free", "environment.fixed_segments=[RF, LF]"})
+        freePelvis.push_back(o);
+    const Experiment pelvisRooted = io::loadExperimentPlan(kLateral, freePelvis).main;
+    const SimulationResult a = runSimulation(ModelSystem(footRooted));
+    const SimulationResult b = runSimulation(ModelSystem(pelvisRooted));
+    ASSERT_TRUE(a.completed && b.completed);
+    for (const char* column : {"segment.UT.roll_deg", "segment.H.y", "segment.LT.z", "muscle.trapezius_r.force"}) {
+        const std::vector<double> x = a.series.getColumn(a.series.findColumn(column));
+        const std::vector<double> y = b.series.getColumn(b.series.findColumn(column));
+        ASSERT_EQ(x.size(), y.size());
+        for (std::size_t i = 0; i < x.size(); ++i)
+            EXPECT_NEAR(x[i], y[i], 1e-4 * (1 + std::abs(y[i]))) << column << " at row " << i;
+    }
+}
+
 // Verify the 2 g study and its control run to the end, with finite metrics and comparisons.
 TEST(WholeBody, LateralStudyRunsBothCasesWithFiniteMetrics) {
     const ExperimentPlan plan = io::loadExperimentPlan(kLateral);

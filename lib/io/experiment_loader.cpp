@@ -133,8 +133,9 @@ Seating parseSeating(const YamlNode& node) {
 }
 
 Posture parsePosture(const YamlNode& node, const Body& body) {
-    node.checkKeys({"base_position", "segments", "seat_on"});
+    node.checkKeys({"base_position", "positioned_segment", "segments", "seat_on"});
     Posture p;
+    if (auto s = node.find("positioned_segment")) p.positioned_segment = parseSegmentName(*s, body);
     if (auto seat = node.find("seat_on")) p.seating = parseSeating(*seat);
     if (auto pos = node.find("base_position")) p.p_G_base_m = parseVector3Quantity(*pos, Dimension::Length);
     if (auto segments = node.find("segments")) {

@@ -155,6 +155,7 @@ void writeBody(YAML::Emitter& out, const Body& body, const BodySelection& sel) {
 void writePosture(YAML::Emitter& out, const Posture& p) {
     out << YAML::Key << "posture" << YAML::Value << YAML::BeginMap;
     writeVector(out, "base_position", p.p_G_base_m);
+    if (!p.positioned_segment.empty()) writeField(out, "positioned_segment", p.positioned_segment);
     out << YAML::Key << "segments" << YAML::Value << YAML::BeginMap;
     for (const auto& [name, o] : p.segments) {
         out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap;

@@ -38,7 +38,10 @@ struct Seating {
 
 // Segments not listed keep the standing reference orientation (parallel to Ground).
 struct Posture {
-    Vector3 p_G_base_m{};  // base segment's centre of mass in Ground
+    // The centre of mass of the positioned segment (the base unless positioned_segment names
+    // another, e.g. the pelvis of a body rooted at a welded foot) in Ground.
+    Vector3 p_G_base_m{};
+    std::string positioned_segment;
     std::map<std::string, SegmentOrientation> segments;
     std::optional<Seating> seating;
 };
