@@ -1,5 +1,7 @@
 #include "body/joint_torque_laws.h"
 
+#include "body/joint_resistance.h"
+
 #include <cmath>
 #include <functional>
 
@@ -429,6 +431,103 @@ TEST(JointFlexureTorsion, SlightlyNonOrthonormalInputStaysFinite) {
     EXPECT_NEAR(ft.torsion_rad, 0.3, kTolerance);
     r[2][2] = -1 - 1e-15;
     EXPECT_DOUBLE_EQ(calcFlexureTorsion(r).flexure_rad, kPi);
+}
+
+// An E.7 polynomial function of one c1 per row: g_i = c1_i (theta - theta0_i) above theta0_i.
+JointTorqueFunction linearRows(const std::vector<double>& c1, double theta0 = 0) {
+    JointTorqueFunction f;
+    for (double c : c1) f.rows.push_back({theta0, c});
+    f.phi_rows = static_cast<int>(f.rows.size());
+    return f;
+}
+
+// Verify one polynomial row: g = c1 d + c2 d^2 + ... with d = theta - theta0 in rad, the same
+// at every phi, and 0 below theta0 (E.7 NTHETA < 0).
+TEST(JointFunction, SingleRowPolynomialInThetaMinusTheta0) {
+    JointTorqueFunction f;
+    f.rows = {{0.5, 2, 3}};
+    f.phi_rows = 1;
+    // d = 0.2: 2·0.2 + 3·0.04 = 0.52.
+    for (double phi : {-kPi, -1.0, 0.0, 2.0, kPi})
+        EXPECT_NEAR(calcJointFunctionTorque(f, 0.7, phi), 0.52, kTolerance) << phi;
+    EXPECT_EQ(calcJointFunctionTorque(f, 0.5, 0), 0.0);
+    EXPECT_EQ(calcJointFunctionTorque(f, 0.4, 0), 0.0);
+    // Quartic (as the human.lin elbows): theta0 0.1, c = 1, 2, 3, 4 at d = 0.5:
+    // 0.5 + 0.5 + 0.375 + 0.25 = 1.625.
+    f.rows = {{0.1, 1, 2, 3, 4}};
+    EXPECT_NEAR(calcJointFunctionTorque(f, 0.6, 0.3), 1.625, kTolerance);
+}
+
+// Verify two rows at phi = -180 and 0 deg, linear in phi between them and wrapping from the last
+// row back to the first at +180 deg: g = 10 theta at phi = -pi, 20 theta at phi = 0.
+TEST(JointFunction, TwoRowsInterpolateInPhiWithWrapAround) {
+    const JointTorqueFunction f = linearRows({10, 20});
+    const double theta = 0.1;
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, -kPi), 1, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, 0), 2, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, -kPi / 2), 1.5, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, -kPi / 4), 1.75, kTolerance);
+    // Beyond the last row (phi = 0) towards +pi the first row (phi = -pi = +pi) follows.
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, kPi / 2), 1.5, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, 3 * kPi / 4), 1.25, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, kPi), 1, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, theta, kPi - 1e-9),
+                calcJointFunctionTorque(f, theta, -kPi + 1e-9), 1e-8);
+}
+
+// Verify four rows (phi = -180, -90, 0, 90 deg): the row spacing is 2 pi / NPHI and the segment
+// from the last row (90 deg) to +180 deg uses the first.
+TEST(JointFunction, RowsAreSpacedByTwoPiOverNphi) {
+    const JointTorqueFunction f = linearRows({10, 20, 30, 40});
+    EXPECT_NEAR(calcJointFunctionTorque(f, 1, kPi / 2), 40, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, 1, -kPi / 4), 25, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, 1, 3 * kPi / 4), 25, kTolerance);  // 40 -> 10
+}
+
+// Verify the interpolated torque, not each row, is clipped at 0: rows 10 theta and -30 theta.
+TEST(JointFunction, ClipsTheInterpolatedTorqueAtZero) {
+    const JointTorqueFunction f = linearRows({10, -30});
+    EXPECT_EQ(calcJointFunctionTorque(f, 0.1, 0), 0.0);
+    EXPECT_EQ(calcJointFunctionTorque(f, 0.1, -kPi / 2), 0.0);  // (1 - 3)/2 < 0
+    // 10% of the way from phi = -pi: 0.9·1 + 0.1·(-3) = 0.6 (not 0.9 of a per-row clip).
+    EXPECT_NEAR(calcJointFunctionTorque(f, 0.1, -0.9 * kPi), 0.6, kTolerance);
+}
+
+// Verify a tabulated row (NTHETA >= 2): torques at theta_j = j pi/(NTHETA - 1), linear in theta.
+TEST(JointFunction, TableRowIsLinearInTheta) {
+    JointTorqueFunction f;
+    f.kind = JointTorqueFunction::Kind::Table;
+    f.rows = {{0, 1, 4}, {0, 3, 8}};
+    f.phi_rows = 2;
+    EXPECT_NEAR(calcJointFunctionTorque(f, kPi / 4, -kPi), 0.5, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, 3 * kPi / 4, -kPi), 2.5, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, kPi, -kPi), 4, kTolerance);
+    EXPECT_NEAR(calcJointFunctionTorque(f, kPi / 2, -kPi / 2), 2, kTolerance);  // (1 + 3)/2
+}
+
+// Verify Vispr's use: the flexure function of (theta, phi) about the flexure axis replaces the
+// spring, and the torsion function of |psi| at phi = 0 (psi >= 0) or -pi (psi < 0) acts about
+// zJ2 with the sign of psi.
+TEST(JointFunctionResistance, ReplacesTheSpringsInThePassiveTorque) {
+    Joint joint;
+    joint.flexure.k1_Nm_per_rad = 1000;  // replaced by the function
+    joint.flexure_function = linearRows({10});
+    joint.torsion_function = linearRows({5, 7});  // phi = -pi: 5 psi, phi = 0: 7 psi
+    JointKinematics k;  // identity R_J1J2: zJ2 = (0, 0, 1)
+    k.w_J1J2_J1 = SimTK::Vec3(0);  // at rest: no damping
+    k.angles.flexure_rad = 0.2;
+    k.angles.azimuth_rad = 0.3;
+    k.angles.flexure_axis_J1 = {0, 1, 0};
+    k.angles.torsion_rad = 0.1;
+    SimTK::Vec3 torque = calcPassiveJointTorque(k, joint);
+    EXPECT_NEAR(torque[0], 0, kTolerance);
+    EXPECT_NEAR(torque[1], -2, kTolerance);    // -10·0.2
+    EXPECT_NEAR(torque[2], -0.7, kTolerance);  // -7·0.1
+    k.angles.torsion_rad = -0.1;
+    torque = calcPassiveJointTorque(k, joint);
+    EXPECT_NEAR(torque[2], 0.5, kTolerance);  // -sign(psi)·5·0.1
+    joint.type = JointType::Pin;              // a pin has no torsion
+    EXPECT_NEAR(calcPassiveJointTorque(k, joint)[2], 0, kTolerance);
 }
 
 }  // namespace

@@ -135,8 +135,8 @@ TEST(DeckConverter, UndefinedFunctionIsAnError) {
     }
 }
 
-// Verify lat2g.lin: the 167 lb body, the +2 g lateral pulse, lap belt, contacts and outputs, and
-// the report's unsupported cards (E.7 joint functions, segment-segment contacts).
+// Verify lat2g.lin: the 167 lb body with its E.7 joint functions, the +2 g lateral pulse, lap belt,
+// contacts and outputs, and the report's unsupported cards (segment-segment contacts).
 TEST(DeckConverter, ConvertsTheLateralDeck) {
     const DeckConversion c = convertFile(kSharedDecks + "lat2g.lin");
     const Experiment& e = c.experiment;
@@ -156,7 +156,20 @@ TEST(DeckConverter, ConvertsTheLateralDeck) {
     EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.001);
     EXPECT_EQ(e.segment_outputs, (std::vector<std::string>{"H", "UT", "LT"}));
     EXPECT_DOUBLE_EQ(e.posture.p_G_base_m[0], 13.888 * kInch);
-    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "E.7 joint function"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "E.7 joint function"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "E.7 joint function"));
+    // RE: B.4 flexure K1 = -8 -> E.7 function 8 (quartic, rows at phi = -180 and 0 deg); the
+    // other fields of that half (K2 1.8, E 0.7, stop 60) are zero, as ATB sets them.
+    const Joint& re = *e.body.findJoint("RE");
+    ASSERT_TRUE(re.flexure_function.has_value());
+    EXPECT_FALSE(re.torsion_function.has_value());
+    EXPECT_EQ(re.flexure_function->kind, JointTorqueFunction::Kind::Polynomial);
+    EXPECT_EQ(re.flexure_function->phi_rows, 2);
+    ASSERT_EQ(re.flexure_function->rows.size(), 2u);
+    EXPECT_DOUBLE_EQ(re.flexure_function->rows[1][0], 34 * kDegree);
+    EXPECT_DOUBLE_EQ(re.flexure_function->rows[1][4], -44.791 * kPound * kInch);
+    EXPECT_EQ(re.flexure.k2_Nm_per_rad2, 0);
+    EXPECT_EQ(re.flexure.stop_angle_rad, 0);
     EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.3.b segment-segment"));
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "pin joint RK"));
     EXPECT_TRUE(hasNote(c, NoteKind::Exact, "C.3 acceleration table"));

@@ -63,14 +63,15 @@ TEST(DeckImport, YamlCarriesTheReportAndCardComments) {
     const std::string yaml = writeDeckExperimentYaml(convertFile(kSharedDecks + "lat2g.lin"));
     for (const char* part : {"# Converted exactly:", "# Approximated (how):",
                              "# Not converted (the physics it needs):", "E.7 joint function",
+                             "flexure_function:",
                              "- name: LT  # B.2.a lines 8-9",
                              "- name: RH  # B.3.a lines 46-47, B.4.a line 70, B.5.a line 84",
                              "simulation:  # A.4 line 5", "# F.1.b line 311", "# G.3.a line 369"})
         EXPECT_NE(yaml.find(part), std::string::npos) << part;
 }
 
-// Both shared decks run to their end with finite outputs (phase 1: without the E.7 joint
-// functions, segment-segment contacts and belt unloading the report lists).
+// Both shared decks run to their end with finite outputs, with their E.7 joint functions (and
+// without the segment-segment contacts and belt unloading the report lists).
 TEST(DeckImport, BothDecksRunToTheEnd) {
     for (const std::string deck : {"lat2g.lin", "human.lin"}) {
         const Experiment e = convertFile(kSharedDecks + deck).experiment;

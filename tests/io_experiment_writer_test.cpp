@@ -201,6 +201,21 @@ void expectSpringsEqual(const JointSpring& a, const JointSpring& b, const std::s
     expectClose(a.stop_angle_rad, b.stop_angle_rad, which + ".stop_angle_rad");
 }
 
+void expectJointFunctionsEqual(const std::optional<JointTorqueFunction>& a,
+                               const std::optional<JointTorqueFunction>& b, const std::string& which) {
+    ASSERT_EQ(a.has_value(), b.has_value()) << which;
+    if (!a) return;
+    EXPECT_EQ(a->kind, b->kind) << which;
+    EXPECT_EQ(a->phi_rows, b->phi_rows) << which;
+    ASSERT_EQ(a->rows.size(), b->rows.size()) << which;
+    for (std::size_t i = 0; i < a->rows.size(); ++i) {
+        ASSERT_EQ(a->rows[i].size(), b->rows[i].size()) << which << " row " << i;
+        for (std::size_t k = 0; k < a->rows[i].size(); ++k)
+            expectClose(a->rows[i][k], b->rows[i][k],
+                        which + ".rows[" + std::to_string(i) + "][" + std::to_string(k) + "]");
+    }
+}
+
 void expectJointsEqual(const Joint& a, const Joint& b) {
     SCOPED_TRACE("joint " + a.name);
     EXPECT_EQ(a.name, b.name);
@@ -214,6 +229,8 @@ void expectJointsEqual(const Joint& a, const Joint& b) {
     expectClose(a.ypr_D_J_rad, b.ypr_D_J_rad, "ypr_D_J_rad");
     expectSpringsEqual(a.flexure, b.flexure, "flexure");
     expectSpringsEqual(a.torsion, b.torsion, "torsion");
+    expectJointFunctionsEqual(a.flexure_function, b.flexure_function, "flexure_function");
+    expectJointFunctionsEqual(a.torsion_function, b.torsion_function, "torsion_function");
     expectClose(a.damping.viscous_Nms_per_rad, b.damping.viscous_Nms_per_rad, "viscous");
     expectClose(a.damping.coulomb_Nm, b.damping.coulomb_Nm, "coulomb");
     expectClose(a.damping.coulomb_full_velocity_rad_per_s, b.damping.coulomb_full_velocity_rad_per_s,
@@ -494,6 +511,63 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     EXPECT_EQ(e.segment_outputs.size(), 2u);
     EXPECT_EQ(e.point_outputs.size(), 2u);
     EXPECT_TRUE(e.metrics[3].relative_to_initial);
+    expectRoundTrip(e);
+}
+
+// A two-segment inline body in ATB English units whose ball joint has E.7 joint functions: a
+// polynomial flexure function of two phi rows and a tabulated torsion function.
+const std::string kJointFunctionYaml = R"(
+name: joint_function_round_trip
+body:
+  inline:
+    name: two_segments
+    units: {length: in, force: lbf, time: s, angle: deg}
+    segments:
+      - {name: UA, number: 1, weight: 4, principal_inertia: [0.1, 0.1, 0.02],
+         contact_ellipsoid: {semi_axes: [2, 2, 6], center: [0, 0, 0]}}
+      - {name: LA, number: 2, weight: 3, principal_inertia: [0.08, 0.08, 0.01],
+         contact_ellipsoid: {semi_axes: [1.5, 1.5, 5], center: [0, 0, 0]}}
+    joints:
+      - name: E
+        number: 1
+        proximal: UA
+        distal: LA
+        type: ball
+        location_in_proximal: [0, 0, 6]
+        location_in_distal: [0, 0, -5]
+        axes_ypr_in_proximal: [0, 0, 0]
+        axes_ypr_in_distal: [0, -30, 0]
+        flexure_function:
+          kind: polynomial
+          rows: [[30, 90.307, 271.48, 218.8, 45.722], [34, 60.391, 131.69, 19.235, -44.791]]
+        torsion_function: {kind: table, rows: [[0, 10, 40]]}
+        damping: {viscous: 0.3, coulomb: 0, coulomb_full_velocity: 30}
+  segments: [UA, LA]
+  base: UA
+simulation: {duration: 10 ms, output_interval: 1 ms}
+)";
+
+// Verify the E.7 joint functions load with theta0 in the file's angle unit and only the torque
+// unit applied to the coefficients (per rad^k as ATB), and are written back in SI exactly.
+TEST(ExperimentWriter, JointFunctionsRoundTripInSI) {
+    const Experiment e = loadExperiment(YamlNode::parse(kJointFunctionYaml, "writer_test.yaml"));
+    ASSERT_EQ(e.body.joints.size(), 1u);
+    const Joint& joint = e.body.joints[0];
+    ASSERT_TRUE(joint.flexure_function.has_value());
+    ASSERT_TRUE(joint.torsion_function.has_value());
+    const double lbin = 0.45359237 * 9.80665 * 0.0254;  // lbf in in N m
+    const JointTorqueFunction& flexure = *joint.flexure_function;
+    EXPECT_EQ(flexure.kind, JointTorqueFunction::Kind::Polynomial);
+    EXPECT_EQ(flexure.phi_rows, 2);
+    ASSERT_EQ(flexure.rows.size(), 2u);
+    expectClose(34 * 3.14159265358979323846 / 180, flexure.rows[1][0], "theta0");
+    expectClose(-44.791 * lbin, flexure.rows[1][4], "c4");
+    EXPECT_EQ(joint.torsion_function->kind, JointTorqueFunction::Kind::Table);
+    expectClose(40 * lbin, joint.torsion_function->rows[0][2], "table value");
+    EXPECT_EQ(joint.flexure.k1_Nm_per_rad, 0);  // the function replaces the spring
+    const std::string text = writeResolvedExperiment(e);
+    EXPECT_NE(text.find("flexure_function"), std::string::npos) << text;
+    EXPECT_EQ(text.find("flexure:"), std::string::npos) << text;
     expectRoundTrip(e);
 }
 

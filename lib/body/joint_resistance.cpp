@@ -1,5 +1,7 @@
 #include "body/joint_resistance.h"
 
+#include <cmath>
+
 namespace atb::body {
 
 using SimTK::Rotation;
@@ -31,11 +33,26 @@ Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint) {
     const Vec3 axis_J1(k.angles.flexure_axis_J1[0], k.angles.flexure_axis_J1[1],
                        k.angles.flexure_axis_J1[2]);
     const double flexureRate = ~k.w_J1J2_J1 * axis_J1;
-    Vec3 torque_J1 = -calcSpringTorque(k.angles.flexure_rad, flexureRate, joint.flexure) * axis_J1;
+    // Vispr: an E.7 function (JOINTF) replaces EFUNCT; FNTERP(θ, φ) for the flexure.
+    const double flexure =
+            joint.flexure_function
+                    ? calcJointFunctionTorque(*joint.flexure_function, k.angles.flexure_rad,
+                                              k.angles.azimuth_rad)
+                    : calcSpringTorque(k.angles.flexure_rad, flexureRate, joint.flexure);
+    Vec3 torque_J1 = -flexure * axis_J1;
     if (joint.type == JointType::Ball) {
         const Vec3 z_J2_J1 = k.R_J1J2.z();
         const double torsionRate = ~k.w_J1J2_J1 * z_J2_J1;
-        torque_J1 -= calcSpringTorque(k.angles.torsion_rad, torsionRate, joint.torsion) * z_J2_J1;
+        const double psi = k.angles.torsion_rad;
+        // Vispr: torsion = SIGN(FNTERP(|ψ|, φ), ψ) with φ = 0 for ψ >= 0 and −π for ψ < 0.
+        const double torsion =
+                joint.torsion_function
+                        ? std::copysign(calcJointFunctionTorque(*joint.torsion_function,
+                                                                std::abs(psi),
+                                                                psi < 0 ? -SimTK::Pi : 0.0),
+                                        psi)
+                        : calcSpringTorque(psi, torsionRate, joint.torsion);
+        torque_J1 -= torsion * z_J2_J1;
     }
     const double speed = k.w_J1J2_J1.norm();
     torque_J1 -= calcDampingCoefficient(speed, joint.damping) * k.w_J1J2_J1;
@@ -57,8 +74,9 @@ SimTK::Real JointResistance::calcPotentialEnergy(const SimTK::State& s) const {
     double energy = 0;
     for (const JointFrames& j : m_joints) {
         const JointKinematics k = calcJointKinematics(s, j);
-        energy += calcSpringPotentialEnergy(k.angles.flexure_rad, j.joint->flexure);
-        if (j.joint->type == JointType::Ball)
+        if (!j.joint->flexure_function)
+            energy += calcSpringPotentialEnergy(k.angles.flexure_rad, j.joint->flexure);
+        if (j.joint->type == JointType::Ball && !j.joint->torsion_function)
             energy += calcSpringPotentialEnergy(k.angles.torsion_rad, j.joint->torsion);
     }
     return energy;

@@ -1,7 +1,8 @@
 #pragma once
 // ATB passive joint torques as one Simbody force element: for every simulated joint the
-// flexure spring with its stop about unit(zJ1 x zJ2), the torsion spring about zJ2 (ball joints),
-// and viscous plus smoothed Coulomb damping on the relative angular velocity (ATB Vispr).
+// flexure spring with its stop (or E.7 joint function) about unit(zJ1 x zJ2), the torsion spring
+// (or function) about zJ2 (ball joints), and viscous plus smoothed Coulomb damping on the
+// relative angular velocity (ATB Vispr).
 // Equal and opposite torques act on the two segments.
 
 #include <vector>
@@ -41,7 +42,9 @@ public:
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
                    SimTK::Vector& mobilityForces) const override;
-    // The elastic energy of the springs taken with ED = 1 (exact when every ED is 1).
+    // The elastic energy of the springs taken with ED = 1 (exact when every ED is 1). A spring
+    // replaced by an E.7 joint function contributes nothing: g(θ, φ) interpolated in φ is no
+    // gradient of a potential of the joint orientation in general, so no energy is defined for it.
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
     bool dependsOnlyOnPositions() const override { return false; }
 

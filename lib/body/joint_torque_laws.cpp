@@ -13,7 +13,40 @@ constexpr double kDissipationRateGain_s_per_rad = 10;
 // Below this, sin θ (for the flexure axis) or 1 + cos θ (for the torsion) counts as zero.
 constexpr double kDegenerateTolerance = 1e-12;
 
+constexpr double kPi = 3.14159265358979323846;
+
+// One E.7 row g_i(θ): polynomial rows θ0, c1..cn give Σ c_k (θ − θ0)^k for θ >= θ0, else 0;
+// table rows are torques at θ_j = j·π/(n − 1), linear in θ (held beyond the ends).
+double calcJointFunctionRow(JointTorqueFunction::Kind kind, const std::vector<double>& row,
+                            double theta_rad) {
+    if (kind == JointTorqueFunction::Kind::Polynomial) {
+        const double delta = theta_rad - row[0];
+        if (delta < 0) return 0;
+        double g = 0;  // Horner: ((c_n Δ + c_{n−1}) Δ + ... + c1) Δ
+        for (std::size_t k = row.size() - 1; k >= 1; --k) g = (g + row[k]) * delta;
+        return g;
+    }
+    const double position =
+            std::clamp(theta_rad, 0.0, kPi) / kPi * static_cast<double>(row.size() - 1);
+    const std::size_t j = std::min(static_cast<std::size_t>(position), row.size() - 2);
+    const double t = position - static_cast<double>(j);
+    return (1 - t) * row[j] + t * row[j + 1];
+}
+
 }  // namespace
+
+double calcJointFunctionTorque(const JointTorqueFunction& f, double theta_rad, double phi_rad) {
+    // FNTERP: rows at φ_i = −π + i·2π/NPHI; φ is wrapped so that φ = π falls on row 0.
+    const std::size_t n = f.rows.size();
+    double u = std::fmod((phi_rad + kPi) / (2 * kPi) * static_cast<double>(n),
+                         static_cast<double>(n));
+    if (u < 0) u += static_cast<double>(n);
+    const std::size_t i = std::min(static_cast<std::size_t>(u), n - 1);
+    const double t = u - static_cast<double>(i);
+    const double below = calcJointFunctionRow(f.kind, f.rows[i], theta_rad);
+    const double above = t > 0 ? calcJointFunctionRow(f.kind, f.rows[(i + 1) % n], theta_rad) : 0;
+    return std::max(0.0, (1 - t) * below + t * above);
+}
 
 double calcSpringDissipationFactor(double angle_rad, double angular_rate_rad_per_s,
                                    double energy_dissipation) {

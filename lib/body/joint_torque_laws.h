@@ -49,6 +49,14 @@ double calcSpringTorque(double angle_rad, double angular_rate_rad_per_s,
 // and at rest beyond the stop X = (1 + ED)/2, so V is then no potential of the applied torque.
 double calcSpringPotentialEnergy(double angle_rad, const JointSpring& spring);
 
+// The ATB E.7 joint torque function (FNTERP) at flexure θ in [0, π] and azimuth φ in [−π, π]:
+// each row's g_i(θ) as documented at JointTorqueFunction (a polynomial in θ − θ0, zero below
+// θ0, or a table linear in θ at θ_j = j·π/(NTHETA − 1)), then linear interpolation in φ
+// between the neighbouring rows φ_i = −π + i·2π/NPHI, wrapping from the last row to the first
+// (φ = π is φ = −π), and the result clipped to >= 0. It is a magnitude: Vispr applies −g about
+// the flexure axis, and for torsion −sign(ψ)·g(|ψ|, φ) with φ = 0 for ψ >= 0, −π for ψ < 0.
+double calcJointFunctionTorque(const JointTorqueFunction& f, double theta_rad, double phi_rad);
+
 // The ATB damping coefficient (VISCOS), c = Cv + Cc/Z in N·m·s/rad, for the angular speed
 // |ω| of the joint's relative angular velocity:
 //     Z = |ω|                      if |ω| >= ωc,

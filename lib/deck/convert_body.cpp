@@ -65,18 +65,46 @@ Vector3 convertJointAxes(const JointCard& j, const Vector3& ypr, int first_code,
     return calcYawPitchRoll(calcAtbRotation(ypr, codes));
 }
 
-// One B.4 half in SI. K1 < 0 names an E.7 joint function, which the model cannot express yet:
-// the spring is left out (zero), and the report says so.
+// E.7 joint function |K1| in SI: polynomial rows theta0 deg -> rad, c1..cn in lb in -> N m (they
+// are per rad^k already); table rows in lb in -> N m. A table row whose first value is not zero
+// (ATB then reads it as theta0 and ramps the values below it) is not supported.
+JointTorqueFunction convertJointFunction(const ConversionContext& c, const SpringHalf& h,
+                                         const JointSpringCard& card, const std::string& which) {
+    const int number = static_cast<int>(-h.k1);
+    const auto found = c.deck.e.joint_functions.find(number);
+    if (-h.k1 != number || found == c.deck.e.joint_functions.end())
+        failAtField(card.source, card.source.first_line, which + " K1",
+                    "K1 < 0 names an E.7 joint function, but joint function " +
+                            std::to_string(number) + " is not defined on the E.7 cards");
+    const JointFunction& e7 = found->second;
+    JointTorqueFunction f;
+    f.kind = e7.ntheta < 0 ? JointTorqueFunction::Kind::Polynomial
+                           : JointTorqueFunction::Kind::Table;
+    f.phi_rows = e7.nphi;
+    for (const std::vector<double>& deckRow : e7.rows) {
+        if (f.kind == JointTorqueFunction::Kind::Table && deckRow[0] != 0)
+            failAtCard(e7.source, "a tabulated row (NTHETA > 0) with a theta0 ramp (first value "
+                                  "not 0) is not supported");
+        std::vector<double> row;
+        for (double v : deckRow) row.push_back(v * c.units.torque());
+        if (f.kind == JointTorqueFunction::Kind::Polynomial) row[0] = toRadians(deckRow[0]);
+        f.rows.push_back(row);
+    }
+    c.note(NoteKind::Exact, "B.4 springs given by an E.7 joint function (K1 < 0)",
+           "the E.7 torque of (theta, phi): rows in theta - theta0 (or tabulated in theta) "
+           "interpolated in phi, clipped >= 0 (FNTERP); no hysteresis, as ATB",
+           card.source);
+    return f;
+}
+
+// One B.4 half in SI. K1 < 0 names an E.7 joint function, which replaces the spring: the spring
+// stays zero and the function goes to `function`, as ATB sets the other fields to zero.
 JointSpring convertSpring(const ConversionContext& c, const SpringHalf& h,
-                          const JointSpringCard& card, const std::string& which) {
+                          const JointSpringCard& card, const std::string& which,
+                          std::optional<JointTorqueFunction>& function) {
     JointSpring s;
     if (h.k1 < 0) {
-        c.note(NoteKind::Unsupported,
-               "B.4 " + which + " spring given by an E.7 joint function (K1 < 0)",
-               "left out (no " + which +
-                       " spring torque; damping B.5 still acts). Needs the E.7 torque of (theta, "
-                       "phi): polynomial rows in theta - theta0 interpolated in phi",
-               card.source);
+        function = convertJointFunction(c, h, card, which);
         return s;
     }
     if (h.energy_dissipation < 0 || h.energy_dissipation > 1)
@@ -137,9 +165,9 @@ Joint convertJoint(const ConversionContext& c, std::size_t index) {
            card.source);
     noteIgnoredJointFields(c, card);
     const JointSpringCard& springs = c.deck.b.springs[index];
-    j.flexure = convertSpring(c, springs.flexure, springs, "flexure");
+    j.flexure = convertSpring(c, springs.flexure, springs, "flexure", j.flexure_function);
     if (j.type == JointType::Ball)
-        j.torsion = convertSpring(c, springs.torsion, springs, "torsion");
+        j.torsion = convertSpring(c, springs.torsion, springs, "torsion", j.torsion_function);
     else
         c.note(NoteKind::Exact, "B.4 torsion half of pin joints", "read and ignored, as ATB does",
                springs.source);

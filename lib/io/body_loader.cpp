@@ -54,6 +54,60 @@ JointSpring parseSpring(const YamlNode& node, const UnitSystem& u) {
     return s;
 }
 
+// An E.7 joint function: `{kind: polynomial, rows: [[theta0, c1, ..., cn], ...]}` with theta0 in
+// the file's angle unit and c_k in torque units per rad^k (as ATB: the coefficients are per
+// radian whatever the angle unit, so only the torque unit converts them), or `{kind: table,
+// rows: [[g0, ..., g_n], ...]}` of torques at theta_j = j 180 deg / n. Row i is for the azimuth
+// phi_i = -180 deg + i 360 deg / (number of rows).
+JointTorqueFunction parseJointFunction(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys({"kind", "rows"});
+    JointTorqueFunction f;
+    const YamlNode kind = node.at("kind");
+    const std::string name = kind.asString();
+    if (name == "polynomial") {
+        f.kind = JointTorqueFunction::Kind::Polynomial;
+    } else if (name == "table") {
+        f.kind = JointTorqueFunction::Kind::Table;
+    } else {
+        kind.fail("unknown joint function kind" + didYouMean(name, {"polynomial", "table"}) +
+                  "; known: polynomial, table");
+    }
+    const YamlNode rowsNode = node.at("rows");
+    const std::vector<YamlNode> rows = rowsNode.elements();
+    if (rows.empty()) rowsNode.fail("needs at least one row (one azimuth)");
+    for (const YamlNode& rowNode : rows) {
+        const std::vector<YamlNode> values = rowNode.elements();
+        if (values.size() < 2 || values.size() > 50)
+            rowNode.fail("a row has 2..50 values (E.7: |NTHETA| = 2..50)");
+        if (values.size() != rows.front().elements().size())
+            rowNode.fail("every row must have as many values as the first");
+        std::vector<double> row;
+        for (const YamlNode& v : values) row.push_back(v.asDouble() * u.torque());
+        if (f.kind == JointTorqueFunction::Kind::Polynomial) {
+            row[0] = values[0].asDouble() * u.angle_rad;  // theta0 is an angle
+            if (row[0] < 0 || row[0] > 3.14159265358979323846)
+                values[0].fail("out of range: theta0 must be within [0, 180] deg");
+        }
+        f.rows.push_back(row);
+    }
+    f.phi_rows = static_cast<int>(f.rows.size());
+    return f;
+}
+
+// A joint's `flexure` or `torsion`: the spring `key`, or instead an E.7 function
+// `key_function`, which replaces the spring (left at zero, as ATB sets it).
+void parseSpringOrFunction(const YamlNode& node, const std::string& key, const UnitSystem& u,
+                           JointSpring& spring, std::optional<JointTorqueFunction>& function) {
+    if (auto f = node.find(key + "_function")) {
+        if (auto s = node.find(key))
+            s->fail("give either " + key + " or " + key +
+                    "_function: the function replaces the spring");
+        function = parseJointFunction(*f, u);
+    } else {
+        spring = parseSpring(node.at(key), u);
+    }
+}
+
 JointDamping parseDamping(const YamlNode& node, const UnitSystem& u) {
     node.checkKeys({"viscous", "coulomb", "coulomb_full_velocity"});
     JointDamping d;
@@ -75,7 +129,8 @@ JointType parseJointType(const YamlNode& node) {
 Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
     node.checkKeys({"name", "number", "description", "proximal", "distal", "type",
                     "location_in_proximal", "location_in_distal", "axes_ypr_in_proximal",
-                    "axes_ypr_in_distal", "flexure", "torsion", "damping"});
+                    "axes_ypr_in_distal", "flexure", "torsion", "flexure_function",
+                    "torsion_function", "damping"});
     Joint j;
     j.name = node.at("name").asString();
     j.number = node.at("number").asInt();
@@ -86,9 +141,13 @@ Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
     j.p_D_J_m = scale(node.at("location_in_distal").asVector3(), u.length_m);
     j.ypr_P_J_rad = scale(node.at("axes_ypr_in_proximal").asVector3(), u.angle_rad);
     j.ypr_D_J_rad = scale(node.at("axes_ypr_in_distal").asVector3(), u.angle_rad);
-    j.flexure = parseSpring(node.at("flexure"), u);
-    if (j.type == JointType::Ball) j.torsion = parseSpring(node.at("torsion"), u);
-    else if (auto t = node.find("torsion")) t->fail("a pin joint has no torsion spring");
+    parseSpringOrFunction(node, "flexure", u, j.flexure, j.flexure_function);
+    if (j.type == JointType::Ball) {
+        parseSpringOrFunction(node, "torsion", u, j.torsion, j.torsion_function);
+    } else {
+        for (const char* key : {"torsion", "torsion_function"})
+            if (auto t = node.find(key)) t->fail("a pin joint has no torsion spring");
+    }
     j.damping = parseDamping(node.at("damping"), u);
     return j;
 }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -104,6 +105,26 @@ void writeSpring(YAML::Emitter& out, const std::string& key, const JointSpring& 
     out << YAML::EndMap;
 }
 
+// An E.7 joint function in SI: theta0 in rad (polynomial rows), torques in N m.
+void writeJointFunction(YAML::Emitter& out, const std::string& key, const JointTorqueFunction& f) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+    writeField(out, "kind", f.kind == JointTorqueFunction::Kind::Table ? "table" : "polynomial");
+    out << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
+    for (const std::vector<double>& row : f.rows) {
+        out << YAML::Flow << YAML::BeginSeq;
+        for (double x : row) out << formatNumber(x);
+        out << YAML::EndSeq;
+    }
+    out << YAML::EndSeq << YAML::EndMap;
+}
+
+// The spring `key`, or the E.7 function `key_function` that replaces it.
+void writeSpringOrFunction(YAML::Emitter& out, const std::string& key, const JointSpring& s,
+                           const std::optional<JointTorqueFunction>& f) {
+    if (f) writeJointFunction(out, key + "_function", *f);
+    else writeSpring(out, key, s);
+}
+
 void writeDamping(YAML::Emitter& out, const JointDamping& d) {
     out << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap;
     writeNumber(out, "viscous", d.viscous_Nms_per_rad);
@@ -123,8 +144,9 @@ void writeJoint(YAML::Emitter& out, const Joint& j) {
     writeVector(out, "location_in_distal", j.p_D_J_m);
     writeVector(out, "axes_ypr_in_proximal", j.ypr_P_J_rad);
     writeVector(out, "axes_ypr_in_distal", j.ypr_D_J_rad);
-    writeSpring(out, "flexure", j.flexure);
-    if (j.type == JointType::Ball) writeSpring(out, "torsion", j.torsion);
+    writeSpringOrFunction(out, "flexure", j.flexure, j.flexure_function);
+    if (j.type == JointType::Ball)
+        writeSpringOrFunction(out, "torsion", j.torsion, j.torsion_function);
     writeDamping(out, j.damping);
     out << YAML::EndMap;
 }

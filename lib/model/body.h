@@ -3,6 +3,7 @@
 // Frames follow ATB: each segment frame has its origin at the segment's centre of mass, x forward,
 // y to the body's right and z down when standing. Angles are in radians.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,23 @@ struct JointSpring {
     double stop_angle_rad = 0;
 };
 
+// An ATB E.7 joint torque function g(theta, phi) >= 0 (in SI), the magnitude of a restoring
+// torque. `rows` holds phi_rows (NPHI = rows.size()) rows, row i (0-based) for the azimuth
+// phi_i = -pi + i 2 pi / NPHI. Each row gives g_i(theta):
+//  * Polynomial (E.7.c NTHETA < 0): theta0_rad, c1, ..., cn (n = |NTHETA| - 1), torques in N m
+//    and the coefficients per rad^k (only the torque unit is converted from the deck, not the
+//    angle), g_i = sum_k c_k (theta - theta0)^k for theta >= theta0, else 0 (a soft stop).
+//  * Table (NTHETA >= 2): NTHETA torques in N m at theta_j = j pi / (NTHETA - 1), j = 0-based,
+//    linear in theta.
+// Between rows g is linear in phi, the last row wrapping around to the first (phi = pi is the
+// first row again); the result is clipped to >= 0.
+struct JointTorqueFunction {
+    enum class Kind { Polynomial, Table };
+    Kind kind = Kind::Polynomial;
+    int phi_rows = 0;  // NPHI, always rows.size()
+    std::vector<std::vector<double>> rows;
+};
+
 // ATB viscous and smoothed Coulomb joint damping (B.5 card).
 struct JointDamping {
     double viscous_Nms_per_rad = 0;
@@ -62,6 +80,10 @@ struct Joint {
     Vector3 ypr_D_J_rad{};
     JointSpring flexure;
     JointSpring torsion;  // unused for pins
+    // B.4 K1 < 0: an E.7 function replaces that spring's torque (the spring is then zero).
+    // Flexure torque g(theta, phi); torsion torque sign(psi) g(|psi|, 0 or -pi for psi < 0).
+    std::optional<JointTorqueFunction> flexure_function;
+    std::optional<JointTorqueFunction> torsion_function;  // unused for pins
     JointDamping damping;
 };
 

@@ -61,6 +61,23 @@ private:
         expectNumbers(a.stop_angle_rad, b.stop_angle_rad, field + ".stop");
     }
 
+    void expectJointFunctions(const std::optional<JointTorqueFunction>& a,
+                              const std::optional<JointTorqueFunction>& b,
+                              const std::string& field) const {
+        ASSERT_EQ(a.has_value(), b.has_value()) << field;
+        if (!a) return;
+        EXPECT_EQ(a->kind, b->kind) << field;
+        EXPECT_EQ(a->phi_rows, b->phi_rows) << field;
+        ASSERT_EQ(a->rows.size(), b->rows.size()) << field;
+        for (std::size_t i = 0; i < a->rows.size(); ++i) {
+            ASSERT_EQ(a->rows[i].size(), b->rows[i].size()) << field << " row " << i;
+            for (std::size_t k = 0; k < a->rows[i].size(); ++k)
+                expectNumbers(a->rows[i][k], b->rows[i][k],
+                              field + ".rows[" + std::to_string(i) + "][" + std::to_string(k) +
+                                      "]");
+        }
+    }
+
     void expectSegments(const Segment& a, const Segment& b) const {
         const std::string f = "segment " + a.name;
         EXPECT_EQ(a.name, b.name);
@@ -88,6 +105,8 @@ private:
         expectVectors(a.ypr_D_J_rad, b.ypr_D_J_rad, f + ".ypr_D_J");
         expectSprings(a.flexure, b.flexure, f + ".flexure");
         expectSprings(a.torsion, b.torsion, f + ".torsion");
+        expectJointFunctions(a.flexure_function, b.flexure_function, f + ".flexure_function");
+        expectJointFunctions(a.torsion_function, b.torsion_function, f + ".torsion_function");
         expectNumbers(a.damping.viscous_Nms_per_rad, b.damping.viscous_Nms_per_rad, f + ".viscous");
         expectNumbers(a.damping.coulomb_Nm, b.damping.coulomb_Nm, f + ".coulomb");
         expectNumbers(a.damping.coulomb_full_velocity_rad_per_s,
