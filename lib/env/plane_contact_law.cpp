@@ -66,7 +66,7 @@ Penetration calcPenetration(const Vec3& semi_axes_m, const SimTK::Rotation& R_PE
     return p;
 }
 
-double calcNormalForce(const PlaneContact& contact, double d_m, double ddot_m_per_s) {
+double calcNormalForce(const ContactLaw& contact, double d_m, double ddot_m_per_s) {
     if (d_m <= 0) return 0;
     double force = evaluateFunction(contact.force.function, d_m);
     if (contact.damping && contact.rate_factor)
@@ -81,7 +81,7 @@ Vec3 calcFrictionForce(double mu, double normal_force_N, const Vec3& v_slip, dou
     return -mu * std::abs(normal_force_N) * v_slip / vTilde;
 }
 
-double calcElasticEnergy(const PlaneContact& contact, double d_m) {
+double calcElasticEnergy(const ContactLaw& contact, double d_m) {
     return d_m > 0 ? integrateFunction(contact.force.function, 0, d_m) : 0;
 }
 

@@ -50,7 +50,7 @@ Penetration calcPenetration(const SimTK::Vec3& semi_axes_m, const SimTK::Rotatio
 // while loading only and unloading runs back down F(d).
 // @param d_m             deflection [m]
 // @param ddot_m_per_s    deflection rate [m/s], > 0 while loading
-double calcNormalForce(const PlaneContact& contact, double d_m, double ddot_m_per_s);
+double calcNormalForce(const ContactLaw& contact, double d_m, double ddot_m_per_s);
 
 // The friction force [N] on the segment (F.1): F_t = -mu |F_n| v_t / vt~, with vt~ = |v_t| for
 // |v_t| >= v_full and vt~ = v_full / (2 - |v_t| / v_full) below it. Its magnitude
@@ -63,6 +63,6 @@ SimTK::Vec3 calcFrictionForce(double mu, double normal_force_N, const SimTK::Vec
 
 // The elastic energy [J] stored at deflection d: the integral of F from 0 to d, 0 for d <= 0.
 // Damping and friction are excluded.
-double calcElasticEnergy(const PlaneContact& contact, double d_m);
+double calcElasticEnergy(const ContactLaw& contact, double d_m);
 
 }  // namespace atb::env

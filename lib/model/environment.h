@@ -44,12 +44,10 @@ struct Plane {
     bool bounded = true;
 };
 
-// A segment's contact ellipsoid against a plane (ATB F.1): normal force
-// F_n = F(d) + C(d) h(ddot) along n for a deflection d > 0, friction mu(d) F_n against the sliding
-// velocity, reaching full strength at friction_velocity.
-struct PlaneContact {
-    std::string plane;
-    std::string segment;
+// The force laws of an ATB contact (F.1 plane-segment, F.3 segment-segment): normal force
+// F_n = F(d) + C(d) h(ddot) along the contact normal for a deflection d > 0, friction mu(d) F_n
+// against the sliding velocity, reaching full strength at friction_velocity.
+struct ContactLaw {
     NamedFunction force;                       // F(d): N against deflection in m
     std::optional<NamedFunction> damping;      // C(d): N against deflection in m
     std::optional<NamedFunction> rate_factor;  // h(ddot): factor against deflection rate in m/s
@@ -58,6 +56,12 @@ struct PlaneContact {
     // Where the force acts on the line of penetration: 0 at the ellipsoid's deepest point,
     // 1 on the plane's surface (ATB's D4 = rho of the force function).
     double contact_point_fraction = 1;
+};
+
+// A segment's contact ellipsoid against a plane (ATB F.1).
+struct PlaneContact : ContactLaw {
+    std::string plane;
+    std::string segment;
 };
 
 // A belt (ATB F.8 harness belt without sliding): straight spans from an anchor over points fixed
