@@ -15,6 +15,13 @@ namespace {
 constexpr double kRecruitmentReached = 1e-9;
 // At an event, a recruitment this close to its command is set onto it and holds.
 constexpr double kRecruitmentSnap = 1e-6;
+
+// The lazily computed dynamics, with the State values it was computed from that its cache
+// entry's stage does not track (see getDynamics()).
+struct MuscleDynamicsCache {
+    MuscleDynamics dynamics;
+    std::array<double, 5> inputs{};
+};
 }  // namespace
 
 MuscleForceImpl::MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces,
@@ -28,8 +35,8 @@ void MuscleForceImpl::realizeTopology(State& s) const {
     m_latched = s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics, new SimTK::Value<int>(0));
     m_latchTime = s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics,
                                              new SimTK::Value<double>(0.0));
-    m_dynamics = s.allocateLazyCacheEntry(sx, SimTK::Stage::Dynamics,
-                                          new SimTK::Value<MuscleDynamics>());
+    m_dynamics = s.allocateLazyCacheEntry(sx, SimTK::Stage::Velocity,
+                                          new SimTK::Value<MuscleDynamicsCache>());
 }
 
 double MuscleForceImpl::getZ(const State& s, ZSlot slot) const {
@@ -102,19 +109,34 @@ double MuscleForceImpl::calcPathLength(const State& s) const {
     return length;
 }
 
+// Each station's offset and velocity from one lookup of its body's pose and velocity; a station
+// shared by two segments is computed once.
 void MuscleForceImpl::calcPathKinematics(const State& s, MuscleDynamics& d) const {
     d.length_m = 0;
     d.lengthening_speed_m_per_s = 0;
+    d.segments.resize(m_config.path.size() - 1);
+    const auto station = [&s](const PathStation& p, Vec3& r_G, Vec3& v_G) {
+        const SimTK::Transform& X_GB = p.body.getBodyTransform(s);
+        const SimTK::SpatialVec& V_GB = p.body.getBodyVelocity(s);
+        r_G = X_GB.R() * p.p_B;
+        v_G = V_GB[1] + V_GB[0] % r_G;
+        return X_GB.p() + r_G;
+    };
+    Vec3 r_G, v_A_G;
+    Vec3 p_A_G = station(m_config.path.front(), r_G, v_A_G);
     for (std::size_t i = 0; i + 1 < m_config.path.size(); ++i) {
-        const PathStation& a = m_config.path[i];
-        const PathStation& b = m_config.path[i + 1];
-        const Vec3 p_AB_G = b.body.findStationLocationInGround(s, b.p_B) -
-                            a.body.findStationLocationInGround(s, a.p_B);
+        PathSegmentGeometry& g = d.segments[i];
+        g.r_A_G = r_G;
+        Vec3 v_B_G;
+        const Vec3 p_B_G = station(m_config.path[i + 1], g.r_B_G, v_B_G);
+        const Vec3 p_AB_G = p_B_G - p_A_G;
         const double segmentLength = p_AB_G.norm();
-        const Vec3 v_AB_G = b.body.findStationVelocityInGround(s, b.p_B) -
-                            a.body.findStationVelocityInGround(s, a.p_B);
+        g.unit_G = segmentLength > 0 ? p_AB_G / segmentLength : Vec3(0);
         d.length_m += segmentLength;
-        if (segmentLength > 0) d.lengthening_speed_m_per_s += ~p_AB_G * v_AB_G / segmentLength;
+        d.lengthening_speed_m_per_s += ~g.unit_G * (v_B_G - v_A_G);
+        p_A_G = p_B_G;
+        r_G = g.r_B_G;
+        v_A_G = v_B_G;
     }
     const double l0 = m_config.rest_length_m;
     d.strain = (d.length_m - l0) / l0;                  // eq. 3
@@ -141,33 +163,45 @@ void MuscleForceImpl::calcDynamics(const State& s, MuscleDynamics& d) const {
     d.force_rate_per_s = (d.f - getFilteredForce(s)) / m_config.state_params.force_filter_time_s;
 }
 
+// The Z variables and the latch calcDynamics() reads.
+std::array<double, 5> MuscleForceImpl::getDynamicsInputs(const State& s) const {
+    const SimTK::Vector& z = s.getZ(m_forces.getMySubsystemIndex());
+    return {z[m_z0 + kRecruitment], z[m_z0 + kActivation], z[m_z0 + kTimePastEndurance],
+            z[m_z0 + kFilteredForce], isLatched(s) ? 1.0 : 0.0};
+}
+
+// The cache entry depends on Stage::Velocity, so it is valid while the forces are calculated
+// (the State is then at Velocity) and computed once per realization, not once per caller. A
+// Velocity entry is not invalidated when an event handler changes only Z or the latch (those
+// invalidate Dynamics), so it also keeps the values it was computed from and is recomputed when
+// they differ.
 const MuscleDynamics& MuscleForceImpl::getDynamics(const State& s) const {
     const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
-    auto& cache = SimTK::Value<MuscleDynamics>::updDowncast(s.updCacheEntry(sx, m_dynamics));
-    if (!s.isCacheValueRealized(sx, m_dynamics)) {
-        calcDynamics(s, cache);
+    MuscleDynamicsCache& cache =
+        SimTK::Value<MuscleDynamicsCache>::updDowncast(s.updCacheEntry(sx, m_dynamics)).upd();
+    const std::array<double, 5> inputs = getDynamicsInputs(s);
+    if (!s.isCacheValueRealized(sx, m_dynamics) || cache.inputs != inputs) {
+        calcDynamics(s, cache.dynamics);
+        cache.inputs = inputs;
         s.markCacheValueRealized(sx, m_dynamics);
     }
-    return cache;
+    return cache.dynamics;
 }
 
 // Each straight segment of the path pulls its two end points towards each other; segments whose
 // ends lie on the same body exert no net force on it and are skipped.
 void MuscleForceImpl::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
-    const double tension = getDynamics(s).force_N;
-    if (tension == 0) return;
+    const MuscleDynamics& d = getDynamics(s);
+    if (d.force_N == 0) return;
     for (std::size_t i = 0; i + 1 < m_config.path.size(); ++i) {
-        const PathStation& a = m_config.path[i];
-        const PathStation& b = m_config.path[i + 1];
-        if (a.body.getMobilizedBodyIndex() == b.body.getMobilizedBodyIndex()) continue;
-        const Vec3 p_AB_G = b.body.findStationLocationInGround(s, b.p_B) -
-                            a.body.findStationLocationInGround(s, a.p_B);
-        const double segmentLength = p_AB_G.norm();
-        if (segmentLength == 0) continue;
-        const Vec3 f_A_G = tension * p_AB_G / segmentLength;
-        a.body.applyForceToBodyPoint(s, a.p_B, f_A_G, bodyForces);
-        b.body.applyForceToBodyPoint(s, b.p_B, -f_A_G, bodyForces);
+        const SimTK::MobilizedBodyIndex a = m_config.path[i].body.getMobilizedBodyIndex();
+        const SimTK::MobilizedBodyIndex b = m_config.path[i + 1].body.getMobilizedBodyIndex();
+        if (a == b) continue;
+        const PathSegmentGeometry& g = d.segments[i];
+        const Vec3 f_A_G = d.force_N * g.unit_G;
+        bodyForces[a] += SimTK::SpatialVec(g.r_A_G % f_A_G, f_A_G);
+        bodyForces[b] -= SimTK::SpatialVec(g.r_B_G % f_A_G, f_A_G);
     }
 }
 

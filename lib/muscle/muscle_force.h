@@ -5,6 +5,7 @@
 // for the reflex and the muscle's work are Z variables in the State; the clasp-knife latch is a
 // discrete variable set by an event (shared/spec/muscle-model.md section 4).
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -44,8 +45,17 @@ struct MuscleForceConfig {
     MuscleStateParams state_params;
 };
 
+// One straight piece of the path at one instant: the stations' offsets from their bodies'
+// origins and the unit vector from the first station to the second, all in Ground.
+struct PathSegmentGeometry {
+    SimTK::Vec3 r_A_G{0};
+    SimTK::Vec3 r_B_G{0};
+    SimTK::Vec3 unit_G{0};  // 0 for a segment of zero length
+};
+
 // Everything the muscle computes at one instant, realized once per State at Stage::Dynamics.
 struct MuscleDynamics {
+    std::vector<PathSegmentGeometry> segments;
     double length_m = 0;
     double lengthening_speed_m_per_s = 0;
     double strain = 0;
@@ -119,6 +129,7 @@ private:
     void resetFilteredForce(SimTK::State& s) const;
     void calcDynamics(const SimTK::State& s, MuscleDynamics& d) const;
     void calcPathKinematics(const SimTK::State& s, MuscleDynamics& d) const;
+    std::array<double, 5> getDynamicsInputs(const SimTK::State& s) const;
 
     const SimTK::GeneralForceSubsystem& m_forces;
     MuscleForceConfig m_config;
