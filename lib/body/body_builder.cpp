@@ -47,7 +47,32 @@ std::vector<AddedMass> findAddedMasses(const Experiment& e, const std::string& s
     return out;
 }
 
+// The joint between two built bodies as constraints: a ball holds the joint centres together; a
+// pin also keeps its axis (joint y) perpendicular to the distal joint x and z axes; a locked
+// joint welds the two bodies in their posture poses.
+void addClosingConstraint(const BuiltBody& built, const Joint& j, bool locked) {
+    MobilizedBody p = built.getMobilizedBody(j.proximal);  // handles to the same bodies
+    MobilizedBody d = built.getMobilizedBody(j.distal);
+    if (locked) {
+        const Transform X_PD = ~built.getPosturePose(j.proximal) * built.getPosturePose(j.distal);
+        SimTK::Constraint::Weld(p, X_PD, d, Transform());
+        return;
+    }
+    SimTK::Constraint::Ball(p, toVec3(j.p_P_J_m), d, toVec3(j.p_D_J_m));
+    if (j.type != JointType::Pin) return;
+    const Rotation R_P_J = calcRotationFromYpr(j.ypr_P_J_rad);
+    const Rotation R_D_J = calcRotationFromYpr(j.ypr_D_J_rad);
+    SimTK::Constraint::ConstantAngle(p, SimTK::UnitVec3(R_P_J.y()), d, SimTK::UnitVec3(R_D_J.x()));
+    SimTK::Constraint::ConstantAngle(p, SimTK::UnitVec3(R_P_J.y()), d, SimTK::UnitVec3(R_D_J.z()));
+}
+
 }  // namespace
+
+const SimulatedJoint* BuiltBody::findJoint(const Joint& joint) const {
+    for (const SimulatedJoint& j : m_joints)
+        if (j.frames.joint == &joint) return &j;
+    return nullptr;
+}
 
 SimTK::MassProperties calcSegmentMassProperties(const Segment& segment,
                                                 const std::vector<AddedMass>& added) {
@@ -70,7 +95,8 @@ BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSu
     BuiltBody built;
     built.m_ground = matter.Ground();
     built.m_base = e.selection.base;
-    built.m_baseJoint = e.selection.base_joint;
+    built.m_baseJoint = contains(e.environment.fixed_segments, e.selection.base)
+                            ? BaseJoint::Weld : e.selection.base_joint;
     built.m_X_GS = calcSegmentPoses(e.body, e.posture, e.selection.base);
     const std::vector<std::string>& simulated = e.selection.segments;
     const auto makeBody = [&](const std::string& name) {
@@ -79,36 +105,62 @@ BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSu
     };
     const SimTK::Body::Rigid baseBody = makeBody(e.selection.base);
     built.m_mobods[e.selection.base] =
-        e.selection.base_joint == BaseJoint::Weld
+        built.m_baseJoint == BaseJoint::Weld
             ? MobilizedBody(MobilizedBody::Weld(matter.Ground(), built.m_X_GS.at(e.selection.base),
                                                 baseBody, Transform()))
             : MobilizedBody(MobilizedBody::Free(matter.Ground(), Transform(), baseBody, Transform()));
 
+    // Segments fixed in the vehicle are roots of their own, welded to Ground.
+    const auto isFixedRoot = [&e](const std::string& name) {
+        return name != e.selection.base && contains(e.environment.fixed_segments, name);
+    };
+    for (const std::string& f : e.environment.fixed_segments)
+        if (isFixedRoot(f))
+            built.m_mobods[f] = MobilizedBody::Weld(matter.Ground(), built.m_X_GS.at(f), makeBody(f),
+                                                    Transform());
     std::vector<JointFrames> resisted;
-    for (bool grew = true; grew;) {
-        grew = false;
-        for (const Joint& j : e.body.joints) {
-            if (!contains(simulated, j.proximal) || !contains(simulated, j.distal)) continue;
-            const bool haveP = built.m_mobods.count(j.proximal) > 0;
-            const bool haveD = built.m_mobods.count(j.distal) > 0;
-            if (haveP == haveD) continue;
-            const Transform X_P_J = getJointFrame(j.ypr_P_J_rad, j.p_P_J_m);
-            const Transform X_D_J = getJointFrame(j.ypr_D_J_rad, j.p_D_J_m);
-            // A joint met from its distal side gets a reversed mobilizer, so q keeps its meaning.
-            MobilizedBody child = haveP
-                ? addJointMobilizer(built.m_mobods[j.proximal], X_P_J, makeBody(j.distal), X_D_J, j,
-                                    MobilizedBody::Forward)
-                : addJointMobilizer(built.m_mobods[j.distal], X_D_J, makeBody(j.proximal), X_P_J, j,
-                                    MobilizedBody::Reverse);
-            built.m_mobods[haveP ? j.distal : j.proximal] = child;
-            JointFrames frames{&j, built.m_mobods[j.proximal], built.m_mobods[j.distal], X_P_J.R(),
-                               X_D_J.R()};
-            const bool locked = contains(e.selection.locked_joints, j.name);
-            if (locked) SimTK::Motion::Steady(child, 0);
-            else resisted.push_back(frames);
-            built.m_joints.push_back({frames, child, locked});
-            grew = true;
+    // Grows the tree by every joint with one side built; from a fixed segment only if asked.
+    const auto grow = [&](bool fromFixed) {
+        for (bool grew = true; grew;) {
+            grew = false;
+            for (const Joint& j : e.body.joints) {
+                if (!contains(simulated, j.proximal) || !contains(simulated, j.distal)) continue;
+                const bool haveP = built.m_mobods.count(j.proximal) > 0;
+                const bool haveD = built.m_mobods.count(j.distal) > 0;
+                if (haveP == haveD || (!fromFixed && isFixedRoot(haveP ? j.proximal : j.distal)))
+                    continue;
+                const Transform X_P_J = getJointFrame(j.ypr_P_J_rad, j.p_P_J_m);
+                const Transform X_D_J = getJointFrame(j.ypr_D_J_rad, j.p_D_J_m);
+                // A joint met from its distal side gets a reversed mobilizer, so q keeps its
+                // meaning.
+                MobilizedBody child = haveP
+                    ? addJointMobilizer(built.m_mobods[j.proximal], X_P_J, makeBody(j.distal),
+                                        X_D_J, j, MobilizedBody::Forward)
+                    : addJointMobilizer(built.m_mobods[j.distal], X_D_J, makeBody(j.proximal),
+                                        X_P_J, j, MobilizedBody::Reverse);
+                built.m_mobods[haveP ? j.distal : j.proximal] = child;
+                JointFrames frames{&j, built.m_mobods[j.proximal], built.m_mobods[j.distal],
+                                   X_P_J.R(), X_D_J.R()};
+                const bool locked = contains(e.selection.locked_joints, j.name);
+                if (locked) SimTK::Motion::Steady(child, 0);
+                else resisted.push_back(frames);
+                built.m_joints.push_back({frames, child, locked, false});
+                grew = true;
+            }
         }
+    };
+    grow(false);  // the base's tree, and each fixed segment's, not yet through fixed segments
+    grow(true);   // what only a fixed segment reaches
+    for (const Joint& j : e.body.joints) {
+        if (!contains(simulated, j.proximal) || !contains(simulated, j.distal) ||
+            built.findJoint(j) != nullptr)
+            continue;
+        JointFrames frames{&j, built.m_mobods[j.proximal], built.m_mobods[j.distal],
+                           calcRotationFromYpr(j.ypr_P_J_rad), calcRotationFromYpr(j.ypr_D_J_rad)};
+        const bool locked = contains(e.selection.locked_joints, j.name);
+        addClosingConstraint(built, j, locked);
+        if (!locked) resisted.push_back(frames);
+        built.m_joints.push_back({frames, MobilizedBody(), locked, true});
     }
     if (built.m_mobods.size() != simulated.size())
         throw InputError(e.source_file + ": the simulated segments are not one tree through " +
@@ -135,6 +187,7 @@ const Transform& BuiltBody::getPosturePose(const std::string& segment) const {
 void BuiltBody::setPosture(SimTK::State& s) const {
     if (m_baseJoint == BaseJoint::Free) m_mobods.at(m_base).setQToFitTransform(s, m_X_GS.at(m_base));
     for (const SimulatedJoint& j : m_joints) {
+        if (j.closing) continue;
         const MobilizedBody& child = j.mobilizer;
         const MobilizedBody& parent = child.getParentMobilizedBody();
         const Transform X_GF = m_X_GS.at(findSegmentName(parent)) * child.getDefaultInboardFrame();

@@ -1,6 +1,8 @@
 #pragma once
 // Body + selection + posture -> Simbody MobilizedBodies: the simulated segments as a tree from
-// the base (welded to Ground or free), pin and ball joints at the GEBOD locations and axes,
+// the base (welded to Ground or free) and from the segments fixed in the vehicle (welded to
+// Ground; their joints to the tree close the loops as constraints), pin and ball joints at the
+// GEBOD locations and axes,
 // segment inertias with their rotated principal axes, added masses, passive joint torques.
 // Segments that are not simulated stay where the posture puts them, fixed in Ground.
 
@@ -17,8 +19,12 @@ namespace atb::body {
 
 struct SimulatedJoint {
     JointFrames frames;
-    SimTK::MobilizedBody mobilizer;  // the mobilized body created for this joint
+    SimTK::MobilizedBody mobilizer;  // the mobilized body created for this joint, unless closing
     bool locked = false;
+    // A joint to a segment fixed in the vehicle is a constraint between the two bodies, the fixed
+    // one welded to Ground: it closes the loop with the fewest constraint equations (3 for a
+    // ball, 5 for a pin, where welding the segment to the tree would take 6).
+    bool closing = false;
 };
 
 class BuiltBody {
@@ -31,6 +37,7 @@ public:
     const SimTK::MobilizedBody& getMobilizedBody(const std::string& segment) const;
     const SimTK::Transform& getPosturePose(const std::string& segment) const;
     const std::vector<SimulatedJoint>& getJoints() const { return m_joints; }
+    const SimulatedJoint* findJoint(const Joint& joint) const;  // nullptr if not simulated
 
     // Sets the generalized coordinates of a default State to the posture. Throws InputError
     // if a joint cannot reach it (e.g. a pin asked to twist), naming the segment and the miss.

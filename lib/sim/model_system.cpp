@@ -107,11 +107,6 @@ muscle::PathStation ModelSystem::findStation(const PathPoint& point) const {
 
 void ModelSystem::addEnvironment() {
     const Environment& env = m_experiment.environment;
-    for (const std::string& segment : env.fixed_segments) {
-        SimTK::MobilizedBody fixed = m_body.getMobilizedBody(segment);  // a handle to the same body
-        SimTK::Constraint::Weld(m_matter.updGround(), m_body.getPosturePose(segment), fixed,
-                                SimTK::Transform());
-    }
     if (env.pulse) SimTK::Force::Custom(m_forces, new env::VehiclePulseForce(m_matter, *env.pulse));
     addContacts();
     addBelts();

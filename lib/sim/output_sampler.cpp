@@ -82,10 +82,12 @@ void OutputSampler::addJointColumns(const body::SimulatedJoint& j) {
         });
         const SimTK::MobilizedBody mobilizer = j.mobilizer;
         const ModelSystem* model = &m_model;
-        // Generalized force of all muscles on the pin: their torque about the pin axis.
-        add(p + "muscle_torque", [mobilizer, model](const State& s) {
-            return model->calcMuscleGeneralizedForces(s)[mobilizer.getFirstUIndex(s)];
-        });
+        // Generalized force of all muscles on the pin: their torque about the pin axis (a pin
+        // closed by constraints has no generalized coordinate, so no column).
+        if (!j.closing)
+            add(p + "muscle_torque", [mobilizer, model](const State& s) {
+                return model->calcMuscleGeneralizedForces(s)[mobilizer.getFirstUIndex(s)];
+            });
         // The passive torque on the distal segment about the pin axis (joint y).
         add(p + "passive_torque", [frames](const State& s) {
             return body::calcPassiveJointTorque(body::calcJointKinematics(s, frames), *frames.joint)[1];
