@@ -148,6 +148,9 @@ outputs:
   points:
     - {name: wrist, segment: RLA, point: [0, 0, 10 in]}
     - {name: elbow_tip, segment: RUA, point: [-1 cm, 0, 0.15]}
+  accelerometers:
+    - {name: wrist_accel, segment: RLA, point: [0.5 in, 0, 10 in]}
+    - {name: arm_total, segment: RUA, point: [0, 0, 0], subtract_gravity: false}
   segment_angles:
     - {name: elbow_angle, segments: [RUA, RLA], axis: z, included: true}
     - {name: arm_x, segments: [UT, RUA], axis: x}
@@ -414,6 +417,18 @@ void expectPointOutputsEqual(const std::vector<PointOutput>& a, const std::vecto
     }
 }
 
+void expectAccelerometersEqual(const std::vector<AccelerometerOutput>& a,
+                               const std::vector<AccelerometerOutput>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        SCOPED_TRACE("accelerometer " + a[i].name);
+        EXPECT_EQ(a[i].name, b[i].name);
+        EXPECT_EQ(a[i].segment, b[i].segment);
+        expectClose(a[i].p_S_m, b[i].p_S_m, "p_S_m");
+        EXPECT_EQ(a[i].subtract_gravity, b[i].subtract_gravity);
+    }
+}
+
 void expectSegmentAnglesEqual(const std::vector<SegmentAngleOutput>& a,
                               const std::vector<SegmentAngleOutput>& b) {
     ASSERT_EQ(a.size(), b.size());
@@ -456,6 +471,7 @@ void expectExperimentsEqual(const Experiment& a, const Experiment& b) {
     expectEnvironmentsEqual(a.environment, b.environment);
     EXPECT_EQ(a.segment_outputs, b.segment_outputs);
     expectPointOutputsEqual(a.point_outputs, b.point_outputs);
+    expectAccelerometersEqual(a.accelerometers, b.accelerometers);
     expectSegmentAnglesEqual(a.segment_angles, b.segment_angles);
     ASSERT_EQ(a.sums.size(), b.sums.size());
     for (std::size_t i = 0; i < a.sums.size(); ++i) {
@@ -510,6 +526,9 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     EXPECT_EQ(e.environment.fixed_segments.size(), 1u);
     EXPECT_EQ(e.segment_outputs.size(), 2u);
     EXPECT_EQ(e.point_outputs.size(), 2u);
+    ASSERT_EQ(e.accelerometers.size(), 2u);
+    EXPECT_TRUE(e.accelerometers[0].subtract_gravity);
+    EXPECT_FALSE(e.accelerometers[1].subtract_gravity);
     EXPECT_TRUE(e.metrics[3].relative_to_initial);
     expectRoundTrip(e);
 }

@@ -43,6 +43,15 @@ PointOutput parsePointOutput(const YamlNode& node, const Experiment& e) {
             parseVector3Quantity(node.at("point"), Dimension::Length)};
 }
 
+AccelerometerOutput parseAccelerometer(const YamlNode& node, const Experiment& e) {
+    node.checkKeys({"name", "segment", "point", "subtract_gravity"});
+    AccelerometerOutput a{node.at("name").asString(),
+                          parseSimulatedSegment(node.at("segment"), e.body, e.selection),
+                          parseVector3Quantity(node.at("point"), Dimension::Length)};
+    if (auto g = node.find("subtract_gravity")) a.subtract_gravity = g->asBool();
+    return a;
+}
+
 // Contacts and fixed segments act on simulated segments only.
 void checkEnvironmentSegments(const YamlNode& node, const Experiment& e) {
     for (const PlaneContact& c : e.environment.contacts)
@@ -352,9 +361,12 @@ Experiment loadExperiment(const YamlNode& root) {
     if (e.posture.seating) checkSeatingPlanes(root.at("posture").at("seat_on"), e);
     e.simulation = parseSimulation(root.at("simulation"));
     if (auto o = root.find("outputs")) {
-        o->checkKeys({"segments", "points", "segment_angles", "sums"});
+        o->checkKeys({"segments", "points", "accelerometers", "segment_angles", "sums"});
         if (auto points = o->find("points"))
             for (const YamlNode& p : points->elements()) e.point_outputs.push_back(parsePointOutput(p, e));
+        if (auto accelerometers = o->find("accelerometers"))
+            for (const YamlNode& a : accelerometers->elements())
+                e.accelerometers.push_back(parseAccelerometer(a, e));
         if (auto segs = o->find("segments"))
             for (const YamlNode& seg : segs->elements())
                 e.segment_outputs.push_back(parseSimulatedSegment(seg, e.body, e.selection));

@@ -471,6 +471,16 @@ void writeOutputs(YAML::Emitter& out, const Experiment& e) {
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;
+    out << YAML::Key << "accelerometers" << YAML::Value << YAML::BeginSeq;
+    for (const AccelerometerOutput& a : e.accelerometers) {
+        out << YAML::Flow << YAML::BeginMap;
+        writeField(out, "name", a.name);
+        writeField(out, "segment", a.segment);
+        writeVector(out, "point", a.p_S_m);
+        writeField(out, "subtract_gravity", a.subtract_gravity);
+        out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
     out << YAML::Key << "segment_angles" << YAML::Value << YAML::BeginSeq;
     for (const SegmentAngleOutput& a : e.segment_angles) {
         out << YAML::Flow << YAML::BeginMap;

@@ -85,6 +85,16 @@ struct PointOutput {
     Vector3 p_S_m{};
 };
 
+// An accelerometer fixed in a segment (ATB H.1): what it reads is the point's inertial
+// acceleration (its acceleration relative to the vehicle plus the vehicle's), minus gravity
+// unless subtract_gravity is false, in the segment's axes.
+struct AccelerometerOutput {
+    std::string name;
+    std::string segment;
+    Vector3 p_S_m{};
+    bool subtract_gravity = true;  // false: the total acceleration (ATB H.1 with MSG > 0)
+};
+
 // The sum of several time-series columns, e.g. the force of a chosen set of muscles.
 struct SumOutput {
     std::string name;  // column name
@@ -125,6 +135,7 @@ struct Experiment {
     Environment environment;
     std::vector<std::string> segment_outputs;  // segments whose kinematics are recorded
     std::vector<PointOutput> point_outputs;
+    std::vector<AccelerometerOutput> accelerometers;
     std::vector<SegmentAngleOutput> segment_angles;
     std::vector<SumOutput> sums;
     std::vector<MetricSpec> metrics;

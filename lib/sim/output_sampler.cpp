@@ -5,7 +5,9 @@
 
 #include "body/frames.h"
 #include "body/joint_resistance.h"
+#include "env/vehicle_pulse.h"
 #include "io/did_you_mean.h"
+#include "io/quantity.h"
 #include "model/input_error.h"
 
 namespace atb::sim {
@@ -23,6 +25,7 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     for (const body::SimulatedJoint& j : model.getBody().getJoints()) addJointColumns(j);
     for (const std::string& segment : model.getExperiment().segment_outputs) addSegmentKinematics(segment);
     for (const PointOutput& point : model.getExperiment().point_outputs) addPointKinematics(point);
+    for (const AccelerometerOutput& a : model.getExperiment().accelerometers) addAccelerometer(a);
     for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
     addContactColumns();
     addBeltColumns();
@@ -162,6 +165,28 @@ void OutputSampler::addBeltColumns() {
 void OutputSampler::addPointKinematics(const PointOutput& point) {
     addStationColumns("point." + point.name + ".", m_model.getBody().getMobilizedBody(point.segment),
                       body::toVec3(point.p_S_m));
+}
+
+// What an accelerometer fixed in the segment reads, in g (9.80665 m/s^2) along the segment's axes,
+// and its magnitude. The kinematics are relative to the vehicle, which does not rotate, so the
+// station's inertial acceleration is its acceleration in Ground plus the vehicle's a(t)
+// (env/vehicle_pulse.h); an accelerometer reads that minus gravity (ATB H.1, MSG < 0).
+void OutputSampler::addAccelerometer(const AccelerometerOutput& a) {
+    const SimTK::MobilizedBody body = m_model.getBody().getMobilizedBody(a.segment);
+    const SimTK::Vec3 p_B = body::toVec3(a.p_S_m);
+    const Experiment& e = m_model.getExperiment();
+    const SimTK::Vec3 g_G = a.subtract_gravity ? body::toVec3(e.loading.gravity_G_m_per_s2) : SimTK::Vec3(0);
+    const VehiclePulse* pulse = e.environment.pulse ? &*e.environment.pulse : nullptr;
+    const double g0 = io::findUnitFactor("g", io::Dimension::Acceleration);
+    const auto read_B = [body, p_B, g_G, pulse, g0](const State& s) {
+        SimTK::Vec3 a_G = body.findStationAccelerationInGround(s, p_B) - g_G;
+        if (pulse) a_G += env::calcVehicleAcceleration(*pulse, s.getTime());
+        return SimTK::Vec3(~body.getBodyRotation(s) * a_G / g0);
+    };
+    const std::string p = "accel." + a.name + ".";
+    const char* axes[] = {"x_g", "y_g", "z_g"};
+    for (int i = 0; i < 3; ++i) add(p + axes[i], [read_B, i](const State& s) { return read_B(s)[i]; });
+    add(p + "resultant_g", [read_B](const State& s) { return read_B(s).norm(); });
 }
 
 // Position (m), velocity (m/s) and acceleration (m/s^2) of a station, relative to the vehicle.

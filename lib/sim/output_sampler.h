@@ -29,6 +29,7 @@ private:
     void addSegmentAngle(const SegmentAngleOutput& a);
     void addSegmentKinematics(const std::string& segment);
     void addPointKinematics(const PointOutput& point);
+    void addAccelerometer(const AccelerometerOutput& accelerometer);
     void addStationColumns(const std::string& prefix, const SimTK::MobilizedBody& body, const SimTK::Vec3& p_B);
     void addGroupColumns();
     void addEnergyColumns();
