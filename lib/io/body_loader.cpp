@@ -21,15 +21,26 @@ Vector3 parsePositiveVector3(const YamlNode& node, double factor) {
     return scale(v, factor);
 }
 
+// The weight in the file's force unit (mass = weight / g0, as ATB cards give it), or the mass
+// with its unit ("75.3 kg"), which the resolved writer uses so that the mass reads back exactly.
+double parseSegmentMass(const YamlNode& node, const UnitSystem& u) {
+    if (node.has("weight") == node.has("mass")) node.fail("give exactly one of weight or mass");
+    const std::optional<YamlNode> mass = node.find("mass");
+    if (!mass) return node.at("weight").asDoubleIn(1e-9, 1e9) * u.mass();
+    const double kg = parseQuantity(*mass, Dimension::Mass);
+    if (!(kg > 0)) mass->fail("must be > 0");
+    return kg;
+}
+
 Segment parseSegment(const YamlNode& node, const UnitSystem& u) {
-    node.checkKeys({"name", "number", "description", "mirror", "weight", "principal_inertia",
-                    "principal_axes_ypr", "contact_ellipsoid"});
+    node.checkKeys({"name", "number", "description", "mirror", "weight", "mass",
+                    "principal_inertia", "principal_axes_ypr", "contact_ellipsoid"});
     Segment s;
     s.name = node.at("name").asString();
     s.number = node.at("number").asInt();
     if (auto d = node.find("description")) s.description = d->asString();
     if (auto m = node.find("mirror")) s.mirror = m->asString();
-    s.mass_kg = node.at("weight").asDoubleIn(1e-9, 1e9) * u.mass();
+    s.mass_kg = parseSegmentMass(node, u);
     s.principal_inertia_kgm2 = parsePositiveVector3(node.at("principal_inertia"), u.inertia());
     if (auto ypr = node.find("principal_axes_ypr"))
         s.principal_axes_ypr_rad = scale(ypr->asVector3(), u.angle_rad);

@@ -15,8 +15,6 @@ namespace atb::io {
 
 namespace {
 
-constexpr double kStandardGravity_m_per_s2 = 9.80665;  // the body loader reads mass as a weight
-
 // The shortest text that reads back as exactly `v`.
 std::string formatNumber(double v) {
     if (v == 0) return "0";  // also -0
@@ -86,7 +84,7 @@ void writeSegment(YAML::Emitter& out, const Segment& s) {
     writeField(out, "number", s.number);
     writeOptionalText(out, "description", s.description);
     writeOptionalText(out, "mirror", s.mirror);
-    writeNumber(out, "weight", s.mass_kg * kStandardGravity_m_per_s2);
+    writeQuantity(out, "mass", s.mass_kg, Dimension::Mass);
     writeVector(out, "principal_inertia", s.principal_inertia_kgm2);
     writeVector(out, "principal_axes_ypr", s.principal_axes_ypr_rad);
     out << YAML::Key << "contact_ellipsoid" << YAML::Value << YAML::Flow << YAML::BeginMap;
