@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "io/did_you_mean.h"
+#include "io/input_error.h"
 
 namespace atb::io {
 
@@ -116,25 +118,80 @@ std::string getSIUnitName(Dimension d) {
     return "";
 }
 
-double parseQuantity(const YamlNode& node, Dimension d) {
-    const std::string text = node.asString();
+namespace {
+
+// The value of "value [unit]" in SI, or an empty optional with the reason in `why`.
+std::optional<double> parseQuantityText(const std::string& text, Dimension d, std::string& why) {
     std::istringstream in(text);
     double value = 0;
-    if (!(in >> value) || !std::isfinite(value))
-        node.fail("expected a " + getDimensionName(d) + " such as '" +
-                  (d == Dimension::Angle ? std::string("90 deg") : "1.5 " + getSIUnitName(d)) + "'");
+    if (!(in >> value) || !std::isfinite(value)) {
+        why = "expected a " + getDimensionName(d) + " such as '" +
+              (d == Dimension::Angle ? std::string("90 deg") : "1.5 " + getSIUnitName(d)) + "'";
+        return std::nullopt;
+    }
     std::string unit, extra;
     in >> unit;
-    if (in >> extra) node.fail("expected 'value unit' with one unit");
+    if (in >> extra) {
+        why = "expected 'value unit' with one unit";
+        return std::nullopt;
+    }
     if (unit.empty()) {
-        if (d == Dimension::Angle) node.fail("an angle needs its unit, e.g. '90 deg' or '1.57 rad'");
-        return value;
+        if (d != Dimension::Angle) return value;
+        why = "an angle needs its unit, e.g. '90 deg' or '1.57 rad'";
+        return std::nullopt;
     }
     const double factor = findUnitFactor(unit, d);
-    if (factor == 0)
-        node.fail("unknown " + getDimensionName(d) + " unit '" + unit + "'" +
-                  didYouMean(unit, getUnitNames(d)) + "; known: " + listUnits(d));
-    return value * factor;
+    if (factor != 0) return value * factor;
+    why = "unknown " + getDimensionName(d) + " unit '" + unit + "'" +
+          didYouMean(unit, getUnitNames(d)) + "; known: " + listUnits(d);
+    return std::nullopt;
+}
+
+// The unit after the number of "300ms" or "300 ms"; empty for a plain number.
+std::string getTrailingUnit(const std::string& item) {
+    std::istringstream in(item);
+    double value = 0;
+    std::string unit;
+    if (in >> value) in >> unit;
+    return unit;
+}
+
+std::string trim(const std::string& s) {
+    const std::size_t first = s.find_first_not_of(" \t");
+    if (first == std::string::npos) return "";
+    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+double parseQuantity(const YamlNode& node, Dimension d) {
+    std::string why;
+    const std::optional<double> value = parseQuantityText(node.asString(), d, why);
+    if (!value) node.fail(why);
+    return *value;
+}
+
+std::vector<double> parseQuantityList(const std::string& text, const Dimension d,
+                                      const std::string& source_name) {
+    std::vector<std::string> items;
+    std::istringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) items.push_back(trim(item));
+    if (!text.empty() && text.back() == ',') items.push_back("");
+    if (items.empty()) throw InputError(source_name + ": expected at least one value");
+    const std::string shared = getTrailingUnit(items.back());
+    const auto parse = [&](std::size_t i) {
+        const bool bare = getTrailingUnit(items[i]).empty() && !shared.empty();
+        std::string why;
+        const std::optional<double> value = parseQuantityText(bare ? items[i] + " " + shared : items[i], d, why);
+        if (!value)
+            throw InputError(source_name + " '" + text + "': value " + std::to_string(i + 1) + " '" +
+                             items[i] + "': " + why);
+        return *value;
+    };
+    parse(items.size() - 1);  // the shared unit's own value first, so a bad unit is named there
+    std::vector<double> values;
+    for (std::size_t i = 0; i < items.size(); ++i) values.push_back(parse(i));
+    return values;
 }
 
 Vector3 parseVector3Quantity(const YamlNode& node, Dimension d) {

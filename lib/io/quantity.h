@@ -4,6 +4,7 @@
 // Data files (bodies, muscles) instead declare one unit system for all their numbers.
 
 #include <string>
+#include <vector>
 
 #include "io/yaml_node.h"
 #include "model/vector3.h"
@@ -24,6 +25,11 @@ double findUnitFactor(const std::string& unit, Dimension d);
 bool findUnit(const std::string& unit, Dimension& d, double& factor);
 
 double parseQuantity(const YamlNode& node, Dimension d);
+// A comma-separated list of quantities given on a command line, e.g. "100,200,256,300ms" or
+// "0.1 s, 250 ms": a unit after the last value applies to the values written without one (plain
+// numbers are SI otherwise). Throws InputError naming `source_name`, the value and why.
+std::vector<double> parseQuantityList(const std::string& text, Dimension d,
+                                      const std::string& source_name);
 // A list of three quantities, e.g. [0.39 in, 0 in, 5.5 in] or [0, 0, 0.1] (SI).
 Vector3 parseVector3Quantity(const YamlNode& node, Dimension d);
 
