@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_args.h"
+#include "deck/deck_converter.h"
 #include "study/study_command.h"
 
 namespace atb::app {
@@ -22,5 +24,10 @@ int sensitivityCommand(const std::vector<std::string>& args);
 // --help is asked for.
 std::optional<study::StudyCommandOptions> parseStudyCommandOptions(
     const std::vector<std::string>& args);
+
+// The deck conversion options that `atb run DECK.lin` and `atb import-deck` share
+// (--report-at), in app/import_deck_command.cpp.
+deck::ConversionOptions parseConversionOptions(const CliArgs& cli);
+extern const char* const kReportAtHelp;
 
 }  // namespace atb::app

@@ -7,6 +7,7 @@
 #include "deck/deck_converter.h"
 #include "deck/deck_reader.h"
 #include "deck/deck_yaml_writer.h"
+#include "io/quantity.h"
 #include "model/input_error.h"
 
 namespace atb::app {
@@ -14,7 +15,7 @@ namespace atb::app {
 namespace {
 
 const char* kHelp =
-        "usage: atb import-deck DECK.lin [-o DIR]\n"
+        "usage: atb import-deck DECK.lin [-o DIR] [--report-at TIMES]\n"
         "\n"
         "Reads an ATB V.3 input deck in the list-directed .lin form "
         "(shared/spec/atb-deck-format.md,\n"
@@ -24,7 +25,7 @@ const char* kHelp =
         "deck\n"
         "card and line it came from as a comment.\n"
         "\n"
-        "  -o DIR   folder for the YAML file (created if missing)\n";
+        "  -o DIR             folder for the YAML file (created if missing)\n";
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
     std::filesystem::create_directories(path.parent_path());
@@ -37,10 +38,10 @@ void printSummary(const deck::DeckConversion& c, const std::string& path) {
     const Experiment& e = c.experiment;
     std::printf(
             "wrote %s: %zu segments, %zu joints, %zu planes, %zu contacts, %zu belts, %zu "
-            "muscles\n",
+            "muscles, %zu metrics\n",
             path.c_str(), e.body.segments.size(), e.body.joints.size(), e.environment.planes.size(),
             e.environment.contacts.size(), e.environment.belts.size(),
-            e.musculature.muscles.size());
+            e.musculature.muscles.size(), e.metrics.size());
     std::printf("  %zu notes exact, %zu approximated, %zu not converted:\n",
                 c.report.getNotes(deck::NoteKind::Exact).size(),
                 c.report.getNotes(deck::NoteKind::Approximated).size(),
@@ -51,14 +52,26 @@ void printSummary(const deck::DeckConversion& c, const std::string& path) {
 
 }  // namespace
 
+const char* const kReportAtHelp =
+        "  --report-at TIMES  times of the H.3 displacement and H.6 angle metrics, e.g.\n"
+        "                     100,200,256,300ms (a unit after the last value applies to all;\n"
+        "                     default: every 100 ms of the run)\n";
+
+deck::ConversionOptions parseConversionOptions(const CliArgs& cli) {
+    deck::ConversionOptions options;
+    if (const std::optional<std::string> times = cli.get("--report-at"))
+        options.report_times_s = io::parseQuantityList(*times, io::Dimension::Time, "--report-at");
+    return options;
+}
+
 int importDeckCommand(const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"-o"}, {"--help"});
-    if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
+    const CliArgs cli(args, {"-o", "--report-at"}, {"--help"});
+    if (cli.has("--help")) return std::fputs(kHelp, stdout), std::fputs(kReportAtHelp, stdout), 0;
     if (cli.positionals().size() != 1) throw UsageError("expected one deck file");
     const std::string deckPath = cli.positionals()[0];
     const deck::Deck deck = deck::readDeckFile(deckPath);
     const deck::DeckConversion conversion =
-            deck::convertDeck(deck, deck::makeExperimentName(deckPath));
+            deck::convertDeck(deck, deck::makeExperimentName(deckPath), parseConversionOptions(cli));
     const std::filesystem::path out = std::filesystem::path(cli.get("-o").value_or(".")) /
                                       (conversion.experiment.name + ".yaml");
     writeFile(out, deck::writeDeckExperimentYaml(conversion));

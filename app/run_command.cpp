@@ -19,7 +19,7 @@ namespace atb::app {
 namespace {
 
 const char* kHelp =
-    "usage: atb run FILE.yaml|DECK.lin [-o DIR] [--set PATH=VALUE ...]\n"
+    "usage: atb run FILE.yaml|DECK.lin [-o DIR] [--set PATH=VALUE ...] [--report-at TIMES]\n"
     "\n"
     "Runs the experiment (or an ATB V.3 deck, converted as atb import-deck does; --set needs the\n"
     "imported YAML) and writes DIR/<name>/ with timeseries.csv, summary.json and\n"
@@ -30,7 +30,10 @@ const char* kHelp =
     "\n"
     "  -o DIR             parent folder of the results\n"
     "  --set PATH=VALUE   override one value of the file, e.g. --set simulation.duration='0.2 s'\n"
-    "                     or --set muscle_parameters.all.fmu=80 (repeatable)\n";
+    "                     or --set muscle_parameters.all.fmu=80 (repeatable)\n"
+    "A deck's metrics (summary.json, terminal) are the peak H.1 accelerometer resultants (g) and\n"
+    "belt forces (N), and at the report times the H.3 displacements from the start (mm) and the\n"
+    "H.6 yaw, pitch, roll (deg) relative to the vehicle:\n";
 
 // A one-line progress display on a terminal, nothing otherwise.
 sim::ProgressCallback makeProgress(double duration_s, bool show) {
@@ -49,7 +52,8 @@ bool isDeckFile(const std::string& path) {
 // A deck converted for what the model expresses; what is not converted is said on stderr.
 ExperimentPlan loadDeckPlan(const std::string& path, const CliArgs& cli) {
     if (cli.has("--set")) throw UsageError("--set needs a YAML experiment: run atb import-deck first");
-    const deck::DeckConversion c = deck::convertDeck(deck::readDeckFile(path), deck::makeExperimentName(path));
+    const deck::DeckConversion c = deck::convertDeck(deck::readDeckFile(path), deck::makeExperimentName(path),
+                                                     parseConversionOptions(cli));
     for (const deck::ConversionNote* n : c.report.getNotes(deck::NoteKind::Unsupported))
         std::fprintf(stderr, "atb run: not converted: %s [%s]\n", n->topic.c_str(), n->describeSources().c_str());
     return ExperimentPlan{c.experiment, std::nullopt, {}};
@@ -63,10 +67,12 @@ sim::SimulationResult runCase(const Experiment& experiment, bool showProgress) {
 }  // namespace
 
 int runCommand(const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"-o"}, {"--help"}, {"--set"});
-    if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
+    const CliArgs cli(args, {"-o", "--report-at"}, {"--help"}, {"--set"});
+    if (cli.has("--help")) return std::fputs(kHelp, stdout), std::fputs(kReportAtHelp, stdout), 0;
     if (cli.positionals().size() != 1) throw UsageError("expected one experiment file");
     const std::string& file = cli.positionals()[0];
+    if (!isDeckFile(file) && cli.has("--report-at"))
+        throw UsageError("--report-at needs an ATB deck (.lin); a YAML experiment lists its own metrics");
     const ExperimentPlan plan = isDeckFile(file) ? loadDeckPlan(file, cli)
                                                  : io::loadExperimentPlan(file, cli.getAll("--set"));
     std::future<sim::SimulationResult> control;

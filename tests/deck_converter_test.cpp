@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "deck/deck_converter.h"
 #include "deck/deck_reader.h"
@@ -191,6 +192,83 @@ TEST(DeckConverter, ConvertsTheFrontalDeck) {
     EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.002);
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "C.3 acceleration table"));
     EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.8.c NF2/NF3/NF4"));
+}
+
+const MetricSpec& findMetric(const Experiment& e, const std::string& name) {
+    const auto it = std::find_if(e.metrics.begin(), e.metrics.end(),
+                                 [&](const MetricSpec& m) { return m.name == name; });
+    if (it == e.metrics.end()) throw std::runtime_error("no metric " + name);
+    return *it;
+}
+
+// Verify lat2g.lin's H cards become accelerometers (H.1, MSG < 0: gravity subtracted) with their
+// peak resultants, and at the default report times (every 100 ms of the 0.3 s run) the H.3 centre
+// of gravity displacements from the start in mm and the H.6 angles in deg; the lap belt's peak.
+TEST(DeckConverter, DeclaresTheMetricsOfTheLateralDeck) {
+    const Experiment e = convertFile(kSharedDecks + "lat2g.lin").experiment;
+    ASSERT_EQ(e.accelerometers.size(), 2u);
+    EXPECT_EQ(e.accelerometers[0].name, "H");
+    EXPECT_EQ(e.accelerometers[0].segment, "H");
+    EXPECT_DOUBLE_EQ(e.accelerometers[0].p_S_m[2], 3.218 * kInch);
+    EXPECT_TRUE(e.accelerometers[0].subtract_gravity);
+    EXPECT_EQ(e.accelerometers[1].name, "UT");
+    EXPECT_DOUBLE_EQ(e.accelerometers[1].p_S_m[0], 4.738 * kInch);
+    // 2 accelerometers, 3 x 3 displacements and 3 x 3 angles at 3 times, 1 belt.
+    EXPECT_EQ(e.metrics.size(), 2u + 27u + 27u + 1u);
+    const MetricSpec& peak = findMetric(e, "H_accel_peak_g");
+    EXPECT_EQ(peak.quantity, "accel.H.resultant_g");
+    EXPECT_EQ(peak.kind, MetricKind::Max);
+    const MetricSpec& lateral = findMetric(e, "H_y_mm_200ms");
+    EXPECT_EQ(lateral.quantity, "segment.H.y");
+    EXPECT_EQ(lateral.kind, MetricKind::AtTime);
+    EXPECT_DOUBLE_EQ(lateral.time_s, 0.2);
+    EXPECT_TRUE(lateral.relative_to_initial);
+    EXPECT_EQ(lateral.scale, 1000);
+    const MetricSpec& roll = findMetric(e, "UT_roll_deg_300ms");
+    EXPECT_EQ(roll.quantity, "segment.UT.roll_deg");
+    EXPECT_DOUBLE_EQ(roll.time_s, 0.3);
+    EXPECT_FALSE(roll.relative_to_initial);
+    EXPECT_EQ(roll.scale, 1);
+    EXPECT_EQ(findMetric(e, "LT_yaw_deg_100ms").quantity, "segment.LT.yaw_deg");
+    const MetricSpec& belt = findMetric(e, "harness1_belt1_peak_N");
+    EXPECT_EQ(belt.quantity, "belt.harness1_belt1.max_force");
+    EXPECT_EQ(belt.kind, MetricKind::Max);
+    EXPECT_NE(belt.source_location.find("lat2g.lin:336: card F.8.c"), std::string::npos)
+            << belt.source_location;
+}
+
+// Verify chosen report times replace the default ones, and a time outside the run fails at A.4.
+TEST(DeckConverter, ReportTimesAreAnOption) {
+    const Deck deck = readDeckFile(kSharedDecks + "lat2g.lin");
+    const Experiment e = convertDeck(deck, "x", ConversionOptions{{0.256, 0.0125}}).experiment;
+    EXPECT_EQ(e.metrics.size(), 2u + 18u + 18u + 1u);
+    EXPECT_DOUBLE_EQ(findMetric(e, "UT_roll_deg_256ms").time_s, 0.256);
+    EXPECT_DOUBLE_EQ(findMetric(e, "H_y_mm_12p5ms").time_s, 0.0125);
+    EXPECT_THROW(findMetric(e, "UT_roll_deg_100ms"), std::runtime_error);
+    for (double bad : {0.4, -0.01}) {
+        try {
+            convertDeck(deck, "x", ConversionOptions{{0.1, bad}});
+            FAIL() << "expected an InputError for " << bad;
+        } catch (const InputError& error) {
+            const std::string what = error.what();
+            EXPECT_NE(what.find("lat2g.lin:5: card A.4"), std::string::npos) << what;
+            EXPECT_NE(what.find(" ms is outside the run, 0 to 300 ms"), std::string::npos) << what;
+        }
+    }
+}
+
+// Verify H.1 with MSG > 0 is the total acceleration (no gravity subtracted) in the segment's own
+// axes for KREF = 0, and is not converted in another segment's axes.
+TEST(DeckConverter, PositiveMsgAccelerometerReadsTheTotalAcceleration) {
+    Deck deck = readDeckFile(kSharedDecks + "lat2g.lin");
+    deck.h.points[0][0].segment = 5;
+    deck.h.points[0][1] = deck.h.points[0][0];
+    deck.h.points[0][1].reference = 3;
+    const DeckConversion c = convertDeck(deck, "x");
+    ASSERT_EQ(c.experiment.accelerometers.size(), 1u);
+    EXPECT_EQ(c.experiment.accelerometers[0].segment, "H");
+    EXPECT_FALSE(c.experiment.accelerometers[0].subtract_gravity);
+    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "H.1 point accelerations"));
 }
 
 // Verify the F.8 muscle cards (NF(1) < 0) become the same muscles as muscles/neck.yaml gives for

@@ -44,18 +44,21 @@ std::string readText(const std::string& path) {
 
 class DeckImportRoundTrip : public ::testing::TestWithParam<std::string> {};
 
-// Verify the written YAML loads back to the converted Experiment, field by field.
+// Verify the written YAML loads back to the converted Experiment, field by field and exactly (the
+// writer writes the shortest text that reads back as the same double, and masses in kg), so its
+// runs are the deck's runs.
 TEST_P(DeckImportRoundTrip, YamlLoadsBackToTheSameExperiment) {
     const DeckConversion c = convertFile(GetParam());
     const TempFolder folder;
     const std::string yaml = folder.write(c.experiment.name + ".yaml", writeDeckExperimentYaml(c));
     const Experiment loaded = io::loadExperimentFile(yaml);
-    atb::testing::ExperimentComparison().expectEqual(c.experiment, loaded);
+    atb::testing::ExperimentComparison(0).expectEqual(c.experiment, loaded);
 }
 
 INSTANTIATE_TEST_SUITE_P(Decks, DeckImportRoundTrip,
                          ::testing::Values(kSharedDecks + "lat2g.lin", kSharedDecks + "human.lin",
                                            kFixtures + "lat2g_muscles.lin",
+                                           kFixtures + "lat2g_neck_trunk_muscles.lin",
                                            kFixtures + "two_segments_si.lin"));
 
 // Verify the YAML's header lists the three kinds of notes and items carry their deck cards.
@@ -123,10 +126,92 @@ TEST(DeckImport, MuscleDeckGivesTheForcesOfTheMuscleFile) {
     }
 }
 
+// Verify the imported YAML of each shared deck runs to the same summary as the deck: the same
+// metrics (accelerometer and belt peaks, H.3 displacements, H.6 angles) with the same values. The
+// runs are cut to 100 ms, with report times inside them.
+TEST(DeckImport, ImportedYamlRunsToTheDecksMetrics) {
+    for (const std::string deck : {"lat2g.lin", "human.lin"}) {
+        const std::string path = kSharedDecks + deck;
+        DeckConversion c = convertDeck(readDeckFile(path), makeExperimentName(path),
+                                       ConversionOptions{{0.05, 0.1}});
+        c.experiment.simulation.duration_s = 0.1;
+        const TempFolder folder;
+        const std::string yaml = folder.write(deck + ".yaml", writeDeckExperimentYaml(c));
+        const sim::SimulationResult a = sim::runSimulation(sim::ModelSystem(c.experiment));
+        const sim::SimulationResult b =
+                sim::runSimulation(sim::ModelSystem(io::loadExperimentFile(yaml)));
+        ASSERT_TRUE(a.completed && b.completed) << deck << ": " << a.error << b.error;
+        ASSERT_EQ(a.metrics.size(), c.experiment.metrics.size()) << deck;
+        ASSERT_EQ(a.metrics.size(), b.metrics.size()) << deck;
+        for (std::size_t i = 0; i < a.metrics.size(); ++i) {
+            EXPECT_EQ(a.metrics[i].name, b.metrics[i].name);
+            ASSERT_TRUE(std::isfinite(a.metrics[i].value)) << deck << " " << a.metrics[i].name;
+            EXPECT_EQ(a.metrics[i].value, b.metrics[i].value) << deck << " " << a.metrics[i].name;
+        }
+    }
+}
+
+// The 34 sections of experiments/lateral_2gy.yaml (right neck and trunk) as F.8 cards, against the
+// same deck run with its musculature replaced by the study's own selection from the muscle files.
+// The inputs are the same numbers (the cards carry the files' decimals, in the same units), so
+// the runs agree to round-off: 1e-9 of each value, plus 1e-9 absolute for values passing zero.
+TEST(DeckImport, NeckAndTrunkMuscleDeckGivesTheForcesOfTheStudysMuscles) {
+    Experiment deck = convertFile(kFixtures + "lat2g_neck_trunk_muscles.lin").experiment;
+    deck.simulation.duration_s = 0.06;
+    Experiment file = deck;
+    file.musculature = io::loadExperimentFile(kSource + "/experiments/lateral_2gy.yaml").musculature;
+    ASSERT_EQ(deck.musculature.muscles.size(), 34u);
+    ASSERT_EQ(file.musculature.muscles.size(), 34u);
+    const sim::SimulationResult a = sim::runSimulation(sim::ModelSystem(deck));
+    const sim::SimulationResult b = sim::runSimulation(sim::ModelSystem(file));
+    ASSERT_TRUE(a.completed && b.completed) << a.error << b.error;
+    ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
+    int developed = 0;
+    for (std::size_t m = 0; m < 34; ++m) {
+        const std::string deckId = deck.musculature.muscles[m].id;
+        const std::string fileId = file.musculature.muscles[m].id;
+        EXPECT_EQ(deckId, (m < 19 ? "muscle2_section" + std::to_string(m + 1)
+                                  : "muscle3_section" + std::to_string(m - 18)) + "_r");
+        int compared = 0;
+        for (std::size_t ka = 0; ka < a.series.columns.size(); ++ka) {
+            const std::string prefix = "muscle." + deckId + ".";
+            if (a.series.columns[ka].rfind(prefix, 0) != 0) continue;
+            const std::string column = "muscle." + fileId + "." + a.series.columns[ka].substr(prefix.size());
+            const int kb = b.series.findColumn(column);
+            ASSERT_GE(kb, 0) << column;
+            ++compared;
+            for (std::size_t i = 0; i < a.series.rows.size(); ++i)
+                ASSERT_NEAR(a.series.rows[i][ka], b.series.rows[i][kb],
+                            1e-9 * (1 + std::abs(b.series.rows[i][kb])))
+                        << column << " at t = " << a.series.rows[i][0];
+        }
+        EXPECT_EQ(compared, 15) << fileId;
+        const int force = b.series.findColumn("muscle." + fileId + ".force");
+        if (b.series.rows.back()[force] > 1.0) ++developed;
+    }
+    EXPECT_GE(developed, 30) << "most sections must develop force for the check to mean anything";
+}
+
 int runAtb(const std::string& arguments, const std::string& output) {
     const int status = std::system(
             (std::string(ATB_EXECUTABLE) + " " + arguments + " > " + output + " 2>&1").c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Verify `atb run DECK.lin --report-at` prints the deck's metrics at those times, and a bad time
+// is an error naming the option and the value.
+TEST(DeckImport, RunPrintsTheDeckMetricsAtTheReportTimes) {
+    const TempFolder folder;
+    const std::string log = folder.path("log.txt");
+    ASSERT_EQ(runAtb("run " + kSharedDecks + "lat2g.lin --report-at 100,256ms -o " + folder.path("r"), log), 0)
+            << readText(log);
+    for (const char* metric : {"UT_roll_deg_256ms", "H_y_mm_100ms", "H_accel_peak_g", "harness1_belt1_peak_N"})
+        EXPECT_NE(readText(log).find(metric), std::string::npos) << metric << "\n" << readText(log);
+    EXPECT_NE(readText(folder.path("r/lat2g/summary.json")).find("\"UT_roll_deg_256ms\""), std::string::npos);
+    EXPECT_EQ(runAtb("run " + kSharedDecks + "lat2g.lin --report-at 100,2x6ms", log), 2);
+    EXPECT_NE(readText(log).find("--report-at '100,2x6ms': value 2 '2x6ms'"), std::string::npos)
+            << readText(log);
+    EXPECT_EQ(runAtb("run " + kSource + "/experiments/lateral_2gy.yaml --report-at 100ms", log), 2);
 }
 
 // Verify `atb import-deck DECK -o DIR` writes DIR/<name>.yaml that `atb run` accepts, and a bad
@@ -150,6 +235,14 @@ TEST(DeckImport, CommandLine) {
     EXPECT_EQ(runAtb("import-deck " + badDeck + " -o " + folder.path("out"), log), 2);
     EXPECT_NE(readText(log).find(
                       "bad.lin:7: card B.1, field NSEG: an integer field takes no decimal point"),
+              std::string::npos)
+            << readText(log);
+    EXPECT_EQ(runAtb("import-deck " + kSharedDecks + "lat2g.lin --report-at 100,400ms -o " +
+                             folder.path("out"),
+                     log),
+              2);
+    EXPECT_NE(readText(log).find("lat2g.lin:5: card A.4: report time 400 ms is outside the run, "
+                                 "0 to 300 ms"),
               std::string::npos)
             << readText(log);
     EXPECT_EQ(runAtb("import-deck --help", log), 0);

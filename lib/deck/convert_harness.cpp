@@ -60,7 +60,9 @@ void convertBelt(const ConversionContext& c, const HarnessBeltCard& b, const std
     for (const BeltPointCard& p : b.points)
         belt.points.push_back(convertBeltPoint(c, p, "vehicle"));
     c.note(NoteKind::Exact, "F.8.c harness belts",
-           "force NF1 against span strain, SLACK shared by span length", b.source);
+           "force NF1 against span strain, SLACK shared by span length; the peak of its largest "
+           "span tension as the metric <belt>_peak_N",
+           b.source);
     if (b.nf[1] > 0 || b.nf[2] > 0 || b.nf[3] > 0)
         c.note(NoteKind::Unsupported, "F.8.c NF2/NF3/NF4 (inertial spike, R and G factors)",
                "left out: the belt is elastic, unloading follows loading; needs the F.9 R/G "

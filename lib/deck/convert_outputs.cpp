@@ -1,5 +1,6 @@
-// H cards -> outputs: segment kinematics (centres of gravity, yaw/pitch/roll) and point kinematics
-// relative to the vehicle, where the project records what the card asks for.
+// H cards -> outputs: segment kinematics (centres of gravity, yaw/pitch/roll), point kinematics
+// relative to the vehicle and accelerometers, where the project records what the card asks for;
+// and the metrics read from them (convert_metrics.cpp).
 
 #include <algorithm>
 #include <cstdlib>
@@ -13,6 +14,12 @@ namespace {
 const char* const kPointGroups[3] = {"H.1 point accelerations", "H.2 point velocities",
                                      "H.3 point displacements"};
 
+// The columns of one recorded point: "H" and "segment.H." for a centre of gravity.
+struct RecordedPoint {
+    std::string label;
+    std::string column_prefix;
+};
+
 void addSegmentOutput(const ConversionContext& c, const std::string& segment) {
     std::vector<std::string>& outputs = c.out.experiment.segment_outputs;
     if (std::find(outputs.begin(), outputs.end(), segment) == outputs.end())
@@ -25,56 +32,94 @@ bool isVehicleReference(const ConversionContext& c, int reference) {
 }
 
 // A segment's centre of gravity as a segment output, any other point as a point output named
-// <segment>_point<n>; a point asked for twice (H.1 and H.2, say) is recorded once.
-void addPointRequest(const ConversionContext& c, const PointRequest& p) {
+// <segment>_point<n>; a point asked for twice (H.2 and H.3, say) is recorded once.
+RecordedPoint addPointRequest(const ConversionContext& c, const PointRequest& p) {
     const std::string segment = c.getSegmentName(std::abs(p.segment), p.source, "MSG");
-    if (p.point == Vector3{}) return addSegmentOutput(c, segment);
+    if (p.point == Vector3{}) {
+        addSegmentOutput(c, segment);
+        return {segment, "segment." + segment + "."};
+    }
     std::vector<PointOutput>& points = c.out.experiment.point_outputs;
     const Vector3 p_S = scale(p.point, c.units.length());
     int onSegment = 0;
     for (const PointOutput& q : points) {
         if (q.segment != segment) continue;
-        if (q.p_S_m == p_S) return;
+        if (q.p_S_m == p_S) return {q.name, "point." + q.name + "."};
         ++onSegment;
     }
     points.push_back({segment + "_point" + std::to_string(onSegment + 1), segment, p_S});
+    return {points.back().name, "point." + points.back().name + "."};
 }
 
-void convertPointRequest(const ConversionContext& c, const PointRequest& p, int group) {
+// H.1: an accelerometer named after its segment (<segment>_<n> for the n-th on one segment).
+// MSG < 0 subtracts gravity and ignores KREF; MSG > 0 is the total acceleration, in the
+// segment's axes for KREF = 0.
+void convertAccelerationRequest(const ConversionContext& c, const PointRequest& p) {
+    const std::string topic = kPointGroups[0];
+    const bool ownAxes = p.reference == 0 || p.reference == p.segment;
+    if (std::abs(p.segment) > c.deck.b.segment_count || (p.segment > 0 && !ownAxes)) {
+        c.note(NoteKind::Unsupported, topic,
+               "of the vehicle, or with MSG > 0 in the axes of another segment (KREF): not "
+               "recorded; needs accelerometers read in another segment's axes",
+               p.source);
+        return;
+    }
+    AccelerometerOutput a;
+    a.segment = c.getSegmentName(std::abs(p.segment), p.source, "MSG");
+    a.p_S_m = scale(p.point, c.units.length());
+    a.subtract_gravity = p.segment < 0;
+    std::vector<AccelerometerOutput>& accelerometers = c.out.experiment.accelerometers;
+    const auto onSegment = std::count_if(accelerometers.begin(), accelerometers.end(),
+                                         [&](const AccelerometerOutput& q) { return q.segment == a.segment; });
+    a.name = a.segment + (onSegment == 0 ? "" : "_" + std::to_string(onSegment + 1));
+    accelerometers.push_back(a);
+    addAccelerometerMetric(c, a.name, p.source);
+    c.note(NoteKind::Exact, topic,
+           std::string("outputs.accelerometers: the point's inertial acceleration (the vehicle's "
+                       "included)") +
+                   (a.subtract_gravity ? " minus gravity (MSG < 0)" : " (MSG > 0, KREF = 0)") +
+                   " in the segment's axes, in g of 9.80665 m/s^2 (ATB divides by the deck's G); "
+                   "its peak resultant as the metric <name>_accel_peak_g",
+           p.source);
+}
+
+void convertPointRequest(const ConversionContext& c, const PointRequest& p, int group,
+                         const std::vector<double>& times) {
+    if (group == 1) return convertAccelerationRequest(c, p);
     const std::string topic = kPointGroups[group - 1];
-    if (std::abs(p.segment) > c.deck.b.segment_count ||
-        (group > 1 && !isVehicleReference(c, p.reference))) {
+    if (std::abs(p.segment) > c.deck.b.segment_count || !isVehicleReference(c, p.reference)) {
         c.note(NoteKind::Unsupported, topic,
                "of the vehicle, or relative to a body segment: not recorded; needs outputs "
                "relative to a moving reference",
                p.source);
         return;
     }
-    addPointRequest(c, p);
-    if (group == 1)
-        c.note(NoteKind::Approximated, topic,
-               "recorded as the point's (or centre of gravity's) position, velocity and "
-               "acceleration relative to the vehicle, in vehicle axes; ATB reports the total "
-               "acceleration (minus gravity for MSG < 0) in the segment's axes: needs an "
-               "accelerometer output",
-               p.source);
-    else
-        c.note(NoteKind::Exact, topic,
-               "relative to the vehicle: outputs.segments for a centre of gravity, outputs.points "
-               "otherwise",
-               p.source);
+    const RecordedPoint recorded = addPointRequest(c, p);
+    if (group == 3) addDisplacementMetrics(c, times, recorded.label, recorded.column_prefix, p.source);
+    c.note(NoteKind::Exact, topic,
+           std::string("relative to the vehicle: outputs.segments for a centre of gravity, "
+                       "outputs.points otherwise") +
+                   (group == 3 ? "; the displacement from the start at the report times as the "
+                                 "metrics <point>_<x|y|z>_mm_<t>ms"
+                               : ""),
+           p.source);
 }
 
-void convertAngularDisplacements(const ConversionContext& c, const SegmentRequestCard& card) {
+void convertAngularDisplacements(const ConversionContext& c, const SegmentRequestCard& card,
+                                 const std::vector<double>& times) {
     for (const SegmentRequest& q : card.requests) {
         if (!isVehicleReference(c, q.reference) || q.item < 1 || q.item > c.deck.b.segment_count) {
             c.note(NoteKind::Unsupported, "H.6 angular displacements relative to a body segment",
                    "not recorded; needs relative yaw, pitch, roll outputs", card.source);
             continue;
         }
-        addSegmentOutput(c, c.getSegmentName(q.item, card.source, "MSG"));
+        const std::string segment = c.getSegmentName(q.item, card.source, "MSG");
+        addSegmentOutput(c, segment);
+        addAngleMetrics(c, times, segment, card.source);
         c.note(NoteKind::Exact, "H.6 angular displacements",
-               "yaw, pitch, roll relative to the vehicle (outputs.segments)", card.source);
+               "yaw, pitch, roll relative to the vehicle (outputs.segments), at the report times "
+               "as the metrics <segment>_<yaw|pitch|roll>_deg_<t>ms",
+               card.source);
     }
 }
 
@@ -88,13 +133,14 @@ void noteUnsupportedPairs(const ConversionContext& c, const SegmentRequestCard& 
 
 void convertOutputs(const ConversionContext& c) {
     const HCards& h = c.deck.h;
+    const std::vector<double> times = calcReportTimes(c);
     for (int group = 1; group <= 3; ++group)
-        for (const PointRequest& p : h.points[group - 1]) convertPointRequest(c, p, group);
+        for (const PointRequest& p : h.points[group - 1]) convertPointRequest(c, p, group, times);
     noteUnsupportedPairs(c, h.pairs[0], "H.4 segment angular accelerations",
                          "angular acceleration outputs");
     noteUnsupportedPairs(c, h.pairs[1], "H.5 segment angular velocities",
                          "angular velocity outputs");
-    convertAngularDisplacements(c, h.pairs[2]);
+    convertAngularDisplacements(c, h.pairs[2], times);
     if (!h.joint_parameters.empty())
         c.note(NoteKind::Approximated, "H.7 joint parameters",
                "every joint's angles are recorded anyway (joint.<name>.*); ATB's other joint "
@@ -109,6 +155,7 @@ void convertOutputs(const ConversionContext& c) {
                    "every contact's force and deflection are recorded anyway "
                    "(contact.<plane>.<segment>.*)",
                    k.source);
+    convertBeltMetrics(c);
 }
 
 }  // namespace atb::deck

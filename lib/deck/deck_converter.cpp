@@ -42,9 +42,10 @@ std::string makeExperimentName(const std::string& deck_path) {
     return stem.empty() ? "deck" : stem;
 }
 
-DeckConversion convertDeck(const Deck& deck, const std::string& name) {
+DeckConversion convertDeck(const Deck& deck, const std::string& name,
+                           const ConversionOptions& options) {
     DeckConversion out;
-    const ConversionContext c{deck, DeckUnits(deck.a), out};
+    const ConversionContext c{deck, DeckUnits(deck.a), out, options};
     out.experiment.name = name;
     convertSettings(c);
     convertBody(c);

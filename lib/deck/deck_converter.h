@@ -27,6 +27,13 @@ struct DeckProvenance {
     std::vector<CardSource> belts;                // F.8.c, per environment.belts
     std::vector<CardSource> muscles;              // F.8.c, per musculature.muscles
     CardSource pulse;                             // C.2.a
+    std::vector<CardSource> metrics;              // H.1, H.3, H.6, F.8.c, per experiment.metrics
+};
+
+// Choices the deck does not make. The H.3 and H.6 metrics are taken at the report times; empty:
+// every 100 ms of the run (0.1, 0.2, ... up to its end).
+struct ConversionOptions {
+    std::vector<double> report_times_s;
 };
 
 struct DeckConversion {
@@ -37,8 +44,9 @@ struct DeckConversion {
 
 // `name` is the experiment's name (a folder name: no spaces or slashes). Throws InputError
 // naming the card for what cannot be converted at all (several body trees, a bad axis order,
-// a function that is not defined, ...).
-DeckConversion convertDeck(const Deck& deck, const std::string& name);
+// a function that is not defined, ...), or for a report time outside the run.
+DeckConversion convertDeck(const Deck& deck, const std::string& name,
+                           const ConversionOptions& options = {});
 
 // The deck file's stem, with characters other than letters, digits, '_' and '-' as '_'.
 std::string makeExperimentName(const std::string& deck_path);

@@ -65,6 +65,7 @@ Annotations makeAnnotations(const DeckConversion& c, const YAML::Node& root) {
     a["environment.pulse"] = p.pulse.describe();
     annotateMuscles(a, root, p.muscles);
     a["outputs"] = "H cards";
+    annotateList(a, "metrics", p.metrics);
     return a;
 }
 

@@ -244,8 +244,29 @@ private:
             expectVectors(a.point_outputs[i].p_S_m, b.point_outputs[i].p_S_m,
                           "point " + a.point_outputs[i].name);
         }
+        ASSERT_EQ(a.accelerometers.size(), b.accelerometers.size());
+        for (std::size_t i = 0; i < a.accelerometers.size(); ++i) {
+            const AccelerometerOutput& x = a.accelerometers[i];
+            const AccelerometerOutput& y = b.accelerometers[i];
+            EXPECT_EQ(x.name, y.name);
+            EXPECT_EQ(x.segment, y.segment);
+            expectVectors(x.p_S_m, y.p_S_m, "accelerometer " + x.name);
+            EXPECT_EQ(x.subtract_gravity, y.subtract_gravity) << x.name;
+        }
         EXPECT_EQ(a.segment_angles.size(), b.segment_angles.size());
-        EXPECT_EQ(a.metrics.size(), b.metrics.size());
+        ASSERT_EQ(a.metrics.size(), b.metrics.size());
+        for (std::size_t i = 0; i < a.metrics.size(); ++i) expectMetrics(a.metrics[i], b.metrics[i]);
+    }
+
+    // source_location points into the file a metric was read from, so it differs by design.
+    void expectMetrics(const MetricSpec& a, const MetricSpec& b) const {
+        const std::string field = "metric " + a.name;
+        EXPECT_EQ(a.name, b.name);
+        EXPECT_EQ(a.quantity, b.quantity) << field;
+        EXPECT_EQ(a.kind, b.kind) << field;
+        expectNumbers(a.time_s, b.time_s, field + ".time_s");
+        EXPECT_EQ(a.relative_to_initial, b.relative_to_initial) << field;
+        expectNumbers(a.scale, b.scale, field + ".scale");
     }
 
     double m_relative;
