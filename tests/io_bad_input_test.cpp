@@ -338,6 +338,22 @@ TEST(BadInputFile, BadValueInBodyFile) {
     EXPECT_TRUE(contains(message, "out of range"));
 }
 
+// A segment gives its weight or its mass (resolved files), not both; a mass needs its unit.
+TEST(BadInputFile, SegmentWithWeightAndMass) {
+    const TempFolder folder;
+    folder.write("muscles.yaml", kSmallMuscles);
+    const std::string both = replaceOnce(kSmallBody, "weight: 3.4", "weight: 3.4\n    mass: 1.5 kg");
+    const std::string bothPath = folder.write("body.yaml", both);
+    std::string message = getLoadError(folder.write("experiment.yaml", kSmallExperiment));
+    EXPECT_TRUE(contains(message, bothPath + ":")) << message;
+    EXPECT_TRUE(contains(message, "field 'segments[1]'")) << message;
+    EXPECT_TRUE(contains(message, "give exactly one of weight or mass")) << message;
+    folder.write("body.yaml", replaceOnce(kSmallBody, "weight: 3.4", "mass: 1.5 furlongs"));
+    message = getLoadError(folder.path("experiment.yaml"));
+    EXPECT_TRUE(contains(message, "field 'segments[1].mass' = '1.5 furlongs'")) << message;
+    EXPECT_TRUE(contains(message, "unknown mass unit 'furlongs'")) << message;
+}
+
 // An unknown segment inside a referenced muscle file names that file, its line and field.
 TEST(BadInputFile, UnknownSegmentInMuscleFile) {
     const TempFolder folder;
