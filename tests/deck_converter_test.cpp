@@ -257,6 +257,17 @@ TEST(DeckConverter, ReportTimesAreAnOption) {
     }
 }
 
+// Verify a request repeated on H.3 and H.6 gives its outputs and metrics once.
+TEST(DeckConverter, RepeatedRequestsGiveTheirMetricsOnce) {
+    Deck deck = readDeckFile(kSharedDecks + "lat2g.lin");
+    const std::size_t count = convertDeck(deck, "x").experiment.metrics.size();
+    deck.h.points[2].push_back(deck.h.points[2][0]);
+    deck.h.pairs[2].requests.push_back(deck.h.pairs[2].requests[0]);
+    const Experiment e = convertDeck(deck, "x").experiment;
+    EXPECT_EQ(e.metrics.size(), count);
+    EXPECT_EQ(e.segment_outputs.size(), 3u);
+}
+
 // Verify H.1 with MSG > 0 is the total acceleration (no gravity subtracted) in the segment's own
 // axes for KREF = 0, and is not converted in another segment's axes.
 TEST(DeckConverter, PositiveMsgAccelerometerReadsTheTotalAcceleration) {

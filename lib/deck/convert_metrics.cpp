@@ -2,6 +2,7 @@
 // each H.1 accelerometer (g) and harness belt (N), and at the report times the H.3 displacements
 // from the start (mm) and the H.6 yaw, pitch and roll (deg) relative to the vehicle.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -30,9 +31,13 @@ std::string formatMilliseconds(double t_s) {
     return text;
 }
 
+// A request repeated (the same point twice on H.3, say) gives its metrics once.
 void addMetric(const ConversionContext& c, MetricSpec m, const CardSource& source) {
+    std::vector<MetricSpec>& metrics = c.out.experiment.metrics;
+    if (std::any_of(metrics.begin(), metrics.end(), [&](const MetricSpec& q) { return q.name == m.name; }))
+        return;
     m.source_location = source.locate();
-    c.out.experiment.metrics.push_back(m);
+    metrics.push_back(m);
     c.out.provenance.metrics.push_back(source);
 }
 
