@@ -185,6 +185,10 @@ const BadEdit kBadEdits[] = {
      "'90'", "an angle needs its unit"},
     {"UnknownUnit", "duration: 0.5 s", "duration: 5 furlongs", "furlongs", "simulation.duration",
      "'5 furlongs'", "unknown time unit 'furlongs'"},
+    {"AccelerometerOnFrozenSegment", "simulation:\n",
+     "outputs:\n  accelerometers: [{name: chest, segment: UT, point: [0, 0, 0]}]\nsimulation:\n",
+     "accelerometers: [{name: chest", "outputs.accelerometers[0].segment", "'UT'",
+     "segment is not simulated"},
     {"MetricWithAtAndPeak", "    at: 0.5 s\n", "    at: 0.5 s\n    peak: max\n", "- name: torque",
      "metrics[0]", "name: torque", "exactly one of 'at', 'peak' or 'when'"},
     {"DuplicateMuscleId", "    corrections: {brachialis_r: insertion_from_report_elbow}\n",
@@ -332,6 +336,22 @@ TEST(BadInputFile, BadValueInBodyFile) {
     EXPECT_TRUE(contains(message, bodyPath + findLine(body, "weight: -3.4")));
     EXPECT_TRUE(contains(message, "field 'segments[1].weight' = '-3.4'"));
     EXPECT_TRUE(contains(message, "out of range"));
+}
+
+// A segment gives its weight or its mass (resolved files), not both; a mass needs its unit.
+TEST(BadInputFile, SegmentWithWeightAndMass) {
+    const TempFolder folder;
+    folder.write("muscles.yaml", kSmallMuscles);
+    const std::string both = replaceOnce(kSmallBody, "weight: 3.4", "weight: 3.4\n    mass: 1.5 kg");
+    const std::string bothPath = folder.write("body.yaml", both);
+    std::string message = getLoadError(folder.write("experiment.yaml", kSmallExperiment));
+    EXPECT_TRUE(contains(message, bothPath + ":")) << message;
+    EXPECT_TRUE(contains(message, "field 'segments[1]'")) << message;
+    EXPECT_TRUE(contains(message, "give exactly one of weight or mass")) << message;
+    folder.write("body.yaml", replaceOnce(kSmallBody, "weight: 3.4", "mass: 1.5 furlongs"));
+    message = getLoadError(folder.path("experiment.yaml"));
+    EXPECT_TRUE(contains(message, "field 'segments[1].mass' = '1.5 furlongs'")) << message;
+    EXPECT_TRUE(contains(message, "unknown mass unit 'furlongs'")) << message;
 }
 
 // An unknown segment inside a referenced muscle file names that file, its line and field.
