@@ -136,6 +136,27 @@ TEST(DeckConverter, UndefinedFunctionIsAnError) {
     }
 }
 
+// Verify G.1.a I3 = 1: the root's G.2 velocity (m/s here) becomes the base velocity and each
+// G.3.a omega (deg/s, segment axes) the segment's angular velocity; I3 = 2 is left out, noted.
+TEST(DeckConverter, ConvertsInitialVelocities) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    deck.g.velocity_option = 1;
+    deck.g.roots[0].velocity = {1.0, 0, -2.0};
+    deck.g.orientations[1].angular_velocity = {0, 90, 0};
+    const DeckConversion c = convertDeck(deck, "x");
+    const Posture& p = c.experiment.posture;
+    EXPECT_EQ(p.v_G_base_m_per_s, (Vector3{1.0, 0, -2.0}));
+    const std::string& second = deck.b.segments[1].name;
+    EXPECT_NEAR(p.segments.at(second).w_S_rad_per_s[1], 90 * kDegree, 1e-15);
+    EXPECT_EQ(p.segments.at(deck.b.segments[0].name).w_S_rad_per_s, Vector3{});
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "G.2 initial velocity"));
+    deck.g.velocity_option = 2;
+    const DeckConversion mixed = convertDeck(deck, "x");
+    EXPECT_EQ(mixed.experiment.posture.v_G_base_m_per_s, Vector3{});
+    EXPECT_TRUE(hasNote(mixed, NoteKind::Unsupported, "G.2 initial velocity"));
+    EXPECT_TRUE(hasNote(mixed, NoteKind::Unsupported, "G.3.a initial angular velocities"));
+}
+
 // Verify lat2g.lin: the 167 lb body with its E.7 joint functions, the +2 g lateral pulse, lap belt,
 // contacts and outputs, and the report's unsupported cards (segment-segment contacts).
 TEST(DeckConverter, ConvertsTheLateralDeck) {

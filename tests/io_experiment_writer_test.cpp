@@ -39,8 +39,9 @@ body:
   locked_joints: [RE]
 posture:
   base_position: [0.1 m, 2 in, -30 cm]
+  base_velocity: [1 m/s, 0, -20 in/s]
   segments:
-    RUA: {yaw: 5 deg, pitch: -10 deg, roll: 0.1 rad}
+    RUA: {yaw: 5 deg, pitch: -10 deg, roll: 0.1 rad, angular_velocity: [0, 90 deg/s, 0.5 rad/s]}
     RLA: {pitch: -80 deg}
   seat_on: {planes: [pan, back], clearance: 2 mm}
 musculature:
@@ -259,11 +260,13 @@ void expectSelectionsEqual(const BodySelection& a, const BodySelection& b) {
 
 void expectPosturesEqual(const Posture& a, const Posture& b) {
     expectClose(a.p_G_base_m, b.p_G_base_m, "posture.p_G_base_m");
+    expectClose(a.v_G_base_m_per_s, b.v_G_base_m_per_s, "posture.v_G_base_m_per_s");
     EXPECT_EQ(a.positioned_segment, b.positioned_segment);
     ASSERT_EQ(a.segments.size(), b.segments.size());
     for (const auto& [name, o] : a.segments) {
         ASSERT_EQ(b.segments.count(name), 1u) << "posture segment " << name;
         expectClose(o.ypr_rad, b.segments.at(name).ypr_rad, "posture." + name);
+        expectClose(o.w_S_rad_per_s, b.segments.at(name).w_S_rad_per_s, "posture." + name + ".w");
     }
     ASSERT_EQ(a.seating.has_value(), b.seating.has_value()) << "posture.seating";
     if (a.seating) {

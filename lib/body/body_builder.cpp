@@ -98,6 +98,12 @@ BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSu
     built.m_baseJoint = contains(e.environment.fixed_segments, e.selection.base)
                             ? BaseJoint::Weld : e.selection.base_joint;
     built.m_X_GS = calcSegmentPoses(e.body, e.posture, e.selection.base);
+    for (const std::string& name : e.selection.segments) {
+        const auto o = e.posture.segments.find(name);
+        const Vec3 w_S = o == e.posture.segments.end() ? Vec3(0) : toVec3(o->second.w_S_rad_per_s);
+        built.m_w_GS[name] = built.m_X_GS.at(name).R() * w_S;
+    }
+    built.m_v_G_base = toVec3(e.posture.v_G_base_m_per_s);
     const std::vector<std::string>& simulated = e.selection.segments;
     const auto makeBody = [&](const std::string& name) {
         return SimTK::Body::Rigid(calcSegmentMassProperties(*e.body.findSegment(name),
@@ -195,6 +201,43 @@ void BuiltBody::setPosture(SimTK::State& s) const {
         child.setQToFitTransform(s, ~X_GF * X_GM);
     }
     checkPosture(s);
+}
+
+// Each mobilizer's speeds from the relative angular velocity of its two segments, in its inboard
+// frame F; a pin takes the part along its axis, which checkVelocities() then verifies.
+void BuiltBody::setVelocities(SimTK::State& s) const {
+    m_ground.getMatterSubsystem().getSystem().realize(s, SimTK::Stage::Position);
+    if (m_baseJoint == BaseJoint::Free) {
+        const MobilizedBody& base = m_mobods.at(m_base);
+        base.setUToFitAngularVelocity(s, m_w_GS.at(m_base));
+        base.setUToFitLinearVelocity(s, m_v_G_base);
+    }
+    for (const SimulatedJoint& j : m_joints) {
+        if (j.closing) continue;
+        const MobilizedBody& child = j.mobilizer;
+        const std::string& parent = findSegmentName(child.getParentMobilizedBody());
+        const Rotation R_GF = m_X_GS.at(parent).R() * child.getDefaultInboardFrame().R();
+        child.setUToFitAngularVelocity(
+                s, ~R_GF * (m_w_GS.at(findSegmentName(child)) - m_w_GS.at(parent)));
+    }
+    checkVelocities(s);
+}
+
+void BuiltBody::checkVelocities(const SimTK::State& s) const {
+    m_ground.getMatterSubsystem().getSystem().realize(s, SimTK::Stage::Velocity);
+    constexpr double kTolerance = 1e-9;  // rad/s and m/s
+    for (const auto& [name, mobod] : m_mobods) {
+        const double miss = (mobod.getBodyAngularVelocity(s) - m_w_GS.at(name)).norm();
+        if (miss > kTolerance)
+            throw InputError("posture: segment " + name + " cannot take the angular velocity asked "
+                             "for (its joint misses it by " + std::to_string(miss * 180 / SimTK::Pi) +
+                             " deg/s)");
+    }
+    if ((m_mobods.at(m_base).getBodyOriginVelocity(s) - m_v_G_base).norm() > kTolerance)
+        throw InputError("posture: base_velocity needs a free base (body.base_joint: free)");
+    if (s.getNUErr() > 0 && s.getUErr().normInf() > kTolerance)
+        throw InputError("posture: the initial velocities move a segment fixed in the vehicle "
+                         "(environment.fixed_segments) or break a joint to one");
 }
 
 const std::string& BuiltBody::findSegmentName(const MobilizedBody& b) const {

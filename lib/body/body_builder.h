@@ -43,15 +43,24 @@ public:
     // if a joint cannot reach it (e.g. a pin asked to twist), naming the segment and the miss.
     void setPosture(SimTK::State& s) const;
 
+    // Sets the generalized speeds of a posed State to the posture's initial velocities (the
+    // base's, and each segment's angular velocity; unlisted segments at rest relative to the
+    // vehicle). Throws InputError naming the segment if a joint cannot take them (a pin asked to
+    // turn about another axis) or if they would move a fixed segment.
+    void setVelocities(SimTK::State& s) const;
+
 private:
     friend BuiltBody buildBody(SimTK::SimbodyMatterSubsystem&, SimTK::GeneralForceSubsystem&,
                                const Experiment&);
     const std::string& findSegmentName(const SimTK::MobilizedBody& b) const;
     void checkPosture(const SimTK::State& s) const;
+    void checkVelocities(const SimTK::State& s) const;
 
     SimTK::MobilizedBody m_ground;
     std::map<std::string, SimTK::MobilizedBody> m_mobods;
     std::map<std::string, SimTK::Transform> m_X_GS;
+    std::map<std::string, SimTK::Vec3> m_w_GS;  // initial angular velocities, in Ground
+    SimTK::Vec3 m_v_G_base{0};
     std::vector<SimulatedJoint> m_joints;
     BaseJoint m_baseJoint = BaseJoint::Weld;
     std::string m_base;

@@ -26,11 +26,6 @@ void addSegmentOutput(const ConversionContext& c, const std::string& segment) {
         outputs.push_back(segment);
 }
 
-// True for KREF = 0 (ATB: the vehicle for H.2, H.3 and H.6) or the vehicle itself.
-bool isVehicleReference(const ConversionContext& c, int reference) {
-    return reference == 0 || reference == c.deck.getVehicleSegment();
-}
-
 // A segment's centre of gravity as a segment output, any other point as a point output named
 // <segment>_point<n>; a point asked for twice (H.2 and H.3, say) is recorded once.
 RecordedPoint addPointRequest(const ConversionContext& c, const PointRequest& p) {
@@ -87,7 +82,7 @@ void convertPointRequest(const ConversionContext& c, const PointRequest& p, int 
                          const std::vector<double>& times) {
     if (group == 1) return convertAccelerationRequest(c, p);
     const std::string topic = kPointGroups[group - 1];
-    if (std::abs(p.segment) > c.deck.b.segment_count || !isVehicleReference(c, p.reference)) {
+    if (std::abs(p.segment) > c.deck.b.segment_count || !c.deck.isVehicleReference(p.reference)) {
         c.note(NoteKind::Unsupported, topic,
                "of the vehicle, or relative to a body segment: not recorded; needs outputs "
                "relative to a moving reference",
@@ -108,7 +103,7 @@ void convertPointRequest(const ConversionContext& c, const PointRequest& p, int 
 void convertAngularDisplacements(const ConversionContext& c, const SegmentRequestCard& card,
                                  const std::vector<double>& times) {
     for (const SegmentRequest& q : card.requests) {
-        if (!isVehicleReference(c, q.reference) || q.item < 1 || q.item > c.deck.b.segment_count) {
+        if (!c.deck.isVehicleReference(q.reference) || q.item < 1 || q.item > c.deck.b.segment_count) {
             c.note(NoteKind::Unsupported, "H.6 angular displacements relative to a body segment",
                    "not recorded; needs relative yaw, pitch, roll outputs", card.source);
             continue;

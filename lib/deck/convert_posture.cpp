@@ -100,10 +100,16 @@ void noteOrientation(const ConversionContext& c, const OrientationCard& o) {
            "yaw, pitch, roll with their axis order; relative to a reference segment composed into "
            "angles relative to the vehicle",
            o.source);
-    if (o.angular_velocity != Vector3{} && c.deck.g.velocity_option != 0)
-        c.note(NoteKind::Unsupported, "G.3.a initial angular velocities",
-               "left out: the body starts at rest relative to the vehicle; needs initial "
-               "velocities",
+    if (o.angular_velocity == Vector3{} || c.deck.g.velocity_option == 0) return;
+    if (c.deck.g.velocity_option == 1)
+        c.note(NoteKind::Exact, "G.3.a initial angular velocities",
+               "posture.segments.<segment>.angular_velocity, in the segment's axes (the vehicle "
+               "does not rotate, so relative to it)",
+               o.source);
+    else
+        c.note(NoteKind::Unsupported, "G.3.a initial angular velocities with G.1.a I3 = 2",
+               "left out: the mixed velocity option is not supported; the segment starts at "
+               "rest relative to the vehicle",
                o.source);
 }
 
@@ -118,8 +124,10 @@ void convertOrientations(const ConversionContext& c) {
     const std::set<std::string> turned = fitPinJoints(c, R_G);
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const std::string& name = segments[i].name;
-        c.out.experiment.posture.segments[name] = {getPostureAngles(
-                c.deck.g.orientations[i], R_G[i], c.deck.b.segment_count, turned.count(name) > 0)};
+        const OrientationCard& o = c.deck.g.orientations[i];
+        SegmentOrientation& posed = c.out.experiment.posture.segments[name];
+        posed.ypr_rad = getPostureAngles(o, R_G[i], c.deck.b.segment_count, turned.count(name) > 0);
+        if (c.deck.g.velocity_option == 1) posed.w_S_rad_per_s = toRadians(o.angular_velocity);
     }
 }
 
@@ -139,11 +147,18 @@ void convertRootPosition(const ConversionContext& c) {
            "the base's centre of gravity relative to the vehicle; all other segments placed "
            "through the joint centres, as ATB does",
            root.source);
-    if (root.velocity != Vector3{} && c.deck.g.velocity_option != 0)
+    if (root.velocity == Vector3{} || c.deck.g.velocity_option == 0) return;
+    if (c.deck.g.velocity_option != 1 || !c.deck.isVehicleReference(root.velocity_reference)) {
         c.note(NoteKind::Unsupported, "G.2 initial velocity",
-               "left out: the body starts at rest relative to the vehicle; needs initial "
-               "velocities",
+               "left out (only G.1.a I3 = 1 with IREF2 = 0, relative to the vehicle, is "
+               "supported): the body starts at rest relative to the vehicle",
                root.source);
+        return;
+    }
+    c.out.experiment.posture.v_G_base_m_per_s = scale(root.velocity, c.units.length());
+    c.note(NoteKind::Exact, "G.2 initial velocity",
+           "posture.base_velocity: the base's centre of gravity relative to the vehicle",
+           root.source);
 }
 
 }  // namespace

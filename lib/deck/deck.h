@@ -284,6 +284,11 @@ struct Deck {
 
     // Segment k (1-based) of B.2; the vehicle is NSEG+1.
     int getVehicleSegment() const { return b.segment_count + 1; }
+    // True for a reference of 0 (ATB's default: the vehicle, e.g. H.2, H.3, H.6 KREF and G.2
+    // IREF2) or the vehicle itself.
+    bool isVehicleReference(int reference) const {
+        return reference == 0 || reference == getVehicleSegment();
+    }
 };
 
 }  // namespace atb::deck

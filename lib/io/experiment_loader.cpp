@@ -142,20 +142,24 @@ Seating parseSeating(const YamlNode& node) {
 }
 
 Posture parsePosture(const YamlNode& node, const Body& body) {
-    node.checkKeys({"base_position", "positioned_segment", "segments", "seat_on"});
+    node.checkKeys({"base_position", "positioned_segment", "segments", "seat_on", "base_velocity"});
     Posture p;
     if (auto s = node.find("positioned_segment")) p.positioned_segment = parseSegmentName(*s, body);
     if (auto seat = node.find("seat_on")) p.seating = parseSeating(*seat);
     if (auto pos = node.find("base_position")) p.p_G_base_m = parseVector3Quantity(*pos, Dimension::Length);
+    if (auto v = node.find("base_velocity"))
+        p.v_G_base_m_per_s = parseVector3Quantity(*v, Dimension::Velocity);
     if (auto segments = node.find("segments")) {
         for (const auto& [name, angles] : segments->entries()) {
             if (!body.findSegment(name))
                 angles.fail("unknown segment '" + name + "'" + didYouMean(name, getSegmentNames(body)));
-            angles.checkKeys({"yaw", "pitch", "roll"});
+            angles.checkKeys({"yaw", "pitch", "roll", "angular_velocity"});
             SegmentOrientation o;
             const char* keys[] = {"yaw", "pitch", "roll"};
             for (int i = 0; i < 3; ++i)
                 if (auto a = angles.find(keys[i])) o.ypr_rad[i] = parseQuantity(*a, Dimension::Angle);
+            if (auto w = angles.find("angular_velocity"))
+                o.w_S_rad_per_s = parseVector3Quantity(*w, Dimension::AngularVelocity);
             p.segments[name] = o;
         }
     }
@@ -350,6 +354,10 @@ Experiment loadExperiment(const YamlNode& root) {
     e.selection = parseSelection(bodyNode, e.body);
     checkSimulatedTree(bodyNode, e.body, e.selection);
     if (auto p = root.find("posture")) e.posture = parsePosture(*p, e.body);
+    if (e.posture.v_G_base_m_per_s != Vector3{} && e.selection.base_joint == BaseJoint::Weld)
+        root.at("posture").at("base_velocity").fail("the base " + e.selection.base +
+                                                    " is welded to the vehicle: base_velocity "
+                                                    "needs body.base_joint: free");
     if (auto m = root.find("musculature")) e.musculature = parseMusculature(*m, e.body);
     if (auto params = root.find("muscle_parameters")) applyMuscleParameters(*params, e.musculature);
     if (auto v = root.find("voluntary_groups")) e.voluntary_groups = parseVoluntaryGroups(*v, e.musculature);

@@ -47,6 +47,12 @@ void writeVector(YAML::Emitter& out, const std::string& key, const Vector3& v) {
     out << YAML::EndSeq;
 }
 
+void writeQuantities(YAML::Emitter& out, const std::string& key, const Vector3& v, Dimension d) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double x : v) out << formatQuantity(x, d);
+    out << YAML::EndSeq;
+}
+
 void writeNumbers(YAML::Emitter& out, const std::string& key, const std::vector<double>& values) {
     out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (double x : values) out << formatNumber(x);
@@ -182,9 +188,13 @@ void writePosture(YAML::Emitter& out, const Posture& p) {
         writeQuantity(out, "yaw", o.ypr_rad[0], Dimension::Angle);
         writeQuantity(out, "pitch", o.ypr_rad[1], Dimension::Angle);
         writeQuantity(out, "roll", o.ypr_rad[2], Dimension::Angle);
+        if (o.w_S_rad_per_s != Vector3{})
+            writeQuantities(out, "angular_velocity", o.w_S_rad_per_s, Dimension::AngularVelocity);
         out << YAML::EndMap;
     }
     out << YAML::EndMap;
+    if (p.v_G_base_m_per_s != Vector3{})
+        writeVector(out, "base_velocity", p.v_G_base_m_per_s);
     if (p.seating) {
         out << YAML::Key << "seat_on" << YAML::Value << YAML::Flow << YAML::BeginMap;
         writeStrings(out, "planes", p.seating->planes);

@@ -36,6 +36,7 @@ const UnitTable& getUnits(Dimension d) {
                              {"lbf*in", kPoundForce_N * kInch_m}}},
         {Dimension::Rate, {{"1/s", 1.0}, {"/s", 1.0}, {"Hz", 1.0}}},
         {Dimension::Velocity, {{"m/s", 1.0}, {"mm/s", 0.001}, {"in/s", kInch_m}}},
+        {Dimension::AngularVelocity, {{"rad/s", 1.0}, {"deg/s", kDegree_rad}}},
     };
     return tables.at(d);
 }
@@ -78,6 +79,7 @@ std::string getDimensionName(Dimension d) {
         case Dimension::Torque: return "torque";
         case Dimension::Rate: return "rate";
         case Dimension::Velocity: return "velocity";
+        case Dimension::AngularVelocity: return "angular velocity";
     }
     return "";
 }
@@ -91,7 +93,8 @@ double findUnitFactor(const std::string& unit, Dimension d) {
 bool findUnit(const std::string& unit, Dimension& d, double& factor) {
     for (Dimension candidate : {Dimension::Dimensionless, Dimension::Length, Dimension::Velocity,
                                 Dimension::Acceleration, Dimension::Time, Dimension::Force,
-                                Dimension::Mass, Dimension::Angle, Dimension::Torque, Dimension::Rate}) {
+                                Dimension::Mass, Dimension::Angle, Dimension::Torque, Dimension::Rate,
+                                Dimension::AngularVelocity}) {
         const double f = findUnitFactor(unit, candidate);
         if (f != 0) {
             d = candidate;
@@ -113,6 +116,7 @@ std::string getSIUnitName(Dimension d) {
         case Dimension::Torque: return "N*m";
         case Dimension::Rate: return "1/s";
         case Dimension::Velocity: return "m/s";
+        case Dimension::AngularVelocity: return "rad/s";
         case Dimension::Dimensionless: return "";
     }
     return "";
@@ -135,9 +139,12 @@ std::optional<double> parseQuantityText(const std::string& text, Dimension d, st
         why = "expected 'value unit' with one unit";
         return std::nullopt;
     }
-    if (unit.empty()) {
-        if (d != Dimension::Angle) return value;
-        why = "an angle needs its unit, e.g. '90 deg' or '1.57 rad'";
+    if (unit.empty()) {  // bare numbers are SI, except non-zero angles and angular velocities
+        if (value == 0) return value;
+        if (d == Dimension::Angle) why = "an angle needs its unit, e.g. '90 deg' or '1.57 rad'";
+        else if (d == Dimension::AngularVelocity)
+            why = "an angular velocity needs its unit, e.g. '100 deg/s' or '2 rad/s'";
+        else return value;
         return std::nullopt;
     }
     const double factor = findUnitFactor(unit, d);

@@ -12,7 +12,7 @@
 namespace atb::io {
 
 enum class Dimension { Dimensionless, Length, Mass, Time, Angle, Force, Acceleration, Torque, Rate,
-                       Velocity };
+                       Velocity, AngularVelocity };
 
 std::string getDimensionName(Dimension d);
 

@@ -24,9 +24,11 @@ struct BodySelection {
     std::vector<std::string> locked_joints;  // joints held at their initial angle (isometric)
 };
 
-// ATB yaw, pitch, roll of a segment frame relative to Ground (G.3-style absolute angles).
+// ATB yaw, pitch, roll of a segment frame relative to Ground (G.3-style absolute angles), and
+// the segment's initial angular velocity relative to the vehicle, in its own axes (G.3's omega).
 struct SegmentOrientation {
     Vector3 ypr_rad{};
+    Vector3 w_S_rad_per_s{};
 };
 
 // Seating: the whole posed body is moved (in the x-z plane of Ground) until its deepest
@@ -44,6 +46,10 @@ struct Posture {
     std::string positioned_segment;
     std::map<std::string, SegmentOrientation> segments;
     std::optional<Seating> seating;
+    // The initial velocity of the base's centre of mass relative to the vehicle, in vehicle
+    // axes (G.2); a free base only. With the segments' angular velocities it sets every
+    // joint's rate; by default the body starts at rest relative to the vehicle.
+    Vector3 v_G_base_m_per_s{};
 };
 
 // A point mass rigidly held by a segment, e.g. a weight in the hand.

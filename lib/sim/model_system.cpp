@@ -151,6 +151,7 @@ void ModelSystem::addBelts() {
 SimTK::State ModelSystem::makeInitialState() const {
     SimTK::State s = m_system.getDefaultState();
     m_body.setPosture(s);
+    m_body.setVelocities(s);
     for (const muscle::MuscleForceImpl* m : m_muscles) m->initializeState(s);
     m_system.realize(s, SimTK::Stage::Dynamics);
     return s;
