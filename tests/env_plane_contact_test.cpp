@@ -15,6 +15,7 @@
 #include "env/function1d.h"
 #include "env/plane_contact_force.h"
 #include "env/plane_contact_law.h"
+#include "support/contact_test_helpers.h"
 
 namespace atb::env {
 namespace {
@@ -24,24 +25,14 @@ using SimTK::Rotation;
 using SimTK::State;
 using SimTK::Transform;
 using SimTK::Vec3;
+using testing::makeConstant;
+using testing::makeTable;
+using testing::simulate;
 
 constexpr double kTight = 1e-12;
 constexpr double kGravity = 9.81;       // m/s^2
 constexpr double kStiffness = 1e5;      // N/m, for the rigs' F(d) = k d
 constexpr double kFullFriction = 0.0508;  // m/s, ATB's 2 in/s
-
-Function1D makeConstant(double value) {
-    Function1D f;
-    f.constant = value;
-    return f;
-}
-
-Function1D makeTable(std::vector<std::pair<double, double>> points) {
-    Function1D f;
-    f.kind = Function1D::Kind::Table;
-    f.points = std::move(points);
-    return f;
-}
 
 // F(d) = k d up to 0.5 m, no damping, friction mu.
 PlaneContact makeLinearContact(double k_N_per_m, double mu) {
@@ -291,22 +282,6 @@ struct FloorRig {
         return system.calcEnergy(s);
     }
 };
-
-// Samples a simulation every `interval` up to `t_end`, calling visit(state) at each sample
-// (realized to Stage::Dynamics).
-template <class Visit>
-void simulate(const SimTK::MultibodySystem& system, const State& initial, double t_end,
-               double interval, double accuracy, Visit visit) {
-    SimTK::RungeKuttaMersonIntegrator integ(system);
-    integ.setAccuracy(accuracy);
-    SimTK::TimeStepper ts(system, integ);
-    ts.initialize(initial);
-    for (double t = interval; t <= t_end + 0.5 * interval; t += interval) {
-        ts.stepTo(t);
-        system.realize(integ.getState(), SimTK::Stage::Dynamics);
-        visit(integ.getState());
-    }
-}
 
 TEST(PlaneContactForce, ContactPointAlongPenetrationLine) {
     FloorRig rig(makeLinearContact(kStiffness, 0), Vec3(0.1), true, false);

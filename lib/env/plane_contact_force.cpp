@@ -28,11 +28,7 @@ void validatePair(const ContactPair& pair) {
         "plane contact '" + pair.spec->plane + "'/'" + pair.spec->segment + "'";
     if (!(pair.semi_axes[0] > 0 && pair.semi_axes[1] > 0 && pair.semi_axes[2] > 0))
         throw std::invalid_argument(name + ": ellipsoid semi-axes must be > 0");
-    if (!(pair.spec->friction_velocity_m_per_s > 0))
-        throw std::invalid_argument(name + ": friction velocity must be > 0");
-    const double fraction = pair.spec->contact_point_fraction;
-    if (!(fraction >= 0 && fraction <= 1))
-        throw std::invalid_argument(name + ": contact point fraction must be in [0, 1]");
+    validateContactLaw(*pair.spec, name);
 }
 
 PairGeometry calcPairGeometry(const State& s, const ContactPair& pair) {
@@ -49,14 +45,6 @@ PairGeometry calcPairGeometry(const State& s, const ContactPair& pair) {
     return g;
 }
 
-// The velocity of the segment's material point at p_G minus that of the plane body's [m/s].
-Vec3 calcRelativeVelocity(const State& s, const ContactPair& pair, const Vec3& p_G) {
-    const MobilizedBody& S = pair.segment_body;
-    const MobilizedBody& B = pair.plane_body;
-    return S.findStationVelocityInGround(s, S.findStationAtGroundPoint(s, p_G)) -
-           B.findStationVelocityInGround(s, B.findStationAtGroundPoint(s, p_G));
-}
-
 // The one per-pair evaluation behind calcForce and calcContactStates.
 ContactState calcPairState(const State& s, const ContactPair& pair) {
     const PlaneContact& spec = *pair.spec;
@@ -64,13 +52,15 @@ ContactState calcPairState(const State& s, const ContactPair& pair) {
     ContactState c;
     c.deflection_m = g.penetration.deflection_m;
     // Envelope theorem (header): ddot = -n . (v_S - v_B) at the deepest point.
-    c.deflection_rate_m_per_s = -~g.normal_G * calcRelativeVelocity(s, pair, g.p_G_deepest);
+    const Vec3 v_G_deepest =
+            calcRelativeVelocity(s, pair.segment_body, pair.plane_body, g.p_G_deepest);
+    c.deflection_rate_m_per_s = -~g.normal_G * v_G_deepest;
     // F.1: the contact point on the penetration line, from the deepest point (fraction 0) to
     // the plane's surface (fraction 1), which lies d above it along n.
     c.point_G = g.p_G_deepest + spec.contact_point_fraction * c.deflection_m * g.normal_G;
     if (!g.in_contact) return c;
     c.normal_force_N = calcNormalForce(spec, c.deflection_m, c.deflection_rate_m_per_s);
-    const Vec3 v_G = calcRelativeVelocity(s, pair, c.point_G);
+    const Vec3 v_G = calcRelativeVelocity(s, pair.segment_body, pair.plane_body, c.point_G);
     const Vec3 v_slip_G = v_G - (~g.normal_G * v_G) * g.normal_G;  // tangential part
     const double mu = evaluateFunction(spec.friction.function, c.deflection_m);
     c.force_G = c.normal_force_N * g.normal_G +
@@ -78,12 +68,18 @@ ContactState calcPairState(const State& s, const ContactPair& pair) {
     return c;
 }
 
+}  // namespace
+
+Vec3 calcRelativeVelocity(const State& s, const MobilizedBody& a, const MobilizedBody& b,
+                          const Vec3& p_G) {
+    return a.findStationVelocityInGround(s, a.findStationAtGroundPoint(s, p_G)) -
+           b.findStationVelocityInGround(s, b.findStationAtGroundPoint(s, p_G));
+}
+
 void applyForceAtGroundPoint(const State& s, const MobilizedBody& body, const Vec3& p_G,
                              const Vec3& force_G, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
     body.applyForceToBodyPoint(s, body.findStationAtGroundPoint(s, p_G), force_G, bodyForces);
 }
-
-}  // namespace
 
 PlaneContactForce::PlaneContactForce(std::vector<ContactPair> pairs) : m_pairs(std::move(pairs)) {
     for (const ContactPair& pair : m_pairs) validatePair(pair);

@@ -40,6 +40,15 @@ struct ContactState {
     SimTK::Vec3 point_G{0};  // where it acts: the deepest point + fraction d n [m]
 };
 
+// Shared by the contact force elements: the velocity of a's material point at the Ground
+// point p_G minus that of b's [m/s] (the State realized to Stage::Velocity), and a force
+// applied to the body's material point at p_G.
+SimTK::Vec3 calcRelativeVelocity(const SimTK::State& s, const SimTK::MobilizedBody& a,
+                                 const SimTK::MobilizedBody& b, const SimTK::Vec3& p_G);
+void applyForceAtGroundPoint(const SimTK::State& s, const SimTK::MobilizedBody& body,
+                             const SimTK::Vec3& p_G, const SimTK::Vec3& force_G,
+                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces);
+
 class PlaneContactForce : public SimTK::Force::Custom::Implementation {
 public:
     // @throws std::invalid_argument for a pair without a spec, with a semi-axis <= 0, a friction

@@ -66,6 +66,14 @@ Penetration calcPenetration(const Vec3& semi_axes_m, const SimTK::Rotation& R_PE
     return p;
 }
 
+void validateContactLaw(const ContactLaw& contact, const std::string& name) {
+    if (!(contact.friction_velocity_m_per_s > 0))
+        throw std::invalid_argument(name + ": friction velocity must be > 0");
+    const double fraction = contact.contact_point_fraction;
+    if (!(fraction >= 0 && fraction <= 1))
+        throw std::invalid_argument(name + ": contact point fraction must be in [0, 1]");
+}
+
 double calcNormalForce(const ContactLaw& contact, double d_m, double ddot_m_per_s) {
     if (d_m <= 0) return 0;
     double force = evaluateFunction(contact.force.function, d_m);

@@ -6,6 +6,8 @@
 // Frames: P is the frame the plane's points are given in (the axes of the segment it is attached
 // to), E the ellipsoid's axes (parallel to its segment's axes, model/body.h).
 
+#include <string>
+
 #include "simbody_headers.h"
 
 #include "model/environment.h"
@@ -43,6 +45,10 @@ struct Penetration {
 // @param p_P_center   the ellipsoid's centre in P [m]
 Penetration calcPenetration(const SimTK::Vec3& semi_axes_m, const SimTK::Rotation& R_PE,
                             const SimTK::Vec3& p_P_center, const PlaneGeometry& plane);
+
+// @throws std::invalid_argument starting with `name` for a friction velocity <= 0 or a
+// contact-point fraction outside [0, 1].
+void validateContactLaw(const ContactLaw& contact, const std::string& name);
 
 // The normal force magnitude [N] along +n on the segment (F.1): 0 for d <= 0, otherwise
 // F_n = F(d) + C(d) h(ddot), the damping term only when both C and h are given, clipped at

@@ -53,8 +53,9 @@ struct ContactLaw {
     std::optional<NamedFunction> rate_factor;  // h(ddot): factor against deflection rate in m/s
     NamedFunction friction;                    // mu(d), against deflection in m
     double friction_velocity_m_per_s = 0.0508;  // ATB: 2 in/s
-    // Where the force acts on the line of penetration: 0 at the ellipsoid's deepest point,
-    // 1 on the plane's surface (ATB's D4 = rho of the force function).
+    // Where the force acts on the line of penetration (ATB's D4 = rho of the force function):
+    // 0 at the ellipsoid's deepest point, 1 on the plane's surface; for two segments, 0 at
+    // `segment`'s deepest point into the other, 1 at `other_segment`'s deepest point into it.
     double contact_point_fraction = 1;
 };
 
@@ -62,6 +63,14 @@ struct ContactLaw {
 struct PlaneContact : ContactLaw {
     std::string plane;
     std::string segment;
+};
+
+// Two segments' contact ellipsoids against each other (ATB F.3). The normal runs from
+// `segment`'s ellipsoid towards `other_segment`'s; F_n pushes them apart, friction opposes their
+// relative sliding. Body ellipsoids collide only when listed.
+struct SegmentContact : ContactLaw {
+    std::string segment;
+    std::string other_segment;
 };
 
 // A belt (ATB F.8 harness belt without sliding): straight spans from an anchor over points fixed
@@ -85,6 +94,7 @@ struct VehiclePulse {
 struct Environment {
     std::vector<Plane> planes;
     std::vector<PlaneContact> contacts;
+    std::vector<SegmentContact> segment_contacts;  // none unless listed
     std::vector<Belt> belts;
     std::optional<VehiclePulse> pulse;
     std::vector<std::string> fixed_segments;  // welded to the vehicle in their posture pose

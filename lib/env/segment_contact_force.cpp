@@ -1,0 +1,110 @@
+#include "env/segment_contact_force.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "env/ellipsoid_contact_geometry.h"
+#include "env/function1d.h"
+#include "env/plane_contact_law.h"
+
+namespace atb::env {
+
+using SimTK::State;
+using SimTK::Vec3;
+
+namespace {
+
+std::string describe(const SegmentContact& c) {
+    return "segment contact '" + c.segment + "'/'" + c.other_segment + "'";
+}
+
+void validatePair(const SegmentContactPair& pair) {
+    if (pair.spec == nullptr) throw std::invalid_argument("segment contact pair without a spec");
+    const std::string name = describe(*pair.spec);
+    for (const ContactEllipsoid* e : {&pair.a, &pair.b})
+        if (!(e->semi_axes[0] > 0 && e->semi_axes[1] > 0 && e->semi_axes[2] > 0))
+            throw std::invalid_argument(name + ": ellipsoid semi-axes must be > 0");
+    validateContactLaw(*pair.spec, name);
+}
+
+EllipsoidPlacement placeEllipsoid(const State& s, const ContactEllipsoid& e) {
+    const SimTK::Transform X_GS = e.body.getBodyTransform(s) * e.X_BS;
+    return {e.semi_axes, X_GS.R(), X_GS * e.p_S_center};
+}
+
+// Each ellipsoid lies within the sphere of its largest semi-axis about its centre, so spheres
+// that do not overlap leave no contact: the forces skip the solver then.
+bool areBoundingSpheresApart(const EllipsoidPlacement& a, const EllipsoidPlacement& b) {
+    const double reach = SimTK::max(a.semi_axes_m) + SimTK::max(b.semi_axes_m);
+    return (b.p_G_center - a.p_G_center).normSqr() >= reach * reach;
+}
+
+EllipsoidPenetration calcPairPenetration(const SegmentContactPair& pair,
+                                         const EllipsoidPlacement& a,
+                                         const EllipsoidPlacement& b) {
+    const EllipsoidPenetration p = calcEllipsoidPenetration(a, b);
+    if (!p.converged)
+        throw std::runtime_error(describe(*pair.spec) +
+                                 ": the ellipsoid penetration did not converge in " +
+                                 std::to_string(p.iterations) + " Newton iterations");
+    return p;
+}
+
+ContactState calcPairState(const State& s, const SegmentContactPair& pair,
+                           const EllipsoidPenetration& p) {
+    const SegmentContact& spec = *pair.spec;
+    const Vec3& n = p.normal_G;
+    ContactState c;
+    c.deflection_m = p.deflection_m;
+    // F.3 with F.1's rho: from A's deepest point (0) back along n to B's (1), d away.
+    c.point_G = p.p_G_deepest_a - spec.contact_point_fraction * p.deflection_m * n;
+    const Vec3 v_G = calcRelativeVelocity(s, pair.a.body, pair.b.body, c.point_G);  // A from B
+    c.deflection_rate_m_per_s = ~n * v_G;  // envelope theorem (header)
+    if (c.deflection_m <= 0) return c;
+    c.normal_force_N = calcNormalForce(spec, c.deflection_m, c.deflection_rate_m_per_s);
+    const Vec3 v_slip_G = v_G - (~n * v_G) * n;  // tangential part
+    const double mu = evaluateFunction(spec.friction.function, c.deflection_m);
+    c.force_G = -c.normal_force_N * n +
+                calcFrictionForce(mu, c.normal_force_N, v_slip_G, spec.friction_velocity_m_per_s);
+    return c;
+}
+
+}  // namespace
+
+SegmentContactForce::SegmentContactForce(std::vector<SegmentContactPair> pairs)
+    : m_pairs(std::move(pairs)) {
+    for (const SegmentContactPair& pair : m_pairs) validatePair(pair);
+}
+
+ContactState SegmentContactForce::calcContactState(const State& s, std::size_t i) const {
+    const SegmentContactPair& pair = m_pairs.at(i);
+    const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
+    return calcPairState(s, pair, calcPairPenetration(pair, a, b));
+}
+
+void SegmentContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                    SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+    for (const SegmentContactPair& pair : m_pairs) {
+        const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
+        if (areBoundingSpheresApart(a, b)) continue;
+        const EllipsoidPenetration p = calcPairPenetration(pair, a, b);
+        if (p.deflection_m <= 0) continue;
+        const ContactState c = calcPairState(s, pair, p);
+        if (c.normal_force_N == 0) continue;  // no normal force means no friction either
+        applyForceAtGroundPoint(s, pair.a.body, c.point_G, c.force_G, bodyForces);
+        applyForceAtGroundPoint(s, pair.b.body, c.point_G, -c.force_G, bodyForces);
+    }
+}
+
+SimTK::Real SegmentContactForce::calcPotentialEnergy(const State& s) const {
+    double energy = 0;
+    for (const SegmentContactPair& pair : m_pairs) {
+        const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
+        if (!areBoundingSpheresApart(a, b))
+            energy += calcElasticEnergy(*pair.spec, calcPairPenetration(pair, a, b).deflection_m);
+    }
+    return energy;
+}
+
+}  // namespace atb::env
