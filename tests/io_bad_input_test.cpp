@@ -48,6 +48,12 @@ loading:
   gravity: [0, 0, 1 g]
   added_masses:
     - {name: dumbbell, segment: RLA, point: [0, 0, 0.1], mass: 2 kg}
+environment:
+  functions:
+    pad: {table: [[0, 0], [1, 100]], x_unit: in, y_unit: lbf}
+    slip: {constant: 0.3}
+  segment_contacts:
+    - {segment: RUA, other_segment: UT, force: pad, friction: slip}
 simulation:
   duration: 0.5 s
   output_interval: 1 ms
@@ -200,6 +206,20 @@ const BadEdit kBadEdits[] = {
      "{brachialis_r: insertion_from_report_elbw}", "insertion_from_report_elbw",
      "musculature[0].corrections.brachialis_r", "'insertion_from_report_elbw'",
      "(did you mean 'insertion_from_report_elbow'?)"},
+    {"SegmentContactWithItself", "other_segment: UT", "other_segment: RUA", "other_segment: RUA",
+     "environment.segment_contacts[0].other_segment", "'RUA'", "a segment cannot contact itself"},
+    {"UnknownSegmentContactSegment", "other_segment: UT", "other_segment: UTX", "UTX",
+     "environment.segment_contacts[0].other_segment", "'UTX'",
+     "unknown segment (did you mean 'UT'?)"},
+    {"VehicleInSegmentContact", "segment: RUA, other", "segment: vehicle, other", "vehicle",
+     "environment.segment_contacts[0].segment", "'vehicle'", "unknown segment"},
+    {"SegmentContactListedTwice", "    - {segment: RUA, other_segment: UT, force: pad, friction: slip}\n",
+     "    - {segment: RUA, other_segment: UT, force: pad, friction: slip}\n"
+     "    - {segment: UT, other_segment: RUA, force: pad, friction: slip}\n",
+     "- {segment: UT, other_segment: RUA", "environment.segment_contacts[1].other_segment",
+     "'RUA'", "the pair UT/RUA is listed twice"},
+    {"SegmentContactForceOfWrongDimension", "force: pad, friction: slip}", "force: slip, friction: slip}",
+     "force: slip", "environment.segment_contacts[0].force", "'slip'", "needs length to force"},
 };
 
 class BadInputEdit : public ::testing::TestWithParam<BadEdit> {

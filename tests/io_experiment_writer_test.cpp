@@ -26,7 +26,7 @@ constexpr double kRelativeRoundoff = 1e-12;
 // An environment of every kind: functions of each kind in other units (a polynomial with and
 // without a range, a constant used as a force, a percentage, one function used several times),
 // bounded and unbounded planes on the vehicle and on a segment, contacts with and without damping
-// on several segments, two belts, a pulse along an oblique direction and a fixed segment; the
+// on several segments, segment-segment contacts (one with a segment not simulated), two belts, a pulse along an oblique direction and a fixed segment; the
 // posture seated on two planes; and every kind of output.
 const std::string kExperimentYaml = std::string(R"(
 name: writer_round_trip
@@ -126,6 +126,11 @@ environment:
        rate_factor: rate_ramp, friction: friction_half}
     - {plane: cuff_plate, segments: [RUA], force: pad_fd, friction: friction_half,
        contact_point_fraction: 0}
+  segment_contacts:
+    - {segment: RUA, other_segment: UT, force: pad_fd, friction: friction_table,
+       contact_point_fraction: 0.5}
+    - {segment: RLA, other_segment: RUA, force: open_polynomial, damping: damping_constant,
+       rate_factor: rate_ramp, friction: friction_half, friction_velocity: 1 in/s}
   belts:
     - name: strap
       force: webbing
@@ -362,16 +367,27 @@ void expectPlanesEqual(const Plane& a, const Plane& b) {
     EXPECT_EQ(a.bounded, b.bounded);
 }
 
-void expectContactsEqual(const PlaneContact& a, const PlaneContact& b) {
-    SCOPED_TRACE("contact " + a.segment + " on " + a.plane);
-    EXPECT_EQ(a.plane, b.plane);
-    EXPECT_EQ(a.segment, b.segment);
+void expectContactLawsEqual(const ContactLaw& a, const ContactLaw& b) {
     expectFunctionsEqual(a.force, b.force, "force");
     expectFunctionsEqual(a.damping, b.damping, "damping");
     expectFunctionsEqual(a.rate_factor, b.rate_factor, "rate_factor");
     expectFunctionsEqual(a.friction, b.friction, "friction");
     expectClose(a.friction_velocity_m_per_s, b.friction_velocity_m_per_s, "friction_velocity");
     expectClose(a.contact_point_fraction, b.contact_point_fraction, "contact_point_fraction");
+}
+
+void expectContactsEqual(const PlaneContact& a, const PlaneContact& b) {
+    SCOPED_TRACE("contact " + a.segment + " on " + a.plane);
+    EXPECT_EQ(a.plane, b.plane);
+    EXPECT_EQ(a.segment, b.segment);
+    expectContactLawsEqual(a, b);
+}
+
+void expectSegmentContactsEqual(const SegmentContact& a, const SegmentContact& b) {
+    SCOPED_TRACE("segment contact " + a.segment + " with " + a.other_segment);
+    EXPECT_EQ(a.segment, b.segment);
+    EXPECT_EQ(a.other_segment, b.other_segment);
+    expectContactLawsEqual(a, b);
 }
 
 void expectBeltsEqual(const Belt& a, const Belt& b) {
@@ -398,6 +414,9 @@ void expectEnvironmentsEqual(const Environment& a, const Environment& b) {
     for (std::size_t i = 0; i < a.planes.size(); ++i) expectPlanesEqual(a.planes[i], b.planes[i]);
     ASSERT_EQ(a.contacts.size(), b.contacts.size());
     for (std::size_t i = 0; i < a.contacts.size(); ++i) expectContactsEqual(a.contacts[i], b.contacts[i]);
+    ASSERT_EQ(a.segment_contacts.size(), b.segment_contacts.size());
+    for (std::size_t i = 0; i < a.segment_contacts.size(); ++i)
+        expectSegmentContactsEqual(a.segment_contacts[i], b.segment_contacts[i]);
     ASSERT_EQ(a.belts.size(), b.belts.size());
     for (std::size_t i = 0; i < a.belts.size(); ++i) expectBeltsEqual(a.belts[i], b.belts[i]);
     expectPulsesEqual(a.pulse, b.pulse);
@@ -505,6 +524,10 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     EXPECT_EQ(e.environment.contacts[0].damping->function.kind, Function1D::Kind::Polynomial);
     EXPECT_NE(e.environment.contacts[0].damping->function.x_min, 0);
     EXPECT_EQ(e.environment.contacts[2].force.function.x_max, std::numeric_limits<double>::infinity());
+    ASSERT_EQ(e.environment.segment_contacts.size(), 2u);
+    EXPECT_EQ(e.environment.segment_contacts[0].other_segment, "UT");
+    EXPECT_TRUE(e.environment.segment_contacts[1].damping.has_value());
+    EXPECT_NEAR(e.environment.segment_contacts[1].friction_velocity_m_per_s, 0.0254, 1e-15);
     EXPECT_EQ(e.environment.belts.size(), 2u);
     ASSERT_TRUE(e.environment.pulse.has_value());
     EXPECT_EQ(e.environment.fixed_segments.size(), 1u);

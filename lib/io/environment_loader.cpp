@@ -147,17 +147,15 @@ Plane parsePlane(const YamlNode& node, const Body& body) {
     return p;
 }
 
-std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
-                                        const std::vector<Plane>& planes, const FunctionTable& f) {
-    node.checkKeys({"plane", "segments", "force", "damping", "rate_factor", "friction",
-                    "friction_velocity", "contact_point_fraction"});
-    PlaneContact c;
-    const YamlNode planeNode = node.at("plane");
-    c.plane = planeNode.asString();
-    std::vector<std::string> names;
-    for (const Plane& p : planes) names.push_back(p.name);
-    if (std::find(names.begin(), names.end(), c.plane) == names.end())
-        planeNode.fail("unknown plane" + didYouMean(c.plane, names));
+// The keys of a contact's force laws (F.1, F.3), shared by plane and segment contacts.
+std::vector<std::string> withContactLawKeys(std::vector<std::string> keys) {
+    for (const char* k : {"force", "damping", "rate_factor", "friction", "friction_velocity",
+                          "contact_point_fraction"})
+        keys.push_back(k);
+    return keys;
+}
+
+void parseContactLaw(const YamlNode& node, const FunctionTable& f, ContactLaw& c) {
     c.force = resolveFunction(node.at("force"), f, Dimension::Length, Dimension::Force);
     if (node.has("damping") != node.has("rate_factor"))
         node.fail("damping C(d) and rate_factor h(ddot) go together (F = F(d) + C(d) h(ddot))");
@@ -170,12 +168,43 @@ std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
         if (!(c.friction_velocity_m_per_s > 0)) v->fail("must be > 0");
     }
     if (auto r = node.find("contact_point_fraction")) c.contact_point_fraction = r->asDoubleIn(0, 1);
+}
+
+std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
+                                        const std::vector<Plane>& planes, const FunctionTable& f) {
+    node.checkKeys(withContactLawKeys({"plane", "segments"}));
+    PlaneContact c;
+    const YamlNode planeNode = node.at("plane");
+    c.plane = planeNode.asString();
+    std::vector<std::string> names;
+    for (const Plane& p : planes) names.push_back(p.name);
+    if (std::find(names.begin(), names.end(), c.plane) == names.end())
+        planeNode.fail("unknown plane" + didYouMean(c.plane, names));
+    parseContactLaw(node, f, c);
     std::vector<PlaneContact> out;
     for (const YamlNode& s : node.at("segments").elements()) {
         c.segment = parseSegment(s, body, false);
         out.push_back(c);
     }
     return out;
+}
+
+// Two different segments (each has its contact ellipsoid, model/body.h), a pair at most once
+// in either order.
+SegmentContact parseSegmentContact(const YamlNode& node, const Body& body, const FunctionTable& f,
+                                   const std::vector<SegmentContact>& earlier) {
+    node.checkKeys(withContactLawKeys({"segment", "other_segment"}));
+    SegmentContact c;
+    c.segment = parseSegment(node.at("segment"), body, false);
+    const YamlNode other = node.at("other_segment");
+    c.other_segment = parseSegment(other, body, false);
+    if (c.other_segment == c.segment) other.fail("a segment cannot contact itself");
+    for (const SegmentContact& e : earlier)
+        if ((e.segment == c.segment && e.other_segment == c.other_segment) ||
+            (e.segment == c.other_segment && e.other_segment == c.segment))
+            other.fail("the pair " + c.segment + "/" + c.other_segment + " is listed twice");
+    parseContactLaw(node, f, c);
+    return c;
 }
 
 Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
@@ -207,7 +236,8 @@ VehiclePulse parsePulse(const YamlNode& node, const FunctionTable& f) {
 }  // namespace
 
 Environment loadEnvironment(const YamlNode& node, const Body& body) {
-    node.checkKeys({"functions", "planes", "contacts", "belts", "pulse", "fixed_segments"});
+    node.checkKeys({"functions", "planes", "contacts", "segment_contacts", "belts", "pulse",
+                    "fixed_segments"});
     const FunctionTable functions = parseFunctions(node);
     Environment e;
     if (auto planes = node.find("planes"))
@@ -215,6 +245,9 @@ Environment loadEnvironment(const YamlNode& node, const Body& body) {
     if (auto contacts = node.find("contacts"))
         for (const YamlNode& c : contacts->elements())
             for (PlaneContact& pc : parseContacts(c, body, e.planes, functions)) e.contacts.push_back(pc);
+    if (auto contacts = node.find("segment_contacts"))
+        for (const YamlNode& c : contacts->elements())
+            e.segment_contacts.push_back(parseSegmentContact(c, body, functions, e.segment_contacts));
     if (auto belts = node.find("belts"))
         for (const YamlNode& b : belts->elements()) e.belts.push_back(parseBelt(b, body, functions));
     if (auto pulse = node.find("pulse")) e.pulse = parsePulse(*pulse, functions);

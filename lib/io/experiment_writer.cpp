@@ -326,12 +326,14 @@ std::vector<FunctionUse> collectFunctions(const Environment& env) {
             if (u.named->name == f.name) return;
         uses.push_back({&f, x, y});
     };
-    for (const PlaneContact& c : env.contacts) {
+    auto addLaw = [&add](const ContactLaw& c) {
         add(c.force, Dimension::Length, Dimension::Force);
         if (c.damping) add(*c.damping, Dimension::Length, Dimension::Force);
         if (c.rate_factor) add(*c.rate_factor, Dimension::Velocity, Dimension::Dimensionless);
         add(c.friction, Dimension::Length, Dimension::Dimensionless);
-    }
+    };
+    for (const PlaneContact& c : env.contacts) addLaw(c);
+    for (const SegmentContact& c : env.segment_contacts) addLaw(c);
     for (const Belt& b : env.belts) add(b.force, Dimension::Dimensionless, Dimension::Force);
     if (env.pulse) add(env.pulse->acceleration, Dimension::Time, Dimension::Acceleration);
     return uses;
@@ -388,17 +390,29 @@ void writePlane(YAML::Emitter& out, const Plane& p) {
     out << YAML::EndMap;
 }
 
-// One entry per segment, so each contact keeps its own functions.
-void writeContact(YAML::Emitter& out, const PlaneContact& c) {
-    out << YAML::Flow << YAML::BeginMap;
-    writeField(out, "plane", c.plane);
-    writeStrings(out, "segments", {c.segment});
+void writeContactLaw(YAML::Emitter& out, const ContactLaw& c) {
     writeField(out, "force", c.force.name);
     if (c.damping) writeField(out, "damping", c.damping->name);
     if (c.rate_factor) writeField(out, "rate_factor", c.rate_factor->name);
     writeField(out, "friction", c.friction.name);
     writeQuantity(out, "friction_velocity", c.friction_velocity_m_per_s, Dimension::Velocity);
     writeNumber(out, "contact_point_fraction", c.contact_point_fraction);
+}
+
+// One entry per segment, so each contact keeps its own functions.
+void writeContact(YAML::Emitter& out, const PlaneContact& c) {
+    out << YAML::Flow << YAML::BeginMap;
+    writeField(out, "plane", c.plane);
+    writeStrings(out, "segments", {c.segment});
+    writeContactLaw(out, c);
+    out << YAML::EndMap;
+}
+
+void writeSegmentContact(YAML::Emitter& out, const SegmentContact& c) {
+    out << YAML::Flow << YAML::BeginMap;
+    writeField(out, "segment", c.segment);
+    writeField(out, "other_segment", c.other_segment);
+    writeContactLaw(out, c);
     out << YAML::EndMap;
 }
 
@@ -423,6 +437,9 @@ void writeEnvironment(YAML::Emitter& out, const Environment& env) {
     out << YAML::EndSeq;
     out << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
     for (const PlaneContact& c : env.contacts) writeContact(out, c);
+    out << YAML::EndSeq;
+    out << YAML::Key << "segment_contacts" << YAML::Value << YAML::BeginSeq;
+    for (const SegmentContact& c : env.segment_contacts) writeSegmentContact(out, c);
     out << YAML::EndSeq;
     out << YAML::Key << "belts" << YAML::Value << YAML::BeginSeq;
     for (const Belt& b : env.belts) writeBelt(out, b);

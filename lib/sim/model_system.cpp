@@ -114,6 +114,7 @@ void ModelSystem::addEnvironment() {
     }
     if (env.pulse) SimTK::Force::Custom(m_forces, new env::VehiclePulseForce(m_matter, *env.pulse));
     addContacts();
+    addSegmentContacts();
     addBelts();
 }
 
@@ -140,6 +141,26 @@ void ModelSystem::addContacts() {
     auto* contacts = new env::PlaneContactForce(std::move(pairs));
     SimTK::Force::Custom(m_forces, contacts);
     m_contacts = contacts;
+}
+
+// A segment not simulated is fixed in Ground at its posture pose.
+env::ContactEllipsoid ModelSystem::makeContactEllipsoid(const std::string& segment) const {
+    const Ellipsoid& e = m_experiment.body.findSegment(segment)->contact_ellipsoid;
+    const bool simulated = m_body.isSimulated(segment);
+    return {simulated ? m_body.getMobilizedBody(segment) : m_matter.getGround(),
+            simulated ? SimTK::Transform() : m_body.getPosturePose(segment),
+            body::toVec3(e.semi_axes_m), body::toVec3(e.p_S_center_m)};
+}
+
+void ModelSystem::addSegmentContacts() {
+    std::vector<env::SegmentContactPair> pairs;
+    for (const SegmentContact& c : m_experiment.environment.segment_contacts)
+        if (m_body.isSimulated(c.segment) || m_body.isSimulated(c.other_segment))
+            pairs.push_back({&c, makeContactEllipsoid(c.segment), makeContactEllipsoid(c.other_segment)});
+    if (pairs.empty()) return;
+    auto* contacts = new env::SegmentContactForce(std::move(pairs));
+    SimTK::Force::Custom(m_forces, contacts);
+    m_segment_contacts = contacts;
 }
 
 void ModelSystem::addBelts() {

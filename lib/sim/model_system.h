@@ -11,6 +11,7 @@
 #include "body/body_builder.h"
 #include "env/belt_force.h"
 #include "env/plane_contact_force.h"
+#include "env/segment_contact_force.h"
 #include "model/experiment.h"
 #include "muscle/clasp_knife_reflex.h"
 #include "muscle/muscle_force.h"
@@ -37,6 +38,9 @@ public:
 
     // The contact force element (nullptr without contacts) and the belts, in input order.
     const env::PlaneContactForce* getContacts() const { return m_contacts; }
+    // The segment-segment contacts (nullptr unless listed); pairs of two segments that are
+    // both not simulated are left out.
+    const env::SegmentContactForce* getSegmentContacts() const { return m_segment_contacts; }
     const std::vector<const env::BeltForce*>& getBelts() const { return m_belts; }
 
     // The sum of all muscles' forces as generalized forces (one per mobility).
@@ -46,6 +50,8 @@ private:
     void addMuscles();
     void addEnvironment();
     void addContacts();
+    void addSegmentContacts();
+    env::ContactEllipsoid makeContactEllipsoid(const std::string& segment) const;
     void addBelts();
     muscle::PathStation findStation(const PathPoint& point) const;
     muscle::MuscleForceConfig makeMuscleConfig(const MuscleSpec& spec);
@@ -59,6 +65,7 @@ private:
     std::vector<const muscle::MuscleForceImpl*> m_muscles;
     std::vector<const muscle::ClaspKnifeReflex*> m_reflexes;
     const env::PlaneContactForce* m_contacts = nullptr;
+    const env::SegmentContactForce* m_segment_contacts = nullptr;
     std::vector<const env::BeltForce*> m_belts;
     std::vector<std::string> m_warnings;
 };

@@ -25,6 +25,7 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     for (const PointOutput& point : model.getExperiment().point_outputs) addPointKinematics(point);
     for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
     addContactColumns();
+    addSegmentContactColumns();
     addBeltColumns();
     addEnergyColumns();
     for (const SumOutput& sum : model.getExperiment().sums) addSum(sum);
@@ -144,6 +145,19 @@ void OutputSampler::addContactColumns() {
         const std::string p = "contact." + c.plane + "." + c.segment + ".";
         add(p + "force", [contacts, i](const State& s) { return contacts->calcContactStates(s)[i].normal_force_N; });
         add(p + "deflection", [contacts, i](const State& s) { return contacts->calcContactStates(s)[i].deflection_m; });
+    }
+}
+
+// Per segment-segment contact, as for the planes: the normal force (N) and deflection (m, minus
+// the gap while apart).
+void OutputSampler::addSegmentContactColumns() {
+    const env::SegmentContactForce* contacts = m_model.getSegmentContacts();
+    if (!contacts) return;
+    for (std::size_t i = 0; i < contacts->getPairs().size(); ++i) {
+        const SegmentContact& c = *contacts->getPairs()[i].spec;
+        const std::string p = "segment_contact." + c.segment + "." + c.other_segment + ".";
+        add(p + "force", [contacts, i](const State& s) { return contacts->calcContactState(s, i).normal_force_N; });
+        add(p + "deflection", [contacts, i](const State& s) { return contacts->calcContactState(s, i).deflection_m; });
     }
 }
 

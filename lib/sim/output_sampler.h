@@ -33,6 +33,7 @@ private:
     void addGroupColumns();
     void addEnergyColumns();
     void addContactColumns();
+    void addSegmentContactColumns();
     void addBeltColumns();
     void addSum(const SumOutput& sum);
 
