@@ -136,7 +136,7 @@ TEST(DeckConverter, UndefinedFunctionIsAnError) {
 }
 
 // Verify lat2g.lin: the 167 lb body with its E.7 joint functions, the +2 g lateral pulse, lap belt,
-// contacts and outputs, and the report's unsupported cards (segment-segment contacts).
+// contacts (plane and segment-segment) and outputs, and the report's notes.
 TEST(DeckConverter, ConvertsTheLateralDeck) {
     const DeckConversion c = convertFile(kSharedDecks + "lat2g.lin");
     const Experiment& e = c.experiment;
@@ -170,7 +170,9 @@ TEST(DeckConverter, ConvertsTheLateralDeck) {
     EXPECT_DOUBLE_EQ(re.flexure_function->rows[1][4], -44.791 * kPound * kInch);
     EXPECT_EQ(re.flexure.k2_Nm_per_rad2, 0);
     EXPECT_EQ(re.flexure.stop_angle_rad, 0);
-    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.3.b segment-segment"));
+    EXPECT_EQ(e.environment.segment_contacts.size(), 8u);
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.3.b segment-segment"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "F.3.b"));
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "pin joint RK"));
     EXPECT_TRUE(hasNote(c, NoteKind::Exact, "C.3 acceleration table"));
     EXPECT_TRUE(e.musculature.muscles.empty());
@@ -191,6 +193,29 @@ TEST(DeckConverter, ConvertsTheFrontalDeck) {
     EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.002);
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "C.3 acceleration table"));
     EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.8.c NF2/NF3/NF4"));
+}
+
+// Verify human.lin's eight F.3.b cards (3, 0, 7, 0, 19): table 3 (0-5 in, up to 1580 lb) at
+// rho = 1, friction 0.25; the R factor NF3 = 7 is noted as approximated (elastic until F.9).
+TEST(DeckConverter, ConvertsTheSegmentSegmentContacts) {
+    const DeckConversion c = convertFile(kSharedDecks + "human.lin");
+    const std::vector<SegmentContact>& contacts = c.experiment.environment.segment_contacts;
+    ASSERT_EQ(contacts.size(), 8u);
+    const SegmentContact& first = contacts[0];  // F.3.b line 324: 6 6 13 13
+    EXPECT_EQ(first.segment, "RUL");
+    EXPECT_EQ(first.other_segment, "RLA");
+    EXPECT_EQ(contacts[6].segment, "LF");
+    EXPECT_EQ(contacts[6].other_segment, "RF");
+    ASSERT_EQ(first.force.function.kind, Function1D::Kind::Table);
+    EXPECT_DOUBLE_EQ(first.force.function.points.back().first, 5 * kInch);
+    EXPECT_NEAR(first.force.function.points.back().second, 1580 * kPound, 1e-9);
+    EXPECT_NEAR(env::evaluateFunction(first.friction.function, 0.01), 0.25, 1e-15);
+    EXPECT_FALSE(first.damping.has_value());
+    EXPECT_EQ(first.contact_point_fraction, 1);
+    EXPECT_DOUBLE_EQ(first.friction_velocity_m_per_s, 2 * kInch);
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.3.b NF2/NF3/NF4 > 0"));
+    ASSERT_EQ(c.provenance.segment_contacts.size(), 8u);
+    EXPECT_EQ(c.provenance.segment_contacts[0].first_line, 324);
 }
 
 // Verify the F.8 muscle cards (NF(1) < 0) become the same muscles as muscles/neck.yaml gives for

@@ -7,6 +7,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -66,12 +67,13 @@ TEST(DeckImport, YamlCarriesTheReportAndCardComments) {
                              "flexure_function:",
                              "- name: LT  # B.2.a lines 8-9",
                              "- name: RH  # B.3.a lines 46-47, B.4.a line 70, B.5.a line 84",
-                             "simulation:  # A.4 line 5", "# F.1.b line 311", "# G.3.a line 369"})
+                             "simulation:  # A.4 line 5", "# F.1.b line 311", "# F.3.b line 325",
+                             "# G.3.a line 369"})
         EXPECT_NE(yaml.find(part), std::string::npos) << part;
 }
 
-// Both shared decks run to their end with finite outputs, with their E.7 joint functions (and
-// without the segment-segment contacts and belt unloading the report lists).
+// Both shared decks run to their end with finite outputs, with their E.7 joint functions and
+// segment-segment contacts (and without the belt unloading the report lists).
 TEST(DeckImport, BothDecksRunToTheEnd) {
     for (const std::string deck : {"lat2g.lin", "human.lin"}) {
         const Experiment e = convertFile(kSharedDecks + deck).experiment;
@@ -83,6 +85,12 @@ TEST(DeckImport, BothDecksRunToTheEnd) {
             for (std::size_t k = 0; k < row.size(); ++k)
                 ASSERT_TRUE(std::isfinite(row[k]))
                         << deck << " column " << k << " at t = " << row[0];
+        if (deck != "human.lin") continue;
+        const int feet = r.series.findColumn("segment_contact.LF.RF.force");
+        ASSERT_GE(feet, 0);
+        double peak = 0;
+        for (const std::vector<double>& row : r.series.rows) peak = std::max(peak, row[feet]);
+        EXPECT_GT(peak, 100) << "the feet press together in the frontal sled run (about 300 N)";
     }
 }
 

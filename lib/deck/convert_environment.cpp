@@ -1,7 +1,8 @@
 // C, D, E and F cards -> Environment: the vehicle pulse (C), planes (D.2) with their contacts
-// (F.1), segment-segment contacts (F.3, not expressible); the belts in convert_harness.cpp.
+// (F.1), segment-segment contacts (F.3); the belts in convert_harness.cpp.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "deck/conversion_steps.h"
@@ -125,18 +126,19 @@ private:
     std::vector<int> m_numbers;
 };
 
-void noteLeftOutContactTerms(const ConversionContext& c, const PlaneContactCard& k) {
-    const auto& nf = k.nf;
-    if (nf[1] > 0 || nf[2] > 0 || nf[3] > 0)
-        c.note(NoteKind::Unsupported, "F.1.b NF2/NF3/NF4 > 0 (inertial spike, R and G factors)",
-               "left out: unloading follows the loading curve; needs the F.9 R/G unloading rule",
-               k.source);
+bool hasHysteresisTerms(const std::array<int, 5>& nf) {
+    return nf[1] > 0 || nf[2] > 0 || nf[3] > 0;
+}
+
+// The rate terms (negative NF2, NF3, NF4) the law cannot take; `card` is "F.1.b" or "F.3.b".
+void noteLeftOutRateTerms(const ConversionContext& c, const std::string& card,
+                          const std::array<int, 5>& nf, const CardSource& source) {
     if (nf[3] < 0)
-        c.note(NoteKind::Unsupported, "F.1.b NF4 < 0 (additive rate force k(ddot))",
-               "left out; needs a rate-dependent force term in the contact law", k.source);
+        c.note(NoteKind::Unsupported, card + " NF4 < 0 (additive rate force k(ddot))",
+               "left out; needs a rate-dependent force term in the contact law", source);
     if ((nf[1] < 0) != (nf[2] < 0))
-        c.note(NoteKind::Unsupported, "F.1.b NF2 < 0 or NF3 < 0 alone",
-               "the damping term C(d) h(ddot) needs both functions; left out", k.source);
+        c.note(NoteKind::Unsupported, card + " NF2 < 0 or NF3 < 0 alone",
+               "the damping term C(d) h(ddot) needs both functions; left out", source);
 }
 
 double getContactPointFraction(const ConversionContext& c, const DeckFunction& force) {
@@ -144,6 +146,21 @@ double getContactPointFraction(const ConversionContext& c, const DeckFunction& f
     if (rho >= 0 && rho <= 1) return rho;
     c.note(NoteKind::Approximated, "E.2 D4 (rho) outside 0..1", "clamped to 0..1", force.source);
     return rho < 0 ? 0 : 1;
+}
+
+// F.1 and F.3 alike: NF1 F(d) with its D4 as the contact point, C(d) h(ddot) from negative NF2
+// and NF3, NF5 mu(d) reaching full friction at 2 length units/s.
+void convertContactLaw(const ConversionContext& c, const std::array<int, 5>& nf,
+                       const CardSource& source, FunctionRegistry& f, ContactLaw& law) {
+    law.force = f.get(nf[0], FunctionUse::ContactForce, source, "NF1");
+    law.contact_point_fraction =
+            getContactPointFraction(c, f.getDeckFunction(nf[0], source, "NF1"));
+    if (nf[1] < 0 && nf[2] < 0) {
+        law.damping = f.get(-nf[1], FunctionUse::ContactDamping, source, "NF2");
+        law.rate_factor = f.get(-nf[2], FunctionUse::ContactRate, source, "NF3");
+    }
+    law.friction = f.get(nf[4], FunctionUse::ContactFriction, source, "NF5");
+    law.friction_velocity_m_per_s = 2 * c.units.velocity();  // ATB: full friction at 2 length/s
 }
 
 void convertContact(const ConversionContext& c, const PlaneContactCard& k, PlaneNames& planes,
@@ -160,24 +177,60 @@ void convertContact(const ConversionContext& c, const PlaneContactCard& k, Plane
     pc.segment = c.getSegmentName(k.segment, k.source, "KS");
     pc.plane = planes.get(k.plane, c.getSegmentName(k.plane_segment, k.source, "KP", "vehicle"),
                           isBounded(c, k));
-    pc.force = f.get(k.nf[0], FunctionUse::ContactForce, k.source, "NF1");
-    pc.contact_point_fraction =
-            getContactPointFraction(c, f.getDeckFunction(k.nf[0], k.source, "NF1"));
-    if (k.nf[1] < 0 && k.nf[2] < 0) {
-        pc.damping = f.get(-k.nf[1], FunctionUse::ContactDamping, k.source, "NF2");
-        pc.rate_factor = f.get(-k.nf[2], FunctionUse::ContactRate, k.source, "NF3");
-    }
-    pc.friction = f.get(k.nf[4], FunctionUse::ContactFriction, k.source, "NF5");
-    pc.friction_velocity_m_per_s =
-            2 * c.units.velocity();  // ATB: full friction at 2 length units/s
+    convertContactLaw(c, k.nf, k.source, f, pc);
     c.note(NoteKind::Approximated, "F.1.b plane contacts",
            "F(d) + C(d) h(ddot) with friction mu(d) reaching full strength at 2 length/s, at D4 "
            "along the penetration; ddot is the exact rate (ATB: a backward difference) and ATB's "
            "friction stick-correction term is not modelled",
            k.source);
-    noteLeftOutContactTerms(c, k);
+    if (hasHysteresisTerms(k.nf))
+        c.note(NoteKind::Unsupported, "F.1.b NF2/NF3/NF4 > 0 (inertial spike, R and G factors)",
+               "left out: unloading follows the loading curve; needs the F.9 R/G unloading rule",
+               k.source);
+    noteLeftOutRateTerms(c, "F.1.b", k.nf, k.source);
     c.out.experiment.environment.contacts.push_back(pc);
     c.out.provenance.contacts.push_back(k.source);
+}
+
+bool isPairListed(const Environment& env, const std::string& a, const std::string& b) {
+    for (const SegmentContact& e : env.segment_contacts)
+        if ((e.segment == a && e.other_segment == b) || (e.segment == b && e.other_segment == a))
+            return true;
+    return false;
+}
+
+// F.3.b: the segment's ellipsoid against the other's, with the F.1 laws.
+void convertSegmentContact(const ConversionContext& c, const SegmentContactCard& k,
+                           FunctionRegistry& f) {
+    if (k.ellipsoid != k.segment || k.other_ellipsoid != k.other_segment) {
+        c.note(NoteKind::Unsupported, "F.3.b KJ != J or KE2 != KS2 (another ellipsoid)",
+               "contact left out; needs ellipsoids apart from their segment's", k.source);
+        return;
+    }
+    SegmentContact sc;
+    sc.segment = c.getSegmentName(k.segment, k.source, "J");
+    sc.other_segment = c.getSegmentName(k.other_segment, k.source, "KS2");
+    Environment& env = c.out.experiment.environment;
+    if (sc.segment == sc.other_segment || isPairListed(env, sc.segment, sc.other_segment)) {
+        c.note(NoteKind::Unsupported, "F.3.b a segment against itself or a pair given twice",
+               "contact left out; each pair of two segments is one contact", k.source);
+        return;
+    }
+    convertContactLaw(c, k.nf, k.source, f, sc);
+    c.note(NoteKind::Approximated, "F.3.b segment-segment contacts",
+           "F(d) + C(d) h(ddot) with friction mu(d) as F.1, d the ellipsoid-ellipsoid "
+           "penetration depth (support-function minimum; ATB's solver not traced), the force at "
+           "D4 between J's deepest point (0) and KS2's (1); exact ddot; ATB's friction "
+           "stick-correction term is not modelled",
+           k.source);
+    if (hasHysteresisTerms(k.nf))
+        c.note(NoteKind::Approximated, "F.3.b NF2/NF3/NF4 > 0 (inertial spike, R and G factors)",
+               "elastic: unloading follows the loading curve until the F.9 R/G unloading rule is "
+               "applied",
+               k.source);
+    noteLeftOutRateTerms(c, "F.3.b", k.nf, k.source);
+    env.segment_contacts.push_back(sc);
+    c.out.provenance.segment_contacts.push_back(k.source);
 }
 
 }  // namespace
@@ -190,9 +243,7 @@ void convertEnvironment(const ConversionContext& c) {
         convertContact(c, k, planes, functions);
     c.out.experiment.environment.planes = planes.takePlanes();
     for (const SegmentContactCard& k : c.deck.f.segment_contacts)
-        c.note(NoteKind::Unsupported, "F.3.b segment-segment contacts",
-               "left out; needs ellipsoid-ellipsoid contact with the F.9 R-factor unloading",
-               k.source);
+        convertSegmentContact(c, k, functions);
     convertBelts(c, functions);
     functions.noteUnused();
 }

@@ -24,6 +24,7 @@ struct DeckProvenance {
     std::map<std::string, CardSource> functions;  // E.1, by function name
     std::map<std::string, CardSource> planes;     // D.2, by plane name
     std::vector<CardSource> contacts;             // F.1.b, per environment.contacts
+    std::vector<CardSource> segment_contacts;     // F.3.b, per environment.segment_contacts
     std::vector<CardSource> belts;                // F.8.c, per environment.belts
     std::vector<CardSource> muscles;              // F.8.c, per musculature.muscles
     CardSource pulse;                             // C.2.a

@@ -61,6 +61,7 @@ Annotations makeAnnotations(const DeckConversion& c, const YAML::Node& root) {
         a[getIndexPath("environment.planes", i)] =
                 p.planes.at(e.environment.planes[i].name).describe();
     annotateList(a, "environment.contacts", p.contacts);
+    annotateList(a, "environment.segment_contacts", p.segment_contacts);
     annotateList(a, "environment.belts", p.belts);
     a["environment.pulse"] = p.pulse.describe();
     annotateMuscles(a, root, p.muscles);

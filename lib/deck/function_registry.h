@@ -13,10 +13,10 @@
 namespace atb::deck {
 
 enum class FunctionUse {
-    ContactForce,     // F.1 NF1: force against deflection
-    ContactDamping,   // F.1 NF2 < 0: damping coefficient C(d), force against deflection
-    ContactRate,      // F.1 NF3 < 0: rate factor h(ddot), against deflection rate
-    ContactFriction,  // F.1 NF5: mu against deflection
+    ContactForce,     // F.1/F.3 NF1: force against deflection
+    ContactDamping,   // F.1/F.3 NF2 < 0: damping coefficient C(d), force against deflection
+    ContactRate,      // F.1/F.3 NF3 < 0: rate factor h(ddot), against deflection rate
+    ContactFriction,  // F.1/F.3 NF5: mu against deflection
     BeltForce,        // F.8.c NF1: force against strain
 };
 
