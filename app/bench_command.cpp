@@ -17,7 +17,8 @@ const char* kHelp =
     "\n"
     "Measures (1) one evaluation of the pure muscle laws and (2) of a whole muscle force element\n"
     "(path, laws, body forces), in ns, and (3) the wall time per simulated second, integrator\n"
-    "steps and realizations of an experiment (default experiments/elbow_eccentric_60lb.yaml).\n";
+    "steps and realizations of an experiment (default experiments/elbow_eccentric_60lb.yaml),\n"
+    "and with segment contacts (4) one evaluation of their force element and of one pair.\n";
 
 // The pure laws alone, evaluated on a sweep of strains, rates and recruitments.
 double benchmarkLawEvaluation(long evaluations) {
@@ -55,6 +56,33 @@ double benchmarkForceElement(const sim::ModelSystem& model, long evaluations) {
     return seconds / static_cast<double>(evaluations) * 1e9;
 }
 
+// The segment-segment contact element on the experiment's initial State: one calcForce over
+// all pairs (pairs whose bounding spheres are apart skip the solver), and the full evaluation
+// of one pair (penetration solve, velocities, laws), averaged over the pairs.
+void benchmarkSegmentContacts(const sim::ModelSystem& model, long evaluations) {
+    const env::SegmentContactForce& contacts = *model.getSegmentContacts();
+    const SimTK::State s = model.makeInitialState();
+    SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.getMatter().getNumBodies());
+    SimTK::Vector_<SimTK::Vec3> particleForces;
+    SimTK::Vector mobilityForces(s.getNU());
+    const auto start = std::chrono::steady_clock::now();
+    for (long i = 0; i < evaluations; ++i) {
+        bodyForces.setToZero();
+        contacts.calcForce(s, bodyForces, particleForces, mobilityForces);
+    }
+    const auto middle = std::chrono::steady_clock::now();
+    const std::size_t pairs = contacts.getPairs().size();
+    volatile double sink = 0;
+    for (long i = 0; i < evaluations; ++i)
+        sink = sink + contacts.calcContactState(s, static_cast<std::size_t>(i) % pairs).deflection_m;
+    const auto end = std::chrono::steady_clock::now();
+    const double n = static_cast<double>(evaluations);
+    std::printf("segment contacts (%zu pairs): %.1f ns per calcForce, %.1f ns per pair state "
+                "(penetration solve + velocities + laws)\n",
+                pairs, std::chrono::duration<double>(middle - start).count() / n * 1e9,
+                std::chrono::duration<double>(end - middle).count() / n * 1e9);
+}
+
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
@@ -80,6 +108,7 @@ int benchCommand(const std::vector<std::string>& args) {
                 experiment.name.c_str(), r.completed ? "completed" : "FAILED", st.simulated_s,
                 st.wall_s, st.wall_s / st.simulated_s, st.steps, st.realizations,
                 st.wall_s / static_cast<double>(st.realizations) * 1e6);
+    if (model.getSegmentContacts()) benchmarkSegmentContacts(model, evaluations / 4);
     return r.completed ? 0 : 1;
 }
 
