@@ -213,5 +213,13 @@ TEST(EllipsoidPenetration, SphereOnAHugeEllipsoidApproachesThePlaneLaw) {
     EXPECT_LT((p.p_G_deepest_a - (center + Rotation() * plane.deepest_point_E)).norm(), 1e-6);
 }
 
+// A diverging integrator hands over non-finite positions: reported as not converged (the force
+// element then throws naming the pair), never as a contact.
+TEST(EllipsoidPenetration, NonFinitePlacementIsNotConverged) {
+    const EllipsoidPlacement a = makeSphere(0.1, Vec3(0));
+    const EllipsoidPlacement b = makeSphere(0.1, Vec3(0.05, SimTK::NaN, 0));
+    EXPECT_FALSE(calcEllipsoidPenetration(a, b).converged);
+}
+
 }  // namespace
 }  // namespace atb::env

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "env/ellipsoid_contact_geometry.h"
 #include "env/segment_contact_force.h"
@@ -135,6 +136,20 @@ TEST(SegmentContactForce, NoForceWhileApart) {
     for (int i = 0; i < bodyForces.size(); ++i)
         EXPECT_EQ(bodyForces[i][0].norm() + bodyForces[i][1].norm(), 0);
     EXPECT_EQ(rig.contact->calcPotentialEnergy(s), 0);
+}
+
+TEST(SegmentContactForce, SolverFailureNamesThePair) {
+    Rig rig(makeContact(0), makeSphere(0.05), makeSphere(0.1), true, false);
+    State s = rig.system.getDefaultState();
+    rig.a.setQToFitTransform(s, Transform(Vec3(0, SimTK::NaN, 0)));
+    rig.system.realize(s, SimTK::Stage::Velocity);
+    try {
+        rig.calcState(s);
+        FAIL() << "a non-finite placement gave a contact state";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("segment contact 'A'/'B'"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(SegmentContactForce, RejectsInvalidPairs) {

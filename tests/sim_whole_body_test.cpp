@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "io/experiment_loader.h"
 #include "sim/comparisons.h"
@@ -89,6 +90,55 @@ TEST(WholeBody, ConservesEnergyWhenEveryElementIsElastic) {
     double maxDeviation = 0;
     for (double v : energy) maxDeviation = std::max(maxDeviation, std::abs(v - energy.front()));
     EXPECT_GT(maxKinetic, 0.5) << "the body must really move for the check to mean anything";
+    EXPECT_LT(maxDeviation, 1e-4 * maxKinetic) << "energy drift in J";
+}
+
+// The thighs against each other and the forearms against the thighs (human.lin's F.3 table 3,
+// 0-5 in up to 1580 lb), without friction.
+void addElasticSegmentContacts(Experiment& e) {
+    constexpr double kInch = 0.0254, kPound = 0.45359237 * 9.80665;
+    SegmentContact c;
+    c.force.name = "segment_fd";
+    c.force.function.kind = Function1D::Kind::Table;
+    for (const auto& [d_in, f_lb] : {std::pair{0.0, 0.0}, {1.0, 470.0}, {2.0, 890.0}, {3.0, 1220.0},
+                                      {4.0, 1470.0}, {5.0, 1580.0}})
+        c.force.function.points.emplace_back(d_in * kInch, f_lb * kPound);
+    c.friction.name = "no_friction";
+    for (const auto& [a, b] : {std::pair{"RUL", "LUL"}, {"RUL", "RLA"}, {"LUL", "LLA"}}) {
+        c.segment = a;
+        c.other_segment = b;
+        e.environment.segment_contacts.push_back(c);
+    }
+}
+
+// Verify body ellipsoids collide only when listed, and that listed elastic segment contacts keep
+// the energy of the elastic body (their F(d) is part of the potential energy) while they carry
+// load: under gravity the forearms settle on the thighs.
+TEST(WholeBody, ConservesEnergyWithElasticSegmentContacts) {
+    Experiment e = loadSeatedPassiveBody("0.15 s");
+    makeElastic(e);
+    EXPECT_EQ(ModelSystem(e).getSegmentContacts(), nullptr);
+    addElasticSegmentContacts(e);
+    e.simulation.accuracy = 1e-8;
+    e.simulation.output_interval_s = 0.005;
+    const ModelSystem model(e);
+    ASSERT_NE(model.getSegmentContacts(), nullptr);
+    EXPECT_EQ(model.getSegmentContacts()->getPairs().size(), 3u);
+    const SimulationResult r = runSimulation(model);
+    ASSERT_TRUE(r.completed) << r.error;
+    const int ke = r.series.findColumn("energy.kinetic"), pe = r.series.findColumn("energy.potential");
+    const int arm = r.series.findColumn("segment_contact.RUL.RLA.force");
+    ASSERT_GE(arm, 0);
+    ASSERT_GE(r.series.findColumn("segment_contact.RUL.LUL.deflection"), 0);
+    double maxDeviation = 0, maxKinetic = 0, maxArmForce = 0;
+    const double initial = r.series.rows.front()[ke] + r.series.rows.front()[pe];
+    for (const std::vector<double>& row : r.series.rows) {
+        maxDeviation = std::max(maxDeviation, std::abs(row[ke] + row[pe] - initial));
+        maxKinetic = std::max(maxKinetic, row[ke]);
+        maxArmForce = std::max(maxArmForce, row[arm]);
+    }
+    EXPECT_GT(maxArmForce, 20) << "the forearm must rest on the thigh for the check to mean anything";
+    EXPECT_GT(maxKinetic, 0.5);
     EXPECT_LT(maxDeviation, 1e-4 * maxKinetic) << "energy drift in J";
 }
 
