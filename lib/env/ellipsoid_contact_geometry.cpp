@@ -143,7 +143,7 @@ Minimum minimizeFrom(const PairShape& p, const Vec3& start) {
     return m;
 }
 
-// Starts for overlapping pairs: the principal axes of both, each signed towards B.
+// Starts for deep overlaps: the principal axes of both, each signed towards B.
 std::vector<Vec3> getAxisStarts(const EllipsoidPlacement& a, const EllipsoidPlacement& b,
                                 const Vec3& delta) {
     std::vector<Vec3> starts;
