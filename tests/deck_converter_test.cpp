@@ -13,6 +13,7 @@
 #include "io/musculature_loader.h"
 #include "io/yaml_node.h"
 #include "model/input_error.h"
+#include "sim/model_system.h"
 
 namespace atb::deck {
 namespace {
@@ -110,7 +111,9 @@ TEST(DeckConverter, ConvertsTheEnvironmentOfAnSiDeck) {
     ASSERT_EQ(belt.points.size(), 3u);
     EXPECT_EQ(belt.points[0].segment, "vehicle");
     EXPECT_EQ(belt.points[1].segment, "LO");
-    EXPECT_DOUBLE_EQ(belt.points[1].p_S_m[0], 0.2);   // on the LO ellipsoid's surface
+    EXPECT_TRUE(belt.points[1].on_ellipsoid);  // KE != 0: P from the ellipsoid's centre ...
+    EXPECT_DOUBLE_EQ(sim::resolveBeltPoints(belt, c.experiment.body)[1].p_S_m[0], 0.2);  // ... to its surface
+    EXPECT_FALSE(belt.points[2].on_ellipsoid);
     EXPECT_DOUBLE_EQ(belt.points[2].p_S_m[0], 0.01);  // P + OFFSET
     EXPECT_EQ(c.experiment.segment_outputs, (std::vector<std::string>{"LO", "UP"}));
     ASSERT_EQ(c.experiment.point_outputs.size(), 1u);
@@ -190,7 +193,18 @@ TEST(DeckConverter, ConvertsTheFrontalDeck) {
     EXPECT_DOUBLE_EQ(e.simulation.duration_s, 0.3);
     EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.002);
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "C.3 acceleration table"));
-    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.8.c NF2/NF3/NF4"));
+    // F.8.c NF3 = 35 (R = 0.1) and NF4 = 36 (G = 0.5) are the F.9 unloading of every belt.
+    for (const Belt& belt : e.environment.belts) {
+        ASSERT_TRUE(belt.unloading.r_factor && belt.unloading.permanent_set) << belt.name;
+        EXPECT_DOUBLE_EQ(belt.unloading.r_factor->function.constant, 0.1);
+        EXPECT_DOUBLE_EQ(belt.unloading.permanent_set->function.constant, 0.5);
+        EXPECT_FALSE(belt.unloading.spike.has_value());
+    }
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.9 unloading"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "NF2/NF3/NF4"));
+    // The seat contacts (NF2, NF3 < 0) are rate terms, not F.9 unloading.
+    for (const PlaneContact& contact : e.environment.contacts)
+        EXPECT_FALSE(contact.unloading.r_factor.has_value()) << contact.segment;
 }
 
 // Verify the F.8 muscle cards (NF(1) < 0) become the same muscles as muscles/neck.yaml gives for

@@ -67,7 +67,7 @@ struct BeltRig {
         system.realize(initial, SimTK::Stage::Position);
         const std::vector<double> reference =
             calcBeltReferenceLengths(calcBeltSpanLengths(initial, path), spec.slack_m);
-        auto* impl = new BeltForce(spec, path, reference);
+        auto* impl = new BeltForce(forces, spec, path, reference);
         SimTK::Force::Custom(forces, impl);  // the force subsystem owns impl
         system.realizeTopology();
         belt = impl;
@@ -343,14 +343,15 @@ TEST(BeltForce, ConservesEnergyOfMassOnElasticBelt) {
 TEST(BeltForce, RejectsInconsistentConstruction) {
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
+    const SimTK::GeneralForceSubsystem forces(system);
     const std::vector<PathStation> path = {{matter.Ground(), Vec3(0)},
                                            {matter.Ground(), Vec3(1, 0, 0)}};
     const Belt belt = makeBelt(makeBeltTable(), 0);
-    EXPECT_THROW(BeltForce(belt, path, {1.0, 1.0}), InputError);
-    EXPECT_THROW(BeltForce(belt, {path[0]}, {}), InputError);
-    EXPECT_THROW(BeltForce(belt, path, {0.0}), InputError);
-    EXPECT_THROW(BeltForce(makeBelt(makeTable({{0, 0}, {0.1, -5}}), 0), path, {1.0}), InputError);
-    EXPECT_NO_THROW(BeltForce(belt, path, {1.0}));
+    EXPECT_THROW(BeltForce(forces, belt, path, {1.0, 1.0}), InputError);
+    EXPECT_THROW(BeltForce(forces, belt, {path[0]}, {}), InputError);
+    EXPECT_THROW(BeltForce(forces, belt, path, {0.0}), InputError);
+    EXPECT_THROW(BeltForce(forces, makeBelt(makeTable({{0, 0}, {0.1, -5}}), 0), path, {1.0}), InputError);
+    EXPECT_NO_THROW(BeltForce(forces, belt, path, {1.0}));
 }
 
 }  // namespace

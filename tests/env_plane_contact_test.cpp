@@ -44,6 +44,11 @@ Function1D makeTable(std::vector<std::pair<double, double>> points) {
 }
 
 // F(d) = k d up to 0.5 m, no damping, friction mu.
+// The F.9 memory before any loading: F(d) is the loading curve.
+UnloadingMemory makeFreshMemory(const ContactLaw& c) {
+    return makeUnloadingMemory(c.force.function, c.unloading);
+}
+
 PlaneContact makeLinearContact(double k_N_per_m, double mu) {
     PlaneContact c;
     c.plane = "floor";
@@ -195,17 +200,17 @@ TEST(PlaneContactLaw, BoundedPlaneNeedsContactPointInside) {
 TEST(PlaneContactLaw, NormalForceFromTableWithAndWithoutDamping) {
     PlaneContact c;
     c.force = {"F", makeTable({{0, 0}, {0.01, 1000}, {0.02, 3000}})};
-    EXPECT_EQ(calcNormalForce(c, -0.001, 0), 0);
-    EXPECT_EQ(calcNormalForce(c, 0, 0), 0);
-    EXPECT_NEAR(calcNormalForce(c, 0.005, 0), 500, 1e-9);
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 0.5), 2000, 1e-9);
-    EXPECT_NEAR(calcNormalForce(c, 0.03, 0), 3000, 1e-9);  // held at F(max)
+    EXPECT_EQ(calcNormalForce(c, makeFreshMemory(c), -0.001, 0), 0);
+    EXPECT_EQ(calcNormalForce(c, makeFreshMemory(c), 0, 0), 0);
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.005, 0), 500, 1e-9);
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000, 1e-9);
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.03, 0), 3000, 1e-9);  // held at F(max)
     c.damping = NamedFunction{"C", makeTable({{0, 0}, {0.02, 4000}})};
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 0.5), 2000, 1e-9);  // C without h: no damping
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000, 1e-9);  // C without h: no damping
     c.rate_factor = NamedFunction{"h", makeTable({{0, 0}, {1, 1}})};
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 0.5), 2000 + 3000 * 0.5, 1e-9);  // loading
-    EXPECT_NEAR(calcNormalForce(c, 0.015, -0.5), 2000, 1e-9);            // unloading: h = 0
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 3.0), 2000 + 3000, 1e-9);      // h held at 1
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000 + 3000 * 0.5, 1e-9);  // loading
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, -0.5), 2000, 1e-9);            // unloading: h = 0
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 3.0), 2000 + 3000, 1e-9);      // h held at 1
 }
 
 TEST(PlaneContactLaw, NormalForceNeverPulls) {
@@ -213,8 +218,8 @@ TEST(PlaneContactLaw, NormalForceNeverPulls) {
     c.force = {"F", makeTable({{0, 0}, {0.01, 1000}})};
     c.damping = NamedFunction{"C", makeTable({{0, 0}, {0.01, 2000}})};
     c.rate_factor = NamedFunction{"h", makeTable({{-1, -1}, {1, 1}})};
-    EXPECT_NEAR(calcNormalForce(c, 0.005, -0.2), 500 - 1000 * 0.2, 1e-9);
-    EXPECT_EQ(calcNormalForce(c, 0.005, -1.0), 0);  // 500 - 1000 < 0, clipped
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.005, -0.2), 500 - 1000 * 0.2, 1e-9);
+    EXPECT_EQ(calcNormalForce(c, makeFreshMemory(c), 0.005, -1.0), 0);  // 500 - 1000 < 0, clipped
 }
 
 TEST(PlaneContactLaw, FrictionMagnitudeAndDirection) {
@@ -277,7 +282,7 @@ struct FloorRig {
         }
         ContactPair pair{&spec, makePlaneGeometry(makeFloor(bounded)), matter.Ground(),
                          Transform(), body, semi_axes, Vec3(0)};
-        auto* impl = new PlaneContactForce({pair});
+        auto* impl = new PlaneContactForce(forces, {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         if (gravity) SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
@@ -331,21 +336,23 @@ TEST(PlaneContactForce, ContactPointAlongPenetrationLine) {
 
 TEST(PlaneContactForce, RejectsInvalidPairs) {
     const PlaneContact spec = makeLinearContact(kStiffness, 0);
+    SimTK::MultibodySystem system;
+    const SimTK::GeneralForceSubsystem forces(system);
     ContactPair pair{&spec, makePlaneGeometry(makeFloor(true)), MobilizedBody(), Transform(),
                      MobilizedBody(), Vec3(0.1, 0.0, 0.1), Vec3(0)};
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
     pair.semi_axes = Vec3(0.1);
-    EXPECT_NO_THROW(PlaneContactForce({pair}));
+    EXPECT_NO_THROW(PlaneContactForce(forces, {pair}));
     PlaneContact slow = spec;
     slow.friction_velocity_m_per_s = 0;
     pair.spec = &slow;
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
     PlaneContact beyond = spec;
     beyond.contact_point_fraction = 1.5;
     pair.spec = &beyond;
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
     pair.spec = nullptr;
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
 }
 
 // The plane fixed (through X_B_P) in a second free body; both bodies move and spin.
@@ -371,7 +378,7 @@ struct TwoBodyRig {
         const Vec3 semi_axes(0.1, 0.08, 0.06), p_S_center(0.02, -0.01, 0.03);
         ContactPair pair{&spec, makePlaneGeometry(makeFloor(false)), plate, X_B_P, segment,
                          semi_axes, p_S_center};
-        auto* impl = new PlaneContactForce({pair});
+        auto* impl = new PlaneContactForce(forces, {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         system.realizeTopology();

@@ -352,6 +352,12 @@ void expectFunctionsEqual(const std::optional<NamedFunction>& a, const std::opti
     if (a) expectFunctionsEqual(*a, *b, field);
 }
 
+void expectUnloadingsEqual(const Unloading& a, const Unloading& b) {
+    expectFunctionsEqual(a.r_factor, b.r_factor, "unloading.r_factor");
+    expectFunctionsEqual(a.permanent_set, b.permanent_set, "unloading.permanent_set");
+    expectFunctionsEqual(a.spike, b.spike, "unloading.spike");
+}
+
 void expectPlanesEqual(const Plane& a, const Plane& b) {
     SCOPED_TRACE("plane " + a.name);
     EXPECT_EQ(a.name, b.name);
@@ -370,6 +376,7 @@ void expectContactsEqual(const PlaneContact& a, const PlaneContact& b) {
     expectFunctionsEqual(a.damping, b.damping, "damping");
     expectFunctionsEqual(a.rate_factor, b.rate_factor, "rate_factor");
     expectFunctionsEqual(a.friction, b.friction, "friction");
+    expectUnloadingsEqual(a.unloading, b.unloading);
     expectClose(a.friction_velocity_m_per_s, b.friction_velocity_m_per_s, "friction_velocity");
     expectClose(a.contact_point_fraction, b.contact_point_fraction, "contact_point_fraction");
 }
@@ -381,8 +388,10 @@ void expectBeltsEqual(const Belt& a, const Belt& b) {
     for (std::size_t i = 0; i < a.points.size(); ++i) {
         EXPECT_EQ(a.points[i].segment, b.points[i].segment) << "points[" << i << "]";
         expectClose(a.points[i].p_S_m, b.points[i].p_S_m, "points[" + std::to_string(i) + "]");
+        EXPECT_EQ(a.points[i].on_ellipsoid, b.points[i].on_ellipsoid) << "points[" << i << "]";
     }
     expectFunctionsEqual(a.force, b.force, "force");
+    expectUnloadingsEqual(a.unloading, b.unloading);
     expectClose(a.slack_m, b.slack_m, "slack_m");
 }
 

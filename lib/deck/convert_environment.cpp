@@ -127,10 +127,6 @@ private:
 
 void noteLeftOutContactTerms(const ConversionContext& c, const PlaneContactCard& k) {
     const auto& nf = k.nf;
-    if (nf[1] > 0 || nf[2] > 0 || nf[3] > 0)
-        c.note(NoteKind::Unsupported, "F.1.b NF2/NF3/NF4 > 0 (inertial spike, R and G factors)",
-               "left out: unloading follows the loading curve; needs the F.9 R/G unloading rule",
-               k.source);
     if (nf[3] < 0)
         c.note(NoteKind::Unsupported, "F.1.b NF4 < 0 (additive rate force k(ddot))",
                "left out; needs a rate-dependent force term in the contact law", k.source);
@@ -167,6 +163,7 @@ void convertContact(const ConversionContext& c, const PlaneContactCard& k, Plane
         pc.damping = f.get(-k.nf[1], FunctionUse::ContactDamping, k.source, "NF2");
         pc.rate_factor = f.get(-k.nf[2], FunctionUse::ContactRate, k.source, "NF3");
     }
+    pc.unloading = convertUnloading(c, k.nf, k.source, UnloadingArgument::Deflection, f);
     pc.friction = f.get(k.nf[4], FunctionUse::ContactFriction, k.source, "NF5");
     pc.friction_velocity_m_per_s =
             2 * c.units.velocity();  // ATB: full friction at 2 length units/s

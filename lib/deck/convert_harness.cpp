@@ -1,7 +1,5 @@
 // F.8 harness cards -> belts (NF(1) >= 0), and the F.8.d points that belts and muscles share.
 
-#include <cmath>
-
 #include "deck/conversion_steps.h"
 #include "deck/function_registry.h"
 
@@ -9,31 +7,20 @@ namespace atb::deck {
 
 namespace {
 
-// The adjusted reference of INPUT_HARNESS: on an ellipsoid (KE != 0) P is scaled onto its surface
-// and offset by its centre; otherwise the point is P + OFFSET.
-Vector3 getBeltPoint(const ConversionContext& c, const BeltPointCard& p) {
-    Vector3 offset = p.offset, point = p.point;
-    if (p.ellipsoid != 0) {
-        if (p.ellipsoid != p.segment)
-            failAtField(p.source, p.source.first_line, "KE",
-                        "a point must ride on its own segment's ellipsoid (KE = KS or 0)");
-        const SegmentCard& s = c.deck.b.segments[p.ellipsoid - 1];
-        double q = 0;
-        for (int i = 0; i < 3; ++i) q += std::pow(p.point[i] / s.semi_axes[i], 2);
-        if (!(q > 0))
-            failAtField(p.source, p.source.first_line, "P",
-                        "a point on an ellipsoid must not be its centre");
-        point = scale(p.point, 1 / std::sqrt(q));
-        offset = s.centre;
-    }
-    return scale({point[0] + offset[0], point[1] + offset[1], point[2] + offset[2]},
-                 c.units.length());
+// KE must be 0 or KS, and a point on an ellipsoid must not be its centre.
+void checkEllipsoidPoint(const ConversionContext& c, const BeltPointCard& p) {
+    if (p.ellipsoid == 0) return;
+    if (p.ellipsoid != p.segment)
+        failAtField(p.source, p.source.first_line, "KE",
+                    "a point must ride on its own segment's ellipsoid (KE = KS or 0)");
+    const SegmentCard& s = c.deck.b.segments[p.ellipsoid - 1];
+    if (!calcPointOnEllipsoid({s.semi_axes, s.centre}, p.point))
+        failAtField(p.source, p.source.first_line, "P",
+                    "a point on an ellipsoid must not be its centre");
 }
 
-}  // namespace
-
-PathPoint convertBeltPoint(const ConversionContext& c, const BeltPointCard& p,
-                           const std::string& vehicle) {
+// The notes and checks every F.8.d point gets.
+void noteBeltPoint(const ConversionContext& c, const BeltPointCard& p) {
     if (p.nf[4] != 0 || p.nf[0] != 0 || p.nf[1] != 0 || p.nf[2] != 0 || p.nf[3] != 0)
         c.note(NoteKind::Unsupported,
                "F.8.d.1 belt sliding (NF5 friction, NF5 < 0 kept points, NPD/DIR)",
@@ -41,10 +28,41 @@ PathPoint convertBeltPoint(const ConversionContext& c, const BeltPointCard& p,
                "dropping of points where the belt stops wrapping (HBPLAY, HPTURB)",
                p.source);
     c.note(NoteKind::Exact, "F.8.d belt and muscle points",
-           "reference point P, on an ellipsoid scaled onto its surface and offset by its centre, "
-           "else offset by OFFSET (INPUT_HARNESS, HBPLAY)",
+           "reference point P, on an ellipsoid (KE != 0) scaled onto its surface from its centre "
+           "(belts: on_ellipsoid), else offset by OFFSET (INPUT_HARNESS, HBPLAY)",
            p.source);
-    return {c.getSegmentName(p.segment, p.source, "KS", vehicle), getBeltPoint(c, p)};
+    checkEllipsoidPoint(c, p);
+}
+
+// P + OFFSET, or with KE != 0 just P, from the ellipsoid's centre, in SI.
+Vector3 getReferencePoint(const ConversionContext& c, const BeltPointCard& p) {
+    const Vector3& o = p.ellipsoid != 0 ? Vector3{} : p.offset;
+    return scale({p.point[0] + o[0], p.point[1] + o[1], p.point[2] + o[2]}, c.units.length());
+}
+
+// A belt point keeps P and rides on_ellipsoid, which the model puts on the body's ellipsoid of
+// the segment: the deck's B.2 ellipsoid, so the point is INPUT_HARNESS's adjusted reference.
+BeltPoint convertHarnessPoint(const ConversionContext& c, const BeltPointCard& p) {
+    noteBeltPoint(c, p);
+    BeltPoint point;
+    point.segment = c.getSegmentName(p.segment, p.source, "KS", "vehicle");
+    point.p_S_m = getReferencePoint(c, p);
+    point.on_ellipsoid = p.ellipsoid != 0;
+    return point;
+}
+
+}  // namespace
+
+PathPoint convertBeltPoint(const ConversionContext& c, const BeltPointCard& p,
+                           const std::string& vehicle) {
+    noteBeltPoint(c, p);
+    PathPoint point{c.getSegmentName(p.segment, p.source, "KS", vehicle), getReferencePoint(c, p)};
+    if (p.ellipsoid != 0) {
+        const SegmentCard& s = c.deck.b.segments[p.ellipsoid - 1];
+        const double L = c.units.length();
+        point.p_S_m = *calcPointOnEllipsoid({scale(s.semi_axes, L), scale(s.centre, L)}, point.p_S_m);
+    }
+    return point;
 }
 
 namespace {
@@ -57,15 +75,10 @@ void convertBelt(const ConversionContext& c, const HarnessBeltCard& b, const std
     belt.name = name;
     belt.force = f.get(b.nf[0], FunctionUse::BeltForce, b.source, "NF1");
     belt.slack_m = b.slack * c.units.length();
-    for (const BeltPointCard& p : b.points)
-        belt.points.push_back(convertBeltPoint(c, p, "vehicle"));
+    belt.unloading = convertUnloading(c, b.nf, b.source, UnloadingArgument::Strain, f);
+    for (const BeltPointCard& p : b.points) belt.points.push_back(convertHarnessPoint(c, p));
     c.note(NoteKind::Exact, "F.8.c harness belts",
            "force NF1 against span strain, SLACK shared by span length", b.source);
-    if (b.nf[1] > 0 || b.nf[2] > 0 || b.nf[3] > 0)
-        c.note(NoteKind::Unsupported, "F.8.c NF2/NF3/NF4 (inertial spike, R and G factors)",
-               "left out: the belt is elastic, unloading follows loading; needs the F.9 R/G "
-               "unloading rule",
-               b.source);
     c.out.experiment.environment.belts.push_back(belt);
     c.out.provenance.belts.push_back(b.source);
 }

@@ -20,6 +20,10 @@ UseUnits getUseUnits(FunctionUse use, const DeckUnits& u) {
         case FunctionUse::ContactRate: return {"velocity->1", "rate", u.velocity(), 1};
         case FunctionUse::ContactFriction: return {"length->1", "friction", u.length(), 1};
         case FunctionUse::BeltForce: return {"1->force", "belt", 1, u.force()};
+        case FunctionUse::ContactSpike: return {"length->force", "spike", u.length(), u.force()};
+        case FunctionUse::ContactFactor: return {"length->1", "factor", u.length(), 1};
+        case FunctionUse::BeltSpike: return {"1->force", "belt_spike", 1, u.force()};
+        case FunctionUse::BeltFactor: return {"1->1", "belt_factor", 1, 1};
     }
     return {};
 }
@@ -66,6 +70,26 @@ void FunctionRegistry::noteUnused() const {
         if (!m_firstUnits.count(number))
             m_context.note(NoteKind::Unsupported, "E functions no converted card uses",
                            "not written (they serve cards left out, or none)", f.source);
+}
+
+Unloading convertUnloading(const ConversionContext& c, const std::array<int, 5>& nf,
+                           const CardSource& where, UnloadingArgument argument,
+                           FunctionRegistry& f) {
+    const bool strain = argument == UnloadingArgument::Strain;
+    const FunctionUse spike = strain ? FunctionUse::BeltSpike : FunctionUse::ContactSpike;
+    const FunctionUse factor = strain ? FunctionUse::BeltFactor : FunctionUse::ContactFactor;
+    Unloading u;
+    if (nf[1] > 0) u.spike = f.get(nf[1], spike, where, "NF2");
+    if (nf[2] > 0) u.r_factor = f.get(nf[2], factor, where, "NF3");
+    if (nf[3] > 0) u.permanent_set = f.get(nf[3], factor, where, "NF4");
+    if (nf[1] > 0 || nf[2] > 0 || nf[3] > 0)
+        c.note(NoteKind::Approximated, "F.9 unloading (NF2/NF3/NF4 > 0: spike, R and G factors)",
+               "the quadratic unloading from the set D0 + G (D_ref - D0) returning R of the "
+               "loading work and the cubic reloading, as spec F.9 states, the memory updated once "
+               "per integration step as in ATB; [U] a fall while reloading goes back to the "
+               "quadratic of D_ref, R and G are clipped to 0..1, and G has no effect without R",
+               where);
+    return u;
 }
 
 }  // namespace atb::deck

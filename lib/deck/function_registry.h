@@ -3,6 +3,7 @@
 // (the use fixes the units of its argument and value) and named fn<N>_<title>, with a suffix
 // when one function serves uses of different units. Internal to the conversion.
 
+#include <array>
 #include <map>
 #include <string>
 #include <utility>
@@ -18,6 +19,10 @@ enum class FunctionUse {
     ContactRate,      // F.1 NF3 < 0: rate factor h(ddot), against deflection rate
     ContactFriction,  // F.1 NF5: mu against deflection
     BeltForce,        // F.8.c NF1: force against strain
+    ContactSpike,     // F.1 NF2 > 0: inertial spike, force against deflection
+    ContactFactor,    // F.1 NF3, NF4 > 0: R and G factors against deflection
+    BeltSpike,        // F.8.c NF2 > 0: inertial spike, force against strain
+    BeltFactor,       // F.8.c NF3, NF4 > 0: R and G factors against strain
 };
 
 class FunctionRegistry {
@@ -38,5 +43,14 @@ private:
             m_converted;                      // (number, units) -> function
     std::map<int, std::string> m_firstUnits;  // number -> units of its first use
 };
+
+// What the F.9 functions of a contact or belt are against.
+enum class UnloadingArgument { Deflection, Strain };
+
+// The F.9 unloading of F.1.b, F.3.b or F.8.c cards: NF2 > 0 the inertial spike, NF3 > 0 the R
+// factor, NF4 > 0 the G factor (negative numbers are rate terms, not read here).
+Unloading convertUnloading(const ConversionContext& c, const std::array<int, 5>& nf,
+                           const CardSource& where, UnloadingArgument argument,
+                           FunctionRegistry& f);
 
 }  // namespace atb::deck

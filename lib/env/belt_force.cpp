@@ -58,10 +58,10 @@ std::vector<double> calcBeltSpanLengths(const State& s, const std::vector<PathSt
     return lengths;
 }
 
-BeltForce::BeltForce(const Belt& belt, std::vector<PathStation> path,
-                     std::vector<double> reference_lengths_m)
-    : m_force(belt.force.function), m_path(std::move(path)),
-      m_referenceLengths(std::move(reference_lengths_m)) {
+BeltForce::BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
+                     std::vector<PathStation> path, std::vector<double> reference_lengths_m)
+    : m_force(belt.force.function), m_unloading(belt.unloading), m_memory(forces),
+      m_path(std::move(path)), m_referenceLengths(std::move(reference_lengths_m)) {
     const std::string where = "belt '" + belt.name + "': ";
     if (m_path.size() < 2) throw InputError(where + "needs at least two points");
     if (m_referenceLengths.size() + 1 != m_path.size())
@@ -75,9 +75,20 @@ BeltForce::BeltForce(const Belt& belt, std::vector<PathStation> path,
         throw InputError(where + "force function '" + belt.force.name + "' has a negative value");
 }
 
-// ATB F.8: a span carries F(e) only while stretched (e > 0); a slack span carries nothing.
-double BeltForce::calcTension(double strain) const {
-    return strain > 0 ? evaluateFunction(m_force, strain) : 0.0;
+void BeltForce::realizeTopology(State& s) const {
+    m_memory.allocate(s, std::vector<UnloadingMemory>(m_referenceLengths.size(),
+                                                      makeUnloadingMemory(m_force, m_unloading)));
+}
+
+void BeltForce::realizePosition(const State& s) const {
+    std::vector<UnloadingMemory> next = m_memory.get(s);
+    if (needsUnloadingMemory(m_unloading)) {
+        const std::vector<double> lengths = calcBeltSpanLengths(s, m_path);
+        for (std::size_t k = 0; k < next.size(); ++k)
+            next[k] = updateUnloadingMemory(m_force, m_unloading, next[k],
+                                            lengths[k] / m_referenceLengths[k] - 1);
+    }
+    m_memory.setUpdate(s, std::move(next));
 }
 
 bool BeltForce::isWithinOneBody(std::size_t span) const {
@@ -86,12 +97,14 @@ bool BeltForce::isWithinOneBody(std::size_t span) const {
 }
 
 std::vector<BeltForce::Span> BeltForce::calcSpans(const State& s) const {
+    const std::vector<UnloadingMemory>& memory = m_memory.get(s);
     std::vector<Span> spans(m_referenceLengths.size());
     for (std::size_t k = 0; k < spans.size(); ++k) {
         const Vec3 p_AB_G = calcSpanVector_G(s, m_path[k], m_path[k + 1]);
         const double length = p_AB_G.norm();
         spans[k].strain = length / m_referenceLengths[k] - 1;  // ATB F.8: e_k = l_k/BB_k - 1
-        spans[k].tension_N = calcTension(spans[k].strain);
+        // ATB F.8: only a stretched span (e > 0) carries a force, by the F.9 rule.
+        spans[k].tension_N = calcUnloadingForce(m_force, m_unloading, memory[k], spans[k].strain);
         if (length > 0) spans[k].u_G = p_AB_G / length;
     }
     return spans;

@@ -2,16 +2,18 @@
 // An ATB harness belt (F.8 cards) as a Simbody force element: straight spans through points fixed
 // on segments or on the vehicle (Ground), each span pulling its two end points together with the
 // belt force F of its own strain. The reference (unstretched) span lengths are fixed once, from
-// the initial span lengths and the belt's SLACK, and the element is immutable after that.
+// the initial span lengths and the belt's SLACK. Each span unloads by the F.9 rule of
+// belt.unloading (R, G, spike) against its strain, its memory an auto-update discrete variable
+// (env/unloading_memory.h) updated once per step; without an R factor it is elastic.
 //
-// Not modelled (the Belt data does not carry them): belt sliding over the body with friction,
-// points leaving the path when the belt stops wrapping on them, and the F.9 unloading (R, G)
-// factors. The force is elastic: unloading follows the loading function F.
+// Not modelled (the Belt data does not carry them): belt sliding over the body with friction and
+// points leaving the path when the belt stops wrapping on them.
 
 #include <vector>
 
 #include "simbody_headers.h"
 
+#include "env/unloading_memory.h"
 #include "model/environment.h"
 #include "muscle/muscle_force.h"
 
@@ -34,8 +36,8 @@ std::vector<double> calcBeltSpanLengths(const SimTK::State& s,
                                         const std::vector<atb::muscle::PathStation>& path);
 
 // What the belt carries at one instant. span_strain is the signed geometric strain
-// l_k/BB_k - 1 (negative while the span is slack); the tension is F(strain) for a positive
-// strain and exactly 0 otherwise.
+// l_k/BB_k - 1 (negative while the span is slack); the tension is F(strain) by the F.9 rule for
+// a positive strain and exactly 0 otherwise.
 struct BeltState {
     std::vector<double> span_strain;
     std::vector<double> span_tension_N;
@@ -44,14 +46,15 @@ struct BeltState {
 
 class BeltForce : public SimTK::Force::Custom::Implementation {
 public:
-    // `path` holds the belt's points as stations (Ground for vehicle anchors), in belt order;
+    // `forces` is the subsystem the element is added to (for its State variables); `path`
+    // holds the belt's points as stations (Ground for vehicle anchors), in belt order;
     // `reference_lengths_m` are the BB_k of calcBeltReferenceLengths, one per span.
     // belt.force is F(e) in N against strain, expected >= 0 for e > 0 (a polynomial is not
     // checked). Throws InputError if the path has fewer than two points, the counts do not
     // match, a reference length is not positive, or F is a constant or table with a negative
     // value.
-    BeltForce(const Belt& belt, std::vector<atb::muscle::PathStation> path,
-              std::vector<double> reference_lengths_m);
+    BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
+              std::vector<atb::muscle::PathStation> path, std::vector<double> reference_lengths_m);
 
     const std::vector<double>& getReferenceLengths() const { return m_referenceLengths; }
 
@@ -63,9 +66,14 @@ public:
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
                    SimTK::Vector& mobilityForces) const override;
     // The elastic energy sum_k BB_k * integral of F(e) de from 0 to e_k over the stretched spans
-    // (dl_k = BB_k de_k), the exact potential of the applied tensions.
+    // (dl_k = BB_k de_k), the exact potential of the applied tensions while they follow the
+    // loading curve (the F.9 unloading is not counted).
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
-    bool dependsOnlyOnPositions() const override { return true; }
+    // The tensions depend on the F.9 memory as well.
+    bool dependsOnlyOnPositions() const override { return false; }
+    void realizeTopology(SimTK::State& s) const override;
+    // Computes the next step's F.9 memories from the current span strains.
+    void realizePosition(const SimTK::State& s) const override;
 
 private:
     // One span at one instant: its unit vector from its first to its second station, in Ground
@@ -77,10 +85,11 @@ private:
     };
 
     std::vector<Span> calcSpans(const SimTK::State& s) const;
-    double calcTension(double strain) const;
     bool isWithinOneBody(std::size_t span) const;
 
     Function1D m_force;  // N against strain
+    Unloading m_unloading;
+    UnloadingMemoryVariable m_memory;
     std::vector<atb::muscle::PathStation> m_path;
     std::vector<double> m_referenceLengths;  // BB_k, m
 };

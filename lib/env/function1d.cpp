@@ -10,9 +10,7 @@ namespace atb::env {
 namespace {
 
 double clampToRange(const Function1D& f, double x) {
-    if (f.kind == Function1D::Kind::Table)
-        return std::clamp(x, f.points.front().first, f.points.back().first);
-    return std::clamp(x, f.x_min, f.x_max);
+    return std::clamp(x, getRangeStart(f), getRangeEnd(f));
 }
 
 double evaluatePolynomial(const std::vector<double>& c, double x) {
@@ -64,14 +62,22 @@ double integrateHalfSine(const Function1D& f, double x) {
 double calcPrimitive(const Function1D& f, double x) {
     if (f.kind == Function1D::Kind::Constant) return f.constant * x;
     if (f.kind == Function1D::Kind::HalfSine) return integrateHalfSine(f, x);
-    const double lo = f.kind == Function1D::Kind::Table ? f.points.front().first : f.x_min;
-    const double hi = f.kind == Function1D::Kind::Table ? f.points.back().first : f.x_max;
+    const double lo = getRangeStart(f);
+    const double hi = getRangeEnd(f);
     if (x < lo) return evaluateFunction(f, lo) * (x - lo);
     if (x <= hi) return integrateWithinRange(f, x);
     return integrateWithinRange(f, hi) + evaluateFunction(f, hi) * (x - hi);
 }
 
 }  // namespace
+
+double getRangeStart(const Function1D& f) {
+    return f.kind == Function1D::Kind::Table ? f.points.front().first : f.x_min;
+}
+
+double getRangeEnd(const Function1D& f) {
+    return f.kind == Function1D::Kind::Table ? f.points.back().first : f.x_max;
+}
 
 double evaluateFunction(const Function1D& f, double x) {
     switch (f.kind) {

@@ -8,6 +8,12 @@ namespace atb::env {
 
 double evaluateFunction(const Function1D& f, double x);
 
+// The range [start, end] outside which the function is held: a table's first and last x, else
+// [x_min, x_max] ([0, infinity) for a constant unless set; a half-sine's duration). For a
+// force-deflection function the end is ATB's extent, its maximum deflection.
+double getRangeStart(const Function1D& f);
+double getRangeEnd(const Function1D& f);
+
 // dF/dx (0 where the function is held), for unloading curves and tests.
 double evaluateSlope(const Function1D& f, double x);
 

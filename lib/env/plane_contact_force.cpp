@@ -1,5 +1,6 @@
 #include "env/plane_contact_force.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -57,8 +58,13 @@ Vec3 calcRelativeVelocity(const State& s, const ContactPair& pair, const Vec3& p
            B.findStationVelocityInGround(s, B.findStationAtGroundPoint(s, p_G));
 }
 
+// The deflection the F.9 memory sees: d while in contact, otherwise at most 0.
+double getMemoryDeflection(const PairGeometry& g) {
+    return g.in_contact ? g.penetration.deflection_m : std::min(g.penetration.deflection_m, 0.0);
+}
+
 // The one per-pair evaluation behind calcForce and calcContactStates.
-ContactState calcPairState(const State& s, const ContactPair& pair) {
+ContactState calcPairState(const State& s, const ContactPair& pair, const UnloadingMemory& memory) {
     const PlaneContact& spec = *pair.spec;
     const PairGeometry g = calcPairGeometry(s, pair);
     ContactState c;
@@ -69,7 +75,7 @@ ContactState calcPairState(const State& s, const ContactPair& pair) {
     // the plane's surface (fraction 1), which lies d above it along n.
     c.point_G = g.p_G_deepest + spec.contact_point_fraction * c.deflection_m * g.normal_G;
     if (!g.in_contact) return c;
-    c.normal_force_N = calcNormalForce(spec, c.deflection_m, c.deflection_rate_m_per_s);
+    c.normal_force_N = calcNormalForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s);
     const Vec3 v_G = calcRelativeVelocity(s, pair, c.point_G);
     const Vec3 v_slip_G = v_G - (~g.normal_G * v_G) * g.normal_G;  // tangential part
     const double mu = evaluateFunction(spec.friction.function, c.deflection_m);
@@ -85,21 +91,45 @@ void applyForceAtGroundPoint(const State& s, const MobilizedBody& body, const Ve
 
 }  // namespace
 
-PlaneContactForce::PlaneContactForce(std::vector<ContactPair> pairs) : m_pairs(std::move(pairs)) {
+PlaneContactForce::PlaneContactForce(const SimTK::GeneralForceSubsystem& forces,
+                                     std::vector<ContactPair> pairs)
+    : m_pairs(std::move(pairs)), m_memory(forces) {
     for (const ContactPair& pair : m_pairs) validatePair(pair);
 }
 
+void PlaneContactForce::realizeTopology(State& s) const {
+    std::vector<UnloadingMemory> initial;
+    for (const ContactPair& pair : m_pairs)
+        initial.push_back(makeUnloadingMemory(pair.spec->force.function, pair.spec->unloading));
+    m_memory.allocate(s, std::move(initial));
+}
+
+void PlaneContactForce::realizePosition(const State& s) const {
+    std::vector<UnloadingMemory> next = m_memory.get(s);
+    for (std::size_t i = 0; i < m_pairs.size(); ++i) {
+        const ContactLaw& law = *m_pairs[i].spec;
+        if (!needsUnloadingMemory(law.unloading)) continue;
+        const double d = getMemoryDeflection(calcPairGeometry(s, m_pairs[i]));
+        next[i] = updateUnloadingMemory(law.force.function, law.unloading, next[i], d);
+    }
+    m_memory.setUpdate(s, std::move(next));
+}
+
 std::vector<ContactState> PlaneContactForce::calcContactStates(const State& s) const {
+    const std::vector<UnloadingMemory>& memory = m_memory.get(s);
     std::vector<ContactState> states;
     states.reserve(m_pairs.size());
-    for (const ContactPair& pair : m_pairs) states.push_back(calcPairState(s, pair));
+    for (std::size_t i = 0; i < m_pairs.size(); ++i)
+        states.push_back(calcPairState(s, m_pairs[i], memory[i]));
     return states;
 }
 
 void PlaneContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                   SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
-    for (const ContactPair& pair : m_pairs) {
-        const ContactState c = calcPairState(s, pair);
+    const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    for (std::size_t i = 0; i < m_pairs.size(); ++i) {
+        const ContactPair& pair = m_pairs[i];
+        const ContactState c = calcPairState(s, pair, memory[i]);
         if (c.normal_force_N == 0) continue;  // no normal force means no friction either
         applyForceAtGroundPoint(s, pair.segment_body, c.point_G, c.force_G, bodyForces);
         applyForceAtGroundPoint(s, pair.plane_body, c.point_G, -c.force_G, bodyForces);

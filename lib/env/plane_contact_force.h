@@ -9,12 +9,17 @@
 // its rate is that of n . (p1 - x) with x held at the body-fixed station at x*, which is
 // ddot = -n . (v_S(x*) - v_B(x*)), the velocity of that station on the segment minus that of the
 // plane body's point at the same place.
+//
+// Each pair's F.9 unloading memory (R, G, spike) is an auto-update discrete variable
+// (env/unloading_memory.h), updated once per step from the deflection while in contact (0 when
+// out of contact or outside a bounded plane).
 
 #include <vector>
 
 #include "simbody_headers.h"
 
 #include "env/plane_contact_law.h"
+#include "env/unloading_memory.h"
 #include "model/environment.h"
 
 namespace atb::env {
@@ -42,9 +47,10 @@ struct ContactState {
 
 class PlaneContactForce : public SimTK::Force::Custom::Implementation {
 public:
+    // `forces` is the subsystem the element is added to (for its State variables).
     // @throws std::invalid_argument for a pair without a spec, with a semi-axis <= 0, a friction
     // velocity <= 0 or a contact-point fraction outside [0, 1].
-    explicit PlaneContactForce(std::vector<ContactPair> pairs);
+    PlaneContactForce(const SimTK::GeneralForceSubsystem& forces, std::vector<ContactPair> pairs);
 
     const std::vector<ContactPair>& getPairs() const { return m_pairs; }
 
@@ -55,12 +61,17 @@ public:
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
                    SimTK::Vector& mobilityForces) const override;
-    // The sum of the elastic energies of F(d) (exact when there is no damping or friction).
+    // The sum of the elastic energies of F(d) (exact when there is no damping, friction or
+    // F.9 unloading).
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
     bool dependsOnlyOnPositions() const override { return false; }
+    void realizeTopology(SimTK::State& s) const override;
+    // Computes the next step's F.9 memories from the current deflections.
+    void realizePosition(const SimTK::State& s) const override;
 
 private:
     std::vector<ContactPair> m_pairs;
+    UnloadingMemoryVariable m_memory;
 };
 
 }  // namespace atb::env

@@ -66,9 +66,10 @@ Penetration calcPenetration(const Vec3& semi_axes_m, const SimTK::Rotation& R_PE
     return p;
 }
 
-double calcNormalForce(const ContactLaw& contact, double d_m, double ddot_m_per_s) {
+double calcNormalForce(const ContactLaw& contact, const UnloadingMemory& memory, double d_m,
+                       double ddot_m_per_s) {
     if (d_m <= 0) return 0;
-    double force = evaluateFunction(contact.force.function, d_m);
+    double force = calcUnloadingForce(contact.force.function, contact.unloading, memory, d_m);
     if (contact.damping && contact.rate_factor)
         force += evaluateFunction(contact.damping->function, d_m) *
                  evaluateFunction(contact.rate_factor->function, ddot_m_per_s);

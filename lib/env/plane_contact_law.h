@@ -8,6 +8,7 @@
 
 #include "simbody_headers.h"
 
+#include "env/unloading_law.h"
 #include "model/environment.h"
 
 namespace atb::env {
@@ -46,11 +47,14 @@ Penetration calcPenetration(const SimTK::Vec3& semi_axes_m, const SimTK::Rotatio
 
 // The normal force magnitude [N] along +n on the segment (F.1): 0 for d <= 0, otherwise
 // F_n = F(d) + C(d) h(ddot), the damping term only when both C and h are given, clipped at
-// F_n >= 0 so the contact never pulls. ATB's decks give h = 0 for ddot <= 0, so the damping acts
-// while loading only and unloading runs back down F(d).
+// F_n >= 0 so the contact never pulls. F(d) follows the F.9 unloading rule of
+// contact.unloading with `memory` (elastic without an R factor); the rate term is added on top
+// (F.9 last bullet). ATB's decks give h = 0 for ddot <= 0, so the damping acts while loading only.
+// @param memory          the pair's F.9 memory at the step start
 // @param d_m             deflection [m]
 // @param ddot_m_per_s    deflection rate [m/s], > 0 while loading
-double calcNormalForce(const ContactLaw& contact, double d_m, double ddot_m_per_s);
+double calcNormalForce(const ContactLaw& contact, const UnloadingMemory& memory, double d_m,
+                       double ddot_m_per_s);
 
 // The friction force [N] on the segment (F.1): F_t = -mu |F_n| v_t / vt~, with vt~ = |v_t| for
 // |v_t| >= v_full and vt~ = v_full / (2 - |v_t| / v_full) below it. Its magnitude
@@ -62,7 +66,7 @@ SimTK::Vec3 calcFrictionForce(double mu, double normal_force_N, const SimTK::Vec
                               double v_full);
 
 // The elastic energy [J] stored at deflection d: the integral of F from 0 to d, 0 for d <= 0.
-// Damping and friction are excluded.
+// Damping, friction and the F.9 unloading are excluded (the loading curve's potential).
 double calcElasticEnergy(const ContactLaw& contact, double d_m);
 
 }  // namespace atb::env

@@ -147,10 +147,41 @@ Plane parsePlane(const YamlNode& node, const Body& body) {
     return p;
 }
 
+// An R or G factor of F.9: a number, or the name of a function of x, within [0, 1] (a
+// polynomial is clipped to it when evaluated). An inline number has no name.
+NamedFunction parseFactor(const YamlNode& node, const FunctionTable& f, Dimension x) {
+    if (node.isNumber()) {
+        NamedFunction factor;
+        factor.function.constant = node.asDoubleIn(0, 1);
+        return factor;
+    }
+    NamedFunction factor = resolveFunction(node, f, x, Dimension::Dimensionless);
+    const Function1D& g = factor.function;
+    const bool inRange = std::all_of(g.points.begin(), g.points.end(), [](const auto& p) {
+        return p.second >= 0 && p.second <= 1;
+    });
+    if (!inRange || (g.kind == Function1D::Kind::Constant && !(g.constant >= 0 && g.constant <= 1)))
+        node.fail("a factor's values must lie within [0, 1]");
+    return factor;
+}
+
+// The F.9 `unloading:` block of a contact (x = deflection) or belt (x = strain).
+Unloading parseUnloading(const YamlNode& node, const FunctionTable& f, Dimension x) {
+    node.checkKeys({"r_factor", "permanent_set", "spike"});
+    Unloading u;
+    if (auto r = node.find("r_factor")) u.r_factor = parseFactor(*r, f, x);
+    if (auto g = node.find("permanent_set")) {
+        if (!u.r_factor) g->fail("permanent_set (G) needs r_factor (R): without R unloading is elastic");
+        u.permanent_set = parseFactor(*g, f, x);
+    }
+    if (auto spike = node.find("spike")) u.spike = resolveFunction(*spike, f, x, Dimension::Force);
+    return u;
+}
+
 std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
                                         const std::vector<Plane>& planes, const FunctionTable& f) {
     node.checkKeys({"plane", "segments", "force", "damping", "rate_factor", "friction",
-                    "friction_velocity", "contact_point_fraction"});
+                    "friction_velocity", "contact_point_fraction", "unloading"});
     PlaneContact c;
     const YamlNode planeNode = node.at("plane");
     c.plane = planeNode.asString();
@@ -159,6 +190,7 @@ std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
     if (std::find(names.begin(), names.end(), c.plane) == names.end())
         planeNode.fail("unknown plane" + didYouMean(c.plane, names));
     c.force = resolveFunction(node.at("force"), f, Dimension::Length, Dimension::Force);
+    if (auto u = node.find("unloading")) c.unloading = parseUnloading(*u, f, Dimension::Length);
     if (node.has("damping") != node.has("rate_factor"))
         node.fail("damping C(d) and rate_factor h(ddot) go together (F = F(d) + C(d) h(ddot))");
     if (auto d = node.find("damping")) c.damping = resolveFunction(*d, f, Dimension::Length, Dimension::Force);
@@ -178,17 +210,30 @@ std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
     return out;
 }
 
+// A belt point; on_ellipsoid needs a segment (its contact ellipsoid) and a point off its centre.
+BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, double unit) {
+    node.checkKeys({"segment", "point", "on_ellipsoid"});
+    BeltPoint p;
+    p.segment = parseSegment(node.at("segment"), body, true);
+    p.p_S_m = parsePoint(node.at("point"), unit);
+    if (auto e = node.find("on_ellipsoid")) p.on_ellipsoid = e->asBool();
+    if (!p.on_ellipsoid) return p;
+    const Segment* segment = body.findSegment(p.segment);
+    if (!segment) node.at("segment").fail("on_ellipsoid needs a body segment (the vehicle has no ellipsoid)");
+    if (!calcPointOnEllipsoid(segment->contact_ellipsoid, p.p_S_m))
+        node.at("point").fail("on_ellipsoid: the point is taken from the ellipsoid's centre and must not be zero");
+    return p;
+}
+
 Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
-    node.checkKeys({"name", "force", "slack", "unit", "points"});
+    node.checkKeys({"name", "force", "slack", "unit", "points", "unloading"});
     Belt b;
     b.name = node.at("name").asString();
     b.force = resolveFunction(node.at("force"), f, Dimension::Dimensionless, Dimension::Force);
+    if (auto u = node.find("unloading")) b.unloading = parseUnloading(*u, f, Dimension::Dimensionless);
     if (auto s = node.find("slack")) b.slack_m = parseQuantity(*s, Dimension::Length);
     const double unit = parseLengthUnit(node);
-    for (const YamlNode& p : node.at("points").elements()) {
-        p.checkKeys({"segment", "point"});
-        b.points.push_back({parseSegment(p.at("segment"), body, true), parsePoint(p.at("point"), unit)});
-    }
+    for (const YamlNode& p : node.at("points").elements()) b.points.push_back(parseBeltPoint(p, body, unit));
     if (b.points.size() < 2) node.at("points").fail("a belt needs at least two points");
     return b;
 }

@@ -215,10 +215,11 @@ std::vector<MuscleRun> splitIntoRuns(const Musculature& m) {
     return runs;
 }
 
-void writePoint(YAML::Emitter& out, const PathPoint& p) {
+void writePoint(YAML::Emitter& out, const PathPoint& p, bool on_ellipsoid = false) {
     out << YAML::Flow << YAML::BeginMap;
     writeField(out, "segment", p.segment);
     writeVector(out, "point", p.p_S_m);
+    if (on_ellipsoid) writeField(out, "on_ellipsoid", true);
     out << YAML::EndMap;
 }
 
@@ -324,15 +325,24 @@ std::vector<FunctionUse> collectFunctions(const Environment& env) {
     auto add = [&uses](const NamedFunction& f, Dimension x, Dimension y) {
         for (const FunctionUse& u : uses)
             if (u.named->name == f.name) return;
-        uses.push_back({&f, x, y});
+        if (!f.name.empty()) uses.push_back({&f, x, y});  // unnamed: an inline number
+    };
+    auto addUnloading = [&add](const Unloading& u, Dimension x) {
+        if (u.r_factor) add(*u.r_factor, x, Dimension::Dimensionless);
+        if (u.permanent_set) add(*u.permanent_set, x, Dimension::Dimensionless);
+        if (u.spike) add(*u.spike, x, Dimension::Force);
     };
     for (const PlaneContact& c : env.contacts) {
         add(c.force, Dimension::Length, Dimension::Force);
+        addUnloading(c.unloading, Dimension::Length);
         if (c.damping) add(*c.damping, Dimension::Length, Dimension::Force);
         if (c.rate_factor) add(*c.rate_factor, Dimension::Velocity, Dimension::Dimensionless);
         add(c.friction, Dimension::Length, Dimension::Dimensionless);
     }
-    for (const Belt& b : env.belts) add(b.force, Dimension::Dimensionless, Dimension::Force);
+    for (const Belt& b : env.belts) {
+        add(b.force, Dimension::Dimensionless, Dimension::Force);
+        addUnloading(b.unloading, Dimension::Dimensionless);
+    }
     if (env.pulse) add(env.pulse->acceleration, Dimension::Time, Dimension::Acceleration);
     return uses;
 }
@@ -388,6 +398,23 @@ void writePlane(YAML::Emitter& out, const Plane& p) {
     out << YAML::EndMap;
 }
 
+// A function by its name, or an unnamed (inline) constant by its value.
+void writeFunctionReference(YAML::Emitter& out, const std::string& key, const NamedFunction& f) {
+    if (f.name.empty())
+        writeNumber(out, key, f.function.constant);
+    else
+        writeField(out, key, f.name);
+}
+
+void writeUnloading(YAML::Emitter& out, const Unloading& u) {
+    if (!u.r_factor && !u.permanent_set && !u.spike) return;
+    out << YAML::Key << "unloading" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (u.r_factor) writeFunctionReference(out, "r_factor", *u.r_factor);
+    if (u.permanent_set) writeFunctionReference(out, "permanent_set", *u.permanent_set);
+    if (u.spike) writeField(out, "spike", u.spike->name);
+    out << YAML::EndMap;
+}
+
 // One entry per segment, so each contact keeps its own functions.
 void writeContact(YAML::Emitter& out, const PlaneContact& c) {
     out << YAML::Flow << YAML::BeginMap;
@@ -399,6 +426,7 @@ void writeContact(YAML::Emitter& out, const PlaneContact& c) {
     writeField(out, "friction", c.friction.name);
     writeQuantity(out, "friction_velocity", c.friction_velocity_m_per_s, Dimension::Velocity);
     writeNumber(out, "contact_point_fraction", c.contact_point_fraction);
+    writeUnloading(out, c.unloading);
     out << YAML::EndMap;
 }
 
@@ -406,10 +434,11 @@ void writeBelt(YAML::Emitter& out, const Belt& b) {
     out << YAML::BeginMap;
     writeField(out, "name", b.name);
     writeField(out, "force", b.force.name);
+    writeUnloading(out, b.unloading);
     writeQuantity(out, "slack", b.slack_m, Dimension::Length);
     writeField(out, "unit", getSIUnitName(Dimension::Length));
     out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
-    for (const PathPoint& p : b.points) writePoint(out, p);
+    for (const BeltPoint& p : b.points) writePoint(out, p, p.on_ellipsoid);
     out << YAML::EndSeq << YAML::EndMap;
 }
 

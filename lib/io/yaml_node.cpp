@@ -11,6 +11,17 @@ namespace atb::io {
 
 namespace {
 
+// The whole text as a number, or nothing.
+std::optional<double> parseNumber(const std::string& s) {
+    std::size_t used = 0;
+    try {
+        const double value = std::stod(s, &used);
+        if (used == s.size()) return value;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+}
+
 std::string joinPath(const std::string& parent, const std::string& key) {
     return parent.empty() ? key : parent + "." + key;
 }
@@ -221,19 +232,14 @@ std::string YamlNode::asString() const {
     return node_.Scalar();
 }
 
+bool YamlNode::isNumber() const { return node_.IsScalar() && parseNumber(node_.Scalar()); }
+
 double YamlNode::asDouble() const {
     if (!node_.IsScalar()) fail("expected a number");
-    const std::string s = node_.Scalar();
-    std::size_t used = 0;
-    double value = 0;
-    try {
-        value = std::stod(s, &used);
-    } catch (const std::exception&) {
-        fail("expected a number");
-    }
-    if (used != s.size()) fail("expected a number");
-    if (!std::isfinite(value)) fail("expected a finite number");
-    return value;
+    const std::optional<double> value = parseNumber(node_.Scalar());
+    if (!value) fail("expected a number");
+    if (!std::isfinite(*value)) fail("expected a finite number");
+    return *value;
 }
 
 int YamlNode::asInt() const {

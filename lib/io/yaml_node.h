@@ -40,6 +40,7 @@ public:
     bool isMap() const { return node_.IsMap(); }
     bool isSequence() const { return node_.IsSequence(); }
     bool isScalar() const { return node_.IsScalar(); }
+    bool isNumber() const;  // a scalar that asDouble() reads
     bool isNull() const { return !node_.IsDefined() || node_.IsNull(); }
 
     bool has(const std::string& key) const;

@@ -1,6 +1,7 @@
 #include "model/body.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace atb {
@@ -12,6 +13,16 @@ const T* findIf(const std::vector<T>& items, Pred pred) {
     return it == items.end() ? nullptr : &*it;
 }
 }  // namespace
+
+std::optional<Vector3> calcPointOnEllipsoid(const Ellipsoid& e, const Vector3& direction) {
+    double q = 0;
+    for (int i = 0; i < 3; ++i) q += std::pow(direction[i] / e.semi_axes_m[i], 2);
+    if (!(q > 0)) return std::nullopt;
+    const double lambda = 1 / std::sqrt(q);
+    Vector3 p{};
+    for (int i = 0; i < 3; ++i) p[i] = e.p_S_center_m[i] + lambda * direction[i];
+    return p;
+}
 
 const Segment* Body::findSegment(const std::string& n) const {
     return findIf(segments, [&](const Segment& s) { return s.name == n; });

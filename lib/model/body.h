@@ -17,6 +17,11 @@ struct Ellipsoid {
     Vector3 p_S_center_m{};  // centre in the segment frame S
 };
 
+// The point, in S, where the ray from the ellipsoid's centre along `direction` (S axes) meets
+// its surface: centre + lambda direction with lambda = 1 / sqrt(sum_i (direction_i / a_i)^2)
+// (ATB F.8.d.1's adjusted reference). Nothing for a zero direction.
+std::optional<Vector3> calcPointOnEllipsoid(const Ellipsoid& ellipsoid, const Vector3& direction);
+
 struct Segment {
     std::string name;         // short ATB name, e.g. "RUA"
     int number = 0;           // ATB segment number (1..15 for the standard body)

@@ -44,11 +44,24 @@ struct Plane {
     bool bounded = true;
 };
 
+// ATB's F.9 unloading of a contact or a belt (F.1 and F.8.c NF2/NF3/NF4 > 0), each a function of
+// the force function's argument x (deflection in m, or strain). On unloading from the largest x so
+// far, D_ref, a quadratic from the permanent set D_g = D0 + G(D_ref) (D_ref - D0) returns the share
+// R(D_ref) of the loading work; reloading is a cubic back to (D_ref, F(D_ref)). No R, or R = 1:
+// elastic, unloading follows the loading curve (env/unloading_law.h).
+struct Unloading {
+    std::optional<NamedFunction> r_factor;       // R in [0, 1]
+    std::optional<NamedFunction> permanent_set;  // G in [0, 1]; absent: 0
+    std::optional<NamedFunction> spike;          // N, added while loading above D_ref, to its extent
+};
+
 // The force laws of an ATB contact (F.1 plane-segment, F.3 segment-segment): normal force
 // F_n = F(d) + C(d) h(ddot) along the contact normal for a deflection d > 0, friction mu(d) F_n
-// against the sliding velocity, reaching full strength at friction_velocity.
+// against the sliding velocity, reaching full strength at friction_velocity. F(d) unloads by
+// the F.9 rule of `unloading`.
 struct ContactLaw {
     NamedFunction force;                       // F(d): N against deflection in m
+    Unloading unloading;                       // of F(d), against deflection in m
     std::optional<NamedFunction> damping;      // C(d): N against deflection in m
     std::optional<NamedFunction> rate_factor;  // h(ddot): factor against deflection rate in m/s
     NamedFunction friction;                    // mu(d), against deflection in m
@@ -64,14 +77,23 @@ struct PlaneContact : ContactLaw {
     std::string segment;
 };
 
+// A belt point: fixed on `segment` at p_S_m in its axes or, with on_ellipsoid (ATB F.8.d.1
+// KE != 0, the "adjusted reference"), at the point where the ray from the segment's contact
+// ellipsoid centre along p_S_m meets the ellipsoid's surface.
+struct BeltPoint : PathPoint {
+    bool on_ellipsoid = false;
+};
+
 // A belt (ATB F.8 harness belt without sliding): straight spans from an anchor over points fixed
 // on segments to an anchor. The span lengths at the start, with the slack shared out in
 // proportion to their length, are the reference; a span's strain is length/reference - 1 and it
-// carries F(strain) only when stretched. Negative slack is pre-stretch.
+// carries F(strain) only when stretched, unloading by the F.9 rule of `unloading`. Negative
+// slack is pre-stretch.
 struct Belt {
     std::string name;
-    std::vector<PathPoint> points;  // first and last usually on "vehicle"
+    std::vector<BeltPoint> points;  // first and last usually on "vehicle"
     NamedFunction force;            // N against strain
+    Unloading unloading;            // against strain
     double slack_m = 0;
 };
 

@@ -137,17 +137,36 @@ void ModelSystem::addContacts() {
         pair.p_S_center = body::toVec3(segment.contact_ellipsoid.p_S_center_m);
         pairs.push_back(pair);
     }
-    auto* contacts = new env::PlaneContactForce(std::move(pairs));
+    auto* contacts = new env::PlaneContactForce(m_forces, std::move(pairs));
     SimTK::Force::Custom(m_forces, contacts);
     m_contacts = contacts;
 }
 
+std::vector<PathPoint> resolveBeltPoints(const Belt& belt, const Body& body) {
+    std::vector<PathPoint> points;
+    for (const BeltPoint& p : belt.points) {
+        if (!p.on_ellipsoid) {
+            points.push_back(p);
+            continue;
+        }
+        const Segment* segment = body.findSegment(p.segment);
+        const std::optional<Vector3> p_S =
+            segment ? calcPointOnEllipsoid(segment->contact_ellipsoid, p.p_S_m) : std::nullopt;
+        if (!p_S)
+            throw InputError("belt " + belt.name + ": a point on_ellipsoid needs a segment with " +
+                             "an ellipsoid and a point other than its centre");
+        points.push_back({p.segment, *p_S});
+    }
+    return points;
+}
+
 void ModelSystem::addBelts() {
     for (const Belt& belt : m_experiment.environment.belts) {
+        const std::vector<PathPoint> points = resolveBeltPoints(belt, m_experiment.body);
         std::vector<muscle::PathStation> path;
-        for (const PathPoint& p : belt.points) path.push_back(findStation(p));
-        auto* force = new env::BeltForce(belt, std::move(path),
-            env::calcBeltReferenceLengths(calcPostureSpanLengths(belt.points, m_body), belt.slack_m));
+        for (const PathPoint& p : points) path.push_back(findStation(p));
+        auto* force = new env::BeltForce(m_forces, belt, std::move(path),
+            env::calcBeltReferenceLengths(calcPostureSpanLengths(points, m_body), belt.slack_m));
         SimTK::Force::Custom(m_forces, force);
         m_belts.push_back(force);
     }

@@ -67,6 +67,10 @@ private:
 // the posture divided by (1 + pre-strain).
 double calcRestLength(const MuscleSpec& spec, const body::BuiltBody& body);
 
+// The belt's points in their segments' frames, those on_ellipsoid put on the segment's contact
+// ellipsoid. Throws InputError for such a point off a segment or at the ellipsoid's centre.
+std::vector<PathPoint> resolveBeltPoints(const Belt& belt, const Body& body);
+
 // The lengths of the straight spans between successive points, in the posture.
 std::vector<double> calcPostureSpanLengths(const std::vector<PathPoint>& points, const body::BuiltBody& body);
 

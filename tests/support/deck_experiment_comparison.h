@@ -133,13 +133,26 @@ private:
         EXPECT_EQ(a.seating.has_value(), b.seating.has_value());
     }
 
-    void expectPoints(const std::vector<PathPoint>& a, const std::vector<PathPoint>& b,
+    template <class Point>  // PathPoint or BeltPoint
+    void expectPoints(const std::vector<Point>& a, const std::vector<Point>& b,
                       const std::string& f) const {
         ASSERT_EQ(a.size(), b.size()) << f;
         for (std::size_t i = 0; i < a.size(); ++i) {
             EXPECT_EQ(a[i].segment, b[i].segment) << f << "[" << i << "]";
             expectVectors(a[i].p_S_m, b[i].p_S_m, f + "[" + std::to_string(i) + "]");
         }
+    }
+
+    void expectOptionalFunctions(const std::optional<NamedFunction>& a,
+                                 const std::optional<NamedFunction>& b, const std::string& f) const {
+        ASSERT_EQ(a.has_value(), b.has_value()) << f;
+        if (a) expectFunctions(*a, *b, f);
+    }
+
+    void expectUnloadings(const Unloading& a, const Unloading& b, const std::string& f) const {
+        expectOptionalFunctions(a.r_factor, b.r_factor, f + ".unloading.r_factor");
+        expectOptionalFunctions(a.permanent_set, b.permanent_set, f + ".unloading.permanent_set");
+        expectOptionalFunctions(a.spike, b.spike, f + ".unloading.spike");
     }
 
     void expectMusculatures(const Musculature& a, const Musculature& b) const {
@@ -200,6 +213,7 @@ private:
         ASSERT_EQ(a.rate_factor.has_value(), b.rate_factor.has_value()) << f;
         if (a.rate_factor) expectFunctions(*a.rate_factor, *b.rate_factor, f + ".rate_factor");
         expectFunctions(a.friction, b.friction, f + ".friction");
+        expectUnloadings(a.unloading, b.unloading, f);
         expectNumbers(a.friction_velocity_m_per_s, b.friction_velocity_m_per_s,
                       f + ".friction_velocity");
         expectNumbers(a.contact_point_fraction, b.contact_point_fraction,
@@ -226,6 +240,10 @@ private:
             expectFunctions(a.belts[i].force, b.belts[i].force, "belt " + a.belts[i].name);
             expectNumbers(a.belts[i].slack_m, b.belts[i].slack_m, "belt slack");
             expectPoints(a.belts[i].points, b.belts[i].points, "belt " + a.belts[i].name);
+            expectUnloadings(a.belts[i].unloading, b.belts[i].unloading, "belt " + a.belts[i].name);
+            for (std::size_t k = 0; k < std::min(a.belts[i].points.size(), b.belts[i].points.size()); ++k)
+                EXPECT_EQ(a.belts[i].points[k].on_ellipsoid, b.belts[i].points[k].on_ellipsoid)
+                    << "belt " << a.belts[i].name << " point " << k;
         }
         ASSERT_EQ(a.pulse.has_value(), b.pulse.has_value());
         if (a.pulse) {
