@@ -339,6 +339,73 @@ TEST(BeltForce, ConservesEnergyOfMassOnElasticBelt) {
     EXPECT_TRUE(wentSlack);  // an end span went slack (the span within the body never does)
 }
 
+// A 2 kg mass on a vertical slider hanging from a 0.5 m belt span (BB = 0.5 m, F = 20000 N per
+// unit strain) under gravity, dropped at the reference length at 2 m/s: it bounces, flying free
+// while the span is slack (strain < 0), when the energy E = kinetic + gravity is constant. Returns
+// E of each free flight, in order, and the largest strain of the first bounce.
+struct Bounces {
+    std::vector<double> free_flight_energy_J;
+    double first_max_strain = 0;
+};
+
+Bounces bounceOnBelt(const Unloading& unloading) {
+    BeltRig rig;
+    SimTK::Force::Gravity(rig.forces, rig.matter, Vec3(0, -9.81, 0));
+    const Transform X_y(SimTK::Rotation(SimTK::Pi / 2, SimTK::ZAxis), Vec3(0, -0.5, 0));
+    const MobilizedBody::Slider body(rig.matter.Ground(), X_y, makeRigidBody(2.0),
+                                     Transform(X_y.R()));  // slides along Ground y
+    Belt spec = makeBelt(makeTable({{0, 0}, {1, 20000}}), 0);
+    spec.unloading = unloading;
+    rig.addBelt(spec, {{rig.matter.Ground(), Vec3(0)}, {body, Vec3(0)}});
+    State s0 = rig.system.getDefaultState();
+    body.setOneU(s0, 0, -2.0);
+    SimTK::RungeKuttaMersonIntegrator integ(rig.system);
+    integ.setAccuracy(1e-8);
+    integ.setMaximumStepSize(1e-4);
+    SimTK::TimeStepper ts(rig.system, integ);
+    ts.initialize(s0);
+    Bounces b;
+    bool flying = false, firstBounce = true;
+    for (int k = 1; k <= 20000; ++k) {
+        ts.stepTo(1e-4 * k);
+        const State& s = integ.getState();
+        rig.system.realize(s, SimTK::Stage::Dynamics);
+        const double strain = rig.belt->calcBeltState(s).span_strain.front();
+        if (firstBounce) b.first_max_strain = std::max(b.first_max_strain, strain);
+        if (strain < 0 && !flying) b.free_flight_energy_J.push_back(rig.system.calcEnergy(s));
+        if (strain < 0) firstBounce = false;
+        flying = strain < 0;
+    }
+    return b;
+}
+
+Unloading makeUnloading(double r, double g) {
+    Unloading u;
+    u.r_factor = NamedFunction{"", makeTable({{0, r}, {1, r}})};
+    u.permanent_set = NamedFunction{"", makeTable({{0, g}, {1, g}})};
+    return u;
+}
+
+// Verify R = 1 returns all the loading work, bounce after bounce (elastic, energy conserved).
+TEST(BeltForce, BounceWithROfOneConservesEnergy) {
+    const Bounces b = bounceOnBelt(makeUnloading(1, 0.2));
+    ASSERT_GE(b.free_flight_energy_J.size(), 3u);
+    for (double e : b.free_flight_energy_J) EXPECT_NEAR(e, b.free_flight_energy_J.front(), 1e-5);
+}
+
+// Verify R = 0.6, G = 0.2 (no clipping: R is within [0.533, 0.8] for a linear F) loses
+// (1 - R) of the first loading work BB k e_max^2 / 2, and loses energy on every later bounce.
+TEST(BeltForce, BounceWithRBelowOneLosesEnergyEachCycle) {
+    const Bounces elastic = bounceOnBelt(Unloading{});
+    const Bounces b = bounceOnBelt(makeUnloading(0.6, 0.2));
+    ASSERT_GE(b.free_flight_energy_J.size(), 3u);
+    const double e0 = elastic.free_flight_energy_J.front();  // what the drop brought in
+    const double loadingWork = 0.5 * 20000 * b.first_max_strain * b.first_max_strain * 0.5;
+    EXPECT_NEAR(e0 - b.free_flight_energy_J[0], (1 - 0.6) * loadingWork, 0.01 * loadingWork);
+    for (std::size_t i = 1; i < b.free_flight_energy_J.size(); ++i)
+        EXPECT_LT(b.free_flight_energy_J[i], b.free_flight_energy_J[i - 1] - 1e-3) << "bounce " << i;
+}
+
 // Verify the constructor refuses a path and references that do not fit, and a pushing force.
 TEST(BeltForce, RejectsInconsistentConstruction) {
     SimTK::MultibodySystem system;

@@ -471,6 +471,47 @@ TEST(PlaneContactForce, ElasticDropConservesEnergy) {
     EXPECT_LT(maxError, 1e-5 * std::abs(initial));
 }
 
+// A ball on a vertical slider dropped onto the floor with the F.9 rule R = 0.6, G = 0.2 on its
+// linear F(d) (no clipping for R in [0.533, 0.8]): the energy of each free flight (out of
+// contact) against the first one and the first contact's largest deflection.
+struct Drop {
+    std::vector<double> flight_energy_J;
+    double first_max_deflection_m = 0;
+};
+
+Drop dropWithUnloading(double r) {
+    PlaneContact spec = makeLinearContact(kStiffness, 0);
+    spec.unloading.r_factor = NamedFunction{"R", makeConstant(r)};
+    spec.unloading.permanent_set = NamedFunction{"G", makeConstant(0.2)};
+    FloorRig rig(spec, Vec3(0.1), false, true, true);
+    State s = rig.system.getDefaultState();
+    rig.body.setOneQ(s, 0, 0.15);  // the ball's bottom 5 cm above the floor
+    Drop drop;
+    bool flying = true, firstContact = true;
+    simulate(rig.system, s, 1.5, 1e-4, 1e-9, [&](const State& sample) {
+        const double d = rig.calcState(sample).deflection_m;
+        if (d <= 0 && !flying) drop.flight_energy_J.push_back(rig.calcEnergy(sample));
+        if (d <= 0 && !flying) firstContact = false;
+        if (firstContact) drop.first_max_deflection_m = std::max(drop.first_max_deflection_m, d);
+        flying = d <= 0;
+    });
+    return drop;
+}
+
+// Verify R = 1 bounces elastically and R = 0.6 loses (1 - R) of the first loading work
+// k d_max^2 / 2, then more energy on every later bounce.
+TEST(PlaneContactForce, DropWithRFactorLosesEnergyEachBounce) {
+    const Drop elastic = dropWithUnloading(1);
+    ASSERT_GE(elastic.flight_energy_J.size(), 3u);
+    for (double e : elastic.flight_energy_J) EXPECT_NEAR(e, elastic.flight_energy_J[0], 1e-5);
+    const Drop lossy = dropWithUnloading(0.6);
+    ASSERT_GE(lossy.flight_energy_J.size(), 3u);
+    const double work = 0.5 * kStiffness * lossy.first_max_deflection_m * lossy.first_max_deflection_m;
+    EXPECT_NEAR(elastic.flight_energy_J[0] - lossy.flight_energy_J[0], 0.4 * work, 0.01 * work);
+    for (std::size_t i = 1; i < lossy.flight_energy_J.size(); ++i)
+        EXPECT_LT(lossy.flight_energy_J[i], lossy.flight_energy_J[i - 1] - 1e-4) << "bounce " << i;
+}
+
 // Symmetric viscous damping would pull while the ball rebounds (F(d) + c ddot < 0 at d > 0);
 // the clip keeps F_n >= 0 throughout.
 TEST(PlaneContactForce, ReboundNeverPulls) {
