@@ -48,6 +48,17 @@ loading:
   gravity: [0, 0, 1 g]
   added_masses:
     - {name: dumbbell, segment: RLA, point: [0, 0, 0.1], mass: 2 kg}
+environment:
+  functions:
+    webbing: {table: [[0, 0], [1, 20000]], y_unit: N}
+    webbing_set: {table: [[0, 0.5], [1, 0.5]]}
+  belts:
+    - name: strap
+      force: webbing
+      unloading: {r_factor: 0.1, permanent_set: webbing_set}
+      points:
+        - {segment: vehicle, point: [0.3, 0, 0]}
+        - {segment: RUA, point: [0, 0.05, 0], on_ellipsoid: true}
 simulation:
   duration: 0.5 s
   output_interval: 1 ms
@@ -163,6 +174,24 @@ struct BadEdit {
 void PrintTo(const BadEdit& edit, std::ostream* out) { *out << edit.name; }
 
 const BadEdit kBadEdits[] = {
+    {"UnloadingFactorAboveOne", "r_factor: 0.1", "r_factor: 1.5", "r_factor: 1.5",
+     "environment.belts[0].unloading.r_factor", "'1.5'", "out of range"},
+    {"UnloadingFactorFunctionAboveOne", "[[0, 0.5], [1, 0.5]]", "[[0, 0.5], [1, 1.5]]",
+     "unloading: {", "environment.belts[0].unloading.permanent_set", "'webbing_set'",
+     "a factor's values must lie within [0, 1]"},
+    {"PermanentSetWithoutRFactor", "{r_factor: 0.1, permanent_set", "{permanent_set",
+     "unloading: {", "environment.belts[0].unloading.permanent_set", "'webbing_set'",
+     "needs r_factor"},
+    {"UnknownUnloadingKey", "permanent_set: webbing_set", "permanent_sett: webbing_set",
+     "unloading: {", "environment.belts[0].unloading.permanent_sett", "'permanent_sett'",
+     "(did you mean 'permanent_set'?)"},
+    {"UnknownSpikeFunction", "permanent_set: webbing_set}", "spike: webing}", "unloading: {",
+     "environment.belts[0].unloading.spike", "'webing'", "unknown function"},
+    {"OnEllipsoidOnTheVehicle", "{segment: vehicle, point: [0.3, 0, 0]}",
+     "{segment: vehicle, point: [0.3, 0, 0], on_ellipsoid: true}", "segment: vehicle",
+     "environment.belts[0].points[0].segment", "'vehicle'", "the vehicle has no ellipsoid"},
+    {"OnEllipsoidAtItsCentre", "point: [0, 0.05, 0]", "point: [0, 0, 0]", "point: [0, 0, 0]",
+     "environment.belts[0].points[1].point", "'[0, 0, 0]'", "must not be zero"},
     {"UnknownKeySuggestsKnownOne", "  duration: 0.5 s", "  duraton: 0.5 s", "duraton:",
      "simulation.duraton", "'duraton'", "unknown key 'duraton' (did you mean 'duration'?)"},
     {"ListWhereNumberExpected", "accuracy: 1.0e-6", "accuracy: [1, 2]", "accuracy:",

@@ -111,6 +111,9 @@ environment:
     webbing:
       table: [[0, 0], [0.1, 2], [1, 30]]
       y_unit: kN
+    webbing_set: {table: [[0, 0.3], [0.5, 0.6]]}
+    pad_r: {table: [[0, 0.8], [2, 0.4]], x_unit: cm}
+    pad_spike: {table: [[0, 0], [2, 50], [4, 0]], x_unit: mm, y_unit: lbf}
     sled:
       half_sine: {peak: 9.4, duration: 100}
       x_unit: ms
@@ -121,7 +124,8 @@ environment:
     - {name: cuff_plate, segment: UT, points: [[1, 2, 3], [4, 5, 7], [1, -2, 3]], unit: cm, bounded: no}
   contacts:
     - {plane: pan, segments: [RUA, RLA], force: pad_fd, damping: pad_damping, rate_factor: rate_ramp,
-       friction: friction_table, friction_velocity: 3 in/s, contact_point_fraction: 0.25}
+       friction: friction_table, friction_velocity: 3 in/s, contact_point_fraction: 0.25,
+       unloading: {r_factor: pad_r, permanent_set: 0.25, spike: pad_spike}}
     - {plane: back, segments: [RLA], force: open_polynomial, damping: damping_constant,
        rate_factor: rate_ramp, friction: friction_half}
     - {plane: cuff_plate, segments: [RUA], force: pad_fd, friction: friction_half,
@@ -129,11 +133,12 @@ environment:
   belts:
     - name: strap
       force: webbing
+      unloading: {r_factor: 0.1, permanent_set: webbing_set}
       slack: -5 mm
       unit: cm
       points:
         - {segment: vehicle, point: [10, -20, -30]}
-        - {segment: RLA, point: [0, 1.5, 2]}
+        - {segment: RLA, point: [0, 1.5, 2], on_ellipsoid: true}
         - {segment: UT, point: [3, 0, -4]}
         - {segment: vehicle, point: [10, 20, -30]}
     - name: loose
@@ -514,7 +519,17 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     EXPECT_EQ(e.environment.contacts[0].damping->function.kind, Function1D::Kind::Polynomial);
     EXPECT_NE(e.environment.contacts[0].damping->function.x_min, 0);
     EXPECT_EQ(e.environment.contacts[2].force.function.x_max, std::numeric_limits<double>::infinity());
+    const Unloading& pad = e.environment.contacts[0].unloading;
+    ASSERT_TRUE(pad.r_factor && pad.permanent_set && pad.spike);
+    EXPECT_EQ(pad.r_factor->name, "pad_r");
+    EXPECT_EQ(pad.permanent_set->name, "");  // an inline number
+    EXPECT_EQ(pad.permanent_set->function.constant, 0.25);
+    EXPECT_NEAR(pad.spike->function.points[1].first, 0.002, 1e-15);  // mm -> m
+    EXPECT_FALSE(e.environment.contacts[3].unloading.r_factor.has_value());
     EXPECT_EQ(e.environment.belts.size(), 2u);
+    EXPECT_EQ(e.environment.belts[0].unloading.r_factor->function.constant, 0.1);
+    EXPECT_TRUE(e.environment.belts[0].points[1].on_ellipsoid);
+    EXPECT_FALSE(e.environment.belts[0].points[2].on_ellipsoid);
     ASSERT_TRUE(e.environment.pulse.has_value());
     EXPECT_EQ(e.environment.fixed_segments.size(), 1u);
     EXPECT_EQ(e.segment_outputs.size(), 2u);
@@ -585,10 +600,17 @@ TEST(ExperimentWriter, FunctionsAreWrittenOnceInSI) {
     const Experiment e = loadExperiment(YamlNode::parse(kExperimentYaml, "writer_test.yaml"));
     const YamlNode resolved = YamlNode::parse(writeResolvedExperiment(e), "resolved");
     const YamlNode functions = resolved.at("environment").at("functions");
-    const std::vector<std::string> expected{"pad_fd", "pad_damping", "rate_ramp", "friction_table",
-                                            "open_polynomial", "damping_constant", "friction_half",
-                                            "webbing", "sled"};
+    const std::vector<std::string> expected{"pad_fd", "pad_r", "pad_spike", "pad_damping",
+                                            "rate_ramp", "friction_table", "open_polynomial",
+                                            "damping_constant", "friction_half", "webbing",
+                                            "webbing_set", "sled"};
     EXPECT_EQ(functions.keys(), expected);
+    // Inline factors stay numbers on their uses; F.9 functions of strain have no x unit.
+    const YamlNode contact = resolved.at("environment").at("contacts").elements()[0];
+    EXPECT_EQ(contact.at("unloading").at("permanent_set").asDouble(), 0.25);
+    EXPECT_EQ(contact.at("unloading").at("spike").asString(), "pad_spike");
+    EXPECT_FALSE(functions.at("webbing_set").has("x_unit"));
+    EXPECT_EQ(functions.at("pad_spike").at("x_unit").asString(), "m");
     const std::set<std::string> si{"m", "m/s", "s", "N", "m/s^2"};
     for (const auto& [name, f] : functions.entries()) {
         SCOPED_TRACE("function " + name);
