@@ -122,6 +122,27 @@ TEST(DeckConverter, ConvertsTheEnvironmentOfAnSiDeck) {
                 hasNote(c, NoteKind::Unsupported, "no converted card"));
 }
 
+// Verify positive NF2/NF3/NF4 of an F.1 contact and an F.8.c belt become the F.9 unloading:
+// spike, R and G functions against deflection (contact) or strain (belt), each function
+// converted once per unit use.
+TEST(DeckConverter, PositiveNf234AreTheUnloadingRule) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    deck.f.plane_contacts[1].nf = {1, 1, 2, 2, 2};  // spike F(d) table 1, R = G = 0.4
+    deck.f.harnesses[0].belts[0].nf = {6, 0, 2, 0, 0};  // R = 0.4, no G
+    const DeckConversion c = convertDeck(deck, "x");
+    const Unloading& contact = c.experiment.environment.contacts[1].unloading;
+    ASSERT_TRUE(contact.spike && contact.r_factor && contact.permanent_set);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(contact.spike->function, 0.03), 550);
+    EXPECT_DOUBLE_EQ(contact.r_factor->function.constant, 0.4);
+    EXPECT_EQ(contact.r_factor->name, contact.permanent_set->name);
+    const Unloading& belt = c.experiment.environment.belts[0].unloading;
+    ASSERT_TRUE(belt.r_factor.has_value());
+    EXPECT_FALSE(belt.permanent_set || belt.spike);
+    EXPECT_NE(belt.r_factor->name, contact.r_factor->name);  // against strain, not length
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.9 unloading"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "NF2/NF3/NF4"));
+}
+
 // Verify a contact naming a function the deck does not define fails at its card and field.
 TEST(DeckConverter, UndefinedFunctionIsAnError) {
     Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
