@@ -14,6 +14,7 @@
 #include "io/musculature_loader.h"
 #include "io/yaml_node.h"
 #include "model/input_error.h"
+#include "sim/model_system.h"
 
 namespace atb::deck {
 namespace {
@@ -111,13 +112,36 @@ TEST(DeckConverter, ConvertsTheEnvironmentOfAnSiDeck) {
     ASSERT_EQ(belt.points.size(), 3u);
     EXPECT_EQ(belt.points[0].segment, "vehicle");
     EXPECT_EQ(belt.points[1].segment, "LO");
-    EXPECT_DOUBLE_EQ(belt.points[1].p_S_m[0], 0.2);   // on the LO ellipsoid's surface
+    EXPECT_TRUE(belt.points[1].on_ellipsoid);  // KE != 0: P from the ellipsoid's centre ...
+    EXPECT_DOUBLE_EQ(sim::resolveBeltPoints(belt, c.experiment.body)[1].p_S_m[0], 0.2);  // ... to its surface
+    EXPECT_FALSE(belt.points[2].on_ellipsoid);
     EXPECT_DOUBLE_EQ(belt.points[2].p_S_m[0], 0.01);  // P + OFFSET
     EXPECT_EQ(c.experiment.segment_outputs, (std::vector<std::string>{"LO", "UP"}));
     ASSERT_EQ(c.experiment.point_outputs.size(), 1u);
     EXPECT_EQ(c.experiment.point_outputs[0].name, "UP_point1");
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "E function 5") ||
                 hasNote(c, NoteKind::Unsupported, "no converted card"));
+}
+
+// Verify positive NF2/NF3/NF4 of an F.1 contact and an F.8.c belt become the F.9 unloading:
+// spike, R and G functions against deflection (contact) or strain (belt), each function
+// converted once per unit use.
+TEST(DeckConverter, PositiveNf234AreTheUnloadingRule) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    deck.f.plane_contacts[1].nf = {1, 1, 2, 2, 2};  // spike F(d) table 1, R = G = 0.4
+    deck.f.harnesses[0].belts[0].nf = {6, 0, 2, 0, 0};  // R = 0.4, no G
+    const DeckConversion c = convertDeck(deck, "x");
+    const Unloading& contact = c.experiment.environment.contacts[1].unloading;
+    ASSERT_TRUE(contact.spike && contact.r_factor && contact.permanent_set);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(contact.spike->function, 0.03), 550);
+    EXPECT_DOUBLE_EQ(contact.r_factor->function.constant, 0.4);
+    EXPECT_EQ(contact.r_factor->name, contact.permanent_set->name);
+    const Unloading& belt = c.experiment.environment.belts[0].unloading;
+    ASSERT_TRUE(belt.r_factor.has_value());
+    EXPECT_FALSE(belt.permanent_set || belt.spike);
+    EXPECT_NE(belt.r_factor->name, contact.r_factor->name);  // against strain, not length
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.9 unloading"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "NF2/NF3/NF4"));
 }
 
 // Verify a contact naming a function the deck does not define fails at its card and field.
@@ -214,7 +238,18 @@ TEST(DeckConverter, ConvertsTheFrontalDeck) {
     EXPECT_DOUBLE_EQ(e.simulation.duration_s, 0.3);
     EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.002);
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "C.3 acceleration table"));
-    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "F.8.c NF2/NF3/NF4"));
+    // F.8.c NF3 = 35 (R = 0.1) and NF4 = 36 (G = 0.5) are the F.9 unloading of every belt.
+    for (const Belt& belt : e.environment.belts) {
+        ASSERT_TRUE(belt.unloading.r_factor && belt.unloading.permanent_set) << belt.name;
+        EXPECT_DOUBLE_EQ(belt.unloading.r_factor->function.constant, 0.1);
+        EXPECT_DOUBLE_EQ(belt.unloading.permanent_set->function.constant, 0.5);
+        EXPECT_FALSE(belt.unloading.spike.has_value());
+    }
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.9 unloading"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "NF2/NF3/NF4"));
+    // The seat contacts (NF2, NF3 < 0) are rate terms, not F.9 unloading.
+    for (const PlaneContact& contact : e.environment.contacts)
+        EXPECT_FALSE(contact.unloading.r_factor.has_value()) << contact.segment;
 }
 
 const MetricSpec& findMetric(const Experiment& e, const std::string& name) {
@@ -306,7 +341,7 @@ TEST(DeckConverter, PositiveMsgAccelerometerReadsTheTotalAcceleration) {
 }
 
 // Verify human.lin's eight F.3.b cards (3, 0, 7, 0, 19): table 3 (0-5 in, up to 1580 lb) at
-// rho = 1, friction 0.25; the R factor NF3 = 7 is noted as approximated (elastic until F.9).
+// rho = 1, friction 0.25, and the R factor NF3 = 7 (0.7) of the F.9 unloading.
 TEST(DeckConverter, ConvertsTheSegmentSegmentContacts) {
     const DeckConversion c = convertFile(kSharedDecks + "human.lin");
     const std::vector<SegmentContact>& contacts = c.experiment.environment.segment_contacts;
@@ -323,7 +358,10 @@ TEST(DeckConverter, ConvertsTheSegmentSegmentContacts) {
     EXPECT_FALSE(first.damping.has_value());
     EXPECT_EQ(first.contact_point_fraction, 1);
     EXPECT_DOUBLE_EQ(first.friction_velocity_m_per_s, 2 * kInch);
-    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.3.b NF2/NF3/NF4 > 0"));
+    ASSERT_TRUE(first.unloading.r_factor.has_value());  // NF3 = 7: R = 0.7 (F.9)
+    EXPECT_NEAR(env::evaluateFunction(first.unloading.r_factor->function, 0.01), 0.7, 1e-12);
+    EXPECT_FALSE(first.unloading.permanent_set.has_value());
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.9 unloading"));
     ASSERT_EQ(c.provenance.segment_contacts.size(), 8u);
     EXPECT_EQ(c.provenance.segment_contacts[0].first_line, 324);
 }

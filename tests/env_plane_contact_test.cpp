@@ -35,6 +35,11 @@ constexpr double kStiffness = 1e5;      // N/m, for the rigs' F(d) = k d
 constexpr double kFullFriction = 0.0508;  // m/s, ATB's 2 in/s
 
 // F(d) = k d up to 0.5 m, no damping, friction mu.
+// The F.9 memory before any loading: F(d) is the loading curve.
+UnloadingMemory makeFreshMemory(const ContactLaw& c) {
+    return makeUnloadingMemory(c.force.function, c.unloading);
+}
+
 PlaneContact makeLinearContact(double k_N_per_m, double mu) {
     PlaneContact c;
     c.plane = "floor";
@@ -186,17 +191,17 @@ TEST(PlaneContactLaw, BoundedPlaneNeedsContactPointInside) {
 TEST(PlaneContactLaw, NormalForceFromTableWithAndWithoutDamping) {
     PlaneContact c;
     c.force = {"F", makeTable({{0, 0}, {0.01, 1000}, {0.02, 3000}})};
-    EXPECT_EQ(calcNormalForce(c, -0.001, 0), 0);
-    EXPECT_EQ(calcNormalForce(c, 0, 0), 0);
-    EXPECT_NEAR(calcNormalForce(c, 0.005, 0), 500, 1e-9);
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 0.5), 2000, 1e-9);
-    EXPECT_NEAR(calcNormalForce(c, 0.03, 0), 3000, 1e-9);  // held at F(max)
+    EXPECT_EQ(calcNormalForce(c, makeFreshMemory(c), -0.001, 0), 0);
+    EXPECT_EQ(calcNormalForce(c, makeFreshMemory(c), 0, 0), 0);
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.005, 0), 500, 1e-9);
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000, 1e-9);
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.03, 0), 3000, 1e-9);  // held at F(max)
     c.damping = NamedFunction{"C", makeTable({{0, 0}, {0.02, 4000}})};
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 0.5), 2000, 1e-9);  // C without h: no damping
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000, 1e-9);  // C without h: no damping
     c.rate_factor = NamedFunction{"h", makeTable({{0, 0}, {1, 1}})};
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 0.5), 2000 + 3000 * 0.5, 1e-9);  // loading
-    EXPECT_NEAR(calcNormalForce(c, 0.015, -0.5), 2000, 1e-9);            // unloading: h = 0
-    EXPECT_NEAR(calcNormalForce(c, 0.015, 3.0), 2000 + 3000, 1e-9);      // h held at 1
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000 + 3000 * 0.5, 1e-9);  // loading
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, -0.5), 2000, 1e-9);            // unloading: h = 0
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 3.0), 2000 + 3000, 1e-9);      // h held at 1
 }
 
 TEST(PlaneContactLaw, NormalForceNeverPulls) {
@@ -204,8 +209,8 @@ TEST(PlaneContactLaw, NormalForceNeverPulls) {
     c.force = {"F", makeTable({{0, 0}, {0.01, 1000}})};
     c.damping = NamedFunction{"C", makeTable({{0, 0}, {0.01, 2000}})};
     c.rate_factor = NamedFunction{"h", makeTable({{-1, -1}, {1, 1}})};
-    EXPECT_NEAR(calcNormalForce(c, 0.005, -0.2), 500 - 1000 * 0.2, 1e-9);
-    EXPECT_EQ(calcNormalForce(c, 0.005, -1.0), 0);  // 500 - 1000 < 0, clipped
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.005, -0.2), 500 - 1000 * 0.2, 1e-9);
+    EXPECT_EQ(calcNormalForce(c, makeFreshMemory(c), 0.005, -1.0), 0);  // 500 - 1000 < 0, clipped
 }
 
 TEST(PlaneContactLaw, FrictionMagnitudeAndDirection) {
@@ -268,7 +273,7 @@ struct FloorRig {
         }
         ContactPair pair{&spec, makePlaneGeometry(makeFloor(bounded)), matter.Ground(),
                          Transform(), body, semi_axes, Vec3(0)};
-        auto* impl = new PlaneContactForce({pair});
+        auto* impl = new PlaneContactForce(forces, {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         if (gravity) SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
@@ -306,21 +311,23 @@ TEST(PlaneContactForce, ContactPointAlongPenetrationLine) {
 
 TEST(PlaneContactForce, RejectsInvalidPairs) {
     const PlaneContact spec = makeLinearContact(kStiffness, 0);
+    SimTK::MultibodySystem system;
+    const SimTK::GeneralForceSubsystem forces(system);
     ContactPair pair{&spec, makePlaneGeometry(makeFloor(true)), MobilizedBody(), Transform(),
                      MobilizedBody(), Vec3(0.1, 0.0, 0.1), Vec3(0)};
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
     pair.semi_axes = Vec3(0.1);
-    EXPECT_NO_THROW(PlaneContactForce({pair}));
+    EXPECT_NO_THROW(PlaneContactForce(forces, {pair}));
     PlaneContact slow = spec;
     slow.friction_velocity_m_per_s = 0;
     pair.spec = &slow;
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
     PlaneContact beyond = spec;
     beyond.contact_point_fraction = 1.5;
     pair.spec = &beyond;
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
     pair.spec = nullptr;
-    EXPECT_THROW(PlaneContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
 }
 
 // The plane fixed (through X_B_P) in a second free body; both bodies move and spin.
@@ -346,7 +353,7 @@ struct TwoBodyRig {
         const Vec3 semi_axes(0.1, 0.08, 0.06), p_S_center(0.02, -0.01, 0.03);
         ContactPair pair{&spec, makePlaneGeometry(makeFloor(false)), plate, X_B_P, segment,
                          semi_axes, p_S_center};
-        auto* impl = new PlaneContactForce({pair});
+        auto* impl = new PlaneContactForce(forces, {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         system.realizeTopology();
@@ -437,6 +444,47 @@ TEST(PlaneContactForce, ElasticDropConservesEnergy) {
     EXPECT_GT(maxForce, 500);  // it hit the floor hard
     EXPECT_EQ(minForce, 0);
     EXPECT_LT(maxError, 1e-5 * std::abs(initial));
+}
+
+// A ball on a vertical slider dropped onto the floor with the F.9 rule R = 0.6, G = 0.2 on its
+// linear F(d) (no clipping for R in [0.533, 0.8]): the energy of each free flight (out of
+// contact) against the first one and the first contact's largest deflection.
+struct Drop {
+    std::vector<double> flight_energy_J;
+    double first_max_deflection_m = 0;
+};
+
+Drop dropWithUnloading(double r) {
+    PlaneContact spec = makeLinearContact(kStiffness, 0);
+    spec.unloading.r_factor = NamedFunction{"R", makeConstant(r)};
+    spec.unloading.permanent_set = NamedFunction{"G", makeConstant(0.2)};
+    FloorRig rig(spec, Vec3(0.1), false, true, true);
+    State s = rig.system.getDefaultState();
+    rig.body.setOneQ(s, 0, 0.15);  // the ball's bottom 5 cm above the floor
+    Drop drop;
+    bool flying = true, firstContact = true;
+    simulate(rig.system, s, 1.5, 1e-4, 1e-9, [&](const State& sample) {
+        const double d = rig.calcState(sample).deflection_m;
+        if (d <= 0 && !flying) drop.flight_energy_J.push_back(rig.calcEnergy(sample));
+        if (d <= 0 && !flying) firstContact = false;
+        if (firstContact) drop.first_max_deflection_m = std::max(drop.first_max_deflection_m, d);
+        flying = d <= 0;
+    });
+    return drop;
+}
+
+// Verify R = 1 bounces elastically and R = 0.6 loses (1 - R) of the first loading work
+// k d_max^2 / 2, then more energy on every later bounce.
+TEST(PlaneContactForce, DropWithRFactorLosesEnergyEachBounce) {
+    const Drop elastic = dropWithUnloading(1);
+    ASSERT_GE(elastic.flight_energy_J.size(), 3u);
+    for (double e : elastic.flight_energy_J) EXPECT_NEAR(e, elastic.flight_energy_J[0], 1e-5);
+    const Drop lossy = dropWithUnloading(0.6);
+    ASSERT_GE(lossy.flight_energy_J.size(), 3u);
+    const double work = 0.5 * kStiffness * lossy.first_max_deflection_m * lossy.first_max_deflection_m;
+    EXPECT_NEAR(elastic.flight_energy_J[0] - lossy.flight_energy_J[0], 0.4 * work, 0.01 * work);
+    for (std::size_t i = 1; i < lossy.flight_energy_J.size(); ++i)
+        EXPECT_LT(lossy.flight_energy_J[i], lossy.flight_energy_J[i - 1] - 1e-4) << "bounce " << i;
 }
 
 // Symmetric viscous damping would pull while the ball rebounds (F(d) + c ddot < 0 at d > 0);

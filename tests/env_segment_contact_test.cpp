@@ -74,7 +74,7 @@ struct Rig {
         SegmentContactPair pair{&spec, a_shape, b_shape};
         pair.a.body = a;
         pair.b.body = b;
-        auto* impl = new SegmentContactForce({pair});
+        auto* impl = new SegmentContactForce(forces, {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         if (gravity) SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
@@ -154,21 +154,23 @@ TEST(SegmentContactForce, SolverFailureNamesThePair) {
 
 TEST(SegmentContactForce, RejectsInvalidPairs) {
     const SegmentContact spec = makeContact(0);
+    SimTK::MultibodySystem system;
+    const SimTK::GeneralForceSubsystem forces(system);
     SegmentContactPair pair{&spec, makeSphere(0.1), makeSphere(0.1)};
-    EXPECT_NO_THROW(SegmentContactForce({pair}));
+    EXPECT_NO_THROW(SegmentContactForce(forces, {pair}));
     pair.b.semi_axes = Vec3(0.1, 0, 0.1);
-    EXPECT_THROW(SegmentContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
     pair.b = makeSphere(0.1);
     SegmentContact slow = spec;
     slow.friction_velocity_m_per_s = 0;
     pair.spec = &slow;
-    EXPECT_THROW(SegmentContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
     SegmentContact beyond = spec;
     beyond.contact_point_fraction = -0.1;
     pair.spec = &beyond;
-    EXPECT_THROW(SegmentContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
     pair.spec = nullptr;
-    EXPECT_THROW(SegmentContactForce({pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
 }
 
 // Two tumbling, overlapping ellipsoids off their bodies' origins, with friction and damping.
@@ -293,6 +295,26 @@ TEST(SegmentContactForce, DampedDropLosesEnergyMonotonically) {
     });
     EXPECT_LT(maxRise, 1e-7 * std::abs(initial));
     EXPECT_LT(previous, initial - 0.1);  // the impact energy is m g 0.1 m = 1.96 J
+}
+
+// Verify the F.9 R factor on a segment pair: with R = 0.8 the bounce returns 80 % of the energy
+// stored in the contact, so the ball leaves at about sqrt(0.8) of the elastic speed (gravity's
+// work over the short compression is small). For a linear F(d), R below 2/3 would clip a1 at 0
+// and return 2/3 (spec F.9), so R = 0.8 tests the area rule itself.
+TEST(SegmentContactForce, RFactorReturnsItsShareOfTheImpactEnergy) {
+    SegmentContact dissipative = makeContact(0);
+    dissipative.unloading.r_factor = NamedFunction{"r", Function1D{}};
+    dissipative.unloading.r_factor->function.constant = 0.8;
+    double elasticSpeed = 0, dissipativeSpeed = 0;
+    for (auto [spec, speed] : {std::pair{makeContact(0), &elasticSpeed},
+                               std::pair{dissipative, &dissipativeSpeed}}) {
+        DropRig rig(spec);
+        simulate(rig.system, rig.initial, 0.25, 1e-3, 1e-8, [&](const State& s) {
+            *speed = std::max(*speed, rig.a.getBodyOriginVelocity(s)[1]);  // upward after the bounce
+        });
+    }
+    EXPECT_GT(elasticSpeed, 1.0);
+    EXPECT_NEAR(dissipativeSpeed / elasticSpeed, std::sqrt(0.8), 0.01);
 }
 
 }  // namespace

@@ -126,10 +126,6 @@ private:
     std::vector<int> m_numbers;
 };
 
-bool hasHysteresisTerms(const std::array<int, 5>& nf) {
-    return nf[1] > 0 || nf[2] > 0 || nf[3] > 0;
-}
-
 // The rate terms (negative NF2, NF3, NF4) the law cannot take; `card` is "F.1.b" or "F.3.b".
 void noteLeftOutRateTerms(const ConversionContext& c, const std::string& card,
                           const std::array<int, 5>& nf, const CardSource& source) {
@@ -149,7 +145,8 @@ double getContactPointFraction(const ConversionContext& c, const DeckFunction& f
 }
 
 // F.1 and F.3 alike: NF1 F(d) with its D4 as the contact point, C(d) h(ddot) from negative NF2
-// and NF3, NF5 mu(d) reaching full friction at 2 length units/s.
+// and NF3, the F.9 unloading from positive NF2, NF3, NF4, NF5 mu(d) reaching full friction at
+// 2 length units/s.
 void convertContactLaw(const ConversionContext& c, const std::array<int, 5>& nf,
                        const CardSource& source, FunctionRegistry& f, ContactLaw& law) {
     law.force = f.get(nf[0], FunctionUse::ContactForce, source, "NF1");
@@ -159,6 +156,7 @@ void convertContactLaw(const ConversionContext& c, const std::array<int, 5>& nf,
         law.damping = f.get(-nf[1], FunctionUse::ContactDamping, source, "NF2");
         law.rate_factor = f.get(-nf[2], FunctionUse::ContactRate, source, "NF3");
     }
+    law.unloading = convertUnloading(c, nf, source, UnloadingArgument::Deflection, f);
     law.friction = f.get(nf[4], FunctionUse::ContactFriction, source, "NF5");
     law.friction_velocity_m_per_s = 2 * c.units.velocity();  // ATB: full friction at 2 length/s
 }
@@ -183,10 +181,6 @@ void convertContact(const ConversionContext& c, const PlaneContactCard& k, Plane
            "along the penetration; ddot is the exact rate (ATB: a backward difference) and ATB's "
            "friction stick-correction term is not modelled",
            k.source);
-    if (hasHysteresisTerms(k.nf))
-        c.note(NoteKind::Unsupported, "F.1.b NF2/NF3/NF4 > 0 (inertial spike, R and G factors)",
-               "left out: unloading follows the loading curve; needs the F.9 R/G unloading rule",
-               k.source);
     noteLeftOutRateTerms(c, "F.1.b", k.nf, k.source);
     c.out.experiment.environment.contacts.push_back(pc);
     c.out.provenance.contacts.push_back(k.source);
@@ -223,11 +217,6 @@ void convertSegmentContact(const ConversionContext& c, const SegmentContactCard&
            "D4 between J's deepest point (0) and KS2's (1); exact ddot; ATB's friction "
            "stick-correction term is not modelled",
            k.source);
-    if (hasHysteresisTerms(k.nf))
-        c.note(NoteKind::Approximated, "F.3.b NF2/NF3/NF4 > 0 (inertial spike, R and G factors)",
-               "elastic: unloading follows the loading curve until the F.9 R/G unloading rule is "
-               "applied",
-               k.source);
     noteLeftOutRateTerms(c, "F.3.b", k.nf, k.source);
     env.segment_contacts.push_back(sc);
     c.out.provenance.segment_contacts.push_back(k.source);

@@ -52,7 +52,7 @@ EllipsoidPenetration calcPairPenetration(const SegmentContactPair& pair,
 }
 
 ContactState calcPairState(const State& s, const SegmentContactPair& pair,
-                           const EllipsoidPenetration& p) {
+                           const EllipsoidPenetration& p, const UnloadingMemory& memory) {
     const SegmentContact& spec = *pair.spec;
     const Vec3& n = p.normal_G;
     ContactState c;
@@ -62,7 +62,7 @@ ContactState calcPairState(const State& s, const SegmentContactPair& pair,
     const Vec3 v_G = calcRelativeVelocity(s, pair.a.body, pair.b.body, c.point_G);  // A from B
     c.deflection_rate_m_per_s = ~n * v_G;  // envelope theorem (header)
     if (c.deflection_m <= 0) return c;
-    c.normal_force_N = calcNormalForce(spec, c.deflection_m, c.deflection_rate_m_per_s);
+    c.normal_force_N = calcNormalForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s);
     const Vec3 v_slip_G = v_G - (~n * v_G) * n;  // tangential part
     const double mu = evaluateFunction(spec.friction.function, c.deflection_m);
     c.force_G = -c.normal_force_N * n +
@@ -72,25 +72,49 @@ ContactState calcPairState(const State& s, const SegmentContactPair& pair,
 
 }  // namespace
 
-SegmentContactForce::SegmentContactForce(std::vector<SegmentContactPair> pairs)
-    : m_pairs(std::move(pairs)) {
+SegmentContactForce::SegmentContactForce(const SimTK::GeneralForceSubsystem& forces,
+                                         std::vector<SegmentContactPair> pairs)
+    : m_pairs(std::move(pairs)), m_memory(forces) {
     for (const SegmentContactPair& pair : m_pairs) validatePair(pair);
+}
+
+void SegmentContactForce::realizeTopology(State& s) const {
+    std::vector<UnloadingMemory> initial;
+    for (const SegmentContactPair& pair : m_pairs)
+        initial.push_back(makeUnloadingMemory(pair.spec->force.function, pair.spec->unloading));
+    m_memory.allocate(s, std::move(initial));
+}
+
+// The memory sees the deflection d (<= 0 apart; bounding spheres apart count as 0 unsolved).
+void SegmentContactForce::realizePosition(const State& s) const {
+    std::vector<UnloadingMemory> next = m_memory.get(s);
+    for (std::size_t i = 0; i < m_pairs.size(); ++i) {
+        const SegmentContactPair& pair = m_pairs[i];
+        if (!needsUnloadingMemory(pair.spec->unloading)) continue;
+        const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
+        const double d =
+                areBoundingSpheresApart(a, b) ? 0.0 : calcPairPenetration(pair, a, b).deflection_m;
+        next[i] = updateUnloadingMemory(pair.spec->force.function, pair.spec->unloading, next[i], d);
+    }
+    m_memory.setUpdate(s, std::move(next));
 }
 
 ContactState SegmentContactForce::calcContactState(const State& s, std::size_t i) const {
     const SegmentContactPair& pair = m_pairs.at(i);
     const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
-    return calcPairState(s, pair, calcPairPenetration(pair, a, b));
+    return calcPairState(s, pair, calcPairPenetration(pair, a, b), m_memory.get(s).at(i));
 }
 
 void SegmentContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                     SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
-    for (const SegmentContactPair& pair : m_pairs) {
+    const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    for (std::size_t i = 0; i < m_pairs.size(); ++i) {
+        const SegmentContactPair& pair = m_pairs[i];
         const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
         if (areBoundingSpheresApart(a, b)) continue;
         const EllipsoidPenetration p = calcPairPenetration(pair, a, b);
         if (p.deflection_m <= 0) continue;
-        const ContactState c = calcPairState(s, pair, p);
+        const ContactState c = calcPairState(s, pair, p, memory[i]);
         if (c.normal_force_N == 0) continue;  // no normal force means no friction either
         applyForceAtGroundPoint(s, pair.a.body, c.point_G, c.force_G, bodyForces);
         applyForceAtGroundPoint(s, pair.b.body, c.point_G, -c.force_G, bodyForces);

@@ -17,6 +17,7 @@
 #include "simbody_headers.h"
 
 #include "env/plane_contact_force.h"
+#include "env/unloading_memory.h"
 #include "model/environment.h"
 
 namespace atb::env {
@@ -39,7 +40,8 @@ class SegmentContactForce : public SimTK::Force::Custom::Implementation {
 public:
     // @throws std::invalid_argument for a pair without a spec, with a semi-axis <= 0, a friction
     // velocity <= 0 or a contact-point fraction outside [0, 1].
-    explicit SegmentContactForce(std::vector<SegmentContactPair> pairs);
+    SegmentContactForce(const SimTK::GeneralForceSubsystem& forces,
+                        std::vector<SegmentContactPair> pairs);
 
     const std::vector<SegmentContactPair>& getPairs() const { return m_pairs; }
 
@@ -56,9 +58,13 @@ public:
     // The sum of the elastic energies of F(d) (exact when there is no damping or friction).
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
     bool dependsOnlyOnPositions() const override { return false; }
+    // The F.9 memories: allocated here, updated from each pair's deflection.
+    void realizeTopology(SimTK::State& s) const override;
+    void realizePosition(const SimTK::State& s) const override;
 
 private:
     std::vector<SegmentContactPair> m_pairs;
+    UnloadingMemoryVariable m_memory;
 };
 
 }  // namespace atb::env
