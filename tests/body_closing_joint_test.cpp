@@ -7,21 +7,14 @@
 
 #include <cmath>
 
-#include "body/body_builder.h"
-#include "body/frames.h"
+#include "support/built_body_rig.h"
 
 namespace atb::body {
 namespace {
 
 constexpr double kG = 9.80665;
 
-Segment makeSegment(const std::string& name, double mass_kg, const Vector3& inertia_kgm2) {
-    Segment s;
-    s.name = name;
-    s.mass_kg = mass_kg;
-    s.principal_inertia_kgm2 = inertia_kgm2;
-    return s;
-}
+using test::makeSegment;
 
 Joint makeJoint(const std::string& name, const std::string& proximal, const std::string& distal,
                 JointType type, const Vector3& p_P_J_m, const Vector3& p_D_J_m) {
@@ -56,17 +49,9 @@ Experiment makeChain(JointType endJoint, bool endFixed) {
     return e;
 }
 
-struct ChainModel {
-    Experiment experiment;  // the built body points into its joints
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
-    BuiltBody built;
-
+struct ChainModel : test::BuiltBodyRig {
     // With `weldEnd`, END (built as a mobilizer on L2) is welded to Ground by a constraint.
-    ChainModel(Experiment e, bool weldEnd)
-        : experiment(std::move(e)), built(buildBody(matter, forces, experiment)) {
-        SimTK::Force::Gravity(forces, matter, toVec3(experiment.loading.gravity_G_m_per_s2));
+    ChainModel(Experiment e, bool weldEnd) : BuiltBodyRig(std::move(e)) {
         if (weldEnd) {
             SimTK::MobilizedBody end = built.getMobilizedBody("END");
             SimTK::Constraint::Weld(matter.updGround(), built.getPosturePose("END"), end,

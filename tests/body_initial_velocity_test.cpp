@@ -7,19 +7,14 @@
 
 #include <cmath>
 
-#include "body/body_builder.h"
-#include "body/frames.h"
 #include "model/input_error.h"
+#include "support/built_body_rig.h"
 
 namespace atb::body {
 namespace {
 
 Segment makeSegment(const std::string& name, double mass_kg) {
-    Segment s;
-    s.name = name;
-    s.mass_kg = mass_kg;
-    s.principal_inertia_kgm2 = {0.05, 0.05, 0.05};
-    return s;
+    return test::makeSegment(name, mass_kg, {0.05, 0.05, 0.05});
 }
 
 // A free TORSO with an ARM on a pin (turning about the joint y axis) 0.2 m below it; the
@@ -46,17 +41,8 @@ Experiment makeBody(JointType armJoint) {
     return e;
 }
 
-struct BodyModel {
-    Experiment experiment;  // the built body points into its joints
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
-    BuiltBody built;
-
-    explicit BodyModel(Experiment e)
-        : experiment(std::move(e)), built(buildBody(matter, forces, experiment)) {
-        system.realizeTopology();
-    }
+struct BodyModel : test::BuiltBodyRig {
+    explicit BodyModel(Experiment e) : BuiltBodyRig(std::move(e)) { system.realizeTopology(); }
 
     SimTK::State makeState() const {
         SimTK::State s = system.getDefaultState();

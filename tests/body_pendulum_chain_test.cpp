@@ -13,6 +13,7 @@
 #include "body/body_builder.h"
 #include "body/frames.h"
 #include "body/joint_resistance.h"
+#include "support/built_body_rig.h"
 
 namespace atb::body {
 namespace {
@@ -34,13 +35,7 @@ struct Link {
 constexpr Link kUpper{"L1", 2.0, 0.03, 0.2, 0.45};
 constexpr Link kLower{"L2", 1.2, 0.015, 0.18, 0.4};
 
-Segment makeSegment(const std::string& name, double mass_kg, const Vector3& inertia_kgm2) {
-    Segment s;
-    s.name = name;
-    s.mass_kg = mass_kg;
-    s.principal_inertia_kgm2 = inertia_kgm2;
-    return s;
-}
+using test::makeSegment;
 
 Joint makePin(const std::string& name, const std::string& proximal, const Link& distal,
               double p_P_J_z_m, const JointSpring& spring, const JointDamping& damping) {
@@ -82,16 +77,8 @@ Experiment makeChainExperiment(int links, const JointSpring& spring = {},
 }
 
 // The Simbody model: the project's body plus gravity in the same force subsystem.
-struct ChainModel {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
-    BuiltBody built;
-
-    explicit ChainModel(const Experiment& e) : built(buildBody(matter, forces, e)) {
-        SimTK::Force::Gravity(forces, matter, toVec3(e.loading.gravity_G_m_per_s2));
-        system.realizeTopology();
-    }
+struct ChainModel : test::BuiltBodyRig {
+    explicit ChainModel(const Experiment& e) : BuiltBodyRig(e) { system.realizeTopology(); }
 
     const SimTK::MobilizedBody& getPin(const Link& link) const {
         return built.getMobilizedBody(link.name);
