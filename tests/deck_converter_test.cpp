@@ -160,6 +160,19 @@ TEST(DeckConverter, UndefinedFunctionIsAnError) {
     }
 }
 
+// Verify F.1.b NF4 < 0: the function becomes the additive rate force k(ddot), here the SI deck's
+// own force table read against the deflection rate.
+TEST(DeckConverter, ConvertsTheAdditiveRateForce) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    std::array<int, 5>& nf = deck.f.plane_contacts[0].nf;
+    nf[3] = -nf[0];
+    const DeckConversion c = convertDeck(deck, "x");
+    const PlaneContact& contact = c.experiment.environment.contacts[0];
+    ASSERT_TRUE(contact.rate_force.has_value());
+    EXPECT_EQ(contact.rate_force->function.points, contact.force.function.points);
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "NF4 < 0"));
+}
+
 // Verify G.1.a I3 = 1: the root's G.2 velocity (m/s here) becomes the base velocity and each
 // G.3.a omega (deg/s, segment axes) the segment's angular velocity; I3 = 2 is left out, noted.
 TEST(DeckConverter, ConvertsInitialVelocities) {

@@ -202,6 +202,10 @@ TEST(PlaneContactLaw, NormalForceFromTableWithAndWithoutDamping) {
     EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000 + 3000 * 0.5, 1e-9);  // loading
     EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, -0.5), 2000, 1e-9);            // unloading: h = 0
     EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 3.0), 2000 + 3000, 1e-9);      // h held at 1
+    c.rate_force = NamedFunction{"k", makeTable({{-1, -100}, {1, 100}})};  // F.1 NF4 < 0: + k(ddot)
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, 0.5), 2000 + 3000 * 0.5 + 50, 1e-9);
+    EXPECT_NEAR(calcNormalForce(c, makeFreshMemory(c), 0.015, -0.5), 2000 - 50, 1e-9);
+    EXPECT_EQ(calcNormalForce(c, makeFreshMemory(c), -0.001, 0.5), 0);  // apart: no rate force
 }
 
 TEST(PlaneContactLaw, NormalForceNeverPulls) {

@@ -114,6 +114,7 @@ environment:
       y_unit: kN
     webbing_set: {table: [[0, 0.3], [0.5, 0.6]]}
     pad_r: {table: [[0, 0.8], [2, 0.4]], x_unit: cm}
+    rate_push: {table: [[0, 0], [10, 5]], x_unit: in/s, y_unit: lbf}
     pad_spike: {table: [[0, 0], [2, 50], [4, 0]], x_unit: mm, y_unit: lbf}
     sled:
       half_sine: {peak: 9.4, duration: 100}
@@ -130,7 +131,7 @@ environment:
     - {plane: back, segments: [RLA], force: open_polynomial, damping: damping_constant,
        rate_factor: rate_ramp, friction: friction_half}
     - {plane: cuff_plate, segments: [RUA], force: pad_fd, friction: friction_half,
-       contact_point_fraction: 0}
+       contact_point_fraction: 0, rate_force: rate_push}
   segment_contacts:
     - {segment: RUA, other_segment: UT, force: pad_fd, friction: friction_table,
        contact_point_fraction: 0.5}
@@ -388,6 +389,7 @@ void expectContactLawsEqual(const ContactLaw& a, const ContactLaw& b) {
     expectFunctionsEqual(a.force, b.force, "force");
     expectFunctionsEqual(a.damping, b.damping, "damping");
     expectFunctionsEqual(a.rate_factor, b.rate_factor, "rate_factor");
+    expectFunctionsEqual(a.rate_force, b.rate_force, "rate_force");
     expectFunctionsEqual(a.friction, b.friction, "friction");
     expectUnloadingsEqual(a.unloading, b.unloading);
     expectClose(a.friction_velocity_m_per_s, b.friction_velocity_m_per_s, "friction_velocity");
@@ -647,8 +649,8 @@ TEST(ExperimentWriter, FunctionsAreWrittenOnceInSI) {
     const YamlNode functions = resolved.at("environment").at("functions");
     const std::vector<std::string> expected{"pad_fd", "pad_r", "pad_spike", "pad_damping",
                                             "rate_ramp", "friction_table", "open_polynomial",
-                                            "damping_constant", "friction_half", "webbing",
-                                            "webbing_set", "sled"};
+                                            "damping_constant", "friction_half", "rate_push",
+                                            "webbing", "webbing_set", "sled"};
     EXPECT_EQ(functions.keys(), expected);
     // Inline factors stay numbers on their uses; F.9 functions of strain have no x unit.
     const YamlNode contact = resolved.at("environment").at("contacts").elements()[0];

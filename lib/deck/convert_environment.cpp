@@ -126,12 +126,9 @@ private:
     std::vector<int> m_numbers;
 };
 
-// The rate terms (negative NF2, NF3, NF4) the law cannot take; `card` is "F.1.b" or "F.3.b".
+// The rate terms (negative NF2 or NF3 alone) the law cannot take; `card` is "F.1.b" or "F.3.b".
 void noteLeftOutRateTerms(const ConversionContext& c, const std::string& card,
                           const std::array<int, 5>& nf, const CardSource& source) {
-    if (nf[3] < 0)
-        c.note(NoteKind::Unsupported, card + " NF4 < 0 (additive rate force k(ddot))",
-               "left out; needs a rate-dependent force term in the contact law", source);
     if ((nf[1] < 0) != (nf[2] < 0))
         c.note(NoteKind::Unsupported, card + " NF2 < 0 or NF3 < 0 alone",
                "the damping term C(d) h(ddot) needs both functions; left out", source);
@@ -156,6 +153,7 @@ void convertContactLaw(const ConversionContext& c, const std::array<int, 5>& nf,
         law.damping = f.get(-nf[1], FunctionUse::ContactDamping, source, "NF2");
         law.rate_factor = f.get(-nf[2], FunctionUse::ContactRate, source, "NF3");
     }
+    if (nf[3] < 0) law.rate_force = f.get(-nf[3], FunctionUse::ContactRateForce, source, "NF4");
     law.unloading = convertUnloading(c, nf, source, UnloadingArgument::Deflection, f);
     law.friction = f.get(nf[4], FunctionUse::ContactFriction, source, "NF5");
     law.friction_velocity_m_per_s = 2 * c.units.velocity();  // ATB: full friction at 2 length/s

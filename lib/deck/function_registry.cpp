@@ -18,6 +18,8 @@ UseUnits getUseUnits(FunctionUse use, const DeckUnits& u) {
         case FunctionUse::ContactDamping:
             return {"length->force", "damping", u.length(), u.force()};
         case FunctionUse::ContactRate: return {"velocity->1", "rate", u.velocity(), 1};
+        case FunctionUse::ContactRateForce:
+            return {"velocity->force", "rate_force", u.velocity(), u.force()};
         case FunctionUse::ContactFriction: return {"length->1", "friction", u.length(), 1};
         case FunctionUse::BeltForce: return {"1->force", "belt", 1, u.force()};
         case FunctionUse::ContactSpike: return {"length->force", "spike", u.length(), u.force()};

@@ -17,6 +17,7 @@ enum class FunctionUse {
     ContactForce,     // F.1/F.3 NF1: force against deflection
     ContactDamping,   // F.1/F.3 NF2 < 0: damping coefficient C(d), force against deflection
     ContactRate,      // F.1/F.3 NF3 < 0: rate factor h(ddot), against deflection rate
+    ContactRateForce,  // F.1/F.3 NF4 < 0: additive rate force k(ddot), against deflection rate
     ContactFriction,  // F.1/F.3 NF5: mu against deflection
     BeltForce,        // F.8.c NF1: force against strain
     ContactSpike,     // F.1 NF2 > 0: inertial spike, force against deflection

@@ -81,6 +81,7 @@ double calcNormalForce(const ContactLaw& contact, const UnloadingMemory& memory,
     if (contact.damping && contact.rate_factor)
         force += evaluateFunction(contact.damping->function, d_m) *
                  evaluateFunction(contact.rate_factor->function, ddot_m_per_s);
+    if (contact.rate_force) force += evaluateFunction(contact.rate_force->function, ddot_m_per_s);
     return std::max(force, 0.0);
 }
 

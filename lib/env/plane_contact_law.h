@@ -52,7 +52,8 @@ Penetration calcPenetration(const SimTK::Vec3& semi_axes_m, const SimTK::Rotatio
 void validateContactLaw(const ContactLaw& contact, const std::string& name);
 
 // The normal force magnitude [N] along +n on the segment (F.1): 0 for d <= 0, otherwise
-// F_n = F(d) + C(d) h(ddot), the damping term only when both C and h are given, clipped at
+// F_n = F(d) + C(d) h(ddot) + k(ddot) (F.1: the damping term only when both C and h are given,
+// the additive rate force k of NF4 < 0 when given), clipped at
 // F_n >= 0 so the contact never pulls. F(d) follows the F.9 unloading rule of
 // contact.unloading with `memory` (elastic without an R factor); the rate term is added on top
 // (F.9 last bullet). ATB's decks give h = 0 for ddot <= 0, so the damping acts while loading only.

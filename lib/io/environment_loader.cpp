@@ -180,8 +180,8 @@ Unloading parseUnloading(const YamlNode& node, const FunctionTable& f, Dimension
 
 // The keys of a contact's force laws (F.1, F.3), shared by plane and segment contacts.
 std::vector<std::string> withContactLawKeys(std::vector<std::string> keys) {
-    for (const char* k : {"force", "damping", "rate_factor", "friction", "friction_velocity",
-                          "contact_point_fraction", "unloading"})
+    for (const char* k : {"force", "damping", "rate_factor", "rate_force", "friction",
+                          "friction_velocity", "contact_point_fraction", "unloading"})
         keys.push_back(k);
     return keys;
 }
@@ -194,6 +194,8 @@ void parseContactLaw(const YamlNode& node, const FunctionTable& f, ContactLaw& c
     if (auto d = node.find("damping")) c.damping = resolveFunction(*d, f, Dimension::Length, Dimension::Force);
     if (auto h = node.find("rate_factor"))
         c.rate_factor = resolveFunction(*h, f, Dimension::Velocity, Dimension::Dimensionless);
+    if (auto k = node.find("rate_force"))
+        c.rate_force = resolveFunction(*k, f, Dimension::Velocity, Dimension::Force);
     c.friction = resolveFunction(node.at("friction"), f, Dimension::Length, Dimension::Dimensionless);
     if (auto v = node.find("friction_velocity")) {
         c.friction_velocity_m_per_s = parseQuantity(*v, Dimension::Velocity);

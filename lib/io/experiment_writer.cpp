@@ -345,6 +345,7 @@ std::vector<FunctionUse> collectFunctions(const Environment& env) {
         addUnloading(c.unloading, Dimension::Length);
         if (c.damping) add(*c.damping, Dimension::Length, Dimension::Force);
         if (c.rate_factor) add(*c.rate_factor, Dimension::Velocity, Dimension::Dimensionless);
+        if (c.rate_force) add(*c.rate_force, Dimension::Velocity, Dimension::Force);
         add(c.friction, Dimension::Length, Dimension::Dimensionless);
     };
     for (const PlaneContact& c : env.contacts) addLaw(c);
@@ -429,6 +430,7 @@ void writeContactLaw(YAML::Emitter& out, const ContactLaw& c) {
     writeField(out, "force", c.force.name);
     if (c.damping) writeField(out, "damping", c.damping->name);
     if (c.rate_factor) writeField(out, "rate_factor", c.rate_factor->name);
+    if (c.rate_force) writeField(out, "rate_force", c.rate_force->name);
     writeField(out, "friction", c.friction.name);
     writeQuantity(out, "friction_velocity", c.friction_velocity_m_per_s, Dimension::Velocity);
     writeNumber(out, "contact_point_fraction", c.contact_point_fraction);

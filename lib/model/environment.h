@@ -56,7 +56,8 @@ struct Unloading {
 };
 
 // The force laws of an ATB contact (F.1 plane-segment, F.3 segment-segment): normal force
-// F_n = F(d) + C(d) h(ddot) along the contact normal for a deflection d > 0, friction mu(d) F_n
+// F_n = F(d) + C(d) h(ddot) + k(ddot) along the contact normal for a deflection d > 0 (each rate
+// term only when given), friction mu(d) F_n
 // against the sliding velocity, reaching full strength at friction_velocity. F(d) unloads by
 // the F.9 rule of `unloading`.
 struct ContactLaw {
@@ -64,6 +65,7 @@ struct ContactLaw {
     Unloading unloading;                       // of F(d), against deflection in m
     std::optional<NamedFunction> damping;      // C(d): N against deflection in m
     std::optional<NamedFunction> rate_factor;  // h(ddot): factor against deflection rate in m/s
+    std::optional<NamedFunction> rate_force;   // k(ddot): N against deflection rate in m/s
     NamedFunction friction;                    // mu(d), against deflection in m
     double friction_velocity_m_per_s = 0.0508;  // ATB: 2 in/s
     // Where the force acts on the line of penetration (ATB's D4 = rho of the force function):
