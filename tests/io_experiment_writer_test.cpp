@@ -165,6 +165,13 @@ outputs:
   segment_angles:
     - {name: elbow_angle, segments: [RUA, RLA], axis: z, included: true}
     - {name: arm_x, segments: [UT, RUA], axis: x}
+  angular:
+    - {segment: RLA, relative_to: RUA}
+    - {segment: RUA}
+    - {segment: RLA, relative_to: H}
+  joint_loads:
+    - {joint: RE, axes: UT}
+    - {joint: RE}
   sums:
     - {name: both_angles, columns: [elbow_angle, arm_x]}
 metrics:
@@ -509,6 +516,8 @@ void expectExperimentsEqual(const Experiment& a, const Experiment& b) {
     expectPointOutputsEqual(a.point_outputs, b.point_outputs);
     expectAccelerometersEqual(a.accelerometers, b.accelerometers);
     expectSegmentAnglesEqual(a.segment_angles, b.segment_angles);
+    EXPECT_TRUE(a.angular_outputs == b.angular_outputs);
+    EXPECT_TRUE(a.joint_loads == b.joint_loads);
     ASSERT_EQ(a.sums.size(), b.sums.size());
     for (std::size_t i = 0; i < a.sums.size(); ++i) {
         EXPECT_EQ(a.sums[i].name, b.sums[i].name);
@@ -579,6 +588,10 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     ASSERT_EQ(e.accelerometers.size(), 2u);
     EXPECT_TRUE(e.accelerometers[0].subtract_gravity);
     EXPECT_FALSE(e.accelerometers[1].subtract_gravity);
+    ASSERT_EQ(e.angular_outputs.size(), 3u);
+    EXPECT_EQ(e.angular_outputs[1].relative_to, "vehicle");
+    ASSERT_EQ(e.joint_loads.size(), 2u);
+    EXPECT_EQ(e.joint_loads[1].axes, "vehicle");
     EXPECT_TRUE(e.metrics[3].relative_to_initial);
     expectRoundTrip(e);
 }

@@ -37,6 +37,21 @@ std::string parseSimulatedSegment(const YamlNode& node, const Body& body, const 
     return name;
 }
 
+// A joint between two simulated segments; `what` names its use in the error.
+const Joint& parseSimulatedJoint(const YamlNode& node, const Body& body, const BodySelection& sel,
+                                 const std::string& what) {
+    const std::string name = node.asString();
+    const Joint* joint = body.findJoint(name);
+    if (!joint) {
+        std::vector<std::string> names;
+        for (const Joint& j : body.joints) names.push_back(j.name);
+        node.fail("unknown joint" + didYouMean(name, names));
+    }
+    if (!contains(sel.segments, joint->proximal) || !contains(sel.segments, joint->distal))
+        node.fail(what + " must connect two simulated segments");
+    return *joint;
+}
+
 PointOutput parsePointOutput(const YamlNode& node, const Experiment& e) {
     node.checkKeys({"name", "segment", "point"});
     return {node.at("name").asString(), parseSimulatedSegment(node.at("segment"), e.body, e.selection),
@@ -50,6 +65,49 @@ AccelerometerOutput parseAccelerometer(const YamlNode& node, const Experiment& e
                           parseVector3Quantity(node.at("point"), Dimension::Length)};
     if (auto g = node.find("subtract_gravity")) a.subtract_gravity = g->asBool();
     return a;
+}
+
+// A reference segment of an output (any segment of the body: one not simulated stays at its
+// posture pose), or the vehicle.
+std::string parseReference(const YamlNode& node, const Body& body) {
+    return node.asString() == kVehicleReference ? kVehicleReference : parseSegmentName(node, body);
+}
+
+AngularOutput parseAngularOutput(const YamlNode& node, const Experiment& e) {
+    node.checkKeys({"segment", "relative_to"});
+    AngularOutput a{parseSimulatedSegment(node.at("segment"), e.body, e.selection)};
+    if (auto r = node.find("relative_to")) a.relative_to = parseReference(*r, e.body);
+    return a;
+}
+
+JointLoadOutput parseJointLoadOutput(const YamlNode& node, const Experiment& e) {
+    node.checkKeys({"joint", "axes"});
+    JointLoadOutput out{parseSimulatedJoint(node.at("joint"), e.body, e.selection, "an output joint").name};
+    if (auto a = node.find("axes")) out.axes = parseReference(*a, e.body);
+    return out;
+}
+
+// Each (segment, reference) once: a second would repeat its columns.
+std::vector<AngularOutput> parseAngularOutputs(const YamlNode& node, const Experiment& e) {
+    std::vector<AngularOutput> out;
+    for (const YamlNode& n : node.elements()) {
+        const AngularOutput a = parseAngularOutput(n, e);
+        if (std::find(out.begin(), out.end(), a) != out.end())
+            n.fail("segment " + a.segment + " relative to " + a.relative_to + " is listed twice");
+        out.push_back(a);
+    }
+    return out;
+}
+
+std::vector<JointLoadOutput> parseJointLoadOutputs(const YamlNode& node, const Experiment& e) {
+    std::vector<JointLoadOutput> out;
+    for (const YamlNode& n : node.elements()) {
+        const JointLoadOutput j = parseJointLoadOutput(n, e);
+        if (std::find(out.begin(), out.end(), j) != out.end())
+            n.fail("joint " + j.joint + " in " + j.axes + " axes is listed twice");
+        out.push_back(j);
+    }
+    return out;
 }
 
 // Contacts and fixed segments act on simulated segments only.
@@ -108,18 +166,8 @@ BodySelection parseSelection(const YamlNode& node, const Body& body) {
         else joint->fail("unknown base joint" + didYouMean(kind, {"weld", "free"}) + "; known: weld, free");
     }
     if (auto locked = node.find("locked_joints")) {
-        for (const YamlNode& j : locked->elements()) {
-            const std::string name = j.asString();
-            const Joint* joint = body.findJoint(name);
-            if (!joint) {
-                std::vector<std::string> names;
-                for (const Joint& b : body.joints) names.push_back(b.name);
-                j.fail("unknown joint" + didYouMean(name, names));
-            }
-            if (!contains(sel.segments, joint->proximal) || !contains(sel.segments, joint->distal))
-                j.fail("a locked joint must connect two simulated segments");
-            sel.locked_joints.push_back(name);
-        }
+        for (const YamlNode& j : locked->elements())
+            sel.locked_joints.push_back(parseSimulatedJoint(j, body, sel, "a locked joint").name);
     }
     return sel;
 }
@@ -369,7 +417,8 @@ Experiment loadExperiment(const YamlNode& root) {
     if (e.posture.seating) checkSeatingPlanes(root.at("posture").at("seat_on"), e);
     e.simulation = parseSimulation(root.at("simulation"));
     if (auto o = root.find("outputs")) {
-        o->checkKeys({"segments", "points", "accelerometers", "segment_angles", "sums"});
+        o->checkKeys({"segments", "points", "accelerometers", "segment_angles", "angular",
+                      "joint_loads", "sums"});
         if (auto points = o->find("points"))
             for (const YamlNode& p : points->elements()) e.point_outputs.push_back(parsePointOutput(p, e));
         if (auto accelerometers = o->find("accelerometers"))
@@ -379,6 +428,8 @@ Experiment loadExperiment(const YamlNode& root) {
             for (const YamlNode& seg : segs->elements())
                 e.segment_outputs.push_back(parseSimulatedSegment(seg, e.body, e.selection));
         if (auto a = o->find("segment_angles")) e.segment_angles = parseSegmentAngles(*a, e.body);
+        if (auto a = o->find("angular")) e.angular_outputs = parseAngularOutputs(*a, e);
+        if (auto loads = o->find("joint_loads")) e.joint_loads = parseJointLoadOutputs(*loads, e);
         if (auto s = o->find("sums")) e.sums = parseSums(*s);
     }
     if (auto metrics = root.find("metrics"))

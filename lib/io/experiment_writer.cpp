@@ -545,6 +545,22 @@ void writeOutputs(YAML::Emitter& out, const Experiment& e) {
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;
+    out << YAML::Key << "angular" << YAML::Value << YAML::BeginSeq;
+    for (const AngularOutput& a : e.angular_outputs) {
+        out << YAML::Flow << YAML::BeginMap;
+        writeField(out, "segment", a.segment);
+        writeField(out, "relative_to", a.relative_to);
+        out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+    out << YAML::Key << "joint_loads" << YAML::Value << YAML::BeginSeq;
+    for (const JointLoadOutput& j : e.joint_loads) {
+        out << YAML::Flow << YAML::BeginMap;
+        writeField(out, "joint", j.joint);
+        writeField(out, "axes", j.axes);
+        out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
     out << YAML::Key << "sums" << YAML::Value << YAML::BeginSeq;
     for (const SumOutput& sum : e.sums) {
         out << YAML::BeginMap;

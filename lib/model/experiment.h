@@ -101,6 +101,31 @@ struct AccelerometerOutput {
     bool subtract_gravity = true;  // false: the total acceleration (ATB H.1 with MSG > 0)
 };
 
+// The name of the vehicle where an output takes a reference segment.
+inline const char* const kVehicleReference = "vehicle";
+
+// A segment's angular velocity and acceleration relative to a reference segment or the vehicle,
+// in the reference's axes (ATB H.5, H.4).
+struct AngularOutput {
+    std::string segment;
+    std::string relative_to = kVehicleReference;
+};
+
+inline bool operator==(const AngularOutput& a, const AngularOutput& b) {
+    return a.segment == b.segment && a.relative_to == b.relative_to;
+}
+
+// The force and moment a joint applies to its distal segment at the joint centre, in the axes of
+// a segment or the vehicle (ATB H.9).
+struct JointLoadOutput {
+    std::string joint;
+    std::string axes = kVehicleReference;
+};
+
+inline bool operator==(const JointLoadOutput& a, const JointLoadOutput& b) {
+    return a.joint == b.joint && a.axes == b.axes;
+}
+
 // The sum of several time-series columns, e.g. the force of a chosen set of muscles.
 struct SumOutput {
     std::string name;  // column name
@@ -143,6 +168,8 @@ struct Experiment {
     std::vector<PointOutput> point_outputs;
     std::vector<AccelerometerOutput> accelerometers;
     std::vector<SegmentAngleOutput> segment_angles;
+    std::vector<AngularOutput> angular_outputs;
+    std::vector<JointLoadOutput> joint_loads;
     std::vector<SumOutput> sums;
     std::vector<MetricSpec> metrics;
 };
