@@ -16,7 +16,40 @@ using SimTK::State;
 
 namespace {
 constexpr double kDegreesPerRadian = 57.295779513082320876798;
+
+// The reference of an output as a frame R fixed in a mobilized body B: the vehicle is Ground; a
+// segment that is not simulated is Ground at the segment's posture orientation.
+struct ReferenceFrame {
+    SimTK::MobilizedBody body;
+    SimTK::Rotation R_BR;
+};
+
+ReferenceFrame findReferenceFrame(const body::BuiltBody& b, const std::string& name) {
+    if (name == kVehicleReference) return {b.findStation("ground", SimTK::Vec3(0)).first, SimTK::Rotation()};
+    if (b.isSimulated(name)) return {b.getMobilizedBody(name), SimTK::Rotation()};
+    return {b.findStation(name, SimTK::Vec3(0)).first, b.getPosturePose(name).R()};
 }
+
+SimTK::Rotation calcReferenceRotationInGround(const State& s, const ReferenceFrame& ref) {
+    return ref.body.getBodyRotation(s) * ref.R_BR;
+}
+
+// The moment and force the joint applies to its distal segment at the joint centre, in Ground:
+// the mobilizer's reaction (on its body at M for a forward mobilizer, on its parent at F for a
+// reversed one; M and F coincide at the centre), which holds a locked joint's prescribed torque
+// too, plus the passive joint torque, a pure couple (body/joint_resistance.h).
+SimTK::SpatialVec calcJointLoadOnDistalInGround(const State& s, const body::SimulatedJoint& j) {
+    const SimTK::MobilizedBody& m = j.mobilizer;
+    const bool forward = m.getMobilizedBodyIndex() == j.frames.distal.getMobilizedBodyIndex();
+    SimTK::SpatialVec F_G = forward ? m.findMobilizerReactionOnBodyAtMInGround(s)
+                                    : m.findMobilizerReactionOnParentAtFInGround(s);
+    if (!j.locked) {
+        const SimTK::Rotation R_GJ1 = j.frames.proximal.getBodyRotation(s) * j.frames.R_P_J1;
+        F_G[0] += R_GJ1 * body::calcPassiveJointTorque(body::calcJointKinematics(s, j.frames), *j.frames.joint);
+    }
+    return F_G;
+}
+}  // namespace
 
 OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     add("time", [](const State& s) { return s.getTime(); });
@@ -27,6 +60,8 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     for (const PointOutput& point : model.getExperiment().point_outputs) addPointKinematics(point);
     for (const AccelerometerOutput& a : model.getExperiment().accelerometers) addAccelerometer(a);
     for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
+    for (const AngularOutput& a : model.getExperiment().angular_outputs) addAngularColumns(a);
+    for (const JointLoadOutput& j : model.getExperiment().joint_loads) addJointLoadColumns(j);
     addContactColumns();
     addSegmentContactColumns();
     addBeltColumns();
@@ -203,6 +238,49 @@ void OutputSampler::addAccelerometer(const AccelerometerOutput& a) {
     const char* axes[] = {"x_g", "y_g", "z_g"};
     for (int i = 0; i < 3; ++i) add(p + axes[i], [read_B, i](const State& s) { return read_B(s)[i]; });
     add(p + "resultant_g", [read_B](const State& s) { return read_B(s).norm(); });
+}
+
+// The segment's angular velocity relative to the reference (rad/s) and its angular acceleration
+// (rad/s^2) in the reference's axes (ATB H.5, H.4). [U] The acceleration is the time derivative
+// of the relative angular velocity as seen in the reference, alpha_GS - alpha_GR - w_GR x w_GS
+// (Simbody's findBodyAngularAccelerationInAnotherBody), so the al* columns are the rates of
+// the w* columns; for a reference that does not rotate it is the difference of the absolute
+// angular accelerations.
+void OutputSampler::addAngularColumns(const AngularOutput& a) {
+    const SimTK::MobilizedBody body = m_model.getBody().getMobilizedBody(a.segment);
+    const ReferenceFrame ref = findReferenceFrame(m_model.getBody(), a.relative_to);
+    const auto w_R = [body, ref](const State& s) {
+        return SimTK::Vec3(~ref.R_BR * body.findBodyAngularVelocityInAnotherBody(s, ref.body));
+    };
+    const auto alpha_R = [body, ref](const State& s) {
+        return SimTK::Vec3(~ref.R_BR * body.findBodyAngularAccelerationInAnotherBody(s, ref.body));
+    };
+    const std::string p = "angular." + a.segment + "." + a.relative_to + ".";
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) add(p + "w" + axes[i], [w_R, i](const State& s) { return w_R(s)[i]; });
+    for (int i = 0; i < 3; ++i)
+        add(p + "al" + axes[i], [alpha_R, i](const State& s) { return alpha_R(s)[i]; });
+}
+
+// The force (N) and moment (N m) the joint applies to its distal segment at the joint centre
+// (ATB H.9), in the axes of the named segment or the vehicle.
+void OutputSampler::addJointLoadColumns(const JointLoadOutput& load) {
+    const Experiment& e = m_model.getExperiment();
+    const body::SimulatedJoint* joint = m_model.getBody().findJoint(*e.body.findJoint(load.joint));
+    if (joint->closing)
+        throw InputError(e.source_file + ": outputs.joint_loads '" + load.joint +
+                         "': the joint is closed by constraints (it joins a segment fixed in the "
+                         "vehicle, or closes a loop), which give no joint load output");
+    const ReferenceFrame ref = findReferenceFrame(m_model.getBody(), load.axes);
+    const auto F_R = [joint, ref](const State& s) {
+        const SimTK::Rotation R_RG = ~calcReferenceRotationInGround(s, ref);
+        const SimTK::SpatialVec F_G = calcJointLoadOnDistalInGround(s, *joint);
+        return SimTK::SpatialVec(R_RG * F_G[0], R_RG * F_G[1]);
+    };
+    const std::string p = "joint_load." + load.joint + "." + load.axes + ".";
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) add(p + "f" + axes[i], [F_R, i](const State& s) { return F_R(s)[1][i]; });
+    for (int i = 0; i < 3; ++i) add(p + "m" + axes[i], [F_R, i](const State& s) { return F_R(s)[0][i]; });
 }
 
 // Position (m), velocity (m/s) and acceleration (m/s^2) of a station, relative to the vehicle.

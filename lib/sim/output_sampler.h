@@ -1,6 +1,7 @@
 #pragma once
 // What a run records at each output time: muscle states and forces, joint angles and the
-// muscles' torques about the pins, segment angles, energies. Column names are documented in
+// muscles' torques about the pins, segment angles, angular velocities and
+// accelerations, joint loads, energies. Column names are documented in
 // README.md (Outputs).
 
 #include <functional>
@@ -30,6 +31,8 @@ private:
     void addSegmentKinematics(const std::string& segment);
     void addPointKinematics(const PointOutput& point);
     void addAccelerometer(const AccelerometerOutput& accelerometer);
+    void addAngularColumns(const AngularOutput& angular);
+    void addJointLoadColumns(const JointLoadOutput& load);
     void addStationColumns(const std::string& prefix, const SimTK::MobilizedBody& body, const SimTK::Vec3& p_B);
     void addGroupColumns();
     void addEnergyColumns();

@@ -1,0 +1,211 @@
+// outputs.angular (ATB H.4, H.5) and outputs.joint_loads (ATB H.9) on two-segment rigs with hand
+// values: segments spinning steadily about a shared principal axis, a tumbling pair whose relative
+// angular acceleration must be the rate of its relative angular velocity, pendulums hanging, held
+// horizontal, released, and sprung, and a joint met from its distal side.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "model/input_error.h"
+#include "sim/model_system.h"
+#include "sim/output_sampler.h"
+#include "sim/simulation.h"
+#include "support/built_body_rig.h"
+
+namespace atb::sim {
+namespace {
+
+constexpr double kG = 9.80665;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMassB_kg = 2.0;
+constexpr double kIyyB_kgm2 = 0.02;
+constexpr double kArmB_m = 0.3;  // from the joint to B's centre of mass, along B's x
+
+double deg(double d) { return d * kPi / 180; }
+
+// A (base) and B joined by pin J about the joint y axis (joint axes parallel to both segment
+// frames), J at (0.2, 0, 0.1) in A and (-kArmB_m, 0, 0) in B; no springs, no gravity.
+Experiment makePair() {
+    Experiment e;
+    e.name = "pair";
+    e.source_file = "pair.yaml";
+    e.body.segments = {test::makeSegment("A", 5.0, {0.04, 0.05, 0.06}),
+                       test::makeSegment("B", kMassB_kg, {0.01, kIyyB_kgm2, 0.03})};
+    Joint j;
+    j.name = "J";
+    j.number = 1;
+    j.proximal = "A";
+    j.distal = "B";
+    j.type = JointType::Pin;
+    j.p_P_J_m = {0.2, 0, 0.1};
+    j.p_D_J_m = {-kArmB_m, 0, 0};
+    e.body.joints = {j};
+    e.selection.segments = {"A", "B"};
+    e.selection.base = "A";
+    e.loading.gravity_G_m_per_s2 = {0, 0, 0};
+    e.simulation.duration_s = 0.05;
+    e.simulation.output_interval_s = 0.001;
+    e.simulation.accuracy = 1e-9;
+    return e;
+}
+
+// The pair with A welded to the vehicle, B pitched by `pitch_deg` (-90: hanging), under gravity.
+Experiment makePendulum(double pitch_deg) {
+    Experiment e = makePair();
+    e.loading.gravity_G_m_per_s2 = {0, 0, kG};  // Ground z down
+    e.posture.segments["B"].ypr_rad = {0, deg(pitch_deg), 0};
+    e.joint_loads = {{"J", kVehicleReference}, {"J", "B"}, {"J", "A"}};
+    return e;
+}
+
+SimulationResult run(const Experiment& e) {
+    SimulationResult r = runSimulation(ModelSystem(e));
+    EXPECT_TRUE(r.completed) << r.error;
+    EXPECT_GT(r.series.rows.size(), 10u);
+    return r;
+}
+
+double get(const SimulationResult& r, std::size_t row, const std::string& column) {
+    const int k = r.series.findColumn(column);
+    EXPECT_GE(k, 0) << column;
+    return k < 0 ? NAN : r.series.rows[row][k];
+}
+
+SimTK::Vec3 getVec3(const SimulationResult& r, std::size_t row, const std::string& prefix) {
+    return {get(r, row, prefix + "x"), get(r, row, prefix + "y"), get(r, row, prefix + "z")};
+}
+
+void expectNear(const SimTK::Vec3& actual, const SimTK::Vec3& expected, double tolerance,
+                const std::string& what) {
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(actual[i], expected[i], tolerance) << what << "[" << i << "]";
+}
+
+// Verify two bodies joined at their common centre of mass, each spinning about its own principal
+// y axis (the pin axis, A yawed 30 deg, B pitched 40 deg on the pin), keep their rates: B turns at
+// 5 - 2 = 3 rad/s about A's y relative to A, at 5 rad/s about Rz(30 deg) y = (-sin 30, cos 30, 0)
+// relative to the vehicle, and neither accelerates.
+TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
+    Experiment e = makePair();
+    e.body.joints[0].p_P_J_m = {0, 0, 0};
+    e.body.joints[0].p_D_J_m = {0, 0, 0};
+    e.selection.base_joint = BaseJoint::Free;
+    e.posture.segments["A"] = {{deg(30), 0, 0}, {0, 2, 0}};
+    e.posture.segments["B"] = {{deg(30), deg(40), 0}, {0, 5, 0}};
+    e.angular_outputs = {{"B", "A"}, {"B", kVehicleReference}, {"A", "B"}};
+    const SimulationResult r = run(e);
+    for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
+        expectNear(getVec3(r, i, "angular.B.A.w"), {0, 3, 0}, 1e-9, "w_AB");
+        expectNear(getVec3(r, i, "angular.B.vehicle.w"), {-5 * std::sin(deg(30)), 5 * std::cos(deg(30)), 0},
+                   1e-9, "w_GB");
+        expectNear(getVec3(r, i, "angular.A.B.w"), {0, -3, 0}, 1e-9, "w_BA");
+        expectNear(getVec3(r, i, "angular.B.A.al"), {0, 0, 0}, 1e-9, "alpha_AB");
+        expectNear(getVec3(r, i, "angular.B.vehicle.al"), {0, 0, 0}, 1e-9, "alpha_GB");
+    }
+}
+
+// Verify, for a free pair tumbling about all axes, that the relative angular acceleration is the
+// rate of the relative angular velocity columns (central differences, O(h^2) = 1e-6 of the
+// rates here), and that this differs from the bare difference of the absolute accelerations by
+// the transport term w_GA x w_GB, which is large in this rig (so the test can tell the two apart).
+TEST(AngularOutputs, RelativeAccelerationIsTheRateOfTheRelativeVelocity) {
+    Experiment e = makePair();
+    e.selection.base_joint = BaseJoint::Free;
+    e.posture.segments["A"] = {{deg(10), deg(20), deg(30)}, {1, 2, 3}};
+    e.posture.segments["B"] = {{deg(10), deg(20), deg(30)}, {1, 6, 3}};
+    e.angular_outputs = {{"B", "A"}, {"A", kVehicleReference}, {"B", kVehicleReference}};
+    const SimulationResult r = run(e);
+    const double h = e.simulation.output_interval_s;
+    double largestTransport = 0;
+    for (std::size_t i = 1; i + 1 < r.series.rows.size(); ++i) {
+        const SimTK::Vec3 rate = (getVec3(r, i + 1, "angular.B.A.w") - getVec3(r, i - 1, "angular.B.A.w")) / (2 * h);
+        expectNear(getVec3(r, i, "angular.B.A.al"), rate, 2e-3, "alpha_AB at row " + std::to_string(i));
+        const SimTK::Vec3 transport = getVec3(r, i, "angular.A.vehicle.w") % getVec3(r, i, "angular.B.vehicle.w");
+        largestTransport = std::max(largestTransport, transport.norm());
+    }
+    EXPECT_GT(largestTransport, 5.0);
+}
+
+// Verify a pendulum hanging at rest under its pin: the joint holds B's weight, m g up (-z in the
+// vehicle, -x towards the joint in B's axes), with no moment.
+TEST(JointLoads, HangingPendulumCarriesItsWeight) {
+    const SimulationResult r = run(makePendulum(-90));
+    const double w = kMassB_kg * kG;
+    for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
+        expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, -w}, 1e-9, "F_G");
+        expectNear(getVec3(r, i, "joint_load.J.B.f"), {-w, 0, 0}, 1e-9, "F_B");
+        expectNear(getVec3(r, i, "joint_load.J.vehicle.m"), {0, 0, 0}, 1e-9, "M_G");
+    }
+}
+
+// Verify a locked joint holding B horizontal: the force is the weight, m g up, and the moment
+// balances gravity's about the joint centre, r x m g = (l, 0, 0) x (0, 0, m g) = (0, -l m g, 0),
+// so the joint applies (0, l m g, 0).
+TEST(JointLoads, LockedJointHoldsAHorizontalPendulum) {
+    Experiment e = makePendulum(0);
+    e.selection.locked_joints = {"J"};
+    const SimulationResult r = run(e);
+    const double w = kMassB_kg * kG;
+    for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
+        expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, -w}, 1e-9, "F_G");
+        expectNear(getVec3(r, i, "joint_load.J.vehicle.m"), {0, kArmB_m * w, 0}, 1e-9, "M_G");
+    }
+}
+
+// Verify a free pin released with B horizontal at rest: B starts turning at alpha = m g l / I_p
+// (I_p = I_yy + m l^2 about the pin), its centre falling at alpha l, so the pin carries
+// m g - m alpha l = m g I_yy / I_p; a free pin passes no moment.
+TEST(JointLoads, ReleasedPendulumUnloadsThePin) {
+    const SimulationResult r = run(makePendulum(0));
+    const double I_p = kIyyB_kgm2 + kMassB_kg * kArmB_m * kArmB_m;
+    expectNear(getVec3(r, 0, "joint_load.J.vehicle.f"), {0, 0, -kMassB_kg * kG * kIyyB_kgm2 / I_p}, 1e-9, "F_G");
+    expectNear(getVec3(r, 0, "joint_load.J.vehicle.m"), {0, 0, 0}, 1e-9, "M_G");
+}
+
+// Verify the joint's own torque is part of the load: with a flexure spring of 5 N m/rad, B
+// hanging is 90 deg from its neutral, and the moment about the pin axis (A's y) is the spring's
+// torque on B, the joint's passive_torque column, 5 pi / 2 N m, the constraint passing none.
+TEST(JointLoads, MomentAboutThePinIsTheJointsPassiveTorque) {
+    Experiment e = makePendulum(-90);
+    e.body.joints[0].flexure.k1_Nm_per_rad = 5;
+    const SimulationResult r = run(e);
+    EXPECT_NEAR(get(r, 0, "joint.J.passive_torque"), 5 * kPi / 2, 1e-9);
+    for (std::size_t i = 0; i < r.series.rows.size(); ++i)
+        EXPECT_NEAR(get(r, i, "joint_load.J.A.my"), get(r, i, "joint.J.passive_torque"), 1e-9);
+}
+
+// Verify a joint met from its distal side (B welded as the base, A hanging on a reversed, locked
+// mobilizer) reports the load on B, equal and opposite to what holds A: A's weight pushes down
+// on B, (0, 0, m_A g), and A's centre 0.2 m behind the joint, at r = (-0.2, 0, -0.1) from it,
+// needs (0, -0.2 m_A g, 0) from the joint, so B gets (0, 0.2 m_A g, 0).
+TEST(JointLoads, ReversedJointReportsTheLoadOnItsDistalSegment) {
+    Experiment e = makePendulum(0);
+    e.selection.base = "B";
+    e.selection.locked_joints = {"J"};
+    const SimulationResult r = run(e);
+    const double w_A = 5.0 * kG;
+    for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
+        expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, w_A}, 1e-9, "F_G");
+        expectNear(getVec3(r, i, "joint_load.J.vehicle.m"), {0, 0.2 * w_A, 0}, 1e-9, "M_G");
+    }
+}
+
+// Verify a joint closed by constraints (to a segment fixed in the vehicle) is refused by name:
+// its load is not a mobilizer reaction.
+TEST(JointLoads, JointToAFixedSegmentIsAnInputError) {
+    Experiment e = makePendulum(-90);
+    e.environment.fixed_segments = {"B"};
+    const ModelSystem model(e);
+    try {
+        OutputSampler sampler(model);
+        FAIL() << "no error";
+    } catch (const InputError& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find("pair.yaml: outputs.joint_loads 'J'"), std::string::npos) << what;
+        EXPECT_NE(what.find("closed by constraints"), std::string::npos) << what;
+    }
+}
+
+}  // namespace
+}  // namespace atb::sim
