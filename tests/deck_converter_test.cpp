@@ -340,6 +340,58 @@ TEST(DeckConverter, PositiveMsgAccelerometerReadsTheTotalAcceleration) {
     EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "H.1 point accelerations"));
 }
 
+// Verify human.lin's H.4/H.5 pairs (3, 12), (12, 13), the same on both cards, become two angular
+// outputs (segment 12 relative to UT, 13 relative to 12), and its H.9 pairs (KREF, joint)
+// (1, 6), (6, 7), (3, 12), (12, 13) joint loads of joints 6, 7, 12, 13 in those segments' axes;
+// KREF = 0 is the vehicle. None is left unsupported.
+TEST(DeckConverter, ConvertsAngularAndJointLoadRequests) {
+    const DeckConversion c = convertFile(kSharedDecks + "human.lin");
+    const Experiment& e = c.experiment;
+    const auto segment = [&e](int n) { return e.body.segments[n - 1].name; };
+    const auto joint = [&e](int n) { return e.body.joints[n - 1].name; };
+    ASSERT_EQ(e.angular_outputs.size(), 2u);
+    EXPECT_EQ(e.angular_outputs[0].segment, segment(12));
+    EXPECT_EQ(e.angular_outputs[0].relative_to, "UT");
+    EXPECT_EQ(e.angular_outputs[1].segment, segment(13));
+    EXPECT_EQ(e.angular_outputs[1].relative_to, segment(12));
+    const std::vector<std::pair<int, int>> loads = {{1, 6}, {6, 7}, {3, 12}, {12, 13}};
+    ASSERT_EQ(e.joint_loads.size(), loads.size());
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+        EXPECT_EQ(e.joint_loads[i].axes, segment(loads[i].first));
+        EXPECT_EQ(e.joint_loads[i].joint, joint(loads[i].second));
+        EXPECT_EQ(e.body.joints[loads[i].second - 1].distal, segment(loads[i].second + 1));
+    }
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "H.4 segment angular accelerations"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "H.5 segment angular velocities"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "H.9 joint forces and torques"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "H.4 segment angular accelerations"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "H.9 joint forces and torques"));
+
+    Deck deck = readDeckFile(kSharedDecks + "human.lin");
+    deck.h.pairs[1].requests = {{0, 5}};
+    deck.h.pairs[4].requests = {{0, 1}};
+    const Experiment v = convertDeck(deck, "x").experiment;
+    ASSERT_EQ(v.angular_outputs.size(), 3u);
+    EXPECT_EQ(v.angular_outputs[2].segment, "H");
+    EXPECT_EQ(v.angular_outputs[2].relative_to, "vehicle");
+    ASSERT_EQ(v.joint_loads.size(), 1u);
+    EXPECT_EQ(v.joint_loads[0].axes, "vehicle");
+}
+
+// Verify an H.9 joint number past the body's joints fails at the card, naming the field.
+TEST(DeckConverter, UnknownH9JointIsAnError) {
+    Deck deck = readDeckFile(kSharedDecks + "human.lin");
+    deck.h.pairs[4].requests = {{1, 99}};
+    try {
+        convertDeck(deck, "x");
+        FAIL() << "no error";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("joint 99 is not a joint 1..14"), std::string::npos)
+                << error.what();
+        EXPECT_NE(std::string(error.what()).find("MSG"), std::string::npos) << error.what();
+    }
+}
+
 // Verify human.lin's eight F.3.b cards (3, 0, 7, 0, 19): table 3 (0-5 in, up to 1580 lb) at
 // rho = 1, friction 0.25, and the R factor NF3 = 7 (0.7) of the F.9 unloading.
 TEST(DeckConverter, ConvertsTheSegmentSegmentContacts) {

@@ -1,5 +1,5 @@
 // H cards -> outputs: segment kinematics (centres of gravity, yaw/pitch/roll), point kinematics
-// relative to the vehicle and accelerometers, where the project records what the card asks for;
+// relative to the vehicle, accelerometers, angular velocities and accelerations, joint loads, where the project records what the card asks for;
 // and the metrics read from them (convert_metrics.cpp).
 
 #include <algorithm>
@@ -118,6 +118,49 @@ void convertAngularDisplacements(const ConversionContext& c, const SegmentReques
     }
 }
 
+// KREF as an output reference: 0 or NSEG+1 is the vehicle. [U] The spec gives 0 that meaning for
+// H.2 only; H.4, H.5 and H.9 take it the same way, as H.6 does.
+std::string getReferenceName(const ConversionContext& c, int reference, const CardSource& source) {
+    return c.deck.isVehicleReference(reference) ? kVehicleReference
+                                                : c.getSegmentName(reference, source, "KREF");
+}
+
+// H.4 and H.5 pairs (KREF, MSG) -> outputs.angular, recorded once for both cards.
+void convertAngularRequests(const ConversionContext& c, const SegmentRequestCard& card,
+                            const std::string& topic) {
+    std::vector<AngularOutput>& outputs = c.out.experiment.angular_outputs;
+    for (const SegmentRequest& q : card.requests) {
+        const AngularOutput a{c.getSegmentName(q.item, card.source, "MSG"),
+                              getReferenceName(c, q.reference, card.source)};
+        if (std::find(outputs.begin(), outputs.end(), a) == outputs.end()) outputs.push_back(a);
+    }
+    if (!card.requests.empty())
+        c.note(NoteKind::Exact, topic,
+               "outputs.angular: MSG's angular velocity and acceleration relative to KREF (0: the "
+               "vehicle) in KREF's axes, the acceleration as the rate of the relative angular "
+               "velocity seen in KREF",
+               card.source);
+}
+
+// H.9 pairs (KREF, joint number) -> outputs.joint_loads.
+void convertJointLoadRequests(const ConversionContext& c, const SegmentRequestCard& card) {
+    for (const SegmentRequest& q : card.requests) {
+        if (q.item < 1 || q.item > static_cast<int>(c.out.experiment.body.joints.size()))
+            failAtField(card.source, card.source.first_line, "MSG",
+                        "joint " + std::to_string(q.item) + " is not a joint 1.." +
+                                std::to_string(c.out.experiment.body.joints.size()));
+        c.out.experiment.joint_loads.push_back({c.out.experiment.body.joints[q.item - 1].name,
+                                                getReferenceName(c, q.reference, card.source)});
+    }
+    if (!card.requests.empty())
+        c.note(NoteKind::Approximated, "H.9 joint forces and torques",
+               "outputs.joint_loads: the force and moment of the joint on its distal segment at "
+               "the joint centre in KREF's axes (0: the vehicle), the constraint reaction plus the "
+               "joint's spring, stop and damping torques; ATB's own split of the torque is not "
+               "documented",
+               card.source);
+}
+
 void noteUnsupportedPairs(const ConversionContext& c, const SegmentRequestCard& card,
                           const std::string& what, const std::string& needs) {
     if (!card.requests.empty())
@@ -131,10 +174,8 @@ void convertOutputs(const ConversionContext& c) {
     const std::vector<double> times = calcReportTimes(c);
     for (int group = 1; group <= 3; ++group)
         for (const PointRequest& p : h.points[group - 1]) convertPointRequest(c, p, group, times);
-    noteUnsupportedPairs(c, h.pairs[0], "H.4 segment angular accelerations",
-                         "angular acceleration outputs");
-    noteUnsupportedPairs(c, h.pairs[1], "H.5 segment angular velocities",
-                         "angular velocity outputs");
+    convertAngularRequests(c, h.pairs[0], "H.4 segment angular accelerations");
+    convertAngularRequests(c, h.pairs[1], "H.5 segment angular velocities");
     convertAngularDisplacements(c, h.pairs[2], times);
     if (!h.joint_parameters.empty())
         c.note(NoteKind::Approximated, "H.7 joint parameters",
@@ -142,8 +183,7 @@ void convertOutputs(const ConversionContext& c) {
                "parameters are not",
                h.joint_parameters_source);
     noteUnsupportedPairs(c, h.pairs[3], "H.8 wind forces", "wind forces");
-    noteUnsupportedPairs(c, h.pairs[4], "H.9 joint forces and torques",
-                         "joint constraint force and torque outputs");
+    convertJointLoadRequests(c, h.pairs[4]);
     for (const PlaneContactCard& k : c.deck.f.plane_contacts)
         if (k.output == 1)
             c.note(NoteKind::Exact, "F.1.b NOUT = 1",

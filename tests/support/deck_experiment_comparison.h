@@ -272,6 +272,8 @@ private:
             EXPECT_EQ(x.subtract_gravity, y.subtract_gravity) << x.name;
         }
         EXPECT_EQ(a.segment_angles.size(), b.segment_angles.size());
+        EXPECT_TRUE(a.angular_outputs == b.angular_outputs);
+        EXPECT_TRUE(a.joint_loads == b.joint_loads);
         ASSERT_EQ(a.metrics.size(), b.metrics.size());
         for (std::size_t i = 0; i < a.metrics.size(); ++i) expectMetrics(a.metrics[i], b.metrics[i]);
     }
