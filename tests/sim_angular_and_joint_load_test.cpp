@@ -97,8 +97,8 @@ TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
     const SimulationResult r = run(e);
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "angular.B.A.w"), {0, 3, 0}, 1e-9, "w_AB");
-        expectNear(getVec3(r, i, "angular.B.vehicle.w"), {-5 * std::sin(deg(30)), 5 * std::cos(deg(30)), 0},
-                   1e-9, "w_GB");
+        expectNear(getVec3(r, i, "angular.B.vehicle.w"),
+                   {-5 * std::sin(deg(30)), 5 * std::cos(deg(30)), 0}, 1e-9, "w_GB");
         expectNear(getVec3(r, i, "angular.A.B.w"), {0, -3, 0}, 1e-9, "w_BA");
         expectNear(getVec3(r, i, "angular.B.A.al"), {0, 0, 0}, 1e-9, "alpha_AB");
         expectNear(getVec3(r, i, "angular.B.vehicle.al"), {0, 0, 0}, 1e-9, "alpha_GB");
@@ -119,9 +119,11 @@ TEST(AngularOutputs, RelativeAccelerationIsTheRateOfTheRelativeVelocity) {
     const double h = e.simulation.output_interval_s;
     double largestTransport = 0;
     for (std::size_t i = 1; i + 1 < r.series.rows.size(); ++i) {
-        const SimTK::Vec3 rate = (getVec3(r, i + 1, "angular.B.A.w") - getVec3(r, i - 1, "angular.B.A.w")) / (2 * h);
+        const SimTK::Vec3 rate =
+                (getVec3(r, i + 1, "angular.B.A.w") - getVec3(r, i - 1, "angular.B.A.w")) / (2 * h);
         expectNear(getVec3(r, i, "angular.B.A.al"), rate, 2e-3, "alpha_AB at row " + std::to_string(i));
-        const SimTK::Vec3 transport = getVec3(r, i, "angular.A.vehicle.w") % getVec3(r, i, "angular.B.vehicle.w");
+        const SimTK::Vec3 transport =
+                getVec3(r, i, "angular.A.vehicle.w") % getVec3(r, i, "angular.B.vehicle.w");
         largestTransport = std::max(largestTransport, transport.norm());
     }
     EXPECT_GT(largestTransport, 5.0);
@@ -159,7 +161,8 @@ TEST(JointLoads, LockedJointHoldsAHorizontalPendulum) {
 TEST(JointLoads, ReleasedPendulumUnloadsThePin) {
     const SimulationResult r = run(makePendulum(0));
     const double I_p = kIyyB_kgm2 + kMassB_kg * kArmB_m * kArmB_m;
-    expectNear(getVec3(r, 0, "joint_load.J.vehicle.f"), {0, 0, -kMassB_kg * kG * kIyyB_kgm2 / I_p}, 1e-9, "F_G");
+    expectNear(getVec3(r, 0, "joint_load.J.vehicle.f"), {0, 0, -kMassB_kg * kG * kIyyB_kgm2 / I_p},
+               1e-9, "F_G");
     expectNear(getVec3(r, 0, "joint_load.J.vehicle.m"), {0, 0, 0}, 1e-9, "M_G");
 }
 

@@ -1,6 +1,7 @@
 // H cards -> outputs: segment kinematics (centres of gravity, yaw/pitch/roll), point kinematics
-// relative to the vehicle, accelerometers, angular velocities and accelerations, joint loads, where the project records what the card asks for;
-// and the metrics read from them (convert_metrics.cpp).
+// relative to the vehicle, accelerometers, angular velocities and accelerations, joint loads,
+// where the project records what the card asks for; and the metrics read from them
+// (convert_metrics.cpp).
 
 #include <algorithm>
 #include <cstdlib>
