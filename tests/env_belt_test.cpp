@@ -62,11 +62,13 @@ struct BeltRig {
 
     // Fixes the reference span lengths from the initial configuration (ATB F.8), then adds the
     // belt; adding a force after realizeTopology() only asks for a new topology realization.
-    const BeltForce& addBelt(const Belt& spec, const std::vector<PathStation>& path) {
+    // A spec without points gets fixed ones, one per station.
+    const BeltForce& addBelt(Belt spec, const std::vector<PathStation>& path) {
         State initial = system.realizeTopology();
         system.realize(initial, SimTK::Stage::Position);
         const std::vector<double> reference =
             calcBeltReferenceLengths(calcBeltSpanLengths(initial, path), spec.slack_m);
+        if (spec.points.empty()) spec.points.resize(path.size());
         auto* impl = new BeltForce(forces, spec, path, reference);
         SimTK::Force::Custom(forces, impl);  // the force subsystem owns impl
         system.realizeTopology();
@@ -216,8 +218,8 @@ TEST(BeltForce, HandComputedTwoSpanTension) {
     const double l1_0 = std::sqrt(0.09 + 0.0025), l2_0 = std::sqrt(0.16 + 0.0025);
     const double scale = 1 + 0.01 / (l1_0 + l2_0);
     const double bb1 = scale * l1_0, bb2 = scale * l2_0;
-    EXPECT_NEAR(rig.belt->getReferenceLengths()[0], bb1, kTight);
-    EXPECT_NEAR(rig.belt->getReferenceLengths()[1], bb2, kTight);
+    EXPECT_NEAR(rig.belt->getInitialReferenceLengths()[0], bb1, kTight);
+    EXPECT_NEAR(rig.belt->getInitialReferenceLengths()[1], bb2, kTight);
 
     const State s = rig.makeState(Vec3(0, -0.13, 0));  // P at (0, -0.15, 0)
     const double l1 = std::sqrt(0.09 + 0.0225), l2 = std::sqrt(0.16 + 0.0225);
@@ -406,6 +408,156 @@ TEST(BeltForce, BounceWithRBelowOneLosesEnergyEachCycle) {
         EXPECT_LT(b.free_flight_energy_J[i], b.free_flight_energy_J[i - 1] - 1e-3) << "bounce " << i;
 }
 
+// ---- belt sliding through slip rings (F.8 [U], the project's rule) ---------------------------
+
+// The linear tension law T_k = k (l_k/BB - 1) of stretched spans, k = 1000 N.
+SpanTensionLaw makeLinearTension(const std::vector<double>& lengths) {
+    return [lengths](std::size_t span, double bb) { return 1000 * std::max(0.0, lengths[span] / bb - 1); };
+}
+
+double calcSum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
+// Verify a frictionless ring (ratio 1) between spans l = 1, 2 m with BB = 0.9, 2.0 m (the second
+// slack) shares the material B = 2.9 m so the strains are equal: BB_k = B l_k / L = 0.96667,
+// 1.93333 m, both tensions k (3/2.9 - 1) = 34.483 N.
+TEST(BeltSlip, FrictionlessRingEqualisesTensions) {
+    const std::vector<double> l = {1.0, 2.0};
+    const std::vector<double> bb =
+        calcBeltSlip({10, 1e-12}, {{1, 1.0}}, l, makeLinearTension(l), {0.9, 2.0});
+    EXPECT_NEAR(bb[0], 2.9 / 3, 1e-9);
+    EXPECT_NEAR(bb[1], 5.8 / 3, 1e-9);
+    EXPECT_NEAR(calcSum(bb), 2.9, kTight);
+    EXPECT_NEAR(l[0] / bb[0] - 1, 3 / 2.9 - 1, 1e-9);
+}
+
+// Verify a ring with capstan ratio r = 2 stops the slip at T_1 = 2 T_2. By hand, with x = BB_1 and
+// BB_2 = 2.9 - x: 1/x - 1 = 2 (2/(2.9 - x) - 1), i.e. x^2 + 2.1 x - 2.9 = 0,
+// x = (-2.1 + sqrt(16.01))/2 = 0.950625 m.
+TEST(BeltSlip, FrictionStopsAtTheCapstanRatio) {
+    const std::vector<double> l = {1.0, 2.0};
+    const SpanTensionLaw T = makeLinearTension(l);
+    const std::vector<double> bb = calcBeltSlip({10, 1e-12}, {{1, 2.0}}, l, T, {0.9, 2.0});
+    EXPECT_NEAR(bb[0], (-2.1 + std::sqrt(16.01)) / 2, 1e-9);
+    EXPECT_NEAR(calcSum(bb), 2.9, kTight);
+    EXPECT_NEAR(T(0, bb[0]), 2 * T(1, bb[1]), 1e-6);
+}
+
+// Verify friction holds tensions within the ratio: BB = 0.95, 1.95 m give T = 52.6, 25.6 N, a
+// ratio 2.05 below r = 3, so nothing moves; the same spans the other way round slip the other way.
+TEST(BeltSlip, FrictionHoldsWithinTheRatio) {
+    const std::vector<double> l = {1.0, 2.0};
+    const std::vector<double> held =
+        calcBeltSlip({10, 1e-12}, {{1, 3.0}}, l, makeLinearTension(l), {0.95, 1.95});
+    EXPECT_EQ(held[0], 0.95);
+    EXPECT_EQ(held[1], 1.95);
+    const std::vector<double> l_reversed = {2.0, 1.0};
+    const std::vector<double> bb =
+        calcBeltSlip({10, 1e-12}, {{1, 1.0}}, l_reversed, makeLinearTension(l_reversed), {2.0, 0.9});
+    EXPECT_NEAR(bb[1], 2.9 / 3, 1e-9);
+}
+
+// Verify a belt whose three intermediate points are all frictionless rings behaves as one span
+// of the total length: every span ends at the strain L/B - 1 of the whole belt, with B conserved.
+TEST(BeltSlip, FreeSlipBeltIsOneSpan) {
+    const std::vector<double> l = {0.3, 0.5, 0.2, 0.4};
+    const std::vector<double> start = {0.31, 0.45, 0.15, 0.41};
+    const std::vector<double> bb = calcBeltSlip({200, 1e-13}, {{1, 1.0}, {2, 1.0}, {3, 1.0}}, l,
+                                                makeLinearTension(l), start);
+    EXPECT_NEAR(calcSum(bb), calcSum(start), kTight);
+    for (std::size_t k = 0; k < l.size(); ++k)
+        EXPECT_NEAR(l[k] / bb[k] - 1, calcSum(l) / calcSum(start) - 1, 1e-9) << "span " << k;
+}
+
+// Verify MAXITR bounds the passes: one pass over rings 1, 2 leaves ring 1 unbalanced again after
+// ring 2 moved material out of span 1, where more passes converge.
+TEST(BeltSlip, MaxIterationsBoundsThePasses) {
+    const std::vector<double> l = {0.3, 0.5, 0.2};
+    const SpanTensionLaw T = makeLinearTension(l);
+    const std::vector<double> one = calcBeltSlip({1, 1e-13}, {{1, 1.0}, {2, 1.0}}, l, T, {0.3, 0.45, 0.2});
+    EXPECT_GT(std::abs(T(0, one[0]) - T(1, one[1])), 1);
+    const std::vector<double> many = calcBeltSlip({100, 1e-13}, {{1, 1.0}, {2, 1.0}}, l, T, {0.3, 0.45, 0.2});
+    EXPECT_NEAR(T(0, many[0]), T(1, many[1]), 1e-6);
+}
+
+// A 2 kg mass on a vertical slider (Ground y) hanging, under gravity, in a belt from Ground
+// anchors at x = -0.3 and 0.5 m through a slip ring at the mass, pre-stretched by 1 cm, dropped at
+// 1 m/s. Returns the largest growth of KE + PE_gravity + belt energy over 0.3 s, the largest
+// change of the belt's material, how far material slid and the largest T_max/T_min - 1 once the
+// spans are taut.
+struct SlipRun {
+    double energy_growth_J = 0;
+    double energy_loss_J = 0;
+    double material_change_m = 0;
+    double largest_slip_m = 0;  // of the first span's material
+    double worst_ratio = 0;
+};
+
+SlipRun runSlipRig(double mu) {
+    BeltRig rig;
+    SimTK::Force::Gravity(rig.forces, rig.matter, Vec3(0, -9.81, 0));
+    const Transform X_y(SimTK::Rotation(SimTK::Pi / 2, SimTK::ZAxis), Vec3(0, -0.2, 0));
+    const MobilizedBody::Slider body(rig.matter.Ground(), X_y, makeRigidBody(2.0),
+                                     Transform(X_y.R()));
+    Belt spec = makeBelt(makeTable({{0, 0}, {1, 20000}}), -0.01);
+    spec.points.resize(3);
+    spec.points[1].friction = NamedFunction{"", makeTable({{0, mu}, {1, mu}})};
+    rig.addBelt(spec, {{rig.matter.Ground(), Vec3(-0.3, 0, 0)}, {body, Vec3(0)},
+                       {rig.matter.Ground(), Vec3(0.5, 0, 0)}});
+    State s0 = rig.system.getDefaultState();
+    body.setOneU(s0, 0, -1.0);
+    rig.system.realize(s0, SimTK::Stage::Dynamics);
+    const double e0 = rig.system.calcEnergy(s0);
+    const std::vector<double> reference0 = rig.belt->getReferenceLengths(s0);
+    SimTK::RungeKuttaMersonIntegrator integ(rig.system);
+    integ.setAccuracy(1e-9);
+    integ.setMaximumStepSize(1e-4);
+    SimTK::TimeStepper ts(rig.system, integ);
+    ts.initialize(s0);
+    SlipRun run;
+    for (int k = 1; k <= 3000; ++k) {
+        ts.stepTo(1e-4 * k);
+        const State& s = integ.getState();
+        rig.system.realize(s, SimTK::Stage::Dynamics);
+        const double e = rig.system.calcEnergy(s);
+        run.energy_growth_J = std::max(run.energy_growth_J, e - e0);
+        run.energy_loss_J = std::max(run.energy_loss_J, e0 - e);
+        const std::vector<double>& reference = rig.belt->getReferenceLengths(s);
+        run.material_change_m =
+            std::max(run.material_change_m, std::abs(calcSum(reference) - calcSum(reference0)));
+        run.largest_slip_m = std::max(run.largest_slip_m, std::abs(reference[0] - reference0[0]));
+        const std::vector<double> T = rig.belt->calcBeltState(s).span_tension_N;
+        if (T[0] > 10 && T[1] > 10)
+            run.worst_ratio = std::max(run.worst_ratio, std::max(T[0] / T[1], T[1] / T[0]) - 1);
+    }
+    return run;
+}
+
+// Verify the frictionless ring in a moving rig: about 2 mm of material slides, the belt's total
+// is conserved, the two spans' tensions stay equal up to the once-per-step lag (measured: within
+// 0.75 %), and the total energy never grows: slip at fixed geometry lowers the belt energy (equal
+// strains are its minimum), so sliding can only dissipate (measured: 1.4e-4 J lost, no gain).
+TEST(BeltSlip, FrictionlessRingConservesMaterialAndDoesNotGainEnergy) {
+    const SlipRun run = runSlipRig(0);
+    EXPECT_GT(run.largest_slip_m, 1e-3);
+    EXPECT_LT(run.material_change_m, 1e-12);
+    EXPECT_LT(run.worst_ratio, 0.02);
+    EXPECT_LT(run.energy_growth_J, 1e-6);
+}
+
+// Verify a ring with mu = 0.5 holds unequal tensions up to its capstan limit (the V turns the belt
+// through about 56 degrees at the start, exp(0.5 * 0.97) = 1.62; measured T_max/T_min up to
+// 1.65 with the step lag), slides as far, conserves material and never gains energy (measured:
+// 0.065 J dissipated by the friction, growth below 3e-12 J).
+TEST(BeltSlip, FrictionRingHoldsUnequalTensionsWithoutGainingEnergy) {
+    const SlipRun run = runSlipRig(0.5);
+    EXPECT_GT(run.largest_slip_m, 1e-3);
+    EXPECT_LT(run.material_change_m, 1e-12);
+    EXPECT_GT(run.worst_ratio, 0.5);
+    EXPECT_LT(run.worst_ratio, 0.75);
+    EXPECT_GT(run.energy_loss_J, 0.01);
+    EXPECT_LT(run.energy_growth_J, 1e-6);
+}
+
 // Verify the constructor refuses a path and references that do not fit, and a pushing force.
 TEST(BeltForce, RejectsInconsistentConstruction) {
     SimTK::MultibodySystem system;
@@ -413,11 +565,17 @@ TEST(BeltForce, RejectsInconsistentConstruction) {
     const SimTK::GeneralForceSubsystem forces(system);
     const std::vector<PathStation> path = {{matter.Ground(), Vec3(0)},
                                            {matter.Ground(), Vec3(1, 0, 0)}};
-    const Belt belt = makeBelt(makeBeltTable(), 0);
+    Belt belt = makeBelt(makeBeltTable(), 0);
+    belt.points.resize(2);
     EXPECT_THROW(BeltForce(forces, belt, path, {1.0, 1.0}), InputError);
     EXPECT_THROW(BeltForce(forces, belt, {path[0]}, {}), InputError);
     EXPECT_THROW(BeltForce(forces, belt, path, {0.0}), InputError);
-    EXPECT_THROW(BeltForce(forces, makeBelt(makeTable({{0, 0}, {0.1, -5}}), 0), path, {1.0}), InputError);
+    Belt pushing = makeBelt(makeTable({{0, 0}, {0.1, -5}}), 0);
+    pushing.points.resize(2);
+    EXPECT_THROW(BeltForce(forces, pushing, path, {1.0}), InputError);
+    Belt threePoints = belt;
+    threePoints.points.resize(3);
+    EXPECT_THROW(BeltForce(forces, threePoints, path, {1.0}), InputError);  // 3 points, 2 stations
     EXPECT_NO_THROW(BeltForce(forces, belt, path, {1.0}));
 }
 

@@ -30,7 +30,49 @@ bool isNonNegative(const Function1D& f) {
                        [](const std::pair<double, double>& p) { return p.second >= 0; });
 }
 
+// The transfer d >= 0 into the tight span t from the other span o that brings
+// g(d) = T_t(BB_t + d) - r T_o(BB_o - d), decreasing in d, to zero: bisection between 0 and the
+// transfer that slackens t (T_t = 0 there) or leaves o almost no material.
+double calcTransfer(const SpanTensionLaw& tension, std::size_t t, std::size_t o, double ratio,
+                    const std::vector<double>& lengths, const std::vector<double>& reference,
+                    double tolerance) {
+    const auto g = [&](double d) {
+        return tension(t, reference[t] + d) - ratio * tension(o, reference[o] - d);
+    };
+    double lo = 0;
+    double hi = std::min(lengths[t] - reference[t], (1 - 1e-9) * reference[o]);
+    if (!(hi > 0)) return 0;
+    if (g(hi) >= 0) return hi;
+    for (int i = 0; i < 100 && hi - lo > 1e-3 * tolerance; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (g(mid) > 0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 }  // namespace
+
+std::vector<double> calcBeltSlip(const BeltSlipParams& params, const std::vector<SlipRing>& rings,
+                                 const std::vector<double>& span_lengths_m,
+                                 const SpanTensionLaw& tension, std::vector<double> reference_m) {
+    for (int pass = 0; pass < params.max_iterations; ++pass) {
+        double largest = 0;
+        for (const SlipRing& ring : rings) {
+            const std::size_t a = ring.point - 1, b = ring.point;
+            const double T_a = tension(a, reference_m[a]), T_b = tension(b, reference_m[b]);
+            const double r = ring.capstan_ratio;
+            if (T_a <= r * T_b && T_b <= r * T_a) continue;  // held by friction
+            const std::size_t tight = T_a > r * T_b ? a : b, other = tight == a ? b : a;
+            const double d = calcTransfer(tension, tight, other, r, span_lengths_m, reference_m,
+                                          params.tolerance_m);
+            reference_m[tight] += d;
+            reference_m[other] -= d;
+            largest = std::max(largest, d);
+        }
+        if (largest < params.tolerance_m) break;
+    }
+    return reference_m;
+}
 
 std::vector<double> calcBeltReferenceLengths(const std::vector<double>& initial_span_lengths,
                                              double slack_m) {
@@ -61,34 +103,75 @@ std::vector<double> calcBeltSpanLengths(const State& s, const std::vector<PathSt
 BeltForce::BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
                      std::vector<PathStation> path, std::vector<double> reference_lengths_m)
     : m_force(belt.force.function), m_unloading(belt.unloading), m_memory(forces),
-      m_path(std::move(path)), m_referenceLengths(std::move(reference_lengths_m)) {
+      m_referenceLengths(forces), m_slip{belt.max_iterations, belt.tolerance_m},
+      m_path(std::move(path)), m_initialReferenceLengths(std::move(reference_lengths_m)) {
     const std::string where = "belt '" + belt.name + "': ";
     if (m_path.size() < 2) throw InputError(where + "needs at least two points");
-    if (m_referenceLengths.size() + 1 != m_path.size())
-        throw InputError(where + std::to_string(m_path.size()) + " points but " +
-                         std::to_string(m_referenceLengths.size()) + " reference span lengths");
-    for (double bb : m_referenceLengths)
+    if (m_initialReferenceLengths.size() + 1 != m_path.size() ||
+        belt.points.size() != m_path.size())
+        throw InputError(where + std::to_string(m_path.size()) + " stations, " +
+                         std::to_string(belt.points.size()) + " points and " +
+                         std::to_string(m_initialReferenceLengths.size()) +
+                         " reference span lengths");
+    for (double bb : m_initialReferenceLengths)
         if (!(bb > 0 && std::isfinite(bb)))
             throw InputError(where + "reference span length " + std::to_string(bb) +
                              " m must be positive");
     if (!isNonNegative(m_force))
         throw InputError(where + "force function '" + belt.force.name + "' has a negative value");
+    if (!(m_slip.max_iterations >= 1 && m_slip.tolerance_m > 0))
+        throw InputError(where + "max_iterations must be >= 1 and tolerance > 0");
+    for (std::size_t k = 0; k < belt.points.size(); ++k) {
+        if (!belt.points[k].friction) continue;
+        if (k == 0 || k + 1 == belt.points.size())
+            throw InputError(where + "an end point is an anchor and cannot slip (friction)");
+        const double mu = evaluateFunction(belt.points[k].friction->function, 0);
+        if (!(mu >= 0 && std::isfinite(mu)))
+            throw InputError(where + "friction mu(0) = " + std::to_string(mu) + " must be >= 0");
+        m_rings.push_back({k, mu});
+    }
+}
+
+const std::vector<double>& BeltForce::getReferenceLengths(const State& s) const {
+    return m_referenceLengths.get(s);
 }
 
 void BeltForce::realizeTopology(State& s) const {
-    m_memory.allocate(s, std::vector<UnloadingMemory>(m_referenceLengths.size(),
+    m_memory.allocate(s, std::vector<UnloadingMemory>(m_initialReferenceLengths.size(),
                                                       makeUnloadingMemory(m_force, m_unloading)));
+    m_referenceLengths.allocate(s, m_initialReferenceLengths);
+}
+
+// The capstan ratio exp(mu theta) of each ring, theta = acos(u_in . u_out) the angle the belt
+// turns through there, and the tension law of the spans at the current geometry and F.9 memory.
+std::vector<double> BeltForce::calcSlipUpdate(const State& s, const std::vector<Span>& spans) const {
+    const std::vector<double>& reference = m_referenceLengths.get(s);
+    if (m_rings.empty()) return reference;
+    std::vector<SlipRing> rings;
+    for (const Ring& ring : m_rings) {
+        const double cosTheta = std::clamp(
+            SimTK::dot(spans[ring.point - 1].u_G, spans[ring.point].u_G), -1.0, 1.0);
+        rings.push_back({ring.point, std::exp(ring.friction * std::acos(cosTheta))});
+    }
+    std::vector<double> lengths;
+    for (const Span& span : spans) lengths.push_back(span.length_m);
+    const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    const SpanTensionLaw tension = [&](std::size_t k, double bb) {
+        return calcUnloadingForce(m_force, m_unloading, memory[k], lengths[k] / bb - 1);
+    };
+    return calcBeltSlip(m_slip, rings, lengths, tension, reference);
 }
 
 void BeltForce::realizePosition(const State& s) const {
+    const std::vector<Span> spans = calcSpans(s);
+    std::vector<double> reference = calcSlipUpdate(s, spans);
     std::vector<UnloadingMemory> next = m_memory.get(s);
-    if (needsUnloadingMemory(m_unloading)) {
-        const std::vector<double> lengths = calcBeltSpanLengths(s, m_path);
+    if (needsUnloadingMemory(m_unloading))
         for (std::size_t k = 0; k < next.size(); ++k)
             next[k] = updateUnloadingMemory(m_force, m_unloading, next[k],
-                                            lengths[k] / m_referenceLengths[k] - 1);
-    }
+                                            spans[k].length_m / reference[k] - 1);
     m_memory.setUpdate(s, std::move(next));
+    m_referenceLengths.setUpdate(s, std::move(reference));
 }
 
 bool BeltForce::isWithinOneBody(std::size_t span) const {
@@ -98,11 +181,13 @@ bool BeltForce::isWithinOneBody(std::size_t span) const {
 
 std::vector<BeltForce::Span> BeltForce::calcSpans(const State& s) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
-    std::vector<Span> spans(m_referenceLengths.size());
+    const std::vector<double>& reference = m_referenceLengths.get(s);
+    std::vector<Span> spans(reference.size());
     for (std::size_t k = 0; k < spans.size(); ++k) {
         const Vec3 p_AB_G = calcSpanVector_G(s, m_path[k], m_path[k + 1]);
         const double length = p_AB_G.norm();
-        spans[k].strain = length / m_referenceLengths[k] - 1;  // ATB F.8: e_k = l_k/BB_k - 1
+        spans[k].length_m = length;
+        spans[k].strain = length / reference[k] - 1;  // ATB F.8: e_k = l_k/BB_k - 1
         // ATB F.8: only a stretched span (e > 0) carries a force, by the F.9 rule.
         spans[k].tension_N = calcUnloadingForce(m_force, m_unloading, memory[k], spans[k].strain);
         if (length > 0) spans[k].u_G = p_AB_G / length;
@@ -137,10 +222,11 @@ void BeltForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bod
 
 SimTK::Real BeltForce::calcPotentialEnergy(const State& s) const {
     const std::vector<Span> spans = calcSpans(s);
+    const std::vector<double>& reference = m_referenceLengths.get(s);
     double energy = 0;
     for (std::size_t k = 0; k < spans.size(); ++k)
         if (spans[k].strain > 0)
-            energy += m_referenceLengths[k] * integrateFunction(m_force, 0, spans[k].strain);
+            energy += reference[k] * integrateFunction(m_force, 0, spans[k].strain);
     return energy;
 }
 

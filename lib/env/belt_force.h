@@ -1,18 +1,24 @@
 #pragma once
 // An ATB harness belt (F.8 cards) as a Simbody force element: straight spans through points fixed
 // on segments or on the vehicle (Ground), each span pulling its two end points together with the
-// belt force F of its own strain. The reference (unstretched) span lengths are fixed once, from
-// the initial span lengths and the belt's SLACK. Each span unloads by the F.9 rule of
-// belt.unloading (R, G, spike) against its strain, its memory an auto-update discrete variable
+// belt force F of its own strain. The reference (unstretched) span lengths start from the initial
+// span lengths and the belt's SLACK. Each span unloads by the F.9 rule of belt.unloading (R, G,
+// spike) against its strain, its memory an auto-update discrete variable
 // (env/unloading_memory.h) updated once per step; without an R factor it is elastic.
 //
-// Not modelled (the Belt data does not carry them): belt sliding over the body with friction and
-// points leaving the path when the belt stops wrapping on them.
+// Belt sliding (ATB F.8 "points with friction slide", [U], the project's rule): belt material
+// slides through the slip-ring points (BeltPoint::friction), moving reference length between
+// their two spans once per step (calcBeltSlip); the reference lengths are a step variable
+// (env/step_variable.h) and their sum is conserved.
+//
+// Not modelled: points leaving the path when the belt stops wrapping on them.
 
+#include <functional>
 #include <vector>
 
 #include "simbody_headers.h"
 
+#include "env/step_variable.h"
 #include "env/unloading_memory.h"
 #include "model/environment.h"
 #include "muscle/muscle_force.h"
@@ -35,6 +41,34 @@ std::vector<double> calcBeltReferenceLengths(const std::vector<double>& initial_
 std::vector<double> calcBeltSpanLengths(const SimTK::State& s,
                                         const std::vector<atb::muscle::PathStation>& path);
 
+// One slip ring of calcBeltSlip: path point `point` (neither end) between spans point - 1 and
+// point, and the largest tension ratio its friction holds, the capstan ratio exp(mu theta) >= 1
+// for the friction coefficient mu and the angle theta the belt turns through at the point.
+struct SlipRing {
+    std::size_t point = 1;
+    double capstan_ratio = 1;
+};
+
+// The tension in N of span `span` at the current geometry if its reference length were
+// `reference_m`; non-increasing in reference_m and 0 once the span is not stretched.
+using SpanTensionLaw = std::function<double(std::size_t span, double reference_m)>;
+
+// ATB F.8 belt sliding ([U], the project's rule): in passes over the rings, at most
+// max_iterations of them (MAXITR) and until the largest transfer in a pass is below
+// tolerance_m (EPSDEL), each ring whose spans' tensions differ by more than its ratio,
+// T_tight > r T_other, moves the reference length d from the other span into the tight one,
+// solving T_tight(BB_tight + d) = r T_other(BB_other - d) by bisection (capstan law, belt
+// friction's exact Coulomb limit for any wrapped surface). d stops short of slackening the tight
+// span or using up the other. Returns the new reference lengths; their sum is that of
+// `reference_m`.
+struct BeltSlipParams {
+    int max_iterations = 10;
+    double tolerance_m = 1e-6;
+};
+std::vector<double> calcBeltSlip(const BeltSlipParams& params, const std::vector<SlipRing>& rings,
+                                 const std::vector<double>& span_lengths_m,
+                                 const SpanTensionLaw& tension, std::vector<double> reference_m);
+
 // What the belt carries at one instant. span_strain is the signed geometric strain
 // l_k/BB_k - 1 (negative while the span is slack); the tension is F(strain) by the F.9 rule for
 // a positive strain and exactly 0 otherwise.
@@ -47,16 +81,19 @@ struct BeltState {
 class BeltForce : public SimTK::Force::Custom::Implementation {
 public:
     // `forces` is the subsystem the element is added to (for its State variables); `path`
-    // holds the belt's points as stations (Ground for vehicle anchors), in belt order;
-    // `reference_lengths_m` are the BB_k of calcBeltReferenceLengths, one per span.
-    // belt.force is F(e) in N against strain, expected >= 0 for e > 0 (a polynomial is not
-    // checked). Throws InputError if the path has fewer than two points, the counts do not
-    // match, a reference length is not positive, or F is a constant or table with a negative
-    // value.
+    // holds the belt's points as stations (Ground for vehicle anchors), in belt order, one per
+    // belt.points entry; `reference_lengths_m` are the initial BB_k of calcBeltReferenceLengths,
+    // one per span. belt.force is F(e) in N against strain, expected >= 0 for e > 0 (a
+    // polynomial is not checked). Throws InputError if the path has fewer than two points, the
+    // counts do not match, a reference length is not positive, F is a constant or table with a
+    // negative value, an end point has friction, mu(0) is negative, max_iterations < 1 or
+    // tolerance_m <= 0.
     BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
               std::vector<atb::muscle::PathStation> path, std::vector<double> reference_lengths_m);
 
-    const std::vector<double>& getReferenceLengths() const { return m_referenceLengths; }
+    const std::vector<double>& getInitialReferenceLengths() const { return m_initialReferenceLengths; }
+    // The reference lengths BB_k of the current step, in m.
+    const std::vector<double>& getReferenceLengths(const SimTK::State& s) const;
 
     // Needs the State realized to Stage::Position.
     BeltState calcBeltState(const SimTK::State& s) const;
@@ -72,7 +109,8 @@ public:
     // The tensions depend on the F.9 memory as well.
     bool dependsOnlyOnPositions() const override { return false; }
     void realizeTopology(SimTK::State& s) const override;
-    // Computes the next step's F.9 memories from the current span strains.
+    // Computes the next step's reference lengths (calcBeltSlip) and, from the span strains
+    // against them, the next step's F.9 memories.
     void realizePosition(const SimTK::State& s) const override;
 
 private:
@@ -80,18 +118,28 @@ private:
     // (zero for a span of zero length).
     struct Span {
         SimTK::Vec3 u_G{0};
+        double length_m = 0;
         double strain = 0;
         double tension_N = 0;
     };
 
     std::vector<Span> calcSpans(const SimTK::State& s) const;
     bool isWithinOneBody(std::size_t span) const;
+    std::vector<double> calcSlipUpdate(const SimTK::State& s, const std::vector<Span>& spans) const;
+
+    struct Ring {
+        std::size_t point;
+        double friction;  // mu
+    };
 
     Function1D m_force;  // N against strain
     Unloading m_unloading;
     UnloadingMemoryVariable m_memory;
+    StepVariable<std::vector<double>> m_referenceLengths;  // BB_k of the step, m
+    BeltSlipParams m_slip;
+    std::vector<Ring> m_rings;
     std::vector<atb::muscle::PathStation> m_path;
-    std::vector<double> m_referenceLengths;  // BB_k, m
+    std::vector<double> m_initialReferenceLengths;  // BB_k, m
 };
 
 }  // namespace atb::env

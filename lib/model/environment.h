@@ -91,21 +91,30 @@ struct SegmentContact : ContactLaw {
 // A belt point: fixed on `segment` at p_S_m in its axes or, with on_ellipsoid (ATB F.8.d.1
 // KE != 0, the "adjusted reference"), at the point where the ray from the segment's contact
 // ellipsoid centre along p_S_m meets the ellipsoid's surface.
+//
+// With `friction` (ATB F.8.d.1 NF5 > 0) the point is a slip ring: belt material slides through it
+// while the tensions of its two spans differ by more than the capstan ratio exp(mu theta), mu the
+// function at 0 and theta the angle the belt turns through at the point (env/belt_force.h).
+// Without it the belt is fixed to the point. The belt's end points never slip.
 struct BeltPoint : PathPoint {
     bool on_ellipsoid = false;
+    std::optional<NamedFunction> friction;  // mu, dimensionless, taken at 0
 };
 
-// A belt (ATB F.8 harness belt without sliding): straight spans from an anchor over points fixed
-// on segments to an anchor. The span lengths at the start, with the slack shared out in
-// proportion to their length, are the reference; a span's strain is length/reference - 1 and it
-// carries F(strain) only when stretched, unloading by the F.9 rule of `unloading`. Negative
-// slack is pre-stretch.
+// A belt (ATB F.8 harness belt): straight spans from an anchor over points on segments to an
+// anchor. The span lengths at the start, with the slack shared out in proportion to their
+// length, are the reference; a span's strain is length/reference - 1 and it carries F(strain)
+// only when stretched, unloading by the F.9 rule of `unloading`. Negative slack is pre-stretch.
+// Material slides through the slip-ring points once per step, in passes over them until the
+// largest transfer is below `tolerance_m` or after `max_iterations` passes (F.8.a MAXITR, EPSDEL).
 struct Belt {
     std::string name;
     std::vector<BeltPoint> points;  // first and last usually on "vehicle"
     NamedFunction force;            // N against strain
     Unloading unloading;            // against strain
     double slack_m = 0;
+    int max_iterations = 10;     // ATB F.8.a MAXITR (0 there means 10)
+    double tolerance_m = 1e-6;   // ATB F.8.a EPSDEL
 };
 
 // The vehicle's acceleration a(t) along `direction_G`; the body feels -m a(t) at every centre of
