@@ -113,6 +113,7 @@ environment:
       table: [[0, 0], [0.1, 2], [1, 30]]
       y_unit: kN
     webbing_set: {table: [[0, 0.3], [0.5, 0.6]]}
+    belt_mu: {table: [[0, 0.4], [1, 0.2]]}
     pad_r: {table: [[0, 0.8], [2, 0.4]], x_unit: cm}
     rate_push: {table: [[0, 0], [10, 5]], x_unit: in/s, y_unit: lbf}
     pad_spike: {table: [[0, 0], [2, 50], [4, 0]], x_unit: mm, y_unit: lbf}
@@ -142,11 +143,13 @@ environment:
       force: webbing
       unloading: {r_factor: 0.1, permanent_set: webbing_set}
       slack: -5 mm
+      max_iterations: 12
+      tolerance: 0.5 mm
       unit: cm
       points:
         - {segment: vehicle, point: [10, -20, -30]}
-        - {segment: RLA, point: [0, 1.5, 2], on_ellipsoid: true}
-        - {segment: UT, point: [3, 0, -4]}
+        - {segment: RLA, point: [0, 1.5, 2], on_ellipsoid: true, friction: 0.3}
+        - {segment: UT, point: [3, 0, -4], friction: belt_mu}
         - {segment: vehicle, point: [10, 20, -30]}
     - name: loose
       force: webbing
@@ -418,10 +421,15 @@ void expectBeltsEqual(const Belt& a, const Belt& b) {
         EXPECT_EQ(a.points[i].segment, b.points[i].segment) << "points[" << i << "]";
         expectClose(a.points[i].p_S_m, b.points[i].p_S_m, "points[" + std::to_string(i) + "]");
         EXPECT_EQ(a.points[i].on_ellipsoid, b.points[i].on_ellipsoid) << "points[" << i << "]";
+        ASSERT_EQ(a.points[i].friction.has_value(), b.points[i].friction.has_value());
+        if (a.points[i].friction)
+            expectFunctionsEqual(*a.points[i].friction, *b.points[i].friction, "friction");
     }
     expectFunctionsEqual(a.force, b.force, "force");
     expectUnloadingsEqual(a.unloading, b.unloading);
     expectClose(a.slack_m, b.slack_m, "slack_m");
+    EXPECT_EQ(a.max_iterations, b.max_iterations);
+    expectClose(a.tolerance_m, b.tolerance_m, "tolerance_m");
 }
 
 void expectPulsesEqual(const std::optional<VehiclePulse>& a, const std::optional<VehiclePulse>& b) {
@@ -574,6 +582,13 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     EXPECT_EQ(e.environment.belts[0].unloading.r_factor->function.constant, 0.1);
     EXPECT_TRUE(e.environment.belts[0].points[1].on_ellipsoid);
     EXPECT_FALSE(e.environment.belts[0].points[2].on_ellipsoid);
+    EXPECT_EQ(e.environment.belts[0].points[1].friction->function.constant, 0.3);
+    EXPECT_EQ(e.environment.belts[0].points[2].friction->name, "belt_mu");
+    EXPECT_FALSE(e.environment.belts[0].points[0].friction);
+    EXPECT_EQ(e.environment.belts[0].max_iterations, 12);
+    EXPECT_NEAR(e.environment.belts[0].tolerance_m, 5e-4, 1e-15);
+    EXPECT_EQ(e.environment.belts[1].max_iterations, 10);  // the defaults
+    EXPECT_EQ(e.environment.belts[1].tolerance_m, 1e-6);
     ASSERT_TRUE(e.environment.pulse.has_value());
     EXPECT_EQ(e.environment.fixed_segments.size(), 1u);
     EXPECT_EQ(e.segment_outputs.size(), 2u);
@@ -650,7 +665,7 @@ TEST(ExperimentWriter, FunctionsAreWrittenOnceInSI) {
     const std::vector<std::string> expected{"pad_fd", "pad_r", "pad_spike", "pad_damping",
                                             "rate_ramp", "friction_table", "open_polynomial",
                                             "damping_constant", "friction_half", "rate_push",
-                                            "webbing", "webbing_set", "sled"};
+                                            "webbing", "webbing_set", "belt_mu", "sled"};
     EXPECT_EQ(functions.keys(), expected);
     // Inline factors stay numbers on their uses; F.9 functions of strain have no x unit.
     const YamlNode contact = resolved.at("environment").at("contacts").elements()[0];

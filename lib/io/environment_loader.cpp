@@ -241,12 +241,31 @@ SegmentContact parseSegmentContact(const YamlNode& node, const Body& body, const
     return c;
 }
 
+// A belt point's slip-ring friction mu, taken at 0 (env/belt_force.h): a number >= 0 (no name),
+// or the name of a dimensionless function without negative values (a polynomial is not checked).
+NamedFunction parseBeltFriction(const YamlNode& node, const FunctionTable& f) {
+    NamedFunction mu;
+    if (node.isNumber()) {
+        mu.function.constant = node.asDouble();
+    } else {
+        mu = resolveFunction(node, f, Dimension::Dimensionless, Dimension::Dimensionless);
+    }
+    const Function1D& g = mu.function;
+    const bool negative = std::any_of(g.points.begin(), g.points.end(),
+                                      [](const auto& p) { return p.second < 0; });
+    if (negative || (g.kind == Function1D::Kind::Constant && !(g.constant >= 0)))
+        node.fail("a friction coefficient must not be negative");
+    return mu;
+}
+
 // A belt point; on_ellipsoid needs a segment (its contact ellipsoid) and a point off its centre.
-BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, double unit) {
-    node.checkKeys({"segment", "point", "on_ellipsoid"});
+BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionTable& f,
+                         double unit) {
+    node.checkKeys({"segment", "point", "on_ellipsoid", "friction"});
     BeltPoint p;
     p.segment = parseSegment(node.at("segment"), body, true);
     p.p_S_m = parsePoint(node.at("point"), unit);
+    if (auto mu = node.find("friction")) p.friction = parseBeltFriction(*mu, f);
     if (auto e = node.find("on_ellipsoid")) p.on_ellipsoid = e->asBool();
     if (!p.on_ellipsoid) return p;
     const Segment* segment = body.findSegment(p.segment);
@@ -257,15 +276,28 @@ BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, double unit) {
 }
 
 Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
-    node.checkKeys({"name", "force", "slack", "unit", "points", "unloading"});
+    node.checkKeys({"name", "force", "slack", "unit", "points", "unloading", "max_iterations",
+                    "tolerance"});
     Belt b;
     b.name = node.at("name").asString();
     b.force = resolveFunction(node.at("force"), f, Dimension::Dimensionless, Dimension::Force);
     if (auto u = node.find("unloading")) b.unloading = parseUnloading(*u, f, Dimension::Dimensionless);
     if (auto s = node.find("slack")) b.slack_m = parseQuantity(*s, Dimension::Length);
+    if (auto n = node.find("max_iterations")) {
+        b.max_iterations = n->asInt();
+        if (b.max_iterations < 1) n->fail("must be >= 1");
+    }
+    if (auto t = node.find("tolerance")) {
+        b.tolerance_m = parseQuantity(*t, Dimension::Length);
+        if (!(b.tolerance_m > 0)) t->fail("must be > 0");
+    }
     const double unit = parseLengthUnit(node);
-    for (const YamlNode& p : node.at("points").elements()) b.points.push_back(parseBeltPoint(p, body, unit));
-    if (b.points.size() < 2) node.at("points").fail("a belt needs at least two points");
+    const YamlNode points = node.at("points");
+    for (const YamlNode& p : points.elements()) b.points.push_back(parseBeltPoint(p, body, f, unit));
+    if (b.points.size() < 2) points.fail("a belt needs at least two points");
+    for (std::size_t k : {std::size_t{0}, b.points.size() - 1})
+        if (b.points[k].friction)
+            points.elements()[k].at("friction").fail("an end point anchors the belt and cannot slip");
     return b;
 }
 

@@ -223,11 +223,14 @@ std::vector<MuscleRun> splitIntoRuns(const Musculature& m) {
     return runs;
 }
 
-void writePoint(YAML::Emitter& out, const PathPoint& p, bool on_ellipsoid = false) {
-    out << YAML::Flow << YAML::BeginMap;
+void writePointFields(YAML::Emitter& out, const PathPoint& p) {
     writeField(out, "segment", p.segment);
     writeVector(out, "point", p.p_S_m);
-    if (on_ellipsoid) writeField(out, "on_ellipsoid", true);
+}
+
+void writePoint(YAML::Emitter& out, const PathPoint& p) {
+    out << YAML::Flow << YAML::BeginMap;
+    writePointFields(out, p);
     out << YAML::EndMap;
 }
 
@@ -353,6 +356,8 @@ std::vector<FunctionUse> collectFunctions(const Environment& env) {
     for (const Belt& b : env.belts) {
         add(b.force, Dimension::Dimensionless, Dimension::Force);
         addUnloading(b.unloading, Dimension::Dimensionless);
+        for (const BeltPoint& p : b.points)
+            if (p.friction) add(*p.friction, Dimension::Dimensionless, Dimension::Dimensionless);
     }
     if (env.pulse) add(env.pulse->acceleration, Dimension::Time, Dimension::Acceleration);
     return uses;
@@ -454,15 +459,25 @@ void writeSegmentContact(YAML::Emitter& out, const SegmentContact& c) {
     out << YAML::EndMap;
 }
 
+void writeBeltPoint(YAML::Emitter& out, const BeltPoint& p) {
+    out << YAML::Flow << YAML::BeginMap;
+    writePointFields(out, p);
+    if (p.on_ellipsoid) writeField(out, "on_ellipsoid", true);
+    if (p.friction) writeFunctionReference(out, "friction", *p.friction);
+    out << YAML::EndMap;
+}
+
 void writeBelt(YAML::Emitter& out, const Belt& b) {
     out << YAML::BeginMap;
     writeField(out, "name", b.name);
     writeField(out, "force", b.force.name);
     writeUnloading(out, b.unloading);
     writeQuantity(out, "slack", b.slack_m, Dimension::Length);
+    writeField(out, "max_iterations", b.max_iterations);
+    writeQuantity(out, "tolerance", b.tolerance_m, Dimension::Length);
     writeField(out, "unit", getSIUnitName(Dimension::Length));
     out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
-    for (const BeltPoint& p : b.points) writePoint(out, p, p.on_ellipsoid);
+    for (const BeltPoint& p : b.points) writeBeltPoint(out, p);
     out << YAML::EndSeq << YAML::EndMap;
 }
 
