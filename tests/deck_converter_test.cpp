@@ -144,6 +144,43 @@ TEST(DeckConverter, PositiveNf234AreTheUnloadingRule) {
     EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "NF2/NF3/NF4"));
 }
 
+// Verify F.8.d.1 NF5 > 0 makes an intermediate point a slip ring with mu = NF5(0) (function 2 is
+// the constant 0.4), dropped and noted on an end point; F.8.a MAXITR and EPSDEL (SI deck: m)
+// become the belt's max_iterations and tolerance, 0 meaning the defaults.
+TEST(DeckConverter, Nf5FrictionMakesSlipRings) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    std::vector<BeltPointCard>& points = deck.f.harnesses[0].belts[0].points;
+    points[0].nf[4] = 2;
+    points[1].nf[4] = 2;
+    deck.f.max_iterations = 7;
+    deck.f.belt_tolerance = 0.002;
+    const DeckConversion c = convertDeck(deck, "x");
+    const Belt& belt = c.experiment.environment.belts[0];
+    ASSERT_TRUE(belt.points[1].friction.has_value());
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(belt.points[1].friction->function, 0), 0.4);
+    EXPECT_FALSE(belt.points[0].friction || belt.points[2].friction);
+    EXPECT_EQ(belt.max_iterations, 7);
+    EXPECT_DOUBLE_EQ(belt.tolerance_m, 0.002);
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.8.d.1 NF5 belt sliding with friction"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.8.d.1 NF5 friction on a belt's end point"));
+    const DeckConversion defaults = convertFile(kFixtures + "two_segments_si.lin");
+    EXPECT_EQ(defaults.experiment.environment.belts[0].max_iterations, 10);
+    EXPECT_DOUBLE_EQ(defaults.experiment.environment.belts[0].tolerance_m, 1e-6);
+    EXPECT_FALSE(defaults.experiment.environment.belts[0].points[1].friction);
+}
+
+// Verify NF5 < 0 ("keep the point") leaves a fixed point, noted exact as no point leaves the
+// path, and a negative MAXITR is an error at F.8.a.
+TEST(DeckConverter, Nf5KeptPointsAndNegativeMaxitr) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    deck.f.harnesses[0].belts[0].points[1].nf[4] = -1;
+    const DeckConversion c = convertDeck(deck, "x");
+    EXPECT_FALSE(c.experiment.environment.belts[0].points[1].friction);
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "F.8.d.1 NF5 < 0 kept points"));
+    deck.f.max_iterations = -3;
+    EXPECT_THROW(convertDeck(deck, "x"), InputError);
+}
+
 // Verify a contact naming a function the deck does not define fails at its card and field.
 TEST(DeckConverter, UndefinedFunctionIsAnError) {
     Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
@@ -260,6 +297,16 @@ TEST(DeckConverter, ConvertsTheFrontalDeck) {
     }
     EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.9 unloading"));
     EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "NF2/NF3/NF4"));
+    // F.8.a MAXITR = 15, EPSDEL = 0.001 in; the lap belt's NF5 = 33 (mu = 0.9) points slide, its
+    // buckle (NF5 = 0) and the anchors hold the belt.
+    const Belt& lap = e.environment.belts[0];
+    EXPECT_EQ(lap.max_iterations, 15);
+    EXPECT_DOUBLE_EQ(lap.tolerance_m, 0.001 * kInch);
+    for (std::size_t k : {1, 2, 3, 5, 6, 7}) {
+        ASSERT_TRUE(lap.points[k].friction) << k;
+        EXPECT_NEAR(env::evaluateFunction(lap.points[k].friction->function, 0), 0.9, 1e-12);
+    }
+    EXPECT_FALSE(lap.points[0].friction || lap.points[4].friction || lap.points[8].friction);
     // The seat contacts (NF2, NF3 < 0) are rate terms, not F.9 unloading.
     for (const PlaneContact& contact : e.environment.contacts)
         EXPECT_FALSE(contact.unloading.r_factor.has_value()) << contact.segment;

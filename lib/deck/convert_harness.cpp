@@ -19,14 +19,15 @@ void checkEllipsoidPoint(const ConversionContext& c, const BeltPointCard& p) {
                     "a point on an ellipsoid must not be its centre");
 }
 
-// The notes and checks every F.8.d point gets.
-void noteBeltPoint(const ConversionContext& c, const BeltPointCard& p) {
-    if (p.nf[4] != 0 || p.nf[0] != 0 || p.nf[1] != 0 || p.nf[2] != 0 || p.nf[3] != 0)
-        c.note(NoteKind::Unsupported,
-               "F.8.d.1 belt sliding (NF5 friction, NF5 < 0 kept points, NPD/DIR)",
-               "points stay fixed on their segments; needs belt sliding with friction and the "
-               "dropping of points where the belt stops wrapping (HBPLAY, HPTURB)",
-               p.source);
+// The notes and checks every F.8.d point gets; `sliding` is whether the point's belt slides
+// (harness belts do, muscle paths do not).
+void noteBeltPoint(const ConversionContext& c, const BeltPointCard& p, bool sliding) {
+    if (p.nf[0] != 0 || p.nf[1] != 0 || p.nf[2] != 0 || p.nf[3] != 0)
+        c.note(NoteKind::Unsupported, "F.8.d.1 point functions NF1-NF4",
+               "not converted (their meaning was not traced)", p.source);
+    if (p.nf[4] != 0 && !sliding)
+        c.note(NoteKind::Unsupported, "F.8.d.1 NF5 on a muscle point",
+               "muscle path points stay fixed on their segments", p.source);
     c.note(NoteKind::Exact, "F.8.d belt and muscle points",
            "reference point P, on an ellipsoid (KE != 0) scaled onto its surface from its centre "
            "(belts: on_ellipsoid), else offset by OFFSET (INPUT_HARNESS, HBPLAY)",
@@ -40,14 +41,39 @@ Vector3 getReferencePoint(const ConversionContext& c, const BeltPointCard& p) {
     return scale({p.point[0] + o[0], p.point[1] + o[1], p.point[2] + o[2]}, c.units.length());
 }
 
+// The sliding notes of a harness point: NF5 > 0 makes an intermediate point a slip ring; NF5 < 0
+// ("kept") is what every point is here, as none leaves the path.
+void noteSliding(const ConversionContext& c, const BeltPointCard& p, bool end) {
+    if (p.nf[4] > 0 && end)
+        c.note(NoteKind::Approximated, "F.8.d.1 NF5 friction on a belt's end point",
+               "dropped: the end points anchor the belt and never slip", p.source);
+    if (p.nf[4] > 0 && !end)
+        c.note(NoteKind::Approximated, "F.8.d.1 NF5 belt sliding with friction",
+               "the point is a slip ring with friction mu = NF5(0) [U]: once per step, in up to "
+               "MAXITR passes until the largest transfer is below EPSDEL, belt material moves "
+               "between its two spans until their tension ratio is within the capstan ratio "
+               "exp(mu theta), theta the angle the belt turns through there; points with NF5 = 0 "
+               "hold the belt fixed [U] (HBPLAY, HPTURB)",
+               p.source);
+    if (p.nf[4] < 0)
+        c.note(NoteKind::Exact, "F.8.d.1 NF5 < 0 kept points",
+               "every point stays on the belt path (points leaving it are not modelled)", p.source);
+    if (p.npd != 0 && !end)
+        c.note(NoteKind::Unsupported, "F.8.d.1 NPD/DIR sliding direction",
+               "not converted: belt material slides along the belt through the point", p.source);
+}
+
 // A belt point keeps P and rides on_ellipsoid, which the model puts on the body's ellipsoid of
 // the segment: the deck's B.2 ellipsoid, so the point is INPUT_HARNESS's adjusted reference.
-BeltPoint convertHarnessPoint(const ConversionContext& c, const BeltPointCard& p) {
-    noteBeltPoint(c, p);
+BeltPoint convertHarnessPoint(const ConversionContext& c, const BeltPointCard& p, bool end,
+                              FunctionRegistry& f) {
+    noteBeltPoint(c, p, true);
+    noteSliding(c, p, end);
     BeltPoint point;
     point.segment = c.getSegmentName(p.segment, p.source, "KS", "vehicle");
     point.p_S_m = getReferencePoint(c, p);
     point.on_ellipsoid = p.ellipsoid != 0;
+    if (p.nf[4] > 0 && !end) point.friction = f.get(p.nf[4], FunctionUse::BeltFriction, p.source, "NF5");
     return point;
 }
 
@@ -55,7 +81,7 @@ BeltPoint convertHarnessPoint(const ConversionContext& c, const BeltPointCard& p
 
 PathPoint convertBeltPoint(const ConversionContext& c, const BeltPointCard& p,
                            const std::string& vehicle) {
-    noteBeltPoint(c, p);
+    noteBeltPoint(c, p, false);
     PathPoint point{c.getSegmentName(p.segment, p.source, "KS", vehicle), getReferencePoint(c, p)};
     if (p.ellipsoid != 0) {
         const SegmentCard& s = c.deck.b.segments[p.ellipsoid - 1];
@@ -76,7 +102,12 @@ void convertBelt(const ConversionContext& c, const HarnessBeltCard& b, const std
     belt.force = f.get(b.nf[0], FunctionUse::BeltForce, b.source, "NF1");
     belt.slack_m = b.slack * c.units.length();
     belt.unloading = convertUnloading(c, b.nf, b.source, UnloadingArgument::Strain, f);
-    for (const BeltPointCard& p : b.points) belt.points.push_back(convertHarnessPoint(c, p));
+    // F.8.a: MAXITR = 0 means 10; EPSDEL = 0 means a built-in epsilon, here the model's default.
+    if (c.deck.f.max_iterations > 0) belt.max_iterations = c.deck.f.max_iterations;
+    if (c.deck.f.belt_tolerance > 0) belt.tolerance_m = c.deck.f.belt_tolerance * c.units.length();
+    for (std::size_t k = 0; k < b.points.size(); ++k)
+        belt.points.push_back(
+            convertHarnessPoint(c, b.points[k], k == 0 || k + 1 == b.points.size(), f));
     c.note(NoteKind::Exact, "F.8.c harness belts",
            "force NF1 against span strain, SLACK shared by span length; the peak of its largest "
            "span tension as the metric <belt>_peak_N",
@@ -88,7 +119,11 @@ void convertBelt(const ConversionContext& c, const HarnessBeltCard& b, const std
 }  // namespace
 
 void convertBelts(const ConversionContext& c, FunctionRegistry& f) {
-    const std::vector<HarnessCards>& harnesses = c.deck.f.harnesses;
+    const FCards& cards = c.deck.f;
+    if (!cards.harnesses.empty() && (cards.max_iterations < 0 || cards.belt_tolerance < 0))
+        failAtField(cards.harness_source, cards.harness_source.first_line,
+                    cards.max_iterations < 0 ? "MAXITR" : "EPSDEL", "must not be negative");
+    const std::vector<HarnessCards>& harnesses = cards.harnesses;
     for (std::size_t h = 0; h < harnesses.size(); ++h)
         for (std::size_t k = 0; k < harnesses[h].belts.size(); ++k)
             if (!harnesses[h].belts[k].muscle)

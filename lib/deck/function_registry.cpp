@@ -26,6 +26,7 @@ UseUnits getUseUnits(FunctionUse use, const DeckUnits& u) {
         case FunctionUse::ContactFactor: return {"length->1", "factor", u.length(), 1};
         case FunctionUse::BeltSpike: return {"1->force", "belt_spike", 1, u.force()};
         case FunctionUse::BeltFactor: return {"1->1", "belt_factor", 1, 1};
+        case FunctionUse::BeltFriction: return {"1->1", "belt_friction", 1, 1};
     }
     return {};
 }

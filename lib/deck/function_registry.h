@@ -24,6 +24,7 @@ enum class FunctionUse {
     ContactFactor,    // F.1 NF3, NF4 > 0: R and G factors against deflection
     BeltSpike,        // F.8.c NF2 > 0: inertial spike, force against strain
     BeltFactor,       // F.8.c NF3, NF4 > 0: R and G factors against strain
+    BeltFriction,     // F.8.d.1 NF5 > 0: slip-ring friction mu (taken at 0)
 };
 
 class FunctionRegistry {
