@@ -15,8 +15,8 @@ namespace {
 const char* kHelp =
     "usage: atb bench [--experiment FILE] [--set PATH=VALUE ...] [--evaluations N]\n"
     "\n"
-    "Measures (1) one evaluation of the pure muscle laws and (2) of a whole muscle force element\n"
-    "(path, laws, body forces), in ns, and (3) the wall time per simulated second, integrator\n"
+    "Measures (1) one evaluation of the pure muscle laws and (2) of one muscle's dynamics\n"
+    "(path kinematics and laws, uncached), in ns, and (3) the wall time per simulated second, integrator\n"
     "steps and realizations of an experiment (default experiments/elbow_eccentric_60lb.yaml),\n"
     "and with segment contacts (4) one evaluation of their force element and of one pair.\n";
 
@@ -38,20 +38,15 @@ double benchmarkLawEvaluation(long evaluations) {
     return seconds / static_cast<double>(evaluations) * 1e9;
 }
 
-// The whole force element on the experiment's initial State: path kinematics, the laws and
-// applying the forces to the bodies (the Dynamics-stage cache is invalidated between calls).
+// One muscle's dynamics on the experiment's initial State, computed afresh each call: path
+// kinematics from the bodies' poses and velocities and every law (calcForce then only applies
+// the cached tension).
 double benchmarkForceElement(const sim::ModelSystem& model, long evaluations) {
     const SimTK::State s = model.makeInitialState();
     const muscle::MuscleForceImpl& m = *model.getMuscles().front();
-    SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.getMatter().getNumBodies());
-    SimTK::Vector_<SimTK::Vec3> particleForces;
-    SimTK::Vector mobilityForces(s.getNU());
+    muscle::MuscleDynamics d;
     const auto start = std::chrono::steady_clock::now();
-    for (long i = 0; i < evaluations; ++i) {
-        s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
-        bodyForces.setToZero();
-        m.calcForce(s, bodyForces, particleForces, mobilityForces);
-    }
+    for (long i = 0; i < evaluations; ++i) m.calcDynamics(s, d);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return seconds / static_cast<double>(evaluations) * 1e9;
 }
@@ -98,7 +93,7 @@ int benchCommand(const std::vector<std::string>& args) {
     const Experiment experiment = io::loadExperimentFile(file, cli.getAll("--set"));
     const sim::ModelSystem model(experiment);
     if (!model.getMuscles().empty())
-        std::printf("muscle force element (%s, path + laws + body forces): %.1f ns per evaluation\n",
+        std::printf("muscle dynamics (%s, path + laws, uncached): %.1f ns per evaluation\n",
                     model.getMuscles().front()->getConfig().id.c_str(),
                     benchmarkForceElement(model, evaluations / 4));
     const sim::SimulationResult r = sim::runSimulation(model);

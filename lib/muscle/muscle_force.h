@@ -107,6 +107,8 @@ public:
 
     // Needs the State realized to Stage::Velocity at least; computed once per realization.
     const MuscleDynamics& getDynamics(const SimTK::State& s) const;
+    // The same, computed afresh into `d` (no cache): path kinematics and every law.
+    void calcDynamics(const SimTK::State& s, MuscleDynamics& d) const;
 
     double calcPathLength(const SimTK::State& s) const;
 
@@ -127,7 +129,6 @@ private:
     double calcCommand(double time_s) const;
     double calcStimulation(double time_s) const;
     void resetFilteredForce(SimTK::State& s) const;
-    void calcDynamics(const SimTK::State& s, MuscleDynamics& d) const;
     void calcPathKinematics(const SimTK::State& s, MuscleDynamics& d) const;
     std::array<double, 5> getDynamicsInputs(const SimTK::State& s) const;
 
