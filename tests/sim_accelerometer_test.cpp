@@ -12,6 +12,7 @@
 #include "io/yaml_node.h"
 #include "sim/model_system.h"
 #include "sim/simulation.h"
+#include "support/simulation_result_helpers.h"
 
 namespace atb::sim {
 namespace {
@@ -39,18 +40,10 @@ std::string makeHeadExperiment(const std::string& base_joint, const std::string&
 }
 
 SimulationResult run(const std::string& yaml) {
-    const Experiment e = io::loadExperiment(io::YamlNode::parse(yaml, "rig.yaml"));
-    SimulationResult r = runSimulation(ModelSystem(e));
-    EXPECT_TRUE(r.completed) << r.error;
-    EXPECT_GT(r.series.rows.size(), 10u);
-    return r;
+    return testing::runToTheEnd(io::loadExperiment(io::YamlNode::parse(yaml, "rig.yaml")));
 }
 
-double get(const SimulationResult& r, std::size_t row, const std::string& column) {
-    const int k = r.series.findColumn(column);
-    EXPECT_GE(k, 0) << column;
-    return k < 0 ? NAN : r.series.rows[row][k];
-}
+using testing::getValue;
 
 // The 2 g ramp of makeHeadExperiment's table, in g.
 double getRamp_g(double t) { return t < 0.01 ? 200 * t : 2.0; }
@@ -62,11 +55,11 @@ TEST(Accelerometer, SegmentAtRestUnderGravityReadsOneGUpward) {
     const SimulationResult r = run(makeHeadExperiment("weld", "30 deg", "[0, 0, 1 g]", ""));
     const double a = 30 * kPi / 180;
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
-        EXPECT_NEAR(get(r, i, "accel.chin.x_g"), std::sin(a), 1e-12);
-        EXPECT_NEAR(get(r, i, "accel.chin.y_g"), 0, 1e-12);
-        EXPECT_NEAR(get(r, i, "accel.chin.z_g"), -std::cos(a), 1e-12);
-        EXPECT_NEAR(get(r, i, "accel.chin.resultant_g"), 1, 1e-12);
-        EXPECT_NEAR(get(r, i, "accel.chin_total.resultant_g"), 0, 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin.x_g"), std::sin(a), 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin.y_g"), 0, 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin.z_g"), -std::cos(a), 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin.resultant_g"), 1, 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin_total.resultant_g"), 0, 1e-12);
     }
 }
 
@@ -77,12 +70,12 @@ TEST(Accelerometer, FreeBodyInVehiclePulseWithoutGravityReadsZero) {
             run(makeHeadExperiment("free", "0 deg", "[0, 0, 0]",
                                    "  pulse: {direction: [0, 1, 0], acceleration: ramp_2g}\n"));
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
-        const double t = get(r, i, "time");
-        EXPECT_NEAR(get(r, i, "segment.H.ay"), -getRamp_g(t) * kG, 1e-6) << "t = " << t;
-        EXPECT_NEAR(get(r, i, "accel.chin.resultant_g"), 0, 1e-9) << "t = " << t;
-        EXPECT_NEAR(get(r, i, "accel.chin_total.resultant_g"), 0, 1e-9) << "t = " << t;
+        const double t = getValue(r, i, "time");
+        EXPECT_NEAR(getValue(r, i, "segment.H.ay"), -getRamp_g(t) * kG, 1e-6) << "t = " << t;
+        EXPECT_NEAR(getValue(r, i, "accel.chin.resultant_g"), 0, 1e-9) << "t = " << t;
+        EXPECT_NEAR(getValue(r, i, "accel.chin_total.resultant_g"), 0, 1e-9) << "t = " << t;
     }
-    EXPECT_LT(get(r, r.series.rows.size() - 1, "segment.H.y"), -0.002);
+    EXPECT_LT(getValue(r, r.series.rows.size() - 1, "segment.H.y"), -0.002);
 }
 
 // Verify a head welded to a vehicle accelerating towards +y reads the pulse with its sign, +a(t)
@@ -92,13 +85,13 @@ TEST(Accelerometer, BodyWeldedToVehicleReadsThePulse) {
             run(makeHeadExperiment("weld", "0 deg", "[0, 0, 1 g]",
                                    "  pulse: {direction: [0, 1, 0], acceleration: ramp_2g}\n"));
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
-        const double t = get(r, i, "time");
-        EXPECT_NEAR(get(r, i, "accel.chin.x_g"), 0, 1e-12) << "t = " << t;
-        EXPECT_NEAR(get(r, i, "accel.chin.y_g"), getRamp_g(t), 1e-12) << "t = " << t;
-        EXPECT_NEAR(get(r, i, "accel.chin.z_g"), -1, 1e-12) << "t = " << t;
-        EXPECT_NEAR(get(r, i, "accel.chin.resultant_g"), std::hypot(getRamp_g(t), 1.0), 1e-12);
-        EXPECT_NEAR(get(r, i, "accel.chin_total.y_g"), getRamp_g(t), 1e-12) << "t = " << t;
-        EXPECT_NEAR(get(r, i, "accel.chin_total.z_g"), 0, 1e-12) << "t = " << t;
+        const double t = getValue(r, i, "time");
+        EXPECT_NEAR(getValue(r, i, "accel.chin.x_g"), 0, 1e-12) << "t = " << t;
+        EXPECT_NEAR(getValue(r, i, "accel.chin.y_g"), getRamp_g(t), 1e-12) << "t = " << t;
+        EXPECT_NEAR(getValue(r, i, "accel.chin.z_g"), -1, 1e-12) << "t = " << t;
+        EXPECT_NEAR(getValue(r, i, "accel.chin.resultant_g"), std::hypot(getRamp_g(t), 1.0), 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin_total.y_g"), getRamp_g(t), 1e-12) << "t = " << t;
+        EXPECT_NEAR(getValue(r, i, "accel.chin_total.z_g"), 0, 1e-12) << "t = " << t;
     }
 }
 

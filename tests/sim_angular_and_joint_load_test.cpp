@@ -13,6 +13,7 @@
 #include "sim/output_sampler.h"
 #include "sim/simulation.h"
 #include "support/built_body_rig.h"
+#include "support/simulation_result_helpers.h"
 
 namespace atb::sim {
 namespace {
@@ -60,21 +61,11 @@ Experiment makePendulum(double pitch_deg) {
     return e;
 }
 
-SimulationResult run(const Experiment& e) {
-    SimulationResult r = runSimulation(ModelSystem(e));
-    EXPECT_TRUE(r.completed) << r.error;
-    EXPECT_GT(r.series.rows.size(), 10u);
-    return r;
-}
-
-double get(const SimulationResult& r, std::size_t row, const std::string& column) {
-    const int k = r.series.findColumn(column);
-    EXPECT_GE(k, 0) << column;
-    return k < 0 ? NAN : r.series.rows[row][k];
-}
+using testing::getValue;
+using testing::runToTheEnd;
 
 SimTK::Vec3 getVec3(const SimulationResult& r, std::size_t row, const std::string& prefix) {
-    return {get(r, row, prefix + "x"), get(r, row, prefix + "y"), get(r, row, prefix + "z")};
+    return {getValue(r, row, prefix + "x"), getValue(r, row, prefix + "y"), getValue(r, row, prefix + "z")};
 }
 
 void expectNear(const SimTK::Vec3& actual, const SimTK::Vec3& expected, double tolerance,
@@ -94,7 +85,7 @@ TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
     e.posture.segments["A"] = {{deg(30), 0, 0}, {0, 2, 0}};
     e.posture.segments["B"] = {{deg(30), deg(40), 0}, {0, 5, 0}};
     e.angular_outputs = {{"B", "A"}, {"B", kVehicleReference}, {"A", "B"}};
-    const SimulationResult r = run(e);
+    const SimulationResult r = runToTheEnd(e);
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "angular.B.A.w"), {0, 3, 0}, 1e-9, "w_AB");
         expectNear(getVec3(r, i, "angular.B.vehicle.w"),
@@ -115,7 +106,7 @@ TEST(AngularOutputs, RelativeAccelerationIsTheRateOfTheRelativeVelocity) {
     e.posture.segments["A"] = {{deg(10), deg(20), deg(30)}, {1, 2, 3}};
     e.posture.segments["B"] = {{deg(10), deg(20), deg(30)}, {1, 6, 3}};
     e.angular_outputs = {{"B", "A"}, {"A", kVehicleReference}, {"B", kVehicleReference}};
-    const SimulationResult r = run(e);
+    const SimulationResult r = runToTheEnd(e);
     const double h = e.simulation.output_interval_s;
     double largestTransport = 0;
     for (std::size_t i = 1; i + 1 < r.series.rows.size(); ++i) {
@@ -132,7 +123,7 @@ TEST(AngularOutputs, RelativeAccelerationIsTheRateOfTheRelativeVelocity) {
 // Verify a pendulum hanging at rest under its pin: the joint holds B's weight, m g up (-z in the
 // vehicle, -x towards the joint in B's axes), with no moment.
 TEST(JointLoads, HangingPendulumCarriesItsWeight) {
-    const SimulationResult r = run(makePendulum(-90));
+    const SimulationResult r = runToTheEnd(makePendulum(-90));
     const double w = kMassB_kg * kG;
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, -w}, 1e-9, "F_G");
@@ -147,7 +138,7 @@ TEST(JointLoads, HangingPendulumCarriesItsWeight) {
 TEST(JointLoads, LockedJointHoldsAHorizontalPendulum) {
     Experiment e = makePendulum(0);
     e.selection.locked_joints = {"J"};
-    const SimulationResult r = run(e);
+    const SimulationResult r = runToTheEnd(e);
     const double w = kMassB_kg * kG;
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, -w}, 1e-9, "F_G");
@@ -159,7 +150,7 @@ TEST(JointLoads, LockedJointHoldsAHorizontalPendulum) {
 // (I_p = I_yy + m l^2 about the pin), its centre falling at alpha l, so the pin carries
 // m g - m alpha l = m g I_yy / I_p; a free pin passes no moment.
 TEST(JointLoads, ReleasedPendulumUnloadsThePin) {
-    const SimulationResult r = run(makePendulum(0));
+    const SimulationResult r = runToTheEnd(makePendulum(0));
     const double I_p = kIyyB_kgm2 + kMassB_kg * kArmB_m * kArmB_m;
     expectNear(getVec3(r, 0, "joint_load.J.vehicle.f"), {0, 0, -kMassB_kg * kG * kIyyB_kgm2 / I_p},
                1e-9, "F_G");
@@ -172,10 +163,10 @@ TEST(JointLoads, ReleasedPendulumUnloadsThePin) {
 TEST(JointLoads, MomentAboutThePinIsTheJointsPassiveTorque) {
     Experiment e = makePendulum(-90);
     e.body.joints[0].flexure.k1_Nm_per_rad = 5;
-    const SimulationResult r = run(e);
-    EXPECT_NEAR(get(r, 0, "joint.J.passive_torque"), 5 * kPi / 2, 1e-9);
+    const SimulationResult r = runToTheEnd(e);
+    EXPECT_NEAR(getValue(r, 0, "joint.J.passive_torque"), 5 * kPi / 2, 1e-9);
     for (std::size_t i = 0; i < r.series.rows.size(); ++i)
-        EXPECT_NEAR(get(r, i, "joint_load.J.A.my"), get(r, i, "joint.J.passive_torque"), 1e-9);
+        EXPECT_NEAR(getValue(r, i, "joint_load.J.A.my"), getValue(r, i, "joint.J.passive_torque"), 1e-9);
 }
 
 // Verify a joint met from its distal side (B welded as the base, A hanging on a reversed, locked
@@ -186,7 +177,7 @@ TEST(JointLoads, ReversedJointReportsTheLoadOnItsDistalSegment) {
     Experiment e = makePendulum(0);
     e.selection.base = "B";
     e.selection.locked_joints = {"J"};
-    const SimulationResult r = run(e);
+    const SimulationResult r = runToTheEnd(e);
     const double w_A = 5.0 * kG;
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, w_A}, 1e-9, "F_G");
