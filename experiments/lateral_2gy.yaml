@@ -12,8 +12,9 @@
 #   (D.2 planes 1, 2, 4 in vehicle inches; F.8 lap belt; E functions 20, 21, 22, 29, 14), whose pan
 #   and back have the ACES II angles of the ejection deck; the seat cushion and stiff-surface
 #   force-deflection tables are the ejection deck's functions 1 and 13 (data notes section 6);
-# - posture: the ejection deck's G.3 segment pitch angles; the body is then moved to rest on the
-#   seat pan and back (posture.seat_on) from human.lin's pelvis position;
+# - posture: the ejection deck's G.3 segment pitch angles (bodies/seated_aircrew_posture.yaml); the
+#   body is then moved to rest on the seat pan and back (posture.seat_on) from human.lin's pelvis
+#   position;
 # - muscles: FTYP1 50 %, FMU 100 %, RECTIM 0.1 s, DEL 0 (validation-studies.md C: a project
 #   choice until identified by fitting), recruited from rest at t = 0, no reciprocal inhibition,
 #   the clasp-knife reflex at the report's 50 FMAX/s; the attachment points as published, as the
@@ -40,24 +41,7 @@ body:
   base: RF
   base_joint: weld
 posture:
-  positioned_segment: LT
-  base_position: [13.888 in, 0 in, -15.125 in]
-  segments:
-    LT:  {pitch: 12.9 deg}
-    CT:  {pitch: 12.95 deg}
-    UT:  {pitch: 13.28 deg}
-    N:   {pitch: 13.46 deg}
-    H:   {pitch: 13.46 deg}
-    RUL: {pitch: 92.9 deg}
-    LUL: {pitch: 92.9 deg}
-    RLL: {pitch: 48.65 deg}
-    LLL: {pitch: 48.65 deg}
-    RF:  {pitch: 127.0 deg}
-    LF:  {pitch: 127.0 deg}
-    RUA: {pitch: 24.5 deg}
-    LUA: {pitch: 24.5 deg}
-    RLA: {pitch: 74.05 deg}
-    LLA: {pitch: 74.05 deg}
+  file: ../bodies/seated_aircrew_posture.yaml
   seat_on: {planes: [seat_cushion, seat_back], clearance: 0 mm}
 musculature:
   - file: ../muscles/neck.yaml

@@ -393,6 +393,42 @@ TEST(BadInputFile, MissingBodyFileNamesTheReference) {
     EXPECT_TRUE(contains(message, "field 'body.file'"));
 }
 
+// A posture file: the experiment's keys next to `file` replace the file's, segment by segment;
+// a missing file names the reference, a bad value in the file names the posture file's line.
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+TEST(PostureFile, ExperimentKeysReplaceTheFilesSegmentBySegment) {
+    const TempFolder folder;
+    folder.write("posture.yaml", "base_position: [0, 0, 0.5]\nsegments:\n  RUA: {roll: 10 deg}\n"
+                                 "  RLA: {pitch: 45 deg}\n");
+    const std::string text = replaceOnce(kBaseExperiment, "posture:\n",
+                                         "posture:\n  file: posture.yaml\n");
+    const Experiment e = loadExperimentFile(folder.write("experiment.yaml", text), {});
+    EXPECT_EQ(e.posture.p_G_base_m, (Vector3{0, 0, 0.5}));
+    EXPECT_NEAR(e.posture.segments.at("RUA").ypr_rad[2], 10 * kDegree, 1e-15);
+    EXPECT_NEAR(e.posture.segments.at("RLA").ypr_rad[1], 90 * kDegree, 1e-15);  // replaced
+}
+
+TEST(PostureFile, MissingPostureFileNamesTheReference) {
+    const TempFolder folder;
+    const std::string text = replaceOnce(kBaseExperiment, "posture:\n",
+                                         "posture:\n  file: no_such_posture.yaml\n");
+    const std::string path = folder.write("experiment.yaml", text);
+    const std::string message = getLoadError(path);
+    EXPECT_TRUE(contains(message, path + findLine(text, "no_such_posture.yaml")));
+    EXPECT_TRUE(contains(message, "field 'posture.file'"));
+}
+
+TEST(PostureFile, BadValueNamesThePostureFile) {
+    const TempFolder folder;
+    const std::string posture = folder.write("posture.yaml", "segments:\n  RLA: {pitch: 45}\n");
+    const std::string text = replaceOnce(kBaseExperiment, "posture:\n",
+                                         "posture:\n  file: posture.yaml\n");
+    const std::string message = getLoadError(folder.write("experiment.yaml", text));
+    EXPECT_TRUE(contains(message, posture + ":2:")) << message;
+    EXPECT_TRUE(contains(message, "an angle needs its unit")) << message;
+}
+
 // A missing muscle file also names the experiment file, line and field that refer to it.
 TEST(BadInputFile, MissingMuscleFileNamesTheReference) {
     const TempFolder folder;

@@ -189,9 +189,12 @@ Seating parseSeating(const YamlNode& node) {
     return s;
 }
 
-Posture parsePosture(const YamlNode& node, const Body& body) {
-    node.checkKeys({"base_position", "positioned_segment", "segments", "seat_on", "base_velocity"});
-    Posture p;
+const std::vector<std::string> kPostureKeys{"base_position", "positioned_segment", "segments",
+                                            "seat_on", "base_velocity"};
+
+// Reads the posture keys present in `node` over `p`; a segment listed replaces that segment's
+// entry, the other segments keep theirs.
+void readPostureKeys(const YamlNode& node, const Body& body, Posture& p) {
     if (auto s = node.find("positioned_segment")) p.positioned_segment = parseSegmentName(*s, body);
     if (auto seat = node.find("seat_on")) p.seating = parseSeating(*seat);
     if (auto pos = node.find("base_position")) p.p_G_base_m = parseVector3Quantity(*pos, Dimension::Length);
@@ -211,6 +214,21 @@ Posture parsePosture(const YamlNode& node, const Body& body) {
             p.segments[name] = o;
         }
     }
+}
+
+// The experiment's posture, optionally from a posture file (`file:`, relative to the
+// experiment) whose keys the experiment's own keys then replace.
+Posture parsePosture(const YamlNode& node, const Body& body) {
+    std::vector<std::string> keys = kPostureKeys;
+    keys.push_back("file");
+    node.checkKeys(keys);
+    Posture p;
+    if (auto f = node.find("file")) {
+        const YamlNode file = loadReferencedFile(*f);
+        file.checkKeys(kPostureKeys);
+        readPostureKeys(file, body, p);
+    }
+    readPostureKeys(node, body, p);
     return p;
 }
 
