@@ -169,13 +169,23 @@ TEST(DeckConverter, Nf5FrictionMakesSlipRings) {
     EXPECT_FALSE(defaults.experiment.environment.belts[0].points[1].friction);
 }
 
-// Verify NF5 < 0 ("keep the point") leaves a fixed point, noted exact as no point leaves the
-// path, and a negative MAXITR is an error at F.8.a.
+// Verify NF5 < 0 ("keep the point") keeps the point on the path, NF5 >= 0 on an ellipsoid lets the
+// belt leave it (and a point off an ellipsoid is kept, noted), and a negative MAXITR is an error
+// at F.8.a.
 TEST(DeckConverter, Nf5KeptPointsAndNegativeMaxitr) {
     Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    const DeckConversion leaving = convertDeck(deck, "x");
+    EXPECT_TRUE(leaving.experiment.environment.belts[0].points[1].leaves_path);  // KE != 0, NF5 = 0
+    EXPECT_FALSE(leaving.experiment.environment.belts[0].points[0].leaves_path);  // an anchor
+    EXPECT_TRUE(hasNote(leaving, NoteKind::Approximated, "F.8.d.1 points leaving the belt path"));
+    deck.f.harnesses[0].belts[0].points[1].ellipsoid = 0;
+    const DeckConversion offEllipsoid = convertDeck(deck, "x");
+    EXPECT_FALSE(offEllipsoid.experiment.environment.belts[0].points[1].leaves_path);
+    EXPECT_TRUE(hasNote(offEllipsoid, NoteKind::Approximated, "F.8.d.1 points off an ellipsoid"));
     deck.f.harnesses[0].belts[0].points[1].nf[4] = -1;
     const DeckConversion c = convertDeck(deck, "x");
     EXPECT_FALSE(c.experiment.environment.belts[0].points[1].friction);
+    EXPECT_FALSE(c.experiment.environment.belts[0].points[1].leaves_path);
     EXPECT_TRUE(hasNote(c, NoteKind::Exact, "F.8.d.1 NF5 < 0 kept points"));
     deck.f.max_iterations = -3;
     EXPECT_THROW(convertDeck(deck, "x"), InputError);
@@ -307,6 +317,7 @@ TEST(DeckConverter, ConvertsTheFrontalDeck) {
         EXPECT_NEAR(env::evaluateFunction(lap.points[k].friction->function, 0), 0.9, 1e-12);
     }
     EXPECT_FALSE(lap.points[0].friction || lap.points[4].friction || lap.points[8].friction);
+    for (std::size_t k = 1; k < 8; ++k) EXPECT_TRUE(lap.points[k].leaves_path) << k;  // NF5 >= 0
     // The seat contacts (NF2, NF3 < 0) are rate terms, not F.9 unloading.
     for (const PlaneContact& contact : e.environment.contacts)
         EXPECT_FALSE(contact.unloading.r_factor.has_value()) << contact.segment;

@@ -61,15 +61,19 @@ struct BeltRig {
     }
 
     // Fixes the reference span lengths from the initial configuration (ATB F.8), then adds the
-    // belt; adding a force after realizeTopology() only asks for a new topology realization.
-    // A spec without points gets fixed ones, one per station.
-    const BeltForce& addBelt(Belt spec, const std::vector<PathStation>& path) {
+    // belt with every point on its path; adding a force after realizeTopology() only asks for a
+    // new topology realization. A spec without points gets fixed ones, one per station; n_B are
+    // the normals of the points the belt may leave (none: every point kept).
+    const BeltForce& addBelt(Belt spec, const std::vector<PathStation>& path,
+                             std::vector<std::optional<Vec3>> n_B = {}) {
         State initial = system.realizeTopology();
         system.realize(initial, SimTK::Stage::Position);
         const std::vector<double> reference =
             calcBeltReferenceLengths(calcBeltSpanLengths(initial, path), spec.slack_m);
         if (spec.points.empty()) spec.points.resize(path.size());
-        auto* impl = new BeltForce(forces, spec, path, reference);
+        std::vector<std::size_t> stations(path.size());
+        std::iota(stations.begin(), stations.end(), std::size_t{0});
+        auto* impl = new BeltForce(forces, spec, path, {stations, reference}, std::move(n_B));
         SimTK::Force::Custom(forces, impl);  // the force subsystem owns impl
         system.realizeTopology();
         belt = impl;
@@ -577,6 +581,101 @@ TEST(BeltForce, RejectsInconsistentConstruction) {
     threePoints.points.resize(3);
     EXPECT_THROW(BeltForce(forces, threePoints, path, {1.0}), InputError);  // 3 points, 2 stations
     EXPECT_NO_THROW(BeltForce(forces, belt, path, {1.0}));
+    const std::vector<std::optional<Vec3>> endNormal{Vec3(0, 0, 1), std::nullopt};
+    EXPECT_THROW(BeltForce(forces, belt, path, {{0, 1}, {1.0}}, endNormal), InputError);
+    EXPECT_THROW(BeltForce(forces, belt, path, {{1, 0}, {1.0}}, {}), InputError);
+    EXPECT_THROW(BeltForce(forces, belt, path, {{0, 0, 1}, {1.0, 1.0}}, {}), InputError);
+}
+
+// A belt from Ground anchors at x = -1 and 1 m over a point on a body that slides along Ground z,
+// starting at z = 0.2 m: the belt wraps on the point (normal up) and pulls it down. Pre-stretched
+// by 1 cm, the two spans of sqrt(1.04) m each have BB = sqrt(1.04) - 0.005 m.
+struct DomeRig {
+    BeltRig rig;
+    MobilizedBody::Slider body;
+    DomeRig()
+        : body(rig.matter.Ground(), Transform(kXToZ, Vec3(0, 0, 0.2)), makeRigidBody(),
+               Transform(kXToZ)) {
+        rig.addBelt(makeBelt(makeTable({{0, 0}, {1, 20000}}), -0.01),
+                    {{rig.matter.Ground(), Vec3(-1, 0, 0)}, {body, Vec3(0)},
+                     {rig.matter.Ground(), Vec3(1, 0, 0)}},
+                    {std::nullopt, Vec3(0, 0, 1), std::nullopt});
+    }
+    // The State one step on with the body at height z: the path the belt update chose there.
+    State stepTo(State s, double z) const {
+        body.setOneQ(s, 0, z - 0.2);
+        rig.system.realize(s, SimTK::Stage::Position);
+        s.autoUpdateDiscreteVariables();
+        rig.system.realize(s, SimTK::Stage::Position);
+        return s;
+    }
+    static inline const SimTK::Rotation kXToZ{-SimTK::Pi / 2, SimTK::YAxis};
+};
+
+// Verify the belt leaves the point when the body drops below the anchors' line (z = -0.2 m): one
+// span from anchor to anchor with all the material (2 sqrt(1.04) - 0.01 = 2.0196 m > 2 m, so the
+// belt is slack and pulls nothing), and comes back on it when it rises again, the material split
+// by the spans' lengths, so the tension is the initial one again (symmetric geometry).
+TEST(BeltPath, PointLeavesTheBeltAndComesBack) {
+    DomeRig dome;
+    const State s0 = dome.rig.system.getDefaultState();
+    dome.rig.system.realize(s0, SimTK::Stage::Position);
+    const double bb = std::sqrt(1.04) - 0.005;
+    EXPECT_EQ(dome.rig.belt->getPath(s0).stations, (std::vector<std::size_t>{0, 1, 2}));
+    const double t0 = dome.rig.belt->calcBeltState(s0).span_tension_N[0];
+    EXPECT_GT(t0, 0.0);
+
+    const State below = dome.stepTo(s0, -0.2);
+    const BeltPath& off = dome.rig.belt->getPath(below);
+    EXPECT_EQ(off.stations, (std::vector<std::size_t>{0, 2}));
+    ASSERT_EQ(off.reference_m.size(), 1u);
+    EXPECT_NEAR(off.reference_m[0], 2 * bb, kTight);
+    EXPECT_EQ(dome.rig.belt->calcBeltState(below).max_tension_N, 0.0);
+    expectAllForcesExactlyZero(dome.rig.calcBodyForces(below));
+
+    const State back = dome.stepTo(below, 0.2);
+    const BeltPath& on = dome.rig.belt->getPath(back);
+    EXPECT_EQ(on.stations, (std::vector<std::size_t>{0, 1, 2}));
+    EXPECT_NEAR(on.reference_m[0], bb, kTight);
+    EXPECT_NEAR(on.reference_m[1], bb, kTight);
+    EXPECT_NEAR(dome.rig.belt->calcBeltState(back).span_tension_N[0], t0, 1e-8);
+}
+
+// Verify a body that leaves the belt and rejoins it never gains energy: thrown down at 6 m/s from
+// z = 0.2 m against a 50 m/s^2 field pulling it up (+z), it passes the anchors' line, leaves the
+// belt, turns, rises through the line and is caught again; with no sliding the material is
+// conserved throughout.
+TEST(BeltPath, LeavingThePathConservesMaterialAndDoesNotGainEnergy) {
+    DomeRig dome;
+    SimTK::Force::Gravity(dome.rig.forces, dome.rig.matter, Vec3(0, 0, 50));
+    dome.rig.system.realizeTopology();
+    State s0 = dome.rig.system.getDefaultState();
+    dome.body.setOneU(s0, 0, -6.0);
+    dome.rig.system.realize(s0, SimTK::Stage::Dynamics);
+    const double e0 = dome.rig.system.calcEnergy(s0);
+    const double material0 = calcSum(dome.rig.belt->getReferenceLengths(s0));
+    SimTK::RungeKuttaMersonIntegrator integ(dome.rig.system);
+    integ.setAccuracy(1e-9);
+    integ.setMaximumStepSize(1e-4);
+    SimTK::TimeStepper ts(dome.rig.system, integ);
+    ts.initialize(s0);
+    double growth = 0, materialChange = 0;
+    bool left = false, returned = false;
+    for (int k = 1; k <= 3000; ++k) {
+        ts.stepTo(1e-4 * k);
+        const State& s = integ.getState();
+        dome.rig.system.realize(s, SimTK::Stage::Dynamics);
+        growth = std::max(growth, dome.rig.system.calcEnergy(s) - e0);
+        const std::size_t n = dome.rig.belt->getPath(s).stations.size();
+        left = left || n == 2;
+        returned = returned || (left && n == 3);
+        materialChange = std::max(
+            materialChange, std::abs(calcSum(dome.rig.belt->getReferenceLengths(s)) - material0));
+    }
+    EXPECT_TRUE(left);
+    EXPECT_TRUE(returned);
+    EXPECT_LT(materialChange, 1e-12);
+    EXPECT_LT(growth, 1e-6);
 }
 
 }  // namespace

@@ -148,7 +148,7 @@ environment:
       unit: cm
       points:
         - {segment: vehicle, point: [10, -20, -30]}
-        - {segment: RLA, point: [0, 1.5, 2], on_ellipsoid: true, friction: 0.3}
+        - {segment: RLA, point: [0, 1.5, 2], on_ellipsoid: true, leaves_path: true, friction: 0.3}
         - {segment: UT, point: [3, 0, -4], friction: belt_mu}
         - {segment: vehicle, point: [10, 20, -30]}
     - name: loose
@@ -428,6 +428,7 @@ void expectBeltsEqual(const Belt& a, const Belt& b) {
         EXPECT_EQ(a.points[i].segment, b.points[i].segment) << "points[" << i << "]";
         expectClose(a.points[i].p_S_m, b.points[i].p_S_m, "points[" + std::to_string(i) + "]");
         EXPECT_EQ(a.points[i].on_ellipsoid, b.points[i].on_ellipsoid) << "points[" << i << "]";
+        EXPECT_EQ(a.points[i].leaves_path, b.points[i].leaves_path) << "points[" << i << "]";
         ASSERT_EQ(a.points[i].friction.has_value(), b.points[i].friction.has_value());
         if (a.points[i].friction)
             expectFunctionsEqual(*a.points[i].friction, *b.points[i].friction, "friction");

@@ -41,8 +41,7 @@ Vector3 getReferencePoint(const ConversionContext& c, const BeltPointCard& p) {
     return scale({p.point[0] + o[0], p.point[1] + o[1], p.point[2] + o[2]}, c.units.length());
 }
 
-// The sliding notes of a harness point: NF5 > 0 makes an intermediate point a slip ring; NF5 < 0
-// ("kept") is what every point is here, as none leaves the path.
+// The sliding notes of a harness point: NF5 > 0 makes an intermediate point a slip ring.
 void noteSliding(const ConversionContext& c, const BeltPointCard& p, bool end) {
     if (p.nf[4] > 0 && end)
         c.note(NoteKind::Approximated, "F.8.d.1 NF5 friction on a belt's end point",
@@ -55,12 +54,33 @@ void noteSliding(const ConversionContext& c, const BeltPointCard& p, bool end) {
                "exp(mu theta), theta the angle the belt turns through there; points with NF5 = 0 "
                "hold the belt fixed [U] (HBPLAY, HPTURB)",
                p.source);
-    if (p.nf[4] < 0)
-        c.note(NoteKind::Exact, "F.8.d.1 NF5 < 0 kept points",
-               "every point stays on the belt path (points leaving it are not modelled)", p.source);
     if (p.npd != 0 && !end)
         c.note(NoteKind::Unsupported, "F.8.d.1 NPD/DIR sliding direction",
                "not converted: belt material slides along the belt through the point", p.source);
+}
+
+// Whether an intermediate point may leave the path (NF5 >= 0, not "kept"): only a point on an
+// ellipsoid, whose surface normal the wrap test needs.
+bool noteLeavingPath(const ConversionContext& c, const BeltPointCard& p, bool end) {
+    if (end) return false;
+    if (p.nf[4] < 0) {
+        c.note(NoteKind::Exact, "F.8.d.1 NF5 < 0 kept points", "the point never leaves the belt path",
+               p.source);
+        return false;
+    }
+    if (p.ellipsoid == 0) {
+        c.note(NoteKind::Approximated, "F.8.d.1 points off an ellipsoid (KE = 0)",
+               "kept on the belt path: the wrap test needs an ellipsoid's surface", p.source);
+        return false;
+    }
+    c.note(NoteKind::Approximated, "F.8.d.1 points leaving the belt path (NF5 >= 0)",
+           "leaves_path [U]: once per step the point is on the path exactly when the belt wraps on "
+           "it, n . (u_prev + u_next) < 0 with n its ellipsoid's outward normal and u the unit "
+           "vectors to its neighbours on the path; material conserved, a new span takes the F.9 "
+           "memory of its most loaded source span; the initial path is the points the belt wraps "
+           "on in the initial posture (HBPLAY's test not traced)",
+           p.source);
+    return true;
 }
 
 // A belt point keeps P and rides on_ellipsoid, which the model puts on the body's ellipsoid of
@@ -73,6 +93,7 @@ BeltPoint convertHarnessPoint(const ConversionContext& c, const BeltPointCard& p
     point.segment = c.getSegmentName(p.segment, p.source, "KS", "vehicle");
     point.p_S_m = getReferencePoint(c, p);
     point.on_ellipsoid = p.ellipsoid != 0;
+    point.leaves_path = noteLeavingPath(c, p, end);
     if (p.nf[4] > 0 && !end) point.friction = f.get(p.nf[4], FunctionUse::BeltFriction, p.source, "NF5");
     return point;
 }

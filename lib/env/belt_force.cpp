@@ -50,6 +50,22 @@ double calcTransfer(const SpanTensionLaw& tension, std::size_t t, std::size_t o,
     return 0.5 * (lo + hi);
 }
 
+// 0, 1, ..., n - 1.
+std::vector<std::size_t> makeAllStations(std::size_t n) {
+    std::vector<std::size_t> stations(n);
+    std::iota(stations.begin(), stations.end(), std::size_t{0});
+    return stations;
+}
+
+// The memory of the most loaded source span (largest D_ref), for a span of a changed path [U].
+UnloadingMemory selectMemory(const std::vector<UnloadingMemory>& memory,
+                             const std::vector<std::size_t>& sources) {
+    return memory[*std::max_element(sources.begin(), sources.end(),
+                                    [&](std::size_t a, std::size_t b) {
+                                        return memory[a].unloading.d_ref < memory[b].unloading.d_ref;
+                                    })];
+}
+
 }  // namespace
 
 std::vector<double> calcBeltSlip(const BeltSlipParams& params, const std::vector<SlipRing>& rings,
@@ -101,22 +117,31 @@ std::vector<double> calcBeltSpanLengths(const State& s, const std::vector<PathSt
 }
 
 BeltForce::BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
-                     std::vector<PathStation> path, std::vector<double> reference_lengths_m)
+                     std::vector<PathStation> path, BeltPath initial,
+                     std::vector<std::optional<Vec3>> n_B)
     : m_force(belt.force.function), m_unloading(belt.unloading), m_memory(forces),
-      m_referenceLengths(forces), m_slip{belt.max_iterations, belt.tolerance_m},
-      m_path(std::move(path)), m_initialReferenceLengths(std::move(reference_lengths_m)) {
+      m_path(forces), m_slip{belt.max_iterations, belt.tolerance_m},
+      m_stations(std::move(path)), m_normals_B(std::move(n_B)), m_initial(std::move(initial)) {
     const std::string where = "belt '" + belt.name + "': ";
-    if (m_path.size() < 2) throw InputError(where + "needs at least two points");
-    if (m_initialReferenceLengths.size() + 1 != m_path.size() ||
-        belt.points.size() != m_path.size())
-        throw InputError(where + std::to_string(m_path.size()) + " stations, " +
-                         std::to_string(belt.points.size()) + " points and " +
-                         std::to_string(m_initialReferenceLengths.size()) +
+    if (m_stations.size() < 2) throw InputError(where + "needs at least two points");
+    if (m_normals_B.empty()) m_normals_B.resize(m_stations.size());
+    const std::vector<std::size_t>& on = m_initial.stations;
+    if (m_initial.reference_m.size() + 1 != on.size() || belt.points.size() != m_stations.size() ||
+        m_normals_B.size() != m_stations.size())
+        throw InputError(where + std::to_string(m_stations.size()) + " stations, " +
+                         std::to_string(belt.points.size()) + " points, " +
+                         std::to_string(m_normals_B.size()) + " normals and " +
+                         std::to_string(m_initial.reference_m.size()) +
                          " reference span lengths");
-    for (double bb : m_initialReferenceLengths)
+    if (on.front() != 0 || on.back() + 1 != m_stations.size() ||
+        std::adjacent_find(on.begin(), on.end(), std::greater_equal<>()) != on.end())
+        throw InputError(where + "the initial path must run from the first point to the last");
+    for (double bb : m_initial.reference_m)
         if (!(bb > 0 && std::isfinite(bb)))
             throw InputError(where + "reference span length " + std::to_string(bb) +
                              " m must be positive");
+    if (m_normals_B.front() || m_normals_B.back())
+        throw InputError(where + "an end point anchors the belt and cannot leave its path");
     if (!isNonNegative(m_force))
         throw InputError(where + "force function '" + belt.force.name + "' has a negative value");
     if (!(m_slip.max_iterations >= 1 && m_slip.tolerance_m > 0))
@@ -132,26 +157,37 @@ BeltForce::BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& bel
     }
 }
 
+BeltForce::BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
+                     std::vector<PathStation> path, std::vector<double> reference_lengths_m)
+    : BeltForce(forces, belt, path, {makeAllStations(path.size()), std::move(reference_lengths_m)},
+                {}) {}
+
+const BeltPath& BeltForce::getPath(const State& s) const { return m_path.get(s); }
+
 const std::vector<double>& BeltForce::getReferenceLengths(const State& s) const {
-    return m_referenceLengths.get(s);
+    return m_path.get(s).reference_m;
 }
 
 void BeltForce::realizeTopology(State& s) const {
-    m_memory.allocate(s, std::vector<UnloadingMemory>(m_initialReferenceLengths.size(),
+    m_memory.allocate(s, std::vector<UnloadingMemory>(m_initial.reference_m.size(),
                                                       makeUnloadingMemory(m_force, m_unloading)));
-    m_referenceLengths.allocate(s, m_initialReferenceLengths);
+    m_path.allocate(s, m_initial);
 }
 
-// The capstan ratio exp(mu theta) of each ring, theta = acos(u_in . u_out) the angle the belt
-// turns through there, and the tension law of the spans at the current geometry and F.9 memory.
+// The capstan ratio exp(mu theta) of each ring on the path, theta = acos(u_in . u_out) the angle
+// the belt turns through there, and the tension law of the spans at the current geometry and F.9
+// memory.
 std::vector<double> BeltForce::calcSlipUpdate(const State& s, const std::vector<Span>& spans) const {
-    const std::vector<double>& reference = m_referenceLengths.get(s);
-    if (m_rings.empty()) return reference;
+    const BeltPath& path = m_path.get(s);
+    if (m_rings.empty()) return path.reference_m;
     std::vector<SlipRing> rings;
     for (const Ring& ring : m_rings) {
-        const double cosTheta = std::clamp(
-            SimTK::dot(spans[ring.point - 1].u_G, spans[ring.point].u_G), -1.0, 1.0);
-        rings.push_back({ring.point, std::exp(ring.friction * std::acos(cosTheta))});
+        const auto on = std::lower_bound(path.stations.begin(), path.stations.end(), ring.point);
+        if (on == path.stations.end() || *on != ring.point) continue;
+        const std::size_t j = static_cast<std::size_t>(on - path.stations.begin());
+        const double cosTheta =
+            std::clamp(SimTK::dot(spans[j - 1].u_G, spans[j].u_G), -1.0, 1.0);
+        rings.push_back({j, std::exp(ring.friction * std::acos(cosTheta))});
     }
     std::vector<double> lengths;
     for (const Span& span : spans) lengths.push_back(span.length_m);
@@ -159,35 +195,64 @@ std::vector<double> BeltForce::calcSlipUpdate(const State& s, const std::vector<
     const SpanTensionLaw tension = [&](std::size_t k, double bb) {
         return calcUnloadingForce(m_force, m_unloading, memory[k], lengths[k] / bb - 1);
     };
-    return calcBeltSlip(m_slip, rings, lengths, tension, reference);
+    return calcBeltSlip(m_slip, rings, lengths, tension, path.reference_m);
+}
+
+std::vector<Vec3> BeltForce::calcPoints_G(const State& s) const {
+    std::vector<Vec3> p_G;
+    for (const PathStation& p : m_stations) p_G.push_back(p.body.findStationLocationInGround(s, p.p_B));
+    return p_G;
+}
+
+// The next step's path from the belt points' current positions (env/belt_path.h); unchanged
+// stations keep their spans as they are.
+void BeltForce::updatePath(const State& s, BeltPath& path, std::vector<UnloadingMemory>& memory) const {
+    if (std::none_of(m_normals_B.begin(), m_normals_B.end(),
+                     [](const std::optional<Vec3>& n) { return n.has_value(); }))
+        return;
+    const std::vector<Vec3> p_G = calcPoints_G(s);
+    std::vector<std::optional<Vec3>> n_G(m_stations.size());
+    for (std::size_t k = 0; k < m_stations.size(); ++k)
+        if (m_normals_B[k])
+            n_G[k] = m_stations[k].body.expressVectorInGroundFrame(s, *m_normals_B[k]);
+    const std::vector<std::size_t> stations = calcWrappedStations(path.stations, p_G, n_G);
+    if (stations == path.stations) return;
+    const BeltPathChange change = calcBeltPathChange(path, stations, p_G);
+    std::vector<UnloadingMemory> next;
+    for (const std::vector<std::size_t>& sources : change.sources)
+        next.push_back(selectMemory(memory, sources));
+    path = change.path;
+    memory = std::move(next);
 }
 
 void BeltForce::realizePosition(const State& s) const {
     const std::vector<Span> spans = calcSpans(s);
-    std::vector<double> reference = calcSlipUpdate(s, spans);
+    BeltPath path{m_path.get(s).stations, calcSlipUpdate(s, spans)};
     std::vector<UnloadingMemory> next = m_memory.get(s);
     if (needsUnloadingMemory(m_unloading))
         for (std::size_t k = 0; k < next.size(); ++k)
             next[k] = updateUnloadingMemory(m_force, m_unloading, next[k],
-                                            spans[k].length_m / reference[k] - 1);
+                                            spans[k].length_m / path.reference_m[k] - 1);
+    updatePath(s, path, next);
     m_memory.setUpdate(s, std::move(next));
-    m_referenceLengths.setUpdate(s, std::move(reference));
+    m_path.setUpdate(s, std::move(path));
 }
 
-bool BeltForce::isWithinOneBody(std::size_t span) const {
-    return m_path[span].body.getMobilizedBodyIndex() ==
-           m_path[span + 1].body.getMobilizedBodyIndex();
+bool BeltForce::isWithinOneBody(const BeltPath& path, std::size_t span) const {
+    return m_stations[path.stations[span]].body.getMobilizedBodyIndex() ==
+           m_stations[path.stations[span + 1]].body.getMobilizedBodyIndex();
 }
 
 std::vector<BeltForce::Span> BeltForce::calcSpans(const State& s) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
-    const std::vector<double>& reference = m_referenceLengths.get(s);
-    std::vector<Span> spans(reference.size());
+    const BeltPath& path = m_path.get(s);
+    std::vector<Span> spans(path.reference_m.size());
     for (std::size_t k = 0; k < spans.size(); ++k) {
-        const Vec3 p_AB_G = calcSpanVector_G(s, m_path[k], m_path[k + 1]);
+        const Vec3 p_AB_G = calcSpanVector_G(s, m_stations[path.stations[k]],
+                                             m_stations[path.stations[k + 1]]);
         const double length = p_AB_G.norm();
         spans[k].length_m = length;
-        spans[k].strain = length / reference[k] - 1;  // ATB F.8: e_k = l_k/BB_k - 1
+        spans[k].strain = length / path.reference_m[k] - 1;  // ATB F.8: e_k = l_k/BB_k - 1
         // ATB F.8: only a stretched span (e > 0) carries a force, by the F.9 rule.
         spans[k].tension_N = calcUnloadingForce(m_force, m_unloading, memory[k], spans[k].strain);
         if (length > 0) spans[k].u_G = p_AB_G / length;
@@ -210,11 +275,12 @@ BeltState BeltForce::calcBeltState(const State& s) const {
 void BeltForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                           SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
     const std::vector<Span> spans = calcSpans(s);
+    const BeltPath& path = m_path.get(s);
     for (std::size_t k = 0; k < spans.size(); ++k) {
-        if (spans[k].tension_N == 0 || isWithinOneBody(k)) continue;
+        if (spans[k].tension_N == 0 || isWithinOneBody(path, k)) continue;
         const Vec3 f_A_G = spans[k].tension_N * spans[k].u_G;
-        const PathStation& a = m_path[k];
-        const PathStation& b = m_path[k + 1];
+        const PathStation& a = m_stations[path.stations[k]];
+        const PathStation& b = m_stations[path.stations[k + 1]];
         a.body.applyForceToBodyPoint(s, a.p_B, f_A_G, bodyForces);
         b.body.applyForceToBodyPoint(s, b.p_B, -f_A_G, bodyForces);
     }
@@ -222,7 +288,7 @@ void BeltForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bod
 
 SimTK::Real BeltForce::calcPotentialEnergy(const State& s) const {
     const std::vector<Span> spans = calcSpans(s);
-    const std::vector<double>& reference = m_referenceLengths.get(s);
+    const std::vector<double>& reference = m_path.get(s).reference_m;
     double energy = 0;
     for (std::size_t k = 0; k < spans.size(); ++k)
         if (spans[k].strain > 0)

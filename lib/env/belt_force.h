@@ -11,13 +11,18 @@
 // their two spans once per step (calcBeltSlip); the reference lengths are a step variable
 // (env/step_variable.h) and their sum is conserved.
 //
-// Not modelled: points leaving the path when the belt stops wrapping on them.
+// Points leaving the path (ATB F.8, [U], the project's rule, env/belt_path.h): a point given an
+// outward surface normal leaves the path when the belt stops wrapping on it and comes back when
+// it wraps again, decided once per step with the material conserved; the new span takes the F.9
+// memory of the most loaded span it takes material from (largest D_ref, [U]).
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "simbody_headers.h"
 
+#include "env/belt_path.h"
 #include "env/step_variable.h"
 #include "env/unloading_memory.h"
 #include "model/environment.h"
@@ -82,17 +87,25 @@ class BeltForce : public SimTK::Force::Custom::Implementation {
 public:
     // `forces` is the subsystem the element is added to (for its State variables); `path`
     // holds the belt's points as stations (Ground for vehicle anchors), in belt order, one per
-    // belt.points entry; `reference_lengths_m` are the initial BB_k of calcBeltReferenceLengths,
-    // one per span. belt.force is F(e) in N against strain, expected >= 0 for e > 0 (a
+    // belt.points entry; `initial` the points on the path at the start (ends included, in order)
+    // and their spans' BB_k (calcBeltReferenceLengths); `n_B` the outward unit normal, in the
+    // station's body, of each point the belt may leave (nothing for a kept point; an empty vector:
+    // every point kept). belt.force is F(e) in N against strain, expected >= 0 for e > 0 (a
     // polynomial is not checked). Throws InputError if the path has fewer than two points, the
-    // counts do not match, a reference length is not positive, F is a constant or table with a
-    // negative value, an end point has friction, mu(0) is negative, max_iterations < 1 or
+    // counts do not match, the initial stations are not increasing from the first point to the
+    // last, a reference length is not positive, F is a constant or table with a negative value,
+    // an end point has friction or a normal, mu(0) is negative, max_iterations < 1 or
     // tolerance_m <= 0.
+    BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
+              std::vector<atb::muscle::PathStation> path, BeltPath initial,
+              std::vector<std::optional<SimTK::Vec3>> n_B);
+    // Every point kept and on the path, one reference length per span.
     BeltForce(const SimTK::GeneralForceSubsystem& forces, const Belt& belt,
               std::vector<atb::muscle::PathStation> path, std::vector<double> reference_lengths_m);
 
-    const std::vector<double>& getInitialReferenceLengths() const { return m_initialReferenceLengths; }
-    // The reference lengths BB_k of the current step, in m.
+    const std::vector<double>& getInitialReferenceLengths() const { return m_initial.reference_m; }
+    // The points on the path and the reference lengths BB_k of the current step, in m.
+    const BeltPath& getPath(const SimTK::State& s) const;
     const std::vector<double>& getReferenceLengths(const SimTK::State& s) const;
 
     // Needs the State realized to Stage::Position.
@@ -109,8 +122,8 @@ public:
     // The tensions depend on the F.9 memory as well.
     bool dependsOnlyOnPositions() const override { return false; }
     void realizeTopology(SimTK::State& s) const override;
-    // Computes the next step's reference lengths (calcBeltSlip) and, from the span strains
-    // against them, the next step's F.9 memories.
+    // Computes the next step's reference lengths (calcBeltSlip), from the span strains against
+    // them the next step's F.9 memories, and then the next step's path (env/belt_path.h).
     void realizePosition(const SimTK::State& s) const override;
 
 private:
@@ -124,8 +137,10 @@ private:
     };
 
     std::vector<Span> calcSpans(const SimTK::State& s) const;
-    bool isWithinOneBody(std::size_t span) const;
+    bool isWithinOneBody(const BeltPath& path, std::size_t span) const;
+    std::vector<SimTK::Vec3> calcPoints_G(const SimTK::State& s) const;
     std::vector<double> calcSlipUpdate(const SimTK::State& s, const std::vector<Span>& spans) const;
+    void updatePath(const SimTK::State& s, BeltPath& path, std::vector<UnloadingMemory>& memory) const;
 
     struct Ring {
         std::size_t point;
@@ -135,11 +150,12 @@ private:
     Function1D m_force;  // N against strain
     Unloading m_unloading;
     UnloadingMemoryVariable m_memory;
-    StepVariable<std::vector<double>> m_referenceLengths;  // BB_k of the step, m
+    StepVariable<BeltPath> m_path;  // the points on the path and BB_k of the step, m
     BeltSlipParams m_slip;
-    std::vector<Ring> m_rings;
-    std::vector<atb::muscle::PathStation> m_path;
-    std::vector<double> m_initialReferenceLengths;  // BB_k, m
+    std::vector<Ring> m_rings;  // by belt point
+    std::vector<atb::muscle::PathStation> m_stations;  // every belt point
+    std::vector<std::optional<SimTK::Vec3>> m_normals_B;  // of the points the belt may leave
+    BeltPath m_initial;
 };
 
 }  // namespace atb::env

@@ -258,15 +258,19 @@ NamedFunction parseBeltFriction(const YamlNode& node, const FunctionTable& f) {
     return mu;
 }
 
-// A belt point; on_ellipsoid needs a segment (its contact ellipsoid) and a point off its centre.
+// A belt point; on_ellipsoid needs a segment (its contact ellipsoid) and a point off its centre,
+// leaves_path a point on_ellipsoid (the wrap test needs its surface normal).
 BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionTable& f,
                          double unit) {
-    node.checkKeys({"segment", "point", "on_ellipsoid", "friction"});
+    node.checkKeys({"segment", "point", "on_ellipsoid", "leaves_path", "friction"});
     BeltPoint p;
     p.segment = parseSegment(node.at("segment"), body, true);
     p.p_S_m = parsePoint(node.at("point"), unit);
     if (auto mu = node.find("friction")) p.friction = parseBeltFriction(*mu, f);
     if (auto e = node.find("on_ellipsoid")) p.on_ellipsoid = e->asBool();
+    if (auto l = node.find("leaves_path")) p.leaves_path = l->asBool();
+    if (p.leaves_path && !p.on_ellipsoid)
+        node.at("leaves_path").fail("needs on_ellipsoid: true (the belt leaves a point of the ellipsoid's surface)");
     if (!p.on_ellipsoid) return p;
     const Segment* segment = body.findSegment(p.segment);
     if (!segment) node.at("segment").fail("on_ellipsoid needs a body segment (the vehicle has no ellipsoid)");
@@ -295,9 +299,12 @@ Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
     const YamlNode points = node.at("points");
     for (const YamlNode& p : points.elements()) b.points.push_back(parseBeltPoint(p, body, f, unit));
     if (b.points.size() < 2) points.fail("a belt needs at least two points");
-    for (std::size_t k : {std::size_t{0}, b.points.size() - 1})
+    for (std::size_t k : {std::size_t{0}, b.points.size() - 1}) {
         if (b.points[k].friction)
             points.elements()[k].at("friction").fail("an end point anchors the belt and cannot slip");
+        if (b.points[k].leaves_path)
+            points.elements()[k].at("leaves_path").fail("an end point anchors the belt and cannot leave its path");
+    }
     return b;
 }
 

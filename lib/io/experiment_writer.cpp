@@ -463,6 +463,7 @@ void writeBeltPoint(YAML::Emitter& out, const BeltPoint& p) {
     out << YAML::Flow << YAML::BeginMap;
     writePointFields(out, p);
     if (p.on_ellipsoid) writeField(out, "on_ellipsoid", true);
+    if (p.leaves_path) writeField(out, "leaves_path", true);
     if (p.friction) writeFunctionReference(out, "friction", *p.friction);
     out << YAML::EndMap;
 }

@@ -24,6 +24,18 @@ std::optional<Vector3> calcPointOnEllipsoid(const Ellipsoid& e, const Vector3& d
     return p;
 }
 
+std::optional<Vector3> calcEllipsoidNormal(const Ellipsoid& e, const Vector3& p_S) {
+    Vector3 n{};
+    double norm2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        n[i] = (p_S[i] - e.p_S_center_m[i]) / (e.semi_axes_m[i] * e.semi_axes_m[i]);
+        norm2 += n[i] * n[i];
+    }
+    if (!(norm2 > 0)) return std::nullopt;
+    for (double& c : n) c /= std::sqrt(norm2);
+    return n;
+}
+
 const Segment* Body::findSegment(const std::string& n) const {
     return findIf(segments, [&](const Segment& s) { return s.name == n; });
 }

@@ -22,6 +22,10 @@ struct Ellipsoid {
 // (ATB F.8.d.1's adjusted reference). Nothing for a zero direction.
 std::optional<Vector3> calcPointOnEllipsoid(const Ellipsoid& ellipsoid, const Vector3& direction);
 
+// The outward unit normal, in S, of the ellipsoid's level surface through p_S: the gradient
+// ((p - c)_i / a_i^2) normalised. Nothing at the centre.
+std::optional<Vector3> calcEllipsoidNormal(const Ellipsoid& ellipsoid, const Vector3& p_S);
+
 struct Segment {
     std::string name;         // short ATB name, e.g. "RUA"
     int number = 0;           // ATB segment number (1..15 for the standard body)

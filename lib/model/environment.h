@@ -96,8 +96,11 @@ struct SegmentContact : ContactLaw {
 // while the tensions of its two spans differ by more than the capstan ratio exp(mu theta), mu the
 // function at 0 and theta the angle the belt turns through at the point (env/belt_force.h).
 // Without it the belt is fixed to the point. The belt's end points never slip.
+// A point on_ellipsoid may leave the path (leaves_path) when the belt stops wrapping on it and
+// come back when it wraps again (env/belt_path.h); other points always hold the belt.
 struct BeltPoint : PathPoint {
     bool on_ellipsoid = false;
+    bool leaves_path = false;
     std::optional<NamedFunction> friction;  // mu, dimensionless, taken at 0
 };
 

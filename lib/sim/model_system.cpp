@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
+#include <optional>
 
 #include "body/frames.h"
 #include "env/vehicle_pulse.h"
@@ -33,14 +35,19 @@ ModelSystem::ModelSystem(const Experiment& experiment)
     m_system.realizeTopology();
 }
 
-std::vector<double> calcPostureSpanLengths(const std::vector<PathPoint>& points, const body::BuiltBody& body) {
-    const auto posed = [&](const PathPoint& p) {
+std::vector<Vec3> calcPosturePoints_G(const std::vector<PathPoint>& points, const body::BuiltBody& body) {
+    std::vector<Vec3> p_G;
+    for (const PathPoint& p : points) {
         const Vec3 p_S = body::toVec3(p.p_S_m);
-        return isVehicle(p.segment) ? p_S : body.getPosturePose(p.segment) * p_S;
-    };
+        p_G.push_back(isVehicle(p.segment) ? p_S : body.getPosturePose(p.segment) * p_S);
+    }
+    return p_G;
+}
+
+std::vector<double> calcPostureSpanLengths(const std::vector<PathPoint>& points, const body::BuiltBody& body) {
+    const std::vector<Vec3> p_G = calcPosturePoints_G(points, body);
     std::vector<double> lengths;
-    for (std::size_t i = 0; i + 1 < points.size(); ++i)
-        lengths.push_back((posed(points[i + 1]) - posed(points[i])).norm());
+    for (std::size_t i = 0; i + 1 < p_G.size(); ++i) lengths.push_back((p_G[i + 1] - p_G[i]).norm());
     return lengths;
 }
 
@@ -176,13 +183,54 @@ std::vector<PathPoint> resolveBeltPoints(const Belt& belt, const Body& body) {
     return points;
 }
 
+// The outward normals, in the segments' axes S, of the points the belt may leave.
+std::vector<std::optional<Vec3>> calcBeltPointNormals_S(const Belt& belt,
+                                                         const std::vector<PathPoint>& points,
+                                                         const Body& body) {
+    std::vector<std::optional<Vec3>> n_S(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        if (!belt.points[k].leaves_path) continue;
+        const auto n = calcEllipsoidNormal(body.findSegment(points[k].segment)->contact_ellipsoid,
+                                           points[k].p_S_m);
+        if (n) n_S[k] = body::toVec3(*n);
+    }
+    return n_S;
+}
+
+env::BeltPath makeInitialBeltPath(const Belt& belt, const std::vector<PathPoint>& points,
+                                  const std::vector<std::optional<Vec3>>& n_S,
+                                  const body::BuiltBody& body) {
+    const std::vector<Vec3> p_G = calcPosturePoints_G(points, body);
+    std::vector<std::optional<Vec3>> n_G(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k)
+        if (n_S[k]) n_G[k] = body.getPosturePose(points[k].segment).R() * *n_S[k];
+    std::vector<std::size_t> stations(points.size());
+    std::iota(stations.begin(), stations.end(), std::size_t{0});
+    for (std::size_t pass = 0; pass < points.size(); ++pass) {
+        const std::vector<std::size_t> next = env::calcWrappedStations(stations, p_G, n_G);
+        if (next == stations) break;
+        stations = next;
+    }
+    std::vector<PathPoint> on;
+    for (std::size_t k : stations) on.push_back(points[k]);
+    return {stations, env::calcBeltReferenceLengths(calcPostureSpanLengths(on, body), belt.slack_m)};
+}
+
 void ModelSystem::addBelts() {
     for (const Belt& belt : m_experiment.environment.belts) {
         const std::vector<PathPoint> points = resolveBeltPoints(belt, m_experiment.body);
+        const std::vector<std::optional<Vec3>> n_S =
+            calcBeltPointNormals_S(belt, points, m_experiment.body);
         std::vector<muscle::PathStation> path;
-        for (const PathPoint& p : points) path.push_back(findStation(p));
+        std::vector<std::optional<Vec3>> n_B(points.size());
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            path.push_back(findStation(points[k]));
+            if (n_S[k])
+                n_B[k] = m_body.isSimulated(points[k].segment)
+                             ? *n_S[k] : m_body.getPosturePose(points[k].segment).R() * *n_S[k];
+        }
         auto* force = new env::BeltForce(m_forces, belt, std::move(path),
-            env::calcBeltReferenceLengths(calcPostureSpanLengths(points, m_body), belt.slack_m));
+                                         makeInitialBeltPath(belt, points, n_S, m_body), n_B);
         SimTK::Force::Custom(m_forces, force);
         m_belts.push_back(force);
     }

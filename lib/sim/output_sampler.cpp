@@ -201,7 +201,8 @@ void OutputSampler::addSegmentContactColumns() {
     }
 }
 
-// Per belt: the largest span tension and the end spans' tensions (N), as ATB reports them.
+// Per belt: the largest span tension and the end spans' tensions (N), as ATB reports them, and
+// the number of belt points the belt lies on (ends included).
 void OutputSampler::addBeltColumns() {
     const auto& belts = m_model.getBelts();
     for (std::size_t i = 0; i < belts.size(); ++i) {
@@ -210,6 +211,9 @@ void OutputSampler::addBeltColumns() {
         add(p + "max_force", [belt](const State& s) { return belt->calcBeltState(s).max_tension_N; });
         add(p + "first_force", [belt](const State& s) { return belt->calcBeltState(s).span_tension_N.front(); });
         add(p + "last_force", [belt](const State& s) { return belt->calcBeltState(s).span_tension_N.back(); });
+        add(p + "points_on_path", [belt](const State& s) {
+            return static_cast<double>(belt->getPath(s).stations.size());
+        });
     }
 }
 

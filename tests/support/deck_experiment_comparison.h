@@ -242,8 +242,12 @@ private:
             expectPoints(a.belts[i].points, b.belts[i].points, "belt " + a.belts[i].name);
             expectUnloadings(a.belts[i].unloading, b.belts[i].unloading, "belt " + a.belts[i].name);
             for (std::size_t k = 0; k < std::min(a.belts[i].points.size(), b.belts[i].points.size()); ++k)
+            {
                 EXPECT_EQ(a.belts[i].points[k].on_ellipsoid, b.belts[i].points[k].on_ellipsoid)
                     << "belt " << a.belts[i].name << " point " << k;
+                EXPECT_EQ(a.belts[i].points[k].leaves_path, b.belts[i].points[k].leaves_path)
+                    << "belt " << a.belts[i].name << " point " << k;
+            }
         }
         ASSERT_EQ(a.pulse.has_value(), b.pulse.has_value());
         if (a.pulse) {
