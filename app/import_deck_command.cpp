@@ -55,7 +55,8 @@ void printSummary(const deck::DeckConversion& c, const std::string& path) {
 const char* const kReportAtHelp =
         "  --report-at TIMES  times of the H.3 displacement and H.6 angle metrics, e.g.\n"
         "                     100,200,256,300ms (a unit after the last value applies to all;\n"
-        "                     default: every 100 ms of the run)\n";
+        "                     default: every 100 ms of the run and the report's 2 g\n"
+        "                     reading times 96, 192, 256 ms within it)\n";
 
 deck::ConversionOptions parseConversionOptions(const CliArgs& cli) {
     deck::ConversionOptions options;

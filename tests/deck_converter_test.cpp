@@ -331,8 +331,9 @@ const MetricSpec& findMetric(const Experiment& e, const std::string& name) {
 }
 
 // Verify lat2g.lin's H cards become accelerometers (H.1, MSG < 0: gravity subtracted) with their
-// peak resultants, and at the default report times (every 100 ms of the 0.3 s run) the H.3 centre
-// of gravity displacements from the start in mm and the H.6 angles in deg; the lap belt's peak.
+// peak resultants, and at the default report times (every 100 ms of the 0.3 s run and the report's
+// 96, 192 and 256 ms) the H.3 centre of gravity displacements from the start in mm and the H.6
+// angles in deg; the lap belt's peak.
 TEST(DeckConverter, DeclaresTheMetricsOfTheLateralDeck) {
     const Experiment e = convertFile(kSharedDecks + "lat2g.lin").experiment;
     ASSERT_EQ(e.accelerometers.size(), 2u);
@@ -342,8 +343,10 @@ TEST(DeckConverter, DeclaresTheMetricsOfTheLateralDeck) {
     EXPECT_TRUE(e.accelerometers[0].subtract_gravity);
     EXPECT_EQ(e.accelerometers[1].name, "UT");
     EXPECT_DOUBLE_EQ(e.accelerometers[1].p_S_m[0], 4.738 * kInch);
-    // 2 accelerometers, 3 x 3 displacements and 3 x 3 angles at 3 times, 1 belt.
-    EXPECT_EQ(e.metrics.size(), 2u + 27u + 27u + 1u);
+    // 2 accelerometers, 3 x 3 displacements and 3 x 3 angles at 6 times, 1 belt.
+    EXPECT_EQ(e.metrics.size(), 2u + 54u + 54u + 1u);
+    EXPECT_DOUBLE_EQ(findMetric(e, "UT_roll_deg_256ms").time_s, 0.256);
+    EXPECT_DOUBLE_EQ(findMetric(e, "H_y_mm_96ms").time_s, 0.096);
     const MetricSpec& peak = findMetric(e, "H_accel_peak_g");
     EXPECT_EQ(peak.quantity, "accel.H.resultant_g");
     EXPECT_EQ(peak.kind, MetricKind::Max);
