@@ -1,7 +1,8 @@
 // outputs.angular (ATB H.4, H.5) and outputs.joint_loads (ATB H.9) on two-segment rigs with hand
 // values: segments spinning steadily about a shared principal axis, a tumbling pair whose relative
 // angular acceleration must be the rate of its relative angular velocity, pendulums hanging, held
-// horizontal, released, and sprung, and a joint met from its distal side.
+// horizontal, released, and sprung (on a joint mobilizer and on a joint closed by constraints),
+// and a joint met from its distal side.
 
 #include <gtest/gtest.h>
 
@@ -120,10 +121,28 @@ TEST(AngularOutputs, RelativeAccelerationIsTheRateOfTheRelativeVelocity) {
     EXPECT_GT(largestTransport, 5.0);
 }
 
+// The pendulum's joint as a mobilizer from A welded to the vehicle (tree), or closed by
+// constraints: A fixed in the vehicle and B a free base held only by the closing Ball (and
+// ConstantAngle, or Weld when locked) constraints. Both must report the same loads.
+class JointLoadsBothWays : public ::testing::TestWithParam<bool> {
+protected:
+    static Experiment makeRig(double pitch_deg) {
+        Experiment e = makePendulum(pitch_deg);
+        if (!GetParam()) return e;
+        e.selection.base = "B";
+        e.selection.base_joint = BaseJoint::Free;
+        e.environment.fixed_segments = {"A"};
+        return e;
+    }
+};
+
 // Verify a pendulum hanging at rest under its pin: the joint holds B's weight, m g up (-z in the
 // vehicle, -x towards the joint in B's axes), with no moment.
-TEST(JointLoads, HangingPendulumCarriesItsWeight) {
-    const SimulationResult r = runToTheEnd(makePendulum(-90));
+TEST_P(JointLoadsBothWays, HangingPendulumCarriesItsWeight) {
+    const Experiment e = makeRig(-90);
+    const ModelSystem model(e);
+    EXPECT_EQ(model.getBody().findJoint(model.getExperiment().body.joints[0])->closing, GetParam());
+    const SimulationResult r = runToTheEnd(e);
     const double w = kMassB_kg * kG;
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, -w}, 1e-9, "F_G");
@@ -135,8 +154,8 @@ TEST(JointLoads, HangingPendulumCarriesItsWeight) {
 // Verify a locked joint holding B horizontal: the force is the weight, m g up, and the moment
 // balances gravity's about the joint centre, r x m g = (l, 0, 0) x (0, 0, m g) = (0, -l m g, 0),
 // so the joint applies (0, l m g, 0).
-TEST(JointLoads, LockedJointHoldsAHorizontalPendulum) {
-    Experiment e = makePendulum(0);
+TEST_P(JointLoadsBothWays, LockedJointHoldsAHorizontalPendulum) {
+    Experiment e = makeRig(0);
     e.selection.locked_joints = {"J"};
     const SimulationResult r = runToTheEnd(e);
     const double w = kMassB_kg * kG;
@@ -149,8 +168,8 @@ TEST(JointLoads, LockedJointHoldsAHorizontalPendulum) {
 // Verify a free pin released with B horizontal at rest: B starts turning at alpha = m g l / I_p
 // (I_p = I_yy + m l^2 about the pin), its centre falling at alpha l, so the pin carries
 // m g - m alpha l = m g I_yy / I_p; a free pin passes no moment.
-TEST(JointLoads, ReleasedPendulumUnloadsThePin) {
-    const SimulationResult r = runToTheEnd(makePendulum(0));
+TEST_P(JointLoadsBothWays, ReleasedPendulumUnloadsThePin) {
+    const SimulationResult r = runToTheEnd(makeRig(0));
     const double I_p = kIyyB_kgm2 + kMassB_kg * kArmB_m * kArmB_m;
     expectNear(getVec3(r, 0, "joint_load.J.vehicle.f"), {0, 0, -kMassB_kg * kG * kIyyB_kgm2 / I_p},
                1e-9, "F_G");
@@ -160,14 +179,20 @@ TEST(JointLoads, ReleasedPendulumUnloadsThePin) {
 // Verify the joint's own torque is part of the load: with a flexure spring of 5 N m/rad, B
 // hanging is 90 deg from its neutral, and the moment about the pin axis (A's y) is the spring's
 // torque on B, the joint's passive_torque column, 5 pi / 2 N m, the constraint passing none.
-TEST(JointLoads, MomentAboutThePinIsTheJointsPassiveTorque) {
-    Experiment e = makePendulum(-90);
+TEST_P(JointLoadsBothWays, MomentAboutThePinIsTheJointsPassiveTorque) {
+    Experiment e = makeRig(-90);
     e.body.joints[0].flexure.k1_Nm_per_rad = 5;
     const SimulationResult r = runToTheEnd(e);
     EXPECT_NEAR(getValue(r, 0, "joint.J.passive_torque"), 5 * kPi / 2, 1e-9);
     for (std::size_t i = 0; i < r.series.rows.size(); ++i)
         EXPECT_NEAR(getValue(r, i, "joint_load.J.A.my"), getValue(r, i, "joint.J.passive_torque"), 1e-9);
 }
+
+INSTANTIATE_TEST_SUITE_P(JointLoads, JointLoadsBothWays, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                             return info.param ? std::string("ClosedByConstraints")
+                                               : std::string("Mobilizer");
+                         });
 
 // Verify a joint met from its distal side (B welded as the base, A hanging on a reversed, locked
 // mobilizer) reports the load on B, equal and opposite to what holds A: A's weight pushes down
@@ -182,22 +207,6 @@ TEST(JointLoads, ReversedJointReportsTheLoadOnItsDistalSegment) {
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "joint_load.J.vehicle.f"), {0, 0, w_A}, 1e-9, "F_G");
         expectNear(getVec3(r, i, "joint_load.J.vehicle.m"), {0, 0.2 * w_A, 0}, 1e-9, "M_G");
-    }
-}
-
-// Verify a joint closed by constraints (to a segment fixed in the vehicle) is refused by name:
-// its load is not a mobilizer reaction.
-TEST(JointLoads, JointToAFixedSegmentIsAnInputError) {
-    Experiment e = makePendulum(-90);
-    e.environment.fixed_segments = {"B"};
-    const ModelSystem model(e);
-    try {
-        OutputSampler sampler(model);
-        FAIL() << "no error";
-    } catch (const InputError& error) {
-        const std::string what = error.what();
-        EXPECT_NE(what.find("pair.yaml: outputs.joint_loads 'J'"), std::string::npos) << what;
-        EXPECT_NE(what.find("closed by constraints"), std::string::npos) << what;
     }
 }
 

@@ -50,20 +50,23 @@ std::vector<AddedMass> findAddedMasses(const Experiment& e, const std::string& s
 // The joint between two built bodies as constraints: a ball holds the joint centres together; a
 // pin also keeps its axis (joint y) perpendicular to the distal joint x and z axes; a locked
 // joint welds the two bodies in their posture poses.
-void addClosingConstraint(const BuiltBody& built, const Joint& j, bool locked) {
+std::vector<SimTK::Constraint> addClosingConstraints(const BuiltBody& built, const Joint& j,
+                                                     bool locked) {
     MobilizedBody p = built.getMobilizedBody(j.proximal);  // handles to the same bodies
     MobilizedBody d = built.getMobilizedBody(j.distal);
     if (locked) {
         const Transform X_PD = ~built.getPosturePose(j.proximal) * built.getPosturePose(j.distal);
-        SimTK::Constraint::Weld(p, X_PD, d, Transform());
-        return;
+        return {SimTK::Constraint::Weld(p, X_PD, d, Transform())};
     }
-    SimTK::Constraint::Ball(p, toVec3(j.p_P_J_m), d, toVec3(j.p_D_J_m));
-    if (j.type != JointType::Pin) return;
+    std::vector<SimTK::Constraint> closures{
+        SimTK::Constraint::Ball(p, toVec3(j.p_P_J_m), d, toVec3(j.p_D_J_m))};
+    if (j.type != JointType::Pin) return closures;
     const Rotation R_P_J = calcRotationFromYpr(j.ypr_P_J_rad);
     const Rotation R_D_J = calcRotationFromYpr(j.ypr_D_J_rad);
-    SimTK::Constraint::ConstantAngle(p, SimTK::UnitVec3(R_P_J.y()), d, SimTK::UnitVec3(R_D_J.x()));
-    SimTK::Constraint::ConstantAngle(p, SimTK::UnitVec3(R_P_J.y()), d, SimTK::UnitVec3(R_D_J.z()));
+    for (const Vec3& axis : {R_D_J.x(), R_D_J.z()})
+        closures.push_back(SimTK::Constraint::ConstantAngle(p, SimTK::UnitVec3(R_P_J.y()), d,
+                                                            SimTK::UnitVec3(axis)));
+    return closures;
 }
 
 }  // namespace
@@ -164,9 +167,9 @@ BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSu
         JointFrames frames{&j, built.m_mobods[j.proximal], built.m_mobods[j.distal],
                            calcRotationFromYpr(j.ypr_P_J_rad), calcRotationFromYpr(j.ypr_D_J_rad)};
         const bool locked = contains(e.selection.locked_joints, j.name);
-        addClosingConstraint(built, j, locked);
         if (!locked) resisted.push_back(frames);
-        built.m_joints.push_back({frames, MobilizedBody(), locked, true});
+        built.m_joints.push_back(
+            {frames, MobilizedBody(), locked, true, addClosingConstraints(built, j, locked)});
     }
     if (built.m_mobods.size() != simulated.size())
         throw InputError(e.source_file + ": the simulated segments are not one tree through " +

@@ -13,6 +13,7 @@
 namespace atb::sim {
 
 using SimTK::State;
+using SimTK::Vec3;
 
 namespace {
 constexpr double kDegreesPerRadian = 57.295779513082320876798;
@@ -37,12 +38,36 @@ SimTK::Rotation calcReferenceRotationInGround(const State& s, const ReferenceFra
 // The moment and force the joint applies to its distal segment at the joint centre, in Ground:
 // the mobilizer's reaction (on its body at M for a forward mobilizer, on its parent at F for a
 // reversed one; M and F coincide at the centre), which holds a locked joint's prescribed torque
-// too, plus the passive joint torque, a pure couple (body/joint_resistance.h).
+// too, or for a closing joint its constraints' reaction, plus the passive joint torque, a pure
+// couple (body/joint_resistance.h).
+// The force and moment (at the joint centre, in Ground) that a closing joint's constraints apply
+// to the distal body. Simbody reports constraint forces with the sign of the equations' left-hand
+// side, so the applied ones are their negatives, taken about the body origin.
+SimTK::SpatialVec calcClosureLoadOnDistalInGround(const State& s, const body::SimulatedJoint& j) {
+    const SimTK::MobilizedBody& distal = j.frames.distal;
+    const Vec3 p_GJ = distal.findStationLocationInGround(s, body::toVec3(j.frames.joint->p_D_J_m));
+    const Vec3 p_GJ_from_origin = p_GJ - distal.getBodyOriginLocation(s);
+    SimTK::SpatialVec F_G(Vec3(0), Vec3(0));
+    for (const SimTK::Constraint& c : j.closures) {
+        const SimTK::Vector_<SimTK::SpatialVec> forces = c.getConstrainedBodyForcesAsVector(s);
+        for (SimTK::ConstrainedBodyIndex k(0); k < c.getNumConstrainedBodies(); ++k) {
+            if (c.getMobilizedBodyFromConstrainedBody(k).getMobilizedBodyIndex() !=
+                distal.getMobilizedBodyIndex())
+                continue;
+            const Vec3 f_G = -forces[k][1];
+            F_G[1] += f_G;
+            F_G[0] += -forces[k][0] - SimTK::cross(p_GJ_from_origin, f_G);  // about the centre
+        }
+    }
+    return F_G;
+}
+
 SimTK::SpatialVec calcJointLoadOnDistalInGround(const State& s, const body::SimulatedJoint& j) {
     const SimTK::MobilizedBody& m = j.mobilizer;
-    const bool forward = m.getMobilizedBodyIndex() == j.frames.distal.getMobilizedBodyIndex();
-    SimTK::SpatialVec F_G = forward ? m.findMobilizerReactionOnBodyAtMInGround(s)
-                                    : m.findMobilizerReactionOnParentAtFInGround(s);
+    const bool forward = !j.closing && m.getMobilizedBodyIndex() == j.frames.distal.getMobilizedBodyIndex();
+    SimTK::SpatialVec F_G = j.closing ? calcClosureLoadOnDistalInGround(s, j)
+                            : forward ? m.findMobilizerReactionOnBodyAtMInGround(s)
+                                      : m.findMobilizerReactionOnParentAtFInGround(s);
     if (!j.locked) {
         const SimTK::Rotation R_GJ1 = j.frames.proximal.getBodyRotation(s) * j.frames.R_P_J1;
         F_G[0] += R_GJ1 * body::calcPassiveJointTorque(body::calcJointKinematics(s, j.frames), *j.frames.joint);
@@ -271,10 +296,6 @@ void OutputSampler::addAngularColumns(const AngularOutput& a) {
 void OutputSampler::addJointLoadColumns(const JointLoadOutput& load) {
     const Experiment& e = m_model.getExperiment();
     const body::SimulatedJoint* joint = m_model.getBody().findJoint(*e.body.findJoint(load.joint));
-    if (joint->closing)
-        throw InputError(e.source_file + ": outputs.joint_loads '" + load.joint +
-                         "': the joint is closed by constraints (it joins a segment fixed in the "
-                         "vehicle, or closes a loop), which give no joint load output");
     const ReferenceFrame ref = findReferenceFrame(m_model.getBody(), load.axes);
     const auto F_R = [joint, ref](const State& s) {
         const SimTK::Rotation R_RG = ~calcReferenceRotationInGround(s, ref);
