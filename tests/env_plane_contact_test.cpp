@@ -186,6 +186,105 @@ TEST(PlaneContactLaw, BoundedPlaneNeedsContactPointInside) {
     EXPECT_TRUE(calcPenetration(Vec3(0.1), I, Vec3(0.5, 0.09, 1.0), g).inside);
 }
 
+// The unit square x, z in [0, 1] of the floor y = 0 (edges along z and x, normal +y), bounded by
+// `rule`.
+PlaneGeometry makeUnitSquare(PlaneEdgeRule rule) {
+    Plane p = makeFloor(true);
+    p.p1_m = {0, 0, 0};
+    p.p2_m = {0, 0, 1};
+    p.p3_m = {1, 0, 0};
+    p.edge_rule = rule;
+    return makePlaneGeometry(p);
+}
+
+// A sphere of radius 0.1 at height 0.06 above the unit square: d = 0.04 and the cut circle has
+// radius sqrt(0.1^2 - 0.06^2) = 0.08 about the centre's projection (x, z).
+bool isSphereCounted(double x, double z, PlaneEdgeRule rule) {
+    return calcPenetration(Vec3(0.1), Rotation(), Vec3(x, 0.06, z), makeUnitSquare(rule)).inside;
+}
+
+TEST(PlaneContactLaw, CutAreaCountsTheCutCircleOverAnEdge) {
+    const PlaneEdgeRule point = PlaneEdgeRule::ContactPoint, area = PlaneEdgeRule::CutArea;
+    // Centre projected at x = 1.05, outside: the circle reaches x = 0.97, over the edge x = 1.
+    EXPECT_FALSE(isSphereCounted(1.05, 0.5, point));
+    EXPECT_TRUE(isSphereCounted(1.05, 0.5, area));
+    // At x = 1.09 the circle ends at 1.01: neither rule counts it.
+    EXPECT_FALSE(isSphereCounted(1.09, 0.5, point));
+    EXPECT_FALSE(isSphereCounted(1.09, 0.5, area));
+    // The circle touches x = 1 at x = 1.08: a tangency has no area, the threshold is sharp.
+    EXPECT_TRUE(isSphereCounted(1.08 - 1e-9, 0.5, area));
+    EXPECT_FALSE(isSphereCounted(1.08 + 1e-9, 0.5, area));
+    // Inside the square both count.
+    EXPECT_TRUE(isSphereCounted(0.5, 0.5, point));
+    EXPECT_TRUE(isSphereCounted(0.5, 0.5, area));
+}
+
+TEST(PlaneContactLaw, CutAreaNearACornerNeedsTheCornerInsideTheCircle) {
+    const PlaneEdgeRule area = PlaneEdgeRule::CutArea;
+    // Centre (1.05, 1.05): the corner (1, 1) is 0.0707 < 0.08 away.
+    EXPECT_TRUE(isSphereCounted(1.05, 1.05, area));
+    EXPECT_TRUE(isSphereCounted(-0.05, -0.05, area));
+    // Centre (1.06, 1.06): 0.0849 > 0.08 from the corner, so no overlap, although the circle
+    // crosses both lines x = 1 and z = 1 (0.06 < 0.08 from each).
+    EXPECT_FALSE(isSphereCounted(1.06, 1.06, area));
+    EXPECT_FALSE(isSphereCounted(-0.06, 1.06, area));
+    EXPECT_FALSE(isSphereCounted(1.06, -0.06, PlaneEdgeRule::ContactPoint));
+}
+
+TEST(PlaneContactLaw, CutAreaNeedsTheEllipsoidToCutThePlane) {
+    const PlaneGeometry square = makeUnitSquare(PlaneEdgeRule::CutArea);
+    const Penetration clear = calcPenetration(Vec3(0.1), Rotation(), Vec3(0.5, 0.11, 0.5), square);
+    EXPECT_LT(clear.deflection_m, 0);
+    EXPECT_FALSE(clear.inside);
+    // On an unbounded plane the rule is not used.
+    Plane unbounded = makeFloor(false);
+    unbounded.edge_rule = PlaneEdgeRule::CutArea;
+    EXPECT_TRUE(calcPenetration(Vec3(0.1), Rotation(), Vec3(5, 0.06, 0),
+                                makePlaneGeometry(unbounded)).inside);
+}
+
+// min over an (n+1) x (n+1) grid on the unit square of Q = (x - c)^T M (x - c) - 1,
+// M = R diag(1/a^2) R^T, straight from the definition.
+double calcGridMinimumOfQ(const Vec3& a, const Rotation& R_PE, const Vec3& p_P_center, int n) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+            const Vec3 x_E = ~R_PE * (Vec3(double(i) / n, 0, double(j) / n) - p_P_center);
+            const Vec3 scaled(x_E[0] / a[0], x_E[1] / a[1], x_E[2] / a[2]);
+            lowest = std::min(lowest, scaled.normSqr() - 1);
+        }
+    return lowest;
+}
+
+// A rotated ellipsoid at d = 0.03 over centres around and across the square's edges and corners:
+// the cut-area test agrees with a 201 x 201 grid search for Q < 0 wherever the grid minimum is
+// clear of 0 by more than its resolution (Q'' (h/2)^2 / 2 ~ 5e-3 for a >= 0.05, h = 0.005).
+TEST(PlaneContactLaw, CutAreaAgreesWithGridSearchForRotatedEllipsoid) {
+    const Vec3 a(0.3, 0.12, 0.05);
+    const Rotation R_PE(SimTK::BodyRotationSequence, 0.4, SimTK::XAxis, -0.7, SimTK::YAxis, 1.1,
+                        SimTK::ZAxis);
+    const PlaneGeometry square = makeUnitSquare(PlaneEdgeRule::CutArea);
+    const double s = calcPenetration(a, R_PE, Vec3(0), square).deflection_m;  // h = 0: d = s
+    int compared = 0, counted = 0, countedOnlyByArea = 0;
+    for (int i = 0; i <= 12; ++i)
+        for (int j = 0; j <= 12; ++j) {
+            const Vec3 p_P_center(-0.3 + 1.6 * i / 12, s - 0.03, -0.3 + 1.6 * j / 12);
+            const double gridMinimum = calcGridMinimumOfQ(a, R_PE, p_P_center, 200);
+            if (std::abs(gridMinimum) < 0.02) continue;
+            ++compared;
+            const Penetration p = calcPenetration(a, R_PE, p_P_center, square);
+            ASSERT_NEAR(p.deflection_m, 0.03, kTight);
+            EXPECT_EQ(p.inside, gridMinimum < 0) << "centre " << p_P_center;
+            counted += p.inside;
+            countedOnlyByArea += p.inside && !calcPenetration(a, R_PE, p_P_center,
+                    makeUnitSquare(PlaneEdgeRule::ContactPoint)).inside;
+        }
+    EXPECT_GT(compared, 150);  // of 169
+    EXPECT_GT(counted, 0);
+    EXPECT_LT(counted, compared);
+    EXPECT_GT(countedOnlyByArea, 0);
+}
+
 // F(d): (0, 0), (0.01, 1000), (0.02, 3000) held beyond; C(d): (0, 0), (0.02, 4000);
 // h: 0 below 0, h = ddot up to 1 m/s.
 TEST(PlaneContactLaw, NormalForceFromTableWithAndWithoutDamping) {
@@ -263,7 +362,7 @@ struct FloorRig {
     const PlaneContactForce* contact = nullptr;
 
     FloorRig(PlaneContact contactSpec, const Vec3& semi_axes, bool bounded, bool gravity,
-             bool slider = false)
+             bool slider = false, PlaneEdgeRule rule = PlaneEdgeRule::ContactPoint)
         : spec(std::move(contactSpec)) {
         const SimTK::Body::Rigid rigid(SimTK::MassProperties(10, Vec3(0), SimTK::UnitInertia(
             0.2 * (semi_axes[1] * semi_axes[1] + semi_axes[2] * semi_axes[2]),
@@ -275,8 +374,10 @@ struct FloorRig {
         } else {
             body = MobilizedBody::Free(matter.Ground(), rigid);
         }
-        ContactPair pair{&spec, makePlaneGeometry(makeFloor(bounded)), matter.Ground(),
-                         Transform(), body, semi_axes, Vec3(0)};
+        Plane floor = makeFloor(bounded);
+        floor.edge_rule = rule;
+        ContactPair pair{&spec, makePlaneGeometry(floor), matter.Ground(), Transform(), body,
+                         semi_axes, Vec3(0)};
         auto* impl = new PlaneContactForce(forces, {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
@@ -311,6 +412,24 @@ TEST(PlaneContactForce, ContactPointAlongPenetrationLine) {
     EXPECT_NEAR(c.deflection_m, 0.02, kTight);
     EXPECT_EQ(c.normal_force_N, 0);
     EXPECT_EQ(c.force_G.norm(), 0);
+}
+
+// Under the cut-area rule a ball whose centre is off the floor (x = 1.05 > 1) but whose cut
+// circle (radius 0.08) reaches over the edge pushes with k d at its contact point, which lies off
+// the floor: the rule decides whether the force acts, not where.
+TEST(PlaneContactForce, CutAreaForceActsAtTheContactPointOffTheFloor) {
+    FloorRig rig(makeLinearContact(kStiffness, 0), Vec3(0.1), true, false, false,
+                 PlaneEdgeRule::CutArea);
+    State s = rig.system.getDefaultState();
+    rig.body.setQToFitTransform(s, Transform(Vec3(1.05, 0.06, -0.3)));
+    rig.system.realize(s, SimTK::Stage::Velocity);
+    const ContactState c = rig.calcState(s);
+    EXPECT_NEAR(c.deflection_m, 0.04, kTight);
+    EXPECT_NEAR((c.point_G - Vec3(1.05, 0, -0.3)).norm(), 0, kTight);
+    EXPECT_NEAR((c.force_G - Vec3(0, kStiffness * 0.04, 0)).norm(), 0, 1e-6);
+    rig.body.setQToFitTransform(s, Transform(Vec3(1.09, 0.06, -0.3)));  // the circle ends at 1.01
+    rig.system.realize(s, SimTK::Stage::Velocity);
+    EXPECT_EQ(rig.calcState(s).normal_force_N, 0);
 }
 
 TEST(PlaneContactForce, RejectsInvalidPairs) {

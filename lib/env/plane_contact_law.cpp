@@ -32,7 +32,39 @@ bool isInParallelogram(const PlaneGeometry& plane, const Vec3& q_P) {
     return a >= 0 && a <= 1 && b >= 0 && b <= 1;
 }
 
+// The squared distance from the origin to the segment from x0 to x0 + edge.
+double calcSquaredDistanceToSegment(const Vec3& x0, const Vec3& edge) {
+    const double s = std::clamp(-(~edge * x0) / (~edge * edge), 0.0, 1.0);
+    return (x0 + s * edge).normSqr();
+}
+
+// The squared distance from the origin to the parallelogram: to its plane when the origin's
+// foot lies inside it, otherwise to the nearest of its four edges.
+double calcSquaredDistanceFromOrigin(const PlaneGeometry& g) {
+    const Vec3 normal = (g.edge1_P % g.edge2_P).normalize();
+    const double height = ~normal * g.p1_P;
+    if (isInParallelogram(g, height * normal)) return height * height;
+    const Vec3 p4 = g.p1_P + g.edge1_P + g.edge2_P;
+    return std::min({calcSquaredDistanceToSegment(g.p1_P, g.edge1_P),
+                     calcSquaredDistanceToSegment(g.p1_P, g.edge2_P),
+                     calcSquaredDistanceToSegment(p4, -g.edge1_P),
+                     calcSquaredDistanceToSegment(p4, -g.edge2_P)});
+}
+
 }  // namespace
+
+bool isCutEllipseOverParallelogram(const Vec3& semi_axes_m, const SimTK::Rotation& R_PE,
+                                   const Vec3& p_P_center, const PlaneGeometry& plane) {
+    const Vec3 inverseAxes(1 / semi_axes_m[0], 1 / semi_axes_m[1], 1 / semi_axes_m[2]);
+    const auto toScaled = [&](const Vec3& v_P) {
+        return (~R_PE * v_P).elementwiseMultiply(inverseAxes);
+    };
+    PlaneGeometry scaled;  // the parallelogram in z = diag(1/a) R_PE^T (x - c)
+    scaled.p1_P = toScaled(plane.p1_P - p_P_center);
+    scaled.edge1_P = toScaled(plane.edge1_P);
+    scaled.edge2_P = toScaled(plane.edge2_P);
+    return calcSquaredDistanceFromOrigin(scaled) < 1;
+}
 
 PlaneGeometry makePlaneGeometry(const Plane& plane) {
     PlaneGeometry g;
@@ -40,6 +72,7 @@ PlaneGeometry makePlaneGeometry(const Plane& plane) {
     g.edge1_P = toVec3(plane.p2_m) - g.p1_P;
     g.edge2_P = toVec3(plane.p3_m) - g.p1_P;
     g.bounded = plane.bounded;
+    g.edge_rule = plane.edge_rule;
     const Vec3 cross = g.edge1_P % g.edge2_P;  // D.2: n = (P2 - P1) x (P3 - P1), normalised
     const double crossNorm = cross.norm();
     if (!(crossNorm > kMinEdgeSine * g.edge1_P.norm() * g.edge2_P.norm()))
@@ -58,7 +91,9 @@ Penetration calcPenetration(const Vec3& semi_axes_m, const SimTK::Rotation& R_PE
     Penetration p;
     p.deflection_m = s - h;
     p.deepest_point_E = -a2n_E / s;  // support point: maximises -n . x over the ellipsoid
-    if (plane.bounded) {  // every point of the penetration line projects to the same point
+    if (plane.bounded && plane.edge_rule == PlaneEdgeRule::CutArea) {
+        p.inside = isCutEllipseOverParallelogram(semi_axes_m, R_PE, p_P_center, plane);
+    } else if (plane.bounded) {  // every point of the penetration line projects to the same point
         const Vec3 deepest_P = p_P_center + R_PE * p.deepest_point_E;
         const Vec3 projection_P = deepest_P + p.deflection_m * plane.normal_P;
         p.inside = isInParallelogram(plane, projection_P);

@@ -23,6 +23,7 @@ struct PlaneGeometry {
     SimTK::Vec3 edge2_P;
     SimTK::Vec3 normal_P;
     bool bounded = true;  // the parallelogram p1 + a edge1 + b edge2, a, b in [0, 1]
+    PlaneEdgeRule edge_rule = PlaneEdgeRule::ContactPoint;  // when bounded
 };
 
 // @throws std::invalid_argument naming the plane if its points are coincident or collinear.
@@ -36,10 +37,26 @@ struct Penetration {
     // The deepest point (support point along -n), from the ellipsoid's centre, in E:
     // -diag(a^2) n_E / s. It lies on the ellipsoid's surface at the height -d.
     SimTK::Vec3 deepest_point_E;
-    // Bounded planes (ATB NX = 0): the contact point's projection onto the plane lies within the
-    // parallelogram, otherwise the contact gives no force. Always true for unbounded planes.
+    // Bounded planes: whether the contact counts by the plane's edge rule, otherwise it gives no
+    // force. ContactPoint (ATB NX = 0): the contact point's projection onto the plane lies within
+    // the parallelogram. CutArea (NX > 0): isCutEllipseOverParallelogram. Always true for
+    // unbounded planes. The rule only decides whether the force acts, not where: under CutArea it
+    // still acts at the contact point on the penetration line, even where that projects outside
+    // the parallelogram.
     bool inside = true;
 };
+
+// ATB F.1.b NX > 0 ("the contact counts only if the ellipse cut by the plane has real area
+// within the plane"; the routine's geometry is [U], not traced): whether the region of the
+// plane inside the ellipsoid, the cut ellipse, overlaps the parallelogram with positive area.
+// [U] choice: exactly that, min over the parallelogram of Q(x) = (x - c)^T M (x - c) - 1 < 0,
+// M = R_PE diag(1/a^2) R_PE^T. Q < 0 somewhere on the closed parallelogram holds on a patch of
+// it by continuity, and Q >= 0 everywhere leaves no overlap of positive area, so a tangency
+// (zero area) does not count. In the scaled axes z = diag(1/a) R_PE^T (x - c) the ellipsoid is
+// the unit ball and Q = |z|^2 - 1: the test is whether the image parallelogram comes closer than
+// 1 to the origin. False when the plane does not cut the ellipsoid (d <= 0).
+bool isCutEllipseOverParallelogram(const SimTK::Vec3& semi_axes_m, const SimTK::Rotation& R_PE,
+                                   const SimTK::Vec3& p_P_center, const PlaneGeometry& plane);
 
 // @param semi_axes_m  the ellipsoid's semi-axes a (> 0), along E's axes
 // @param R_PE         the ellipsoid's axes E in the plane frame P

@@ -34,6 +34,12 @@ struct NamedFunction {
     Function1D function;
 };
 
+// When a contact with a bounded plane counts (ATB F.1.b NX, env/plane_contact_law.h):
+// ContactPoint (NX = 0) when the contact point projects inside the parallelogram, CutArea
+// (NX > 0) when the ellipse the plane cuts from the contact ellipsoid overlaps it with positive
+// area.
+enum class PlaneEdgeRule { ContactPoint, CutArea };
+
 // The parallelogram with corner p1 and edges p1->p2, p1->p3, fixed in `segment` (its frame), or
 // the unbounded plane through them. Outward normal n = unit((p2 - p1) x (p3 - p1)): the side
 // where the body belongs.
@@ -42,6 +48,7 @@ struct Plane {
     std::string segment = "vehicle";
     Vector3 p1_m{}, p2_m{}, p3_m{};
     bool bounded = true;
+    PlaneEdgeRule edge_rule = PlaneEdgeRule::ContactPoint;  // bounded planes only
 };
 
 // ATB's F.9 unloading of a contact or a belt (F.1 and F.8.c NF2/NF3/NF4 > 0), each a function of
