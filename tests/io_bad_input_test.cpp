@@ -283,6 +283,16 @@ const BadEdit kBadEdits[] = {
      "'RUA'", "the pair UT/RUA is listed twice"},
     {"SegmentContactForceOfWrongDimension", "force: pad, friction: slip}", "force: slip, friction: slip}",
      "force: slip", "environment.segment_contacts[0].force", "'slip'", "needs length to force"},
+    {"UnknownPlaneEdgeRule", "  segment_contacts:\n",
+     "  planes:\n    - {name: pan, points: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], edge_rule: cut_areas}\n"
+     "  segment_contacts:\n",
+     "edge_rule: cut_areas", "environment.planes[0].edge_rule", "'cut_areas'",
+     "unknown edge rule (did you mean 'cut_area'?); known: contact_point, cut_area"},
+    {"EdgeRuleOnUnboundedPlane", "  segment_contacts:\n",
+     "  planes:\n    - {name: pan, points: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], bounded: false,\n"
+     "       edge_rule: cut_area}\n  segment_contacts:\n",
+     "edge_rule: cut_area}", "environment.planes[0].edge_rule", "'cut_area'",
+     "an edge rule needs a bounded plane"},
 };
 
 class BadInputEdit : public ::testing::TestWithParam<BadEdit> {

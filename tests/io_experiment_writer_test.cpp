@@ -25,8 +25,8 @@ constexpr double kRelativeRoundoff = 1e-12;
 // group and file-level parameters in other units, and overrides on all, a group and a muscle.
 // An environment of every kind: functions of each kind in other units (a polynomial with and
 // without a range, a constant used as a force, a percentage, one function used several times),
-// bounded and unbounded planes on the vehicle and on a segment, contacts with and without damping
-// on several segments, segment-segment contacts (one with a segment not simulated), two belts, a pulse along an oblique direction and a fixed segment; the
+// bounded (by the cut-area edge rule) and unbounded planes on the vehicle and on a segment,
+// contacts with and without damping on several segments, segment-segment contacts (one with a segment not simulated), two belts, a pulse along an oblique direction and a fixed segment; the
 // posture seated on two planes; and every kind of output.
 const std::string kExperimentYaml = std::string(R"(
 name: writer_round_trip
@@ -122,7 +122,7 @@ environment:
       x_unit: ms
       y_unit: g
   planes:
-    - {name: pan, points: [[10, 8, -10], [28, 8, -12], [10, -8, -10]], unit: in}
+    - {name: pan, points: [[10, 8, -10], [28, 8, -12], [10, -8, -10]], unit: in, edge_rule: cut_area}
     - {name: back, segment: vehicle, points: [[0, 0, 0], [0.1, 0, -0.5], [0, -0.3, 0]], bounded: false}
     - {name: cuff_plate, segment: UT, points: [[1, 2, 3], [4, 5, 7], [1, -2, 3]], unit: cm, bounded: no}
   contacts:
@@ -393,6 +393,7 @@ void expectPlanesEqual(const Plane& a, const Plane& b) {
     expectClose(a.p2_m, b.p2_m, "p2_m");
     expectClose(a.p3_m, b.p3_m, "p3_m");
     EXPECT_EQ(a.bounded, b.bounded);
+    EXPECT_EQ(a.edge_rule, b.edge_rule);
 }
 
 void expectContactLawsEqual(const ContactLaw& a, const ContactLaw& b) {
@@ -569,6 +570,7 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     ASSERT_TRUE(e.posture.seating.has_value());
     EXPECT_EQ(e.environment.planes.size(), 3u);
     EXPECT_FALSE(e.environment.planes[1].bounded);
+    EXPECT_EQ(e.environment.planes[0].edge_rule, PlaneEdgeRule::CutArea);
     ASSERT_EQ(e.environment.contacts.size(), 4u);
     EXPECT_TRUE(e.environment.contacts[0].damping.has_value());
     EXPECT_FALSE(e.environment.contacts[3].damping.has_value());

@@ -132,8 +132,18 @@ double parseLengthUnit(const YamlNode& node) {
     return factor;
 }
 
+// A bounded plane's edge rule (ATB F.1.b NX = 0 or > 0).
+PlaneEdgeRule parseEdgeRule(const YamlNode& node, bool bounded) {
+    if (!bounded) node.fail("an edge rule needs a bounded plane (bounded: true)");
+    const std::string rule = node.asString();
+    if (rule == "contact_point") return PlaneEdgeRule::ContactPoint;
+    if (rule == "cut_area") return PlaneEdgeRule::CutArea;
+    node.fail("unknown edge rule" + didYouMean(rule, {"contact_point", "cut_area"}) +
+              "; known: contact_point, cut_area");
+}
+
 Plane parsePlane(const YamlNode& node, const Body& body) {
-    node.checkKeys({"name", "segment", "points", "unit", "bounded"});
+    node.checkKeys({"name", "segment", "points", "unit", "bounded", "edge_rule"});
     Plane p;
     p.name = node.at("name").asString();
     if (auto s = node.find("segment")) p.segment = parseSegment(*s, body, true);
@@ -144,6 +154,7 @@ Plane parsePlane(const YamlNode& node, const Body& body) {
     p.p2_m = parsePoint(points[1], unit);
     p.p3_m = parsePoint(points[2], unit);
     if (auto b = node.find("bounded")) p.bounded = b->asBool();
+    if (auto r = node.find("edge_rule")) p.edge_rule = parseEdgeRule(*r, p.bounded);
     return p;
 }
 

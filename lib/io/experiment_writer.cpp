@@ -411,6 +411,9 @@ void writePlane(YAML::Emitter& out, const Plane& p) {
     out << YAML::EndSeq;
     writeField(out, "unit", getSIUnitName(Dimension::Length));
     writeField(out, "bounded", p.bounded);
+    if (p.bounded)
+        writeField(out, "edge_rule",
+                   p.edge_rule == PlaneEdgeRule::CutArea ? "cut_area" : "contact_point");
     out << YAML::EndMap;
 }
 
