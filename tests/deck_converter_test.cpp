@@ -123,6 +123,25 @@ TEST(DeckConverter, ConvertsTheEnvironmentOfAnSiDeck) {
                 hasNote(c, NoteKind::Unsupported, "no converted card"));
 }
 
+// Verify F.1.b NX > 0 becomes a bounded plane with the cut-area edge rule, a variant of its own
+// beside the NX = 0 plane, and shared by the contacts that use it.
+TEST(DeckConverter, PositiveNxIsTheCutAreaEdgeRule) {
+    Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");
+    deck.f.plane_contacts[0].edge_option = 1;  // the NX = 0 contact stays
+    DeckConversion c = convertDeck(deck, "x");
+    ASSERT_EQ(c.experiment.environment.planes.size(), 2u);
+    const Plane& cut = c.experiment.environment.planes[0];
+    EXPECT_TRUE(cut.bounded);
+    EXPECT_EQ(cut.edge_rule, PlaneEdgeRule::CutArea);
+    EXPECT_EQ(c.experiment.environment.contacts[0].plane, cut.name);
+    EXPECT_EQ(c.experiment.environment.planes[1].edge_rule, PlaneEdgeRule::ContactPoint);
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "F.1.b NX > 0"));
+    deck.f.plane_contacts[1].edge_option = 2;
+    c = convertDeck(deck, "x");
+    ASSERT_EQ(c.experiment.environment.planes.size(), 1u);
+    EXPECT_EQ(c.experiment.environment.planes[0].edge_rule, PlaneEdgeRule::CutArea);
+}
+
 // Verify positive NF2/NF3/NF4 of an F.1 contact and an F.8.c belt become the F.9 unloading:
 // spike, R and G functions against deflection (contact) or strain (belt), each function
 // converted once per unit use.

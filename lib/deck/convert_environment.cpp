@@ -57,32 +57,43 @@ void convertPulse(const ConversionContext& c) {
     notePulseCards(c, r);
 }
 
-// NX: 0 or <= -3 the contact point must lie inside the parallelogram (bounded), -2 unbounded;
-// -1 and > 0 are approximated by these.
-bool isBounded(const ConversionContext& c, const PlaneContactCard& k) {
+// The plane a contact sees by its F.1.b NX: bounded or not, and a bounded plane's edge rule.
+struct PlaneVariant {
+    bool bounded = true;
+    PlaneEdgeRule edge_rule = PlaneEdgeRule::ContactPoint;
+};
+
+// NX: 0 or <= -3 the contact point must lie inside the parallelogram (bounded), > 0 the cut
+// ellipse must overlap it (bounded, cut area), -2 unbounded; -1 is approximated as unbounded.
+PlaneVariant getPlaneVariant(const ConversionContext& c, const PlaneContactCard& k) {
     if (k.edge_option == -1)
         c.note(NoteKind::Approximated, "F.1.b NX = -1",
                "unbounded plane; ATB's ellipsoid-centre test that drops the contact is not "
                "modelled",
                k.source);
-    if (k.edge_option > 0)
+    if (k.edge_option > 0) {
         c.note(NoteKind::Approximated, "F.1.b NX > 0",
-               "bounded plane (the contact point inside the parallelogram, as NX = 0); ATB's "
-               "ellipse-area edge routine is not modelled",
+               "bounded plane, edge_rule cut_area: the contact counts when the ellipse the "
+               "plane cuts from the ellipsoid overlaps the parallelogram with positive area "
+               "(spec F.1: \"real area within the plane\"; ATB's routine is untraced [U]); the "
+               "force still acts at the contact point",
                k.source);
-    return k.edge_option >= 0 || k.edge_option <= -3;
+        return {true, PlaneEdgeRule::CutArea};
+    }
+    return {k.edge_option >= 0 || k.edge_option <= -3, PlaneEdgeRule::ContactPoint};
 }
 
 class PlaneNames {
 public:
     explicit PlaneNames(const ConversionContext& c) : m_context(c) {}
 
-    // The plane `number` as seen from `segment`, bounded or not: one project plane per variant.
-    std::string get(int number, const std::string& segment, bool bounded) {
+    // The plane `number` as seen from `segment`, as `variant`: one project plane per variant.
+    std::string get(int number, const std::string& segment, const PlaneVariant& variant) {
         const PlaneCard& card = m_context.deck.d.planes[number - 1];
         for (std::size_t i = 0; i < m_planes.size(); ++i)
             if (m_numbers[i] == number && m_planes[i].segment == segment &&
-                m_planes[i].bounded == bounded)
+                m_planes[i].bounded == variant.bounded &&
+                m_planes[i].edge_rule == variant.edge_rule)
                 return m_planes[i].name;
         const int variants =
                 static_cast<int>(std::count(m_numbers.begin(), m_numbers.end(), number));
@@ -95,7 +106,8 @@ public:
         p.p1_m = scale(card.p1, L);
         p.p2_m = scale(card.p2, L);
         p.p3_m = scale(card.p3, L);
-        p.bounded = bounded;
+        p.bounded = variant.bounded;
+        p.edge_rule = variant.edge_rule;
         m_planes.push_back(p);
         m_numbers.push_back(number);
         m_context.out.provenance.planes[p.name] = card.source;
@@ -109,7 +121,8 @@ public:
     // The planes in deck order; one no contact uses is attached to the vehicle.
     std::vector<Plane> takePlanes() {
         for (int n = 1; n <= m_context.deck.d.getPlaneCount(); ++n)
-            if (std::count(m_numbers.begin(), m_numbers.end(), n) == 0) get(n, "vehicle", true);
+            if (std::count(m_numbers.begin(), m_numbers.end(), n) == 0)
+                get(n, "vehicle", PlaneVariant{});
         std::vector<std::pair<int, Plane>> ordered;
         for (std::size_t i = 0; i < m_planes.size(); ++i)
             ordered.emplace_back(m_numbers[i], m_planes[i]);
@@ -172,7 +185,7 @@ void convertContact(const ConversionContext& c, const PlaneContactCard& k, Plane
     PlaneContact pc;
     pc.segment = c.getSegmentName(k.segment, k.source, "KS");
     pc.plane = planes.get(k.plane, c.getSegmentName(k.plane_segment, k.source, "KP", "vehicle"),
-                          isBounded(c, k));
+                          getPlaneVariant(c, k));
     convertContactLaw(c, k.nf, k.source, f, pc);
     c.note(NoteKind::Approximated, "F.1.b plane contacts",
            "F(d) + C(d) h(ddot) with friction mu(d) reaching full strength at 2 length/s, at D4 "
