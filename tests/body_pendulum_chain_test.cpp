@@ -1,7 +1,8 @@
 // A passive pin-joint chain built by atb::body::buildBody from an Experiment filled in code, under
 // Simbody gravity, against independent results: the small-amplitude pendulum period, the
 // Lagrange equations of the double pendulum integrated by RK4 in this file, and the energy
-// balance with and without the ATB joint stop's dissipation (B.4/B.5 cards).
+// balance with and without the ATB joint stop's dissipation (B.4/B.5 cards), and the plastic
+// impulse of a B.5 joint lock against the angular momentum about the upper pin.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 
 #include "body/body_builder.h"
 #include "body/frames.h"
+#include "body/joint_lock_event.h"
 #include "body/joint_resistance.h"
 #include "support/built_body_rig.h"
 
@@ -320,6 +322,35 @@ TEST(PendulumChain, ElasticStopConservesEnergy) {
     });
     EXPECT_LT(worst, 1e-6 * swing);
     EXPECT_GT(largest, 0.5);
+}
+
+// ---- (5) the plastic impulse of a joint lock (body/joint_lock_event.h) -------------------------
+
+// Verify applyLockImpulse on the lower pin of the double pendulum at q = (0.3, 0.5) rad,
+// u = (1, -2) rad/s stops the lower pin and keeps the angular momentum about the upper pin (the
+// impulse is internal, the upper pin's reaction passes through that axis). With the Lagrange mass
+// matrix above in absolute angles (theta1' = 1, theta2' = 1 - 2 = -1 rad/s), that momentum is
+// L = (M11 + M12) theta1' + (M12 + M22) theta2', and the locked pair turns at
+// omega = L / (M11 + 2 M12 + M22) with kinetic energy (M11 + 2 M12 + M22) omega^2 / 2, less
+// than before.
+TEST(PendulumChain, LockImpulseKeepsAngularMomentumAboutTheUpperPin) {
+    const ChainModel model(makeChainExperiment(2));
+    State s = model.makeState({0.3, 0.5}, {1.0, -2.0});
+    const double before = model.system.calcKineticEnergy(s);
+    applyLockImpulse(s, model.getPin(kLower));
+    const Link& a = kUpper;
+    const Link& b = kLower;
+    const double m11 =
+        a.inertia_kgm2 + a.mass_kg * a.com_m * a.com_m + b.mass_kg * a.length_m * a.length_m;
+    const double m12 = b.mass_kg * a.length_m * b.com_m * std::cos(-0.5);
+    const double m22 = b.inertia_kgm2 + b.mass_kg * b.com_m * b.com_m;
+    const double momentum = (m11 + m12) * 1.0 + (m12 + m22) * -1.0;
+    const double locked = m11 + 2 * m12 + m22;
+    EXPECT_NEAR(model.getPin(kLower).getOneU(s, 0), 0, 1e-14);
+    EXPECT_NEAR(model.getPin(kUpper).getOneU(s, 0), momentum / locked, 1e-12);
+    const double after = model.system.calcKineticEnergy(s);
+    EXPECT_NEAR(after, locked * std::pow(momentum / locked, 2) / 2, 1e-12);
+    EXPECT_LT(after, before);
 }
 
 }  // namespace

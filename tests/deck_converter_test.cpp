@@ -191,6 +191,53 @@ TEST(DeckConverter, Nf5KeptPointsAndNegativeMaxitr) {
     EXPECT_THROW(convertDeck(deck, "x"), InputError);
 }
 
+// Verify B.5 fields 4-6 of lat2g.lin's RE (edited in memory) become its lock: T_lock and T_unlock
+// from in lb to N m, omega_unlock in rad/s as read (a deck in seconds), with the Approximated
+// note of the lock rule; e stays Unsupported; the other joints, T_lock = 0, have no lock and the
+// deck as shipped has no lock note. T_lock > 0 with omega_unlock = 0 could never lock: no lock,
+// noted; a negative T_unlock is an error at the card, naming the field.
+TEST(DeckConverter, B5LockFieldsBecomeAJointLock) {
+    Deck deck = readDeckFile(kSharedDecks + "lat2g.lin");
+    const auto re = std::find_if(deck.b.joints.begin(), deck.b.joints.end(),
+                                 [](const JointCard& j) { return j.name == "RE"; });
+    ASSERT_NE(re, deck.b.joints.end());
+    JointDampingCard& card = deck.b.damping[re - deck.b.joints.begin()];
+    card.lock_torque = 200;
+    card.unlock_torque = 10;
+    card.unlock_speed = 0.5;
+    card.restitution = 0.3;
+    const DeckConversion c = convertDeck(deck, "x");
+    for (const Joint& j : c.experiment.body.joints) {
+        if (j.name != "RE") {
+            EXPECT_FALSE(j.lock.has_value()) << j.name;
+            continue;
+        }
+        ASSERT_TRUE(j.lock.has_value());
+        EXPECT_DOUBLE_EQ(j.lock->lock_torque_Nm, 200 * kPound * kInch);
+        EXPECT_DOUBLE_EQ(j.lock->unlock_torque_Nm, 10 * kPound * kInch);
+        EXPECT_DOUBLE_EQ(j.lock->unlock_speed_rad_per_s, 0.5);
+    }
+    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "B.5 joint locking"));
+    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "B.5 joint stop restitution"));
+    const DeckConversion shipped = convertFile(kSharedDecks + "lat2g.lin");
+    EXPECT_FALSE(hasNote(shipped, NoteKind::Approximated, "B.5 joint locking"));
+    EXPECT_FALSE(hasNote(shipped, NoteKind::Unsupported, "B.5 joint stop restitution"));
+
+    card.unlock_speed = 0;
+    const DeckConversion never = convertDeck(deck, "x");
+    EXPECT_FALSE(never.experiment.body.findJoint("RE")->lock.has_value());
+    EXPECT_TRUE(hasNote(never, NoteKind::Approximated, "B.5 joint locking"));
+    card.unlock_torque = -1;
+    try {
+        convertDeck(deck, "x");
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("field T_unlock: must not be negative"),
+                  std::string::npos)
+                << e.what();
+    }
+}
+
 // Verify a contact naming a function the deck does not define fails at its card and field.
 TEST(DeckConverter, UndefinedFunctionIsAnError) {
     Deck deck = readDeckFile(kFixtures + "two_segments_si.lin");

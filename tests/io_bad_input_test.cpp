@@ -475,6 +475,37 @@ TEST(BadInputFile, SegmentWithWeightAndMass) {
     EXPECT_TRUE(contains(message, "unknown mass unit 'furlongs'")) << message;
 }
 
+// A joint lock (B.5 fields 4-6) with a negative or zero value, or an unknown key, names the
+// body file, its line, the field and the value.
+TEST(BadInputFile, BadJointLockInBodyFile) {
+    const TempFolder folder;
+    folder.write("muscles.yaml", kSmallMuscles);
+    const std::string damping = "damping: {viscous: 0, coulomb: 0, coulomb_full_velocity: 1}";
+    const struct {
+        const char* lock;
+        const char* field;
+        const char* reason;
+    } cases[] = {
+        {"lock: {torque_limit: -50, unlock_torque: 2, unlock_speed: 0.1}",
+         "field 'joints[0].lock.torque_limit' = '-50'", "must be > 0"},
+        {"lock: {torque_limit: 50, unlock_torque: 0, unlock_speed: 0.1}",
+         "field 'joints[0].lock.unlock_torque' = '0'", "a joint that never locks has no lock"},
+        {"lock: {torque_limit: 50, unlock_torque: 2, unlock_speed: -0.1}",
+         "field 'joints[0].lock.unlock_speed' = '-0.1'", "must be > 0"},
+        {"lock: {torque_limit: 50, unlock_torque: 2, unlock_sped: 0.1}",
+         "field 'joints[0].lock.unlock_sped'", "(did you mean 'unlock_speed'?)"},
+    };
+    for (const auto& c : cases) {
+        const std::string body =
+            replaceOnce(kSmallBody, damping, damping + "\n    " + c.lock);
+        const std::string bodyPath = folder.write("body.yaml", body);
+        const std::string message = getLoadError(folder.write("experiment.yaml", kSmallExperiment));
+        EXPECT_TRUE(contains(message, bodyPath + findLine(body, "lock:"))) << c.lock;
+        EXPECT_TRUE(contains(message, c.field)) << c.lock;
+        EXPECT_TRUE(contains(message, c.reason)) << c.lock;
+    }
+}
+
 // An unknown segment inside a referenced muscle file names that file, its line and field.
 TEST(BadInputFile, UnknownSegmentInMuscleFile) {
     const TempFolder folder;

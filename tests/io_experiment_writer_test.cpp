@@ -260,6 +260,11 @@ void expectJointsEqual(const Joint& a, const Joint& b) {
     expectClose(a.damping.coulomb_Nm, b.damping.coulomb_Nm, "coulomb");
     expectClose(a.damping.coulomb_full_velocity_rad_per_s, b.damping.coulomb_full_velocity_rad_per_s,
                 "coulomb_full_velocity");
+    ASSERT_EQ(a.lock.has_value(), b.lock.has_value());
+    if (!a.lock) return;
+    expectClose(a.lock->lock_torque_Nm, b.lock->lock_torque_Nm, "torque_limit");
+    expectClose(a.lock->unlock_torque_Nm, b.lock->unlock_torque_Nm, "unlock_torque");
+    expectClose(a.lock->unlock_speed_rad_per_s, b.lock->unlock_speed_rad_per_s, "unlock_speed");
 }
 
 // source_file is where the data was read from, so it differs by design.
@@ -615,7 +620,7 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
 }
 
 // A two-segment inline body in ATB English units whose ball joint has E.7 joint functions: a
-// polynomial flexure function of two phi rows and a tabulated torsion function.
+// polynomial flexure function of two phi rows and a tabulated torsion function, and a B.5 lock.
 const std::string kJointFunctionYaml = R"(
 name: joint_function_round_trip
 body:
@@ -642,6 +647,7 @@ body:
           rows: [[30, 90.307, 271.48, 218.8, 45.722], [34, 60.391, 131.69, 19.235, -44.791]]
         torsion_function: {kind: table, rows: [[0, 10, 40]]}
         damping: {viscous: 0.3, coulomb: 0, coulomb_full_velocity: 30}
+        lock: {torque_limit: 400, unlock_torque: 20, unlock_speed: 6}
   segments: [UA, LA]
   base: UA
 simulation: {duration: 10 ms, output_interval: 1 ms}
@@ -669,6 +675,23 @@ TEST(ExperimentWriter, JointFunctionsRoundTripInSI) {
     EXPECT_NE(text.find("flexure_function"), std::string::npos) << text;
     EXPECT_EQ(text.find("flexure:"), std::string::npos) << text;
     expectRoundTrip(e);
+}
+
+// Verify the lock loads in the file's torque (lbf in) and angular velocity (deg/s) units, is
+// written back in SI and loads back the same; a joint without `lock` has none.
+TEST(ExperimentWriter, JointLockRoundTripsInSI) {
+    const Experiment e = loadExperiment(YamlNode::parse(kJointFunctionYaml, "writer_test.yaml"));
+    ASSERT_TRUE(e.body.joints[0].lock.has_value());
+    const JointLock& lock = *e.body.joints[0].lock;
+    const double lbin = 0.45359237 * 9.80665 * 0.0254;  // lbf in in N m
+    expectClose(400 * lbin, lock.lock_torque_Nm, "torque_limit");
+    expectClose(20 * lbin, lock.unlock_torque_Nm, "unlock_torque");
+    expectClose(6 * 3.14159265358979323846 / 180, lock.unlock_speed_rad_per_s, "unlock_speed");
+    const std::string text = writeResolvedExperiment(e);
+    EXPECT_NE(text.find("lock: {torque_limit:"), std::string::npos) << text;
+    expectRoundTrip(e);
+    const Experiment shipped = loadExperiment(YamlNode::parse(kExperimentYaml, "writer_test.yaml"));
+    for (const Joint& j : shipped.body.joints) EXPECT_FALSE(j.lock.has_value()) << j.name;
 }
 
 // Each function once, by its name, with SI units (or none) matching how it is used.

@@ -164,6 +164,10 @@ BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSu
         JointFrames frames{&j, built.m_mobods[j.proximal], built.m_mobods[j.distal],
                            calcRotationFromYpr(j.ypr_P_J_rad), calcRotationFromYpr(j.ypr_D_J_rad)};
         const bool locked = contains(e.selection.locked_joints, j.name);
+        if (j.lock && !locked)
+            throw InputError(e.source_file + ": joint " + j.name + " has a lock (B.5 T_lock) but "
+                             "joins a segment fixed in the vehicle, so it is closed by constraints, "
+                             "which cannot lock; remove its lock or the fixed segment");
         addClosingConstraint(built, j, locked);
         if (!locked) resisted.push_back(frames);
         built.m_joints.push_back({frames, MobilizedBody(), locked, true});

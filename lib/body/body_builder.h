@@ -20,7 +20,7 @@ namespace atb::body {
 struct SimulatedJoint {
     JointFrames frames;
     SimTK::MobilizedBody mobilizer;  // the mobilized body created for this joint, unless closing
-    bool locked = false;
+    bool locked = false;  // held at its posture angle for the whole run (selection.locked_joints)
     // A joint to a segment fixed in the vehicle is a constraint between the two bodies, the fixed
     // one welded to Ground: it closes the loop with the fewest constraint equations (3 for a
     // ball, 5 for a pin, where welding the segment to the tree would take 6).

@@ -129,12 +129,38 @@ JointDamping convertDamping(const ConversionContext& c, const JointDampingCard& 
     out.coulomb_full_velocity_rad_per_s = d.coulomb_speed * c.units.angularVelocityFromDegrees();
     c.note(NoteKind::Exact, "B.5 joint damping",
            "viscous C_v and smoothed Coulomb T_c up to omega_c (VISCOS)", d.source);
-    if (d.lock_torque != 0 || d.unlock_torque != 0 || d.unlock_speed != 0 || d.restitution != 0)
-        c.note(NoteKind::Unsupported, "B.5 joint locking and stop restitution",
-               "T_lock, T_unlock, omega_unlock and e left out; needs joint lock/unlock events and "
-               "stop impulses",
-               d.source);
+    if (d.restitution != 0)
+        c.note(NoteKind::Unsupported, "B.5 joint stop restitution",
+               "e left out; needs joint stop impulses", d.source);
     return out;
+}
+
+// B.5 fields 4-6: T_lock and T_unlock in the deck's torque unit, omega_unlock in rad per deck
+// time unit (the spec's rad/s for decks in seconds). T_lock = 0 never locks.
+std::optional<JointLock> convertLock(const ConversionContext& c, const JointDampingCard& d) {
+    const std::pair<const char*, double> fields[] = {
+        {"T_lock", d.lock_torque}, {"T_unlock", d.unlock_torque}, {"omega_unlock", d.unlock_speed}};
+    for (const auto& [field, value] : fields)
+        if (value < 0) failAtField(d.source, d.source.first_line, field, "must not be negative");
+    if (d.lock_torque == 0) return std::nullopt;
+    if (d.unlock_torque == 0 || d.unlock_speed == 0) {
+        c.note(NoteKind::Approximated, "B.5 joint locking",
+               "T_lock > 0 with T_unlock or omega_unlock 0: under the lock rule the joint never "
+               "locks, so it has no lock",
+               d.source);
+        return std::nullopt;
+    }
+    c.note(NoteKind::Approximated, "B.5 joint locking",
+           "T_lock, T_unlock, omega_unlock to a joint lock; ATB's rule is not traced [U], this "
+           "project's: an unlocked joint locks when |passive torque| < T_unlock and |relative "
+           "angular velocity| < omega_unlock, a locked joint unlocks when the moment its lock "
+           "carries exceeds T_lock; joints start unlocked",
+           d.source);
+    JointLock lock;
+    lock.lock_torque_Nm = d.lock_torque * c.units.torque();
+    lock.unlock_torque_Nm = d.unlock_torque * c.units.torque();
+    lock.unlock_speed_rad_per_s = d.unlock_speed / c.units.time();
+    return lock;
 }
 
 void noteIgnoredJointFields(const ConversionContext& c, const JointCard& j) {
@@ -172,6 +198,7 @@ Joint convertJoint(const ConversionContext& c, std::size_t index) {
         c.note(NoteKind::Exact, "B.4 torsion half of pin joints", "read and ignored, as ATB does",
                springs.source);
     j.damping = convertDamping(c, c.deck.b.damping[index]);
+    j.lock = convertLock(c, c.deck.b.damping[index]);
     return j;
 }
 

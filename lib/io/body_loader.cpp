@@ -130,6 +130,24 @@ JointDamping parseDamping(const YamlNode& node, const UnitSystem& u) {
     return d;
 }
 
+// B.5 fields 4-6 as `lock: {torque_limit, unlock_torque, unlock_speed}` in the file's torque and
+// angular velocity units. Each is > 0: with T_lock = 0 ATB never locks, and with a zero unlock
+// threshold the rule could never lock the joint, so such a joint has no lock.
+JointLock parseLock(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys({"torque_limit", "unlock_torque", "unlock_speed"});
+    const auto parsePositive = [&node](const char* key, double factor) {
+        const YamlNode value = node.at(key);
+        const double x = value.asDouble();
+        if (!(x > 0)) value.fail("must be > 0 (a joint that never locks has no lock)");
+        return x * factor;
+    };
+    JointLock lock;
+    lock.lock_torque_Nm = parsePositive("torque_limit", u.torque());
+    lock.unlock_torque_Nm = parsePositive("unlock_torque", u.torque());
+    lock.unlock_speed_rad_per_s = parsePositive("unlock_speed", u.angularVelocity());
+    return lock;
+}
+
 JointType parseJointType(const YamlNode& node) {
     const std::string type = node.asString();
     if (type == "ball") return JointType::Ball;
@@ -141,7 +159,7 @@ Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
     node.checkKeys({"name", "number", "description", "proximal", "distal", "type",
                     "location_in_proximal", "location_in_distal", "axes_ypr_in_proximal",
                     "axes_ypr_in_distal", "flexure", "torsion", "flexure_function",
-                    "torsion_function", "damping"});
+                    "torsion_function", "damping", "lock"});
     Joint j;
     j.name = node.at("name").asString();
     j.number = node.at("number").asInt();
@@ -160,6 +178,7 @@ Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
             if (auto t = node.find(key)) t->fail("a pin joint has no torsion spring");
     }
     j.damping = parseDamping(node.at("damping"), u);
+    if (auto lock = node.find("lock")) j.lock = parseLock(*lock, u);
     return j;
 }
 

@@ -137,6 +137,14 @@ void writeDamping(YAML::Emitter& out, const JointDamping& d) {
     out << YAML::EndMap;
 }
 
+void writeLock(YAML::Emitter& out, const JointLock& lock) {
+    out << YAML::Key << "lock" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    writeNumber(out, "torque_limit", lock.lock_torque_Nm);
+    writeNumber(out, "unlock_torque", lock.unlock_torque_Nm);
+    writeNumber(out, "unlock_speed", lock.unlock_speed_rad_per_s);
+    out << YAML::EndMap;
+}
+
 void writeJoint(YAML::Emitter& out, const Joint& j) {
     out << YAML::BeginMap;
     writeField(out, "name", j.name);
@@ -152,6 +160,7 @@ void writeJoint(YAML::Emitter& out, const Joint& j) {
     if (j.type == JointType::Ball)
         writeSpringOrFunction(out, "torsion", j.torsion, j.torsion_function);
     writeDamping(out, j.damping);
+    if (j.lock) writeLock(out, *j.lock);
     out << YAML::EndMap;
 }
 

@@ -75,6 +75,16 @@ struct JointDamping {
     double coulomb_full_velocity_rad_per_s = 1;  // angular speed at which full friction applies
 };
 
+// ATB B.5 joint locking (fields 4-6). The rule is not traced in ATB [U], this project's: an
+// unlocked joint locks when both |passive torque| < unlock_torque and |relative angular velocity|
+// < unlock_speed; a locked joint unlocks when the moment the lock carries exceeds lock_torque
+// (body/joint_lock_law.h). Joints start unlocked. All three are > 0.
+struct JointLock {
+    double lock_torque_Nm = 0;            // T_lock: the most a locked joint holds
+    double unlock_torque_Nm = 0;          // T_unlock
+    double unlock_speed_rad_per_s = 0;    // omega_unlock
+};
+
 struct Joint {
     std::string name;      // e.g. "RE"
     int number = 0;        // ATB joint number
@@ -94,6 +104,7 @@ struct Joint {
     std::optional<JointTorqueFunction> flexure_function;
     std::optional<JointTorqueFunction> torsion_function;  // unused for pins
     JointDamping damping;
+    std::optional<JointLock> lock;  // none: the joint never locks (B.5 T_lock = 0)
 };
 
 struct Body {

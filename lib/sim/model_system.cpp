@@ -32,6 +32,7 @@ ModelSystem::ModelSystem(const Experiment& experiment)
     SimTK::Force::Gravity(m_forces, m_matter, body::toVec3(m_experiment.loading.gravity_G_m_per_s2));
     addMuscles();
     addEnvironment();
+    addJointLocks();
     m_system.realizeTopology();
 }
 
@@ -103,6 +104,15 @@ void ModelSystem::addMuscles() {
         const muscle::AddedMuscle added = muscle::addMuscle(m_system, m_forces, makeMuscleConfig(spec));
         m_muscles.push_back(&added.force);
         m_reflexes.push_back(&added.reflex);
+    }
+}
+
+void ModelSystem::addJointLocks() {
+    for (const body::SimulatedJoint& j : m_body.getJoints()) {
+        if (!j.frames.joint->lock || j.locked) continue;
+        auto* event = new body::JointLockEvent(j);
+        m_system.addEventHandler(event);  // the System owns it
+        m_locks.push_back(event);
     }
 }
 
@@ -241,6 +251,7 @@ SimTK::State ModelSystem::makeInitialState() const {
     m_body.setPosture(s);
     m_body.setVelocities(s);
     for (const muscle::MuscleForceImpl* m : m_muscles) m->initializeState(s);
+    for (const body::JointLockEvent* lock : m_locks) lock->initialize(s);
     m_system.realize(s, SimTK::Stage::Dynamics);
     return s;
 }

@@ -9,6 +9,7 @@
 #include "simbody_headers.h"
 
 #include "body/body_builder.h"
+#include "body/joint_lock_event.h"
 #include "env/belt_force.h"
 #include "env/plane_contact_force.h"
 #include "env/segment_contact_force.h"
@@ -24,7 +25,8 @@ public:
     ModelSystem(const ModelSystem&) = delete;
     ModelSystem& operator=(const ModelSystem&) = delete;
 
-    // The posture, the muscles at rest or recruited, realized to Stage::Dynamics.
+    // The posture, the muscles at rest or recruited, the joints that meet the lock rule locked,
+    // realized to Stage::Dynamics.
     SimTK::State makeInitialState() const;
 
     const Experiment& getExperiment() const { return m_experiment; }
@@ -33,6 +35,8 @@ public:
     const body::BuiltBody& getBody() const { return m_body; }
     const std::vector<const muscle::MuscleForceImpl*>& getMuscles() const { return m_muscles; }
     const std::vector<const muscle::ClaspKnifeReflex*>& getReflexes() const { return m_reflexes; }
+    // The B.5 lock events of the tree joints that can lock (not those locked for the run).
+    const std::vector<const body::JointLockEvent*>& getJointLocks() const { return m_locks; }
     // HINPUT's input-rule changes and other notes about the model as built.
     const std::vector<std::string>& getWarnings() const { return m_warnings; }
 
@@ -48,6 +52,7 @@ public:
 
 private:
     void addMuscles();
+    void addJointLocks();
     void addEnvironment();
     void addContacts();
     void addSegmentContacts();
@@ -64,6 +69,7 @@ private:
     body::BuiltBody m_body;
     std::vector<const muscle::MuscleForceImpl*> m_muscles;
     std::vector<const muscle::ClaspKnifeReflex*> m_reflexes;
+    std::vector<const body::JointLockEvent*> m_locks;
     const env::PlaneContactForce* m_contacts = nullptr;
     const env::SegmentContactForce* m_segment_contacts = nullptr;
     std::vector<const env::BeltForce*> m_belts;

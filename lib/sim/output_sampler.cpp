@@ -112,6 +112,10 @@ void OutputSampler::addGroupColumns() {
 void OutputSampler::addJointColumns(const body::SimulatedJoint& j) {
     const std::string p = "joint." + j.frames.joint->name + ".";
     const body::JointFrames frames = j.frames;
+    if (j.frames.joint->lock && !j.locked) {  // B.5 locking: 1 while the lock holds the joint
+        const SimTK::MobilizedBody mobilizer = j.mobilizer;
+        add(p + "locked", [mobilizer](const State& s) { return mobilizer.isLocked(s) ? 1.0 : 0.0; });
+    }
     if (j.frames.joint->type == JointType::Pin) {
         // The pin angle about the joint y axis from the joint's neutral, positive when the
         // distal z axis turns towards the proximal +x (flexion for knee and elbow).
