@@ -67,9 +67,10 @@ TEST(JointLockLaw, DecidesAndWitnessesTheChange) {
 
 // A (welded base) and B on pin J about the joint y axis, J 0.1 m below A's centre and kArm_m
 // above B's; B pitched by `pitch_rad` from hanging, turning at `w_rad_per_s` about its y axis;
-// gravity along Ground z (down). J gets `lock` and a flexure spring K1 = `k1_Nm_per_rad`.
+// gravity along Ground z (down). J gets `lock` and a flexure spring K1 = `k1_Nm_per_rad`; as a
+// ball joint (`type`) it swings the same way in the x-z plane.
 Experiment makePendulum(double pitch_rad, double w_rad_per_s, const std::optional<JointLock>& lock,
-                        double k1_Nm_per_rad = 0) {
+                        double k1_Nm_per_rad = 0, JointType type = JointType::Pin) {
     Experiment e;
     e.name = "lock_pendulum";
     e.source_file = "lock_pendulum.yaml";
@@ -80,7 +81,7 @@ Experiment makePendulum(double pitch_rad, double w_rad_per_s, const std::optiona
     j.number = 1;
     j.proximal = "A";
     j.distal = "B";
-    j.type = JointType::Pin;
+    j.type = type;
     j.p_P_J_m = {0, 0, 0.1};
     j.p_D_J_m = {0, 0, -kArm_m};
     j.flexure.k1_Nm_per_rad = k1_Nm_per_rad;
@@ -97,8 +98,10 @@ Experiment makePendulum(double pitch_rad, double w_rad_per_s, const std::optiona
     return e;
 }
 
+// The pin angle, or the ball joint's flexure angle (>= 0).
 double getAngle_rad(const SimulationResult& r, std::size_t row) {
-    return getValue(r, row, "joint.J.angle_deg") * kPi / 180;
+    const bool pin = r.series.findColumn("joint.J.angle_deg") >= 0;
+    return getValue(r, row, pin ? "joint.J.angle_deg" : "joint.J.flexure_deg") * kPi / 180;
 }
 
 double getEnergy(const SimulationResult& r, std::size_t row) {
@@ -154,13 +157,14 @@ double calcTurningAngle(double w0_rad_per_s, double k1_Nm_per_rad) {
 // and within omega^2 / (2 alpha) = 0.04 / (2 * 14.7) rad = 0.08 deg of the turning angle, with
 // alpha = (m g l sin theta + K1 theta) / I. It stays locked (T_lock = 100 N m); the energy drops
 // by the kinetic energy left at the lock, I omega_unlock^2 / 2 = 4 mJ, and never grows. With
-// T_unlock = 1 N m it never locks and swings back through hanging.
-TEST(JointLock, SwingLocksAtTheTurningPointOnlyBelowUnlockTorque) {
+// T_unlock = 1 N m it never locks and swings back through hanging. The same for a ball joint.
+void checkSwingLocking(JointType type) {
+    SCOPED_TRACE(type == JointType::Pin ? "pin" : "ball");
     const double k1 = 5, w0 = 2;
     const double turning = calcTurningAngle(w0, k1);
     EXPECT_NEAR(turning, 0.2716, 1e-4);
     const SimulationResult locking =
-        runToTheEnd(makePendulum(0, w0, makeLock(100, 2.0, 0.2), k1));
+        runToTheEnd(makePendulum(0, w0, makeLock(100, 2.0, 0.2), k1, type));
     const int first = locking.series.findColumn("joint.J.locked");
     ASSERT_GE(first, 0);
     std::size_t lockedAt = 0;
@@ -179,14 +183,20 @@ TEST(JointLock, SwingLocksAtTheTurningPointOnlyBelowUnlockTorque) {
     EXPECT_NEAR(lost, kPivotInertia_kgm2 * 0.2 * 0.2 / 2, 1e-7);
 
     const SimulationResult swinging =
-        runToTheEnd(makePendulum(0, w0, makeLock(100, 1.0, 0.2), k1));
+        runToTheEnd(makePendulum(0, w0, makeLock(100, 1.0, 0.2), k1, type));
     double smallest = kPi;
     for (std::size_t i = 0; i < swinging.series.rows.size(); ++i) {
-        ASSERT_EQ(getValue(swinging, i, "joint.J.locked"), 0.0) << "t = " << swinging.series.rows[i][0];
-        if (swinging.series.rows[i][0] > 0.2) smallest = std::min(smallest, std::abs(getAngle_rad(swinging, i)));
+        const double t = swinging.series.rows[i][0];
+        ASSERT_EQ(getValue(swinging, i, "joint.J.locked"), 0.0) << "t = " << t;
+        if (t > 0.2) smallest = std::min(smallest, std::abs(getAngle_rad(swinging, i)));
     }
     EXPECT_LT(smallest, 0.01);  // back through hanging
     expectEnergyNeverGrows(swinging, 1e-9);
+}
+
+TEST(JointLock, SwingLocksAtTheTurningPointOnlyBelowUnlockTorque) {
+    checkSwingLocking(JointType::Pin);
+    checkSwingLocking(JointType::Ball);
 }
 
 // Verify a locked hanging pendulum lets go when a vehicle pulse a = 50 t m/s^2 (along x, across
