@@ -18,13 +18,7 @@ using test::makeSegment;
 
 Joint makeJoint(const std::string& name, const std::string& proximal, const std::string& distal,
                 JointType type, const Vector3& p_P_J_m, const Vector3& p_D_J_m) {
-    Joint j;
-    j.name = name;
-    j.proximal = proximal;
-    j.distal = distal;
-    j.type = type;
-    j.p_P_J_m = p_P_J_m;
-    j.p_D_J_m = p_D_J_m;
+    Joint j = test::makeJoint(name, proximal, distal, type, p_P_J_m, p_D_J_m);
     j.ypr_P_J_rad = j.ypr_D_J_rad = {0.3, -0.2, 0.1};  // joint axes not along the segment axes
     return j;
 }

@@ -23,14 +23,7 @@ Experiment makeBody(JointType armJoint) {
     Experiment e;
     e.source_file = "body_initial_velocity_test.cpp";
     e.body.segments = {makeSegment("TORSO", 10.0), makeSegment("ARM", 2.0)};
-    Joint j;
-    j.name = "SHOULDER";
-    j.proximal = "TORSO";
-    j.distal = "ARM";
-    j.type = armJoint;
-    j.p_P_J_m = {0, 0, 0.2};
-    j.p_D_J_m = {0, 0, -0.15};
-    e.body.joints = {j};
+    e.body.joints = {test::makeJoint("SHOULDER", "TORSO", "ARM", armJoint, {0, 0, 0.2}, {0, 0, -0.15})};
     e.selection.segments = {"TORSO", "ARM"};
     e.selection.base = "TORSO";
     e.selection.base_joint = BaseJoint::Free;

@@ -41,13 +41,8 @@ using test::makeSegment;
 
 Joint makePin(const std::string& name, const std::string& proximal, const Link& distal,
               double p_P_J_z_m, const JointSpring& spring, const JointDamping& damping) {
-    Joint j;
-    j.name = name;
-    j.proximal = proximal;
-    j.distal = distal.name;
-    j.type = JointType::Pin;
-    j.p_P_J_m = {0, 0, p_P_J_z_m};
-    j.p_D_J_m = {0, 0, -distal.com_m};
+    Joint j = test::makeJoint(name, proximal, distal.name, JointType::Pin, {0, 0, p_P_J_z_m},
+                              {0, 0, -distal.com_m});
     j.flexure = spring;
     j.damping = damping;
     return j;

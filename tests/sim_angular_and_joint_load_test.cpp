@@ -35,14 +35,8 @@ Experiment makePair() {
     e.source_file = "pair.yaml";
     e.body.segments = {test::makeSegment("A", 5.0, {0.04, 0.05, 0.06}),
                        test::makeSegment("B", kMassB_kg, {0.01, kIyyB_kgm2, 0.03})};
-    Joint j;
-    j.name = "J";
+    Joint j = test::makeJoint("J", "A", "B", JointType::Pin, {0.2, 0, 0.1}, {-kArmB_m, 0, 0});
     j.number = 1;
-    j.proximal = "A";
-    j.distal = "B";
-    j.type = JointType::Pin;
-    j.p_P_J_m = {0.2, 0, 0.1};
-    j.p_D_J_m = {-kArmB_m, 0, 0};
     e.body.joints = {j};
     e.selection.segments = {"A", "B"};
     e.selection.base = "A";

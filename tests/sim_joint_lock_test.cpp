@@ -76,14 +76,8 @@ Experiment makePendulum(double pitch_rad, double w_rad_per_s, const std::optiona
     e.source_file = "lock_pendulum.yaml";
     e.body.segments = {test::makeSegment("A", 5.0, {0.04, 0.05, 0.06}),
                        test::makeSegment("B", kMass_kg, {0.01, kIyy_kgm2, 0.03})};
-    Joint j;
-    j.name = "J";
+    Joint j = test::makeJoint("J", "A", "B", type, {0, 0, 0.1}, {0, 0, -kArm_m});
     j.number = 1;
-    j.proximal = "A";
-    j.distal = "B";
-    j.type = type;
-    j.p_P_J_m = {0, 0, 0.1};
-    j.p_D_J_m = {0, 0, -kArm_m};
     j.flexure.k1_Nm_per_rad = k1_Nm_per_rad;
     j.lock = lock;
     e.body.joints = {j};

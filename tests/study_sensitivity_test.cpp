@@ -17,6 +17,7 @@
 #include "study/sensitivity_report.h"
 #include "study/study_loader.h"
 #include "study/study_runner.h"
+#include "support/built_body_rig.h"
 #include "support/temp_folder.h"
 
 namespace atb::study {
@@ -29,24 +30,13 @@ void expectPoint(const Vector3& expected, const Vector3& actual) {
         EXPECT_NEAR(actual[i], expected[i], kTolerance) << "component " << i;
 }
 
-Joint makeJoint(const std::string& name, const std::string& proximal, const std::string& distal,
-                const Vector3& p_P_J, const Vector3& p_D_J) {
-    Joint j;
-    j.name = name;
-    j.proximal = proximal;
-    j.distal = distal;
-    j.p_P_J_m = p_P_J;
-    j.p_D_J_m = p_D_J;
-    return j;
-}
-
 // A (base, upright) with B on joint J1 at A's (0, 0, 0.2) and C on J2 at A's (0.1, 0, 0), C
 // rolled +90 deg: C's frame has its y axis along Ground z. Muscle m runs from C to B.
 Experiment makeThreeSegmentExperiment() {
     Experiment e;
     for (const char* name : {"A", "B", "C"}) e.body.segments.push_back(Segment{name});
-    e.body.joints = {makeJoint("J1", "A", "B", {0, 0, 0.2}, {0, 0, -0.3}),
-                     makeJoint("J2", "A", "C", {0.1, 0, 0}, {0, 0, -0.1})};
+    e.body.joints = {test::makeJoint("J1", "A", "B", JointType::Ball, {0, 0, 0.2}, {0, 0, -0.3}),
+                     test::makeJoint("J2", "A", "C", JointType::Ball, {0.1, 0, 0}, {0, 0, -0.1})};
     e.selection.base = "A";
     e.posture.segments["C"].ypr_rad = {0, 0, M_PI / 2};
     MuscleSpec m;

@@ -17,6 +17,21 @@ inline Segment makeSegment(const std::string& name, double mass_kg, const Vector
     return s;
 }
 
+// A joint from `proximal` to `distal` with its centre at p_P_J in the proximal and p_D_J in the
+// distal segment frame, joint axes along the segment axes, no springs.
+inline Joint makeJoint(const std::string& name, const std::string& proximal,
+                       const std::string& distal, JointType type, const Vector3& p_P_J_m,
+                       const Vector3& p_D_J_m) {
+    Joint j;
+    j.name = name;
+    j.proximal = proximal;
+    j.distal = distal;
+    j.type = type;
+    j.p_P_J_m = p_P_J_m;
+    j.p_D_J_m = p_D_J_m;
+    return j;
+}
+
 struct BuiltBodyRig {
     Experiment experiment;  // the built body points into its joints
     SimTK::MultibodySystem system;
