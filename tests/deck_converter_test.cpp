@@ -466,6 +466,23 @@ TEST(DeckConverter, RepeatedRequestsGiveTheirMetricsOnce) {
     EXPECT_EQ(e.segment_outputs.size(), 3u);
 }
 
+// Verify an H.6 pair relative to a body segment, (3, 5): the head's yaw, pitch and roll in the
+// upper torso's axes, an angular output H in UT (next to the deck's H.4/H.5 ones) and its metrics
+// at the report times.
+TEST(DeckConverter, AngularDisplacementRelativeToASegment) {
+    Deck deck = readDeckFile(kSharedDecks + "lat2g.lin");
+    deck.h.pairs[2].requests = {{3, 5}};
+    const DeckConversion c = convertDeck(deck, "x");
+    const Experiment& e = c.experiment;
+    const AngularOutput headInTorso{"H", "UT"};
+    EXPECT_EQ(std::count(e.angular_outputs.begin(), e.angular_outputs.end(), headInTorso), 1);
+    const MetricSpec& roll = findMetric(e, "H_roll_deg_in_UT_256ms");
+    EXPECT_EQ(roll.quantity, "angular.H.UT.roll_deg");
+    EXPECT_DOUBLE_EQ(roll.time_s, 0.256);
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "H.6 angular displacements relative to a body segment"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "H.6"));
+}
+
 // Verify H.1 with MSG > 0 is the total acceleration (no gravity subtracted) in the segment's own
 // axes for KREF = 0, and is not converted in another segment's axes.
 TEST(DeckConverter, PositiveMsgAccelerometerReadsTheTotalAcceleration) {

@@ -71,7 +71,9 @@ void expectNear(const SimTK::Vec3& actual, const SimTK::Vec3& expected, double t
 // Verify two bodies joined at their common centre of mass, each spinning about its own principal
 // y axis (the pin axis, A yawed 30 deg, B pitched 40 deg on the pin), keep their rates: B turns at
 // 5 - 2 = 3 rad/s about A's y relative to A, at 5 rad/s about Rz(30 deg) y = (-sin 30, cos 30, 0)
-// relative to the vehicle, and neither accelerates.
+// relative to the vehicle, and neither accelerates. Their orientations (ATB yaw, pitch, roll,
+// H.6): B in A is the pitch 40 deg + 3 t rad, B in the vehicle Rz(30 deg) Ry(40 deg + 5 t rad),
+// A in B the pitch -(40 deg + 3 t rad).
 TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
     Experiment e = makePair();
     e.body.joints[0].p_P_J_m = {0, 0, 0};
@@ -88,6 +90,15 @@ TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
         expectNear(getVec3(r, i, "angular.A.B.w"), {0, -3, 0}, 1e-9, "w_BA");
         expectNear(getVec3(r, i, "angular.B.A.al"), {0, 0, 0}, 1e-9, "alpha_AB");
         expectNear(getVec3(r, i, "angular.B.vehicle.al"), {0, 0, 0}, 1e-9, "alpha_GB");
+        const double t = getValue(r, i, "time");
+        const auto getYpr = [&](const std::string& prefix) {
+            return SimTK::Vec3(getValue(r, i, prefix + "yaw_deg"), getValue(r, i, prefix + "pitch_deg"),
+                               getValue(r, i, prefix + "roll_deg"));
+        };
+        const double toDeg = 180 / kPi;
+        expectNear(getYpr("angular.B.A."), {0, 40 + 3 * t * toDeg, 0}, 1e-7, "ypr_AB");
+        expectNear(getYpr("angular.B.vehicle."), {30, 40 + 5 * t * toDeg, 0}, 1e-7, "ypr_GB");
+        expectNear(getYpr("angular.A.B."), {0, -(40 + 3 * t * toDeg), 0}, 1e-7, "ypr_BA");
     }
 }
 

@@ -47,6 +47,10 @@ void addDisplacementMetrics(const ConversionContext& c, const std::vector<double
 // <segment>_<yaw|pitch|roll>_deg_<t>ms, relative to the vehicle.
 void addAngleMetrics(const ConversionContext& c, const std::vector<double>& times,
                      const std::string& segment, const CardSource& source);
+// <segment>_<yaw|pitch|roll>_deg_in_<reference>_<t>ms, in the reference segment's axes.
+void addRelativeAngleMetrics(const ConversionContext& c, const std::vector<double>& times,
+                             const std::string& segment, const std::string& reference,
+                             const CardSource& source);
 // <belt>_peak_N: the peak of each belt's largest span tension.
 void convertBeltMetrics(const ConversionContext& c);
 

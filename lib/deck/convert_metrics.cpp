@@ -111,6 +111,15 @@ void addAngleMetrics(const ConversionContext& c, const std::vector<double>& time
                          "segment." + segment + "." + angle + "_deg", false, 1, source);
 }
 
+void addRelativeAngleMetrics(const ConversionContext& c, const std::vector<double>& times,
+                             const std::string& segment, const std::string& reference,
+                             const CardSource& source) {
+    for (const char* angle : {"yaw", "pitch", "roll"})
+        addAtReportTimes(c, times, segment + "_" + angle + "_deg_in_" + reference,
+                         "angular." + segment + "." + reference + "." + angle + "_deg", false, 1,
+                         source);
+}
+
 void convertBeltMetrics(const ConversionContext& c) {
     const std::vector<Belt>& belts = c.out.experiment.environment.belts;
     for (std::size_t i = 0; i < belts.size(); ++i) {

@@ -101,20 +101,31 @@ void convertPointRequest(const ConversionContext& c, const PointRequest& p, int 
            p.source);
 }
 
+// An outputs.angular entry, once however many cards ask for it.
+void addAngularOutput(const ConversionContext& c, const AngularOutput& a) {
+    std::vector<AngularOutput>& outputs = c.out.experiment.angular_outputs;
+    if (std::find(outputs.begin(), outputs.end(), a) == outputs.end()) outputs.push_back(a);
+}
+
 void convertAngularDisplacements(const ConversionContext& c, const SegmentRequestCard& card,
                                  const std::vector<double>& times) {
     for (const SegmentRequest& q : card.requests) {
-        if (!c.deck.isVehicleReference(q.reference) || q.item < 1 || q.item > c.deck.b.segment_count) {
-            c.note(NoteKind::Unsupported, "H.6 angular displacements relative to a body segment",
-                   "not recorded; needs relative yaw, pitch, roll outputs", card.source);
+        const std::string segment = c.getSegmentName(q.item, card.source, "MSG");
+        if (c.deck.isVehicleReference(q.reference)) {
+            addSegmentOutput(c, segment);
+            addAngleMetrics(c, times, segment, card.source);
+            c.note(NoteKind::Exact, "H.6 angular displacements",
+                   "yaw, pitch, roll relative to the vehicle (outputs.segments), at the report "
+                   "times as the metrics <segment>_<yaw|pitch|roll>_deg_<t>ms",
+                   card.source);
             continue;
         }
-        const std::string segment = c.getSegmentName(q.item, card.source, "MSG");
-        addSegmentOutput(c, segment);
-        addAngleMetrics(c, times, segment, card.source);
-        c.note(NoteKind::Exact, "H.6 angular displacements",
-               "yaw, pitch, roll relative to the vehicle (outputs.segments), at the report times "
-               "as the metrics <segment>_<yaw|pitch|roll>_deg_<t>ms",
+        const std::string reference = c.getSegmentName(q.reference, card.source, "KREF");
+        addAngularOutput(c, {segment, reference});
+        addRelativeAngleMetrics(c, times, segment, reference, card.source);
+        c.note(NoteKind::Exact, "H.6 angular displacements relative to a body segment",
+               "yaw, pitch, roll of MSG in KREF's axes (outputs.angular), at the report times as "
+               "the metrics <segment>_<yaw|pitch|roll>_deg_in_<KREF>_<t>ms",
                card.source);
     }
 }
@@ -126,15 +137,12 @@ std::string getReferenceName(const ConversionContext& c, int reference, const Ca
                                                 : c.getSegmentName(reference, source, "KREF");
 }
 
-// H.4 and H.5 pairs (KREF, MSG) -> outputs.angular, recorded once for both cards.
+// H.4 and H.5 pairs (KREF, MSG) -> outputs.angular, recorded once for both cards (and H.6).
 void convertAngularRequests(const ConversionContext& c, const SegmentRequestCard& card,
                             const std::string& topic) {
-    std::vector<AngularOutput>& outputs = c.out.experiment.angular_outputs;
-    for (const SegmentRequest& q : card.requests) {
-        const AngularOutput a{c.getSegmentName(q.item, card.source, "MSG"),
-                              getReferenceName(c, q.reference, card.source)};
-        if (std::find(outputs.begin(), outputs.end(), a) == outputs.end()) outputs.push_back(a);
-    }
+    for (const SegmentRequest& q : card.requests)
+        addAngularOutput(c, {c.getSegmentName(q.item, card.source, "MSG"),
+                             getReferenceName(c, q.reference, card.source)});
     if (!card.requests.empty())
         c.note(NoteKind::Exact, topic,
                "outputs.angular: MSG's angular velocity and acceleration relative to KREF (0: the "

@@ -196,10 +196,16 @@ void OutputSampler::addSegmentKinematics(const std::string& segment) {
     const std::string p = "segment." + segment + ".";
     const SimTK::MobilizedBody body = m_model.getBody().getMobilizedBody(segment);
     addStationColumns(p, body, SimTK::Vec3(0));
+    addYawPitchRollColumns(p, [body](const State& s) { return body.getBodyRotation(s); });
+}
+
+// ATB's yaw, pitch and roll (z-y-x body sequence, deg) of the rotation R_RS(s).
+void OutputSampler::addYawPitchRollColumns(const std::string& prefix,
+                                           std::function<SimTK::Rotation(const State&)> R_RS) {
     const char* angles[] = {"yaw_deg", "pitch_deg", "roll_deg"};
     for (int i = 0; i < 3; ++i)
-        add(p + angles[i], [body, i](const State& s) {
-            const SimTK::Vec3 ypr = body.getBodyRotation(s).convertThreeAxesRotationToThreeAngles(
+        add(prefix + angles[i], [R_RS, i](const State& s) {
+            const SimTK::Vec3 ypr = R_RS(s).convertThreeAxesRotationToThreeAngles(
                 SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
             return ypr[i] * kDegreesPerRadian;
         });
@@ -293,6 +299,9 @@ void OutputSampler::addAngularColumns(const AngularOutput& a) {
     for (int i = 0; i < 3; ++i) add(p + "w" + axes[i], [w_R, i](const State& s) { return w_R(s)[i]; });
     for (int i = 0; i < 3; ++i)
         add(p + "al" + axes[i], [alpha_R, i](const State& s) { return alpha_R(s)[i]; });
+    addYawPitchRollColumns(p, [body, ref](const State& s) {
+        return ~calcReferenceRotationInGround(s, ref) * body.getBodyRotation(s);
+    });
 }
 
 // The force (N) and moment (N m) the joint applies to its distal segment at the joint centre

@@ -29,6 +29,8 @@ private:
     void addJointColumns(const body::SimulatedJoint& j);
     void addSegmentAngle(const SegmentAngleOutput& a);
     void addSegmentKinematics(const std::string& segment);
+    void addYawPitchRollColumns(const std::string& prefix,
+                                std::function<SimTK::Rotation(const SimTK::State&)> R_RS);
     void addPointKinematics(const PointOutput& point);
     void addAccelerometer(const AccelerometerOutput& accelerometer);
     void addAngularColumns(const AngularOutput& angular);
