@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <future>
 #include <optional>
@@ -44,9 +46,12 @@ sim::ProgressCallback makeProgress(double duration_s, bool show) {
     };
 }
 
+// An ATB deck by its extension: .lin, or .ain (refused by the deck reader with its reason).
 bool isDeckFile(const std::string& path) {
-    return path.size() > 4 && (path.compare(path.size() - 4, 4, ".lin") == 0 ||
-                               path.compare(path.size() - 4, 4, ".LIN") == 0);
+    if (path.size() <= 4) return false;
+    std::string ext = path.substr(path.size() - 4);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext == ".lin" || ext == ".ain";
 }
 
 // A deck converted for what the model expresses; what is not converted is said on stderr.

@@ -255,6 +255,10 @@ TEST(DeckImport, CommandLine) {
             << readText(log);
     EXPECT_EQ(runAtb("import-deck --help", log), 0);
     EXPECT_EQ(runAtb("import-deck", log), 2);
+    const std::string fixedForm = folder.write("lat2g.ain", readText(kSharedDecks + "lat2g.lin"));
+    EXPECT_EQ(runAtb("run " + fixedForm, log), 2);
+    EXPECT_NE(readText(log).find("lat2g.ain: the fixed-column .ain form is not read"), std::string::npos)
+            << readText(log);
 }
 
 }  // namespace
