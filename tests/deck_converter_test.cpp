@@ -484,17 +484,36 @@ TEST(DeckConverter, AngularDisplacementRelativeToASegment) {
 }
 
 // Verify H.1 with MSG > 0 is the total acceleration (no gravity subtracted) in the segment's own
-// axes for KREF = 0, and is not converted in another segment's axes.
-TEST(DeckConverter, PositiveMsgAccelerometerReadsTheTotalAcceleration) {
+// axes for KREF = 0 and in KREF's axes otherwise (the vehicle's for NSEG + 1), and an H.2 point
+// relative to a body segment (KREF = 3) is a point output relative to UT, its centre of gravity
+// included.
+TEST(DeckConverter, PositiveMsgAccelerometerAndPointsRelativeToASegment) {
     Deck deck = readDeckFile(kSharedDecks + "lat2g.lin");
     deck.h.points[0][0].segment = 5;
     deck.h.points[0][1] = deck.h.points[0][0];
     deck.h.points[0][1].reference = 3;
+    deck.h.points[0].push_back(deck.h.points[0][0]);
+    deck.h.points[0][2].reference = 16;
+    deck.h.points[2][0].reference = 3;
+    deck.h.points[2][0].point = {};
     const DeckConversion c = convertDeck(deck, "x");
-    ASSERT_EQ(c.experiment.accelerometers.size(), 1u);
-    EXPECT_EQ(c.experiment.accelerometers[0].segment, "H");
-    EXPECT_FALSE(c.experiment.accelerometers[0].subtract_gravity);
-    EXPECT_TRUE(hasNote(c, NoteKind::Unsupported, "H.1 point accelerations"));
+    const std::vector<AccelerometerOutput>& a = c.experiment.accelerometers;
+    ASSERT_EQ(a.size(), 3u);
+    for (const AccelerometerOutput& x : a) {
+        EXPECT_EQ(x.segment, "H");
+        EXPECT_FALSE(x.subtract_gravity);
+    }
+    EXPECT_EQ(a[0].axes, "H");
+    EXPECT_EQ(a[1].axes, "UT");
+    EXPECT_EQ(a[2].axes, kVehicleReference);
+    const std::string h3 = c.experiment.body.segments[deck.h.points[2][0].segment - 1].name;
+    const auto point = std::find_if(c.experiment.point_outputs.begin(), c.experiment.point_outputs.end(),
+                                    [&](const PointOutput& p) { return p.segment == h3 && p.relative_to == "UT"; });
+    ASSERT_NE(point, c.experiment.point_outputs.end());
+    EXPECT_EQ(point->p_S_m, Vector3{});
+    EXPECT_EQ(findMetric(c.experiment, point->name + "_y_mm_256ms").quantity, "point." + point->name + ".y");
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "H.1 point accelerations"));
+    EXPECT_FALSE(hasNote(c, NoteKind::Unsupported, "H.3 point displacements"));
 }
 
 // Verify human.lin's H.4/H.5 pairs (3, 12), (12, 13), the same on both cards, become two angular

@@ -162,9 +162,9 @@ outputs:
   segments: [RLA, RUA]
   points:
     - {name: wrist, segment: RLA, point: [0, 0, 10 in]}
-    - {name: elbow_tip, segment: RUA, point: [-1 cm, 0, 0.15]}
+    - {name: elbow_tip, segment: RUA, point: [-1 cm, 0, 0.15], relative_to: UT}
   accelerometers:
-    - {name: wrist_accel, segment: RLA, point: [0.5 in, 0, 10 in]}
+    - {name: wrist_accel, segment: RLA, point: [0.5 in, 0, 10 in], axes: vehicle}
     - {name: arm_total, segment: RUA, point: [0, 0, 0], subtract_gravity: false}
   segment_angles:
     - {name: elbow_angle, segments: [RUA, RLA], axis: z, included: true}
@@ -474,6 +474,7 @@ void expectPointOutputsEqual(const std::vector<PointOutput>& a, const std::vecto
         EXPECT_EQ(a[i].name, b[i].name);
         EXPECT_EQ(a[i].segment, b[i].segment);
         expectClose(a[i].p_S_m, b[i].p_S_m, "p_S_m");
+        EXPECT_EQ(a[i].relative_to, b[i].relative_to);
     }
 }
 
@@ -486,6 +487,7 @@ void expectAccelerometersEqual(const std::vector<AccelerometerOutput>& a,
         EXPECT_EQ(a[i].segment, b[i].segment);
         expectClose(a[i].p_S_m, b[i].p_S_m, "p_S_m");
         EXPECT_EQ(a[i].subtract_gravity, b[i].subtract_gravity);
+        EXPECT_EQ(a[i].axes, b[i].axes);
     }
 }
 
@@ -613,6 +615,10 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     ASSERT_EQ(e.accelerometers.size(), 2u);
     EXPECT_TRUE(e.accelerometers[0].subtract_gravity);
     EXPECT_FALSE(e.accelerometers[1].subtract_gravity);
+    EXPECT_EQ(e.accelerometers[0].axes, "vehicle");
+    EXPECT_EQ(e.accelerometers[1].axes, "RUA");  // its own segment unless given
+    EXPECT_EQ(e.point_outputs[1].relative_to, "UT");
+    EXPECT_EQ(e.point_outputs[0].relative_to, "vehicle");
     ASSERT_EQ(e.angular_outputs.size(), 3u);
     EXPECT_EQ(e.angular_outputs[1].relative_to, "vehicle");
     ASSERT_EQ(e.joint_loads.size(), 2u);

@@ -36,7 +36,8 @@ std::string makeHeadExperiment(const std::string& base_joint, const std::string&
            "  segments: [H]\n"
            "  accelerometers:\n"
            "    - {name: chin, segment: H, point: [0.1, 0.02, 0.05]}\n"
-           "    - {name: chin_total, segment: H, point: [0.1, 0.02, 0.05], subtract_gravity: false}\n";
+           "    - {name: chin_total, segment: H, point: [0.1, 0.02, 0.05], subtract_gravity: false}\n"
+           "    - {name: chin_vehicle, segment: H, point: [0.1, 0.02, 0.05], axes: vehicle}\n";
 }
 
 SimulationResult run(const std::string& yaml) {
@@ -49,8 +50,8 @@ using testing::getValue;
 double getRamp_g(double t) { return t < 0.01 ? 200 * t : 2.0; }
 
 // Verify a head welded to the vehicle and pitched 30 deg, at rest under 1 g (Ground z down),
-// reads 1 g upward: -g in Ground is (sin 30, 0, -cos 30) in its axes, resultant 1 g; the total
-// acceleration reads 0.
+// reads 1 g upward: -g in Ground is (sin 30, 0, -cos 30) in its axes, resultant 1 g, and
+// (0, 0, -1) in the vehicle's axes; the total acceleration reads 0.
 TEST(Accelerometer, SegmentAtRestUnderGravityReadsOneGUpward) {
     const SimulationResult r = run(makeHeadExperiment("weld", "30 deg", "[0, 0, 1 g]", ""));
     const double a = 30 * kPi / 180;
@@ -60,6 +61,8 @@ TEST(Accelerometer, SegmentAtRestUnderGravityReadsOneGUpward) {
         EXPECT_NEAR(getValue(r, i, "accel.chin.z_g"), -std::cos(a), 1e-12);
         EXPECT_NEAR(getValue(r, i, "accel.chin.resultant_g"), 1, 1e-12);
         EXPECT_NEAR(getValue(r, i, "accel.chin_total.resultant_g"), 0, 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin_vehicle.x_g"), 0, 1e-12);
+        EXPECT_NEAR(getValue(r, i, "accel.chin_vehicle.z_g"), -1, 1e-12);
     }
 }
 

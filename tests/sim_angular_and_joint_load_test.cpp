@@ -73,7 +73,9 @@ void expectNear(const SimTK::Vec3& actual, const SimTK::Vec3& expected, double t
 // 5 - 2 = 3 rad/s about A's y relative to A, at 5 rad/s about Rz(30 deg) y = (-sin 30, cos 30, 0)
 // relative to the vehicle, and neither accelerates. Their orientations (ATB yaw, pitch, roll,
 // H.6): B in A is the pitch 40 deg + 3 t rad, B in the vehicle Rz(30 deg) Ry(40 deg + 5 t rad),
-// A in B the pitch -(40 deg + 3 t rad).
+// A in B the pitch -(40 deg + 3 t rad). A point 0.1 m out along B's x circles the pin: seen in A
+// at 3 rad/s (speed 0.3 m/s, centripetal 0.9 m/s^2, in A's x-z plane), in the vehicle at 5 rad/s
+// (0.5 m/s, 2.5 m/s^2).
 TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
     Experiment e = makePair();
     e.body.joints[0].p_P_J_m = {0, 0, 0};
@@ -82,6 +84,7 @@ TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
     e.posture.segments["A"] = {{deg(30), 0, 0}, {0, 2, 0}};
     e.posture.segments["B"] = {{deg(30), deg(40), 0}, {0, 5, 0}};
     e.angular_outputs = {{"B", "A"}, {"B", kVehicleReference}, {"A", "B"}};
+    e.point_outputs = {{"tip_in_A", "B", {0.1, 0, 0}, "A"}, {"tip", "B", {0.1, 0, 0}}};
     const SimulationResult r = runToTheEnd(e);
     for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
         expectNear(getVec3(r, i, "angular.B.A.w"), {0, 3, 0}, 1e-9, "w_AB");
@@ -99,6 +102,13 @@ TEST(AngularOutputs, SteadySpinsAboutThePinAxis) {
         expectNear(getYpr("angular.B.A."), {0, 40 + 3 * t * toDeg, 0}, 1e-7, "ypr_AB");
         expectNear(getYpr("angular.B.vehicle."), {30, 40 + 5 * t * toDeg, 0}, 1e-7, "ypr_GB");
         expectNear(getYpr("angular.A.B."), {0, -(40 + 3 * t * toDeg), 0}, 1e-7, "ypr_BA");
+        const SimTK::Vec3 p_A = getVec3(r, i, "point.tip_in_A.");
+        EXPECT_NEAR(p_A.norm(), 0.1, 1e-9);
+        EXPECT_NEAR(p_A[1], 0, 1e-9);
+        EXPECT_NEAR(getVec3(r, i, "point.tip_in_A.v").norm(), 0.3, 1e-7);
+        EXPECT_NEAR(getVec3(r, i, "point.tip_in_A.a").norm(), 0.9, 1e-6);
+        EXPECT_NEAR(getVec3(r, i, "point.tip.v").norm(), 0.5, 1e-7);
+        EXPECT_NEAR(getVec3(r, i, "point.tip.a").norm(), 2.5, 1e-6);
     }
 }
 

@@ -27,11 +27,20 @@ void addSegmentOutput(const ConversionContext& c, const std::string& segment) {
         outputs.push_back(segment);
 }
 
-// A segment's centre of gravity as a segment output, any other point as a point output named
-// <segment>_point<n>; a point asked for twice (H.2 and H.3, say) is recorded once.
-RecordedPoint addPointRequest(const ConversionContext& c, const PointRequest& p) {
+// KREF as an output reference: 0 or NSEG+1 is the vehicle. [U] The spec gives 0 that meaning for
+// H.2 only; H.4, H.5 and H.9 take it the same way, as H.6 does.
+std::string getReferenceName(const ConversionContext& c, int reference, const CardSource& source) {
+    return c.deck.isVehicleReference(reference) ? kVehicleReference
+                                                : c.getSegmentName(reference, source, "KREF");
+}
+
+// A segment's centre of gravity relative to the vehicle as a segment output, any other point (or
+// one relative to a segment) as a point output named <segment>_point<n>; a point asked for twice
+// (H.2 and H.3, say) is recorded once.
+RecordedPoint addPointRequest(const ConversionContext& c, const PointRequest& p,
+                              const std::string& reference) {
     const std::string segment = c.getSegmentName(std::abs(p.segment), p.source, "MSG");
-    if (p.point == Vector3{}) {
+    if (p.point == Vector3{} && reference == kVehicleReference) {
         addSegmentOutput(c, segment);
         return {segment, "segment." + segment + "."};
     }
@@ -40,30 +49,29 @@ RecordedPoint addPointRequest(const ConversionContext& c, const PointRequest& p)
     int onSegment = 0;
     for (const PointOutput& q : points) {
         if (q.segment != segment) continue;
-        if (q.p_S_m == p_S) return {q.name, "point." + q.name + "."};
+        if (q.p_S_m == p_S && q.relative_to == reference) return {q.name, "point." + q.name + "."};
         ++onSegment;
     }
-    points.push_back({segment + "_point" + std::to_string(onSegment + 1), segment, p_S});
+    points.push_back({segment + "_point" + std::to_string(onSegment + 1), segment, p_S, reference});
     return {points.back().name, "point." + points.back().name + "."};
 }
 
 // H.1: an accelerometer named after its segment (<segment>_<n> for the n-th on one segment).
 // MSG < 0 subtracts gravity and ignores KREF; MSG > 0 is the total acceleration, in the
-// segment's axes for KREF = 0.
+// segment's axes for KREF = 0, else in KREF's (NSEG + 1: the vehicle's).
 void convertAccelerationRequest(const ConversionContext& c, const PointRequest& p) {
     const std::string topic = kPointGroups[0];
-    const bool ownAxes = p.reference == 0 || p.reference == p.segment;
-    if (std::abs(p.segment) > c.deck.b.segment_count || (p.segment > 0 && !ownAxes)) {
-        c.note(NoteKind::Unsupported, topic,
-               "of the vehicle, or with MSG > 0 in the axes of another segment (KREF): not "
-               "recorded; needs accelerometers read in another segment's axes",
-               p.source);
+    if (std::abs(p.segment) > c.deck.b.segment_count) {
+        c.note(NoteKind::Unsupported, topic, "of the vehicle: not recorded (the vehicle's own "
+               "acceleration is the pulse)", p.source);
         return;
     }
     AccelerometerOutput a;
     a.segment = c.getSegmentName(std::abs(p.segment), p.source, "MSG");
     a.p_S_m = scale(p.point, c.units.length());
     a.subtract_gravity = p.segment < 0;
+    a.axes = p.segment < 0 || p.reference == 0 ? a.segment
+                                                 : getReferenceName(c, p.reference, p.source);
     std::vector<AccelerometerOutput>& accelerometers = c.out.experiment.accelerometers;
     const auto onSegment = std::count_if(accelerometers.begin(), accelerometers.end(),
                                          [&](const AccelerometerOutput& q) { return q.segment == a.segment; });
@@ -73,8 +81,9 @@ void convertAccelerationRequest(const ConversionContext& c, const PointRequest& 
     c.note(NoteKind::Exact, topic,
            std::string("outputs.accelerometers: the point's inertial acceleration (the vehicle's "
                        "included)") +
-                   (a.subtract_gravity ? " minus gravity (MSG < 0)" : " (MSG > 0, KREF = 0)") +
-                   " in the segment's axes, in g of 9.80665 m/s^2 (ATB divides by the deck's G); "
+                   (a.subtract_gravity ? " minus gravity (MSG < 0) in the segment's axes"
+                                       : " (MSG > 0) in KREF's axes (0: the segment's)") +
+                   ", in g of 9.80665 m/s^2 (ATB divides by the deck's G); "
                    "its peak resultant as the metric <name>_accel_peak_g",
            p.source);
 }
@@ -83,18 +92,17 @@ void convertPointRequest(const ConversionContext& c, const PointRequest& p, int 
                          const std::vector<double>& times) {
     if (group == 1) return convertAccelerationRequest(c, p);
     const std::string topic = kPointGroups[group - 1];
-    if (std::abs(p.segment) > c.deck.b.segment_count || !c.deck.isVehicleReference(p.reference)) {
-        c.note(NoteKind::Unsupported, topic,
-               "of the vehicle, or relative to a body segment: not recorded; needs outputs "
-               "relative to a moving reference",
-               p.source);
+    if (std::abs(p.segment) > c.deck.b.segment_count) {
+        c.note(NoteKind::Unsupported, topic, "of the vehicle: not recorded (it moves with the "
+               "pulse, and the outputs are relative to it)", p.source);
         return;
     }
-    const RecordedPoint recorded = addPointRequest(c, p);
+    const RecordedPoint recorded = addPointRequest(c, p, getReferenceName(c, p.reference, p.source));
     if (group == 3) addDisplacementMetrics(c, times, recorded.label, recorded.column_prefix, p.source);
     c.note(NoteKind::Exact, topic,
-           std::string("relative to the vehicle: outputs.segments for a centre of gravity, "
-                       "outputs.points otherwise") +
+           std::string("relative to KREF (0: the vehicle) in its axes: outputs.segments for a "
+                       "centre of gravity relative to the vehicle, outputs.points (relative_to) "
+                       "otherwise; the velocity as seen in KREF") +
                    (group == 3 ? "; the displacement from the start at the report times as the "
                                  "metrics <point>_<x|y|z>_mm_<t>ms"
                                : ""),
@@ -130,12 +138,6 @@ void convertAngularDisplacements(const ConversionContext& c, const SegmentReques
     }
 }
 
-// KREF as an output reference: 0 or NSEG+1 is the vehicle. [U] The spec gives 0 that meaning for
-// H.2 only; H.4, H.5 and H.9 take it the same way, as H.6 does.
-std::string getReferenceName(const ConversionContext& c, int reference, const CardSource& source) {
-    return c.deck.isVehicleReference(reference) ? kVehicleReference
-                                                : c.getSegmentName(reference, source, "KREF");
-}
 
 // H.4 and H.5 pairs (KREF, MSG) -> outputs.angular, recorded once for both cards (and H.6).
 void convertAngularRequests(const ConversionContext& c, const SegmentRequestCard& card,

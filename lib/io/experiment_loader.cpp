@@ -52,25 +52,29 @@ const Joint& parseSimulatedJoint(const YamlNode& node, const Body& body, const B
     return *joint;
 }
 
-PointOutput parsePointOutput(const YamlNode& node, const Experiment& e) {
-    node.checkKeys({"name", "segment", "point"});
-    return {node.at("name").asString(), parseSimulatedSegment(node.at("segment"), e.body, e.selection),
-            parseVector3Quantity(node.at("point"), Dimension::Length)};
-}
-
-AccelerometerOutput parseAccelerometer(const YamlNode& node, const Experiment& e) {
-    node.checkKeys({"name", "segment", "point", "subtract_gravity"});
-    AccelerometerOutput a{node.at("name").asString(),
-                          parseSimulatedSegment(node.at("segment"), e.body, e.selection),
-                          parseVector3Quantity(node.at("point"), Dimension::Length)};
-    if (auto g = node.find("subtract_gravity")) a.subtract_gravity = g->asBool();
-    return a;
-}
-
 // A reference segment of an output (any segment of the body: one not simulated stays at its
 // posture pose), or the vehicle.
 std::string parseReference(const YamlNode& node, const Body& body) {
     return node.asString() == kVehicleReference ? kVehicleReference : parseSegmentName(node, body);
+}
+
+PointOutput parsePointOutput(const YamlNode& node, const Experiment& e) {
+    node.checkKeys({"name", "segment", "point", "relative_to"});
+    PointOutput p{node.at("name").asString(), parseSimulatedSegment(node.at("segment"), e.body, e.selection),
+                  parseVector3Quantity(node.at("point"), Dimension::Length)};
+    if (auto r = node.find("relative_to")) p.relative_to = parseReference(*r, e.body);
+    return p;
+}
+
+AccelerometerOutput parseAccelerometer(const YamlNode& node, const Experiment& e) {
+    node.checkKeys({"name", "segment", "point", "subtract_gravity", "axes"});
+    AccelerometerOutput a{node.at("name").asString(),
+                          parseSimulatedSegment(node.at("segment"), e.body, e.selection),
+                          parseVector3Quantity(node.at("point"), Dimension::Length)};
+    if (auto g = node.find("subtract_gravity")) a.subtract_gravity = g->asBool();
+    const std::optional<YamlNode> axes = node.find("axes");
+    a.axes = axes ? parseReference(*axes, e.body) : a.segment;
+    return a;
 }
 
 AngularOutput parseAngularOutput(const YamlNode& node, const Experiment& e) {

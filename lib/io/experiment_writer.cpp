@@ -552,6 +552,7 @@ void writeOutputs(YAML::Emitter& out, const Experiment& e) {
         writeField(out, "name", p.name);
         writeField(out, "segment", p.segment);
         writeVector(out, "point", p.p_S_m);
+        writeField(out, "relative_to", p.relative_to);
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;
@@ -562,6 +563,7 @@ void writeOutputs(YAML::Emitter& out, const Experiment& e) {
         writeField(out, "segment", a.segment);
         writeVector(out, "point", a.p_S_m);
         writeField(out, "subtract_gravity", a.subtract_gravity);
+        writeField(out, "axes", a.axes);
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;

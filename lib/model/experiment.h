@@ -84,25 +84,29 @@ struct SegmentAngleOutput {
     bool included = false;  // report 180 deg minus the angle between the axes
 };
 
-// A point fixed in a segment whose position, velocity and acceleration are recorded.
+// The name of the vehicle where an output takes a reference segment.
+inline const char* const kVehicleReference = "vehicle";
+
+// A point fixed in a segment whose position (from the reference's origin), velocity and
+// acceleration (as seen in the reference) are recorded in the axes of `relative_to`.
 struct PointOutput {
     std::string name;
     std::string segment;
     Vector3 p_S_m{};
+    std::string relative_to = kVehicleReference;
 };
 
 // An accelerometer fixed in a segment (ATB H.1): what it reads is the point's inertial
 // acceleration (its acceleration relative to the vehicle plus the vehicle's), minus gravity
-// unless subtract_gravity is false, in the segment's axes.
+// unless subtract_gravity is false, in the axes of `axes` (the segment, another segment or the
+// vehicle).
 struct AccelerometerOutput {
     std::string name;
     std::string segment;
     Vector3 p_S_m{};
     bool subtract_gravity = true;  // false: the total acceleration (ATB H.1 with MSG > 0)
+    std::string axes;              // the segment's name unless given
 };
-
-// The name of the vehicle where an output takes a reference segment.
-inline const char* const kVehicleReference = "vehicle";
 
 // A segment's angular velocity and acceleration relative to a reference segment or the vehicle,
 // in the reference's axes (ATB H.5, H.4).

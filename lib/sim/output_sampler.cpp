@@ -18,17 +18,11 @@ using SimTK::Vec3;
 namespace {
 constexpr double kDegreesPerRadian = 57.295779513082320876798;
 
-// The reference of an output as a frame R fixed in a mobilized body B: the vehicle is Ground; a
-// segment that is not simulated is Ground at the segment's posture orientation.
-struct ReferenceFrame {
-    SimTK::MobilizedBody body;
-    SimTK::Rotation R_BR;
-};
-
 ReferenceFrame findReferenceFrame(const body::BuiltBody& b, const std::string& name) {
     if (name == kVehicleReference) return {b.findStation("ground", SimTK::Vec3(0)).first, SimTK::Rotation()};
     if (b.isSimulated(name)) return {b.getMobilizedBody(name), SimTK::Rotation()};
-    return {b.findStation(name, SimTK::Vec3(0)).first, b.getPosturePose(name).R()};
+    const SimTK::Transform& X_GS = b.getPosturePose(name);
+    return {b.findStation(name, SimTK::Vec3(0)).first, X_GS.R(), X_GS.p()};
 }
 
 SimTK::Rotation calcReferenceRotationInGround(const State& s, const ReferenceFrame& ref) {
@@ -195,7 +189,7 @@ void OutputSampler::addSegmentAngle(const SegmentAngleOutput& a) {
 void OutputSampler::addSegmentKinematics(const std::string& segment) {
     const std::string p = "segment." + segment + ".";
     const SimTK::MobilizedBody body = m_model.getBody().getMobilizedBody(segment);
-    addStationColumns(p, body, SimTK::Vec3(0));
+    addStationColumns(p, body, SimTK::Vec3(0), findReferenceFrame(m_model.getBody(), kVehicleReference));
     addYawPitchRollColumns(p, [body](const State& s) { return body.getBodyRotation(s); });
 }
 
@@ -254,11 +248,11 @@ void OutputSampler::addBeltColumns() {
 
 void OutputSampler::addPointKinematics(const PointOutput& point) {
     addStationColumns("point." + point.name + ".", m_model.getBody().getMobilizedBody(point.segment),
-                      body::toVec3(point.p_S_m));
+                      body::toVec3(point.p_S_m), findReferenceFrame(m_model.getBody(), point.relative_to));
 }
 
-// What an accelerometer fixed in the segment reads, in g (9.80665 m/s^2) along the segment's axes,
-// and its magnitude. The kinematics are relative to the vehicle, which does not rotate, so the
+// What an accelerometer fixed in the segment reads, in g (9.80665 m/s^2) along the axes of
+// `a.axes` (the segment's own unless another segment or the vehicle is named), and its magnitude. The kinematics are relative to the vehicle, which does not rotate, so the
 // station's inertial acceleration is its acceleration in Ground plus the vehicle's a(t)
 // (env/vehicle_pulse.h); an accelerometer reads that minus gravity (ATB H.1, MSG < 0).
 void OutputSampler::addAccelerometer(const AccelerometerOutput& a) {
@@ -268,10 +262,11 @@ void OutputSampler::addAccelerometer(const AccelerometerOutput& a) {
     const SimTK::Vec3 g_G = a.subtract_gravity ? body::toVec3(e.loading.gravity_G_m_per_s2) : SimTK::Vec3(0);
     const VehiclePulse* pulse = e.environment.pulse ? &*e.environment.pulse : nullptr;
     const double g0 = io::findUnitFactor("g", io::Dimension::Acceleration);
-    const auto read_B = [body, p_B, g_G, pulse, g0](const State& s) {
+    const ReferenceFrame axes_R = findReferenceFrame(m_model.getBody(), a.axes);
+    const auto read_B = [body, p_B, g_G, pulse, g0, axes_R](const State& s) {
         SimTK::Vec3 a_G = body.findStationAccelerationInGround(s, p_B) - g_G;
         if (pulse) a_G += env::calcVehicleAcceleration(*pulse, s.getTime());
-        return SimTK::Vec3(~body.getBodyRotation(s) * a_G / g0);
+        return SimTK::Vec3(~calcReferenceRotationInGround(s, axes_R) * a_G / g0);
     };
     const std::string p = "accel." + a.name + ".";
     const char* axes[] = {"x_g", "y_g", "z_g"};
@@ -321,15 +316,24 @@ void OutputSampler::addJointLoadColumns(const JointLoadOutput& load) {
     for (int i = 0; i < 3; ++i) add(p + "m" + axes[i], [F_R, i](const State& s) { return F_R(s)[0][i]; });
 }
 
-// Position (m), velocity (m/s) and acceleration (m/s^2) of a station, relative to the vehicle.
+// Position (m) of a station from the reference's origin, and its velocity (m/s) and acceleration
+// (m/s^2) as seen in the reference (the time derivatives in R), all in R's axes.
 void OutputSampler::addStationColumns(const std::string& prefix, const SimTK::MobilizedBody& body,
-                                      const SimTK::Vec3& p_B) {
+                                      const SimTK::Vec3& p_B, const ReferenceFrame& ref) {
+    const auto p_R = [body, p_B, ref](const State& s) {
+        return ~ref.R_BR * (body.findStationLocationInAnotherBody(s, p_B, ref.body) - ref.p_B_origin);
+    };
+    const auto v_R = [body, p_B, ref](const State& s) {
+        return ~ref.R_BR * body.findStationVelocityInAnotherBody(s, p_B, ref.body);
+    };
+    const auto a_R = [body, p_B, ref](const State& s) {
+        return ~ref.R_BR * body.findStationAccelerationInAnotherBody(s, p_B, ref.body);
+    };
     const char* axes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
-        add(prefix + axes[i], [body, p_B, i](const State& s) { return body.findStationLocationInGround(s, p_B)[i]; });
-        add(prefix + "v" + axes[i], [body, p_B, i](const State& s) { return body.findStationVelocityInGround(s, p_B)[i]; });
-        add(prefix + "a" + axes[i],
-            [body, p_B, i](const State& s) { return body.findStationAccelerationInGround(s, p_B)[i]; });
+        add(prefix + axes[i], [p_R, i](const State& s) { return p_R(s)[i]; });
+        add(prefix + "v" + axes[i], [v_R, i](const State& s) { return v_R(s)[i]; });
+        add(prefix + "a" + axes[i], [a_R, i](const State& s) { return a_R(s)[i]; });
     }
 }
 

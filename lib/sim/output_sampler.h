@@ -14,6 +14,15 @@
 
 namespace atb::sim {
 
+// The reference of an output as a frame R fixed in a mobilized body B, with its origin at
+// p_B_origin: the vehicle is Ground; a segment that is not simulated is Ground at the segment's
+// posture pose.
+struct ReferenceFrame {
+    SimTK::MobilizedBody body;
+    SimTK::Rotation R_BR;
+    SimTK::Vec3 p_B_origin{0};
+};
+
 class OutputSampler {
 public:
     explicit OutputSampler(const ModelSystem& model);
@@ -35,7 +44,8 @@ private:
     void addAccelerometer(const AccelerometerOutput& accelerometer);
     void addAngularColumns(const AngularOutput& angular);
     void addJointLoadColumns(const JointLoadOutput& load);
-    void addStationColumns(const std::string& prefix, const SimTK::MobilizedBody& body, const SimTK::Vec3& p_B);
+    void addStationColumns(const std::string& prefix, const SimTK::MobilizedBody& body,
+                           const SimTK::Vec3& p_B, const ReferenceFrame& ref);
     void addGroupColumns();
     void addEnergyColumns();
     void addContactColumns();

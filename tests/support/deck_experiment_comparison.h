@@ -265,6 +265,7 @@ private:
             EXPECT_EQ(a.point_outputs[i].segment, b.point_outputs[i].segment);
             expectVectors(a.point_outputs[i].p_S_m, b.point_outputs[i].p_S_m,
                           "point " + a.point_outputs[i].name);
+            EXPECT_EQ(a.point_outputs[i].relative_to, b.point_outputs[i].relative_to);
         }
         ASSERT_EQ(a.accelerometers.size(), b.accelerometers.size());
         for (std::size_t i = 0; i < a.accelerometers.size(); ++i) {
@@ -272,6 +273,7 @@ private:
             const AccelerometerOutput& y = b.accelerometers[i];
             EXPECT_EQ(x.name, y.name);
             EXPECT_EQ(x.segment, y.segment);
+            EXPECT_EQ(x.axes, y.axes);
             expectVectors(x.p_S_m, y.p_S_m, "accelerometer " + x.name);
             EXPECT_EQ(x.subtract_gravity, y.subtract_gravity) << x.name;
         }
