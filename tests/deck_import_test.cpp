@@ -75,8 +75,8 @@ TEST(DeckImport, YamlCarriesTheReportAndCardComments) {
         EXPECT_NE(yaml.find(part), std::string::npos) << part;
 }
 
-// Both shared decks run to their end with finite outputs, with their E.7 joint functions and
-// segment-segment contacts (and without the belt unloading the report lists).
+// Both shared decks run to their end with finite outputs, with their E.7 joint functions,
+// segment-segment contacts and belt points leaving and rejoining the path.
 TEST(DeckImport, BothDecksRunToTheEnd) {
     for (const std::string deck : {"lat2g.lin", "human.lin"}) {
         const Experiment e = convertFile(kSharedDecks + deck).experiment;
@@ -94,6 +94,18 @@ TEST(DeckImport, BothDecksRunToTheEnd) {
         double peak = 0;
         for (const std::vector<double>& row : r.series.rows) peak = std::max(peak, row[feet]);
         EXPECT_GT(peak, 100) << "the feet press together in the frontal sled run (about 300 N)";
+        // The shoulder strap (18 points) bridges some of its torso points at the start and
+        // wraps them as the torso moves forward into it: the path changes, ends always on it.
+        const int on = r.series.findColumn("belt.harness1_belt2.points_on_path");
+        ASSERT_GE(on, 0);
+        double fewest = 18, most = 0;
+        for (const std::vector<double>& row : r.series.rows) {
+            fewest = std::min(fewest, row[on]);
+            most = std::max(most, row[on]);
+        }
+        EXPECT_LT(r.series.rows.front()[on], 18);
+        EXPECT_GT(most, r.series.rows.front()[on]);
+        EXPECT_GE(fewest, 2);
     }
 }
 
