@@ -51,30 +51,28 @@ double benchmarkForceElement(const sim::ModelSystem& model, long evaluations) {
     return seconds / static_cast<double>(evaluations) * 1e9;
 }
 
-// The segment-segment contact element on the experiment's initial State: one calcForce over
-// all pairs (pairs whose bounding spheres are apart skip the solver), and the full evaluation
-// of one pair (penetration solve, velocities, laws), averaged over the pairs.
+// The segment-segment contact element on the experiment's initial State: the penetration solve
+// over all pairs (pairs whose bounding spheres are apart skip the solver), done once per
+// configuration, and one calcForce from those penetrations (velocities, laws, body forces).
 void benchmarkSegmentContacts(const sim::ModelSystem& model, long evaluations) {
     const env::SegmentContactForce& contacts = *model.getSegmentContacts();
     const SimTK::State s = model.makeInitialState();
     SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.getMatter().getNumBodies());
     SimTK::Vector_<SimTK::Vec3> particleForces;
     SimTK::Vector mobilityForces(s.getNU());
+    volatile std::size_t sink = 0;
     const auto start = std::chrono::steady_clock::now();
+    for (long i = 0; i < evaluations; ++i) sink = sink + contacts.calcPenetrations(s).size();
+    const auto middle = std::chrono::steady_clock::now();
     for (long i = 0; i < evaluations; ++i) {
         bodyForces.setToZero();
         contacts.calcForce(s, bodyForces, particleForces, mobilityForces);
     }
-    const auto middle = std::chrono::steady_clock::now();
-    const std::size_t pairs = contacts.getPairs().size();
-    volatile double sink = 0;
-    for (long i = 0; i < evaluations; ++i)
-        sink = sink + contacts.calcContactState(s, static_cast<std::size_t>(i) % pairs).deflection_m;
     const auto end = std::chrono::steady_clock::now();
     const double n = static_cast<double>(evaluations);
-    std::printf("segment contacts (%zu pairs): %.1f ns per calcForce, %.1f ns per pair state "
-                "(penetration solve + velocities + laws)\n",
-                pairs, std::chrono::duration<double>(middle - start).count() / n * 1e9,
+    std::printf("segment contacts (%zu pairs): %.1f ns per penetration solve of all pairs, %.1f ns "
+                "per calcForce from them\n",
+                contacts.getPairs().size(), std::chrono::duration<double>(middle - start).count() / n * 1e9,
                 std::chrono::duration<double>(end - middle).count() / n * 1e9);
 }
 

@@ -138,14 +138,15 @@ TEST(SegmentContactForce, NoForceWhileApart) {
     EXPECT_EQ(rig.contact->calcPotentialEnergy(s), 0);
 }
 
+// Verify a failed penetration solve (a non-finite placement) is an error naming the pair, raised
+// where the configuration is realized (the penetrations are solved once per configuration).
 TEST(SegmentContactForce, SolverFailureNamesThePair) {
     Rig rig(makeContact(0), makeSphere(0.05), makeSphere(0.1), true, false);
     State s = rig.system.getDefaultState();
     rig.a.setQToFitTransform(s, Transform(Vec3(0, SimTK::NaN, 0)));
-    rig.system.realize(s, SimTK::Stage::Velocity);
     try {
-        rig.calcState(s);
-        FAIL() << "a non-finite placement gave a contact state";
+        rig.system.realize(s, SimTK::Stage::Velocity);
+        FAIL() << "a non-finite placement was realized";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("segment contact 'A'/'B'"), std::string::npos)
             << e.what();

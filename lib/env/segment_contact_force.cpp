@@ -74,7 +74,7 @@ ContactState calcPairState(const State& s, const SegmentContactPair& pair,
 
 SegmentContactForce::SegmentContactForce(const SimTK::GeneralForceSubsystem& forces,
                                          std::vector<SegmentContactPair> pairs)
-    : m_pairs(std::move(pairs)), m_memory(forces) {
+    : m_pairs(std::move(pairs)), m_forces(forces), m_memory(forces) {
     for (const SegmentContactPair& pair : m_pairs) validatePair(pair);
 }
 
@@ -83,17 +83,35 @@ void SegmentContactForce::realizeTopology(State& s) const {
     for (const SegmentContactPair& pair : m_pairs)
         initial.push_back(makeUnloadingMemory(pair.spec->force.function, pair.spec->unloading));
     m_memory.allocate(s, std::move(initial));
+    m_penetrations = s.allocateCacheEntry(m_forces.getMySubsystemIndex(), SimTK::Stage::Position,
+                                          new SimTK::Value<Penetrations>());
 }
 
-// The memory sees the deflection d (<= 0 apart; bounding spheres apart count as 0 unsolved).
+SegmentContactForce::Penetrations SegmentContactForce::calcPenetrations(const State& s) const {
+    Penetrations penetrations(m_pairs.size());
+    for (std::size_t i = 0; i < m_pairs.size(); ++i) {
+        const EllipsoidPlacement a = placeEllipsoid(s, m_pairs[i].a), b = placeEllipsoid(s, m_pairs[i].b);
+        if (!areBoundingSpheresApart(a, b)) penetrations[i] = calcPairPenetration(m_pairs[i], a, b);
+    }
+    return penetrations;
+}
+
+const SegmentContactForce::Penetrations& SegmentContactForce::getPenetrations(const State& s) const {
+    return SimTK::Value<Penetrations>::downcast(
+        s.getCacheEntry(m_forces.getMySubsystemIndex(), m_penetrations));
+}
+
+// Solves the penetrations of the configuration once, and the memory sees the deflection d (<= 0
+// apart; bounding spheres apart count as 0 unsolved).
 void SegmentContactForce::realizePosition(const State& s) const {
+    Penetrations& cache = SimTK::Value<Penetrations>::updDowncast(
+        s.updCacheEntry(m_forces.getMySubsystemIndex(), m_penetrations));
+    cache = calcPenetrations(s);
     std::vector<UnloadingMemory> next = m_memory.get(s);
     for (std::size_t i = 0; i < m_pairs.size(); ++i) {
         const SegmentContactPair& pair = m_pairs[i];
         if (!needsUnloadingMemory(pair.spec->unloading)) continue;
-        const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
-        const double d =
-                areBoundingSpheresApart(a, b) ? 0.0 : calcPairPenetration(pair, a, b).deflection_m;
+        const double d = cache[i] ? cache[i]->deflection_m : 0.0;
         next[i] = updateUnloadingMemory(pair.spec->force.function, pair.spec->unloading, next[i], d);
     }
     m_memory.setUpdate(s, std::move(next));
@@ -102,19 +120,19 @@ void SegmentContactForce::realizePosition(const State& s) const {
 ContactState SegmentContactForce::calcContactState(const State& s, std::size_t i) const {
     const SegmentContactPair& pair = m_pairs.at(i);
     const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
-    return calcPairState(s, pair, calcPairPenetration(pair, a, b), m_memory.get(s).at(i));
+    const std::optional<EllipsoidPenetration>& cached = getPenetrations(s).at(i);
+    return calcPairState(s, pair, cached ? *cached : calcPairPenetration(pair, a, b),
+                         m_memory.get(s).at(i));
 }
 
 void SegmentContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                     SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    const Penetrations& penetrations = getPenetrations(s);
     for (std::size_t i = 0; i < m_pairs.size(); ++i) {
         const SegmentContactPair& pair = m_pairs[i];
-        const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
-        if (areBoundingSpheresApart(a, b)) continue;
-        const EllipsoidPenetration p = calcPairPenetration(pair, a, b);
-        if (p.deflection_m <= 0) continue;
-        const ContactState c = calcPairState(s, pair, p, memory[i]);
+        if (!penetrations[i] || penetrations[i]->deflection_m <= 0) continue;
+        const ContactState c = calcPairState(s, pair, *penetrations[i], memory[i]);
         if (c.normal_force_N == 0) continue;  // no normal force means no friction either
         applyForceAtGroundPoint(s, pair.a.body, c.point_G, c.force_G, bodyForces);
         applyForceAtGroundPoint(s, pair.b.body, c.point_G, -c.force_G, bodyForces);
@@ -123,11 +141,9 @@ void SegmentContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::Spatia
 
 SimTK::Real SegmentContactForce::calcPotentialEnergy(const State& s) const {
     double energy = 0;
-    for (const SegmentContactPair& pair : m_pairs) {
-        const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
-        if (!areBoundingSpheresApart(a, b))
-            energy += calcElasticEnergy(*pair.spec, calcPairPenetration(pair, a, b).deflection_m);
-    }
+    const Penetrations& penetrations = getPenetrations(s);
+    for (std::size_t i = 0; i < m_pairs.size(); ++i)
+        if (penetrations[i]) energy += calcElasticEnergy(*m_pairs[i].spec, penetrations[i]->deflection_m);
     return energy;
 }
 

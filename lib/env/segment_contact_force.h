@@ -12,10 +12,13 @@
 // of the penetration line gives the same: ddot = -n . (v_B(P) - v_A(P)), > 0 while A and B close.
 // The friction uses the relative velocity at that same P.
 
+#include <optional>
 #include <vector>
 
 #include "simbody_headers.h"
 
+#include "env/ellipsoid_contact_geometry.h"
+#include "env/ellipsoid_contact_geometry.h"
 #include "env/plane_contact_force.h"
 #include "env/unloading_memory.h"
 #include "model/environment.h"
@@ -45,6 +48,13 @@ public:
 
     const std::vector<SegmentContactPair>& getPairs() const { return m_pairs; }
 
+    // Per pair its penetration, nothing while the bounding spheres are apart, solved anew (the
+    // forces use the copy realizePosition keeps in a Stage::Position cache entry, shared by the
+    // memory update, the forces, the energy and the outputs).
+    // @throws std::runtime_error naming the pair if the penetration solver does not converge.
+    using Penetrations = std::vector<std::optional<EllipsoidPenetration>>;
+    Penetrations calcPenetrations(const SimTK::State& s) const;
+
     // Pair i at the State (realized to Stage::Velocity at least): d (minus the distance when
     // apart), ddot, F_n, and force_G, the total force on `segment`, at point_G = P_A - f d n
     // (fraction f: 0 at A's deepest point, 1 at B's).
@@ -58,13 +68,19 @@ public:
     // The sum of the elastic energies of F(d) (exact when there is no damping or friction).
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
     bool dependsOnlyOnPositions() const override { return false; }
-    // The F.9 memories: allocated here, updated from each pair's deflection.
+    // The F.9 memories and the penetration cache: allocated here; realizePosition solves the
+    // penetrations and updates the memories from each pair's deflection.
     void realizeTopology(SimTK::State& s) const override;
     void realizePosition(const SimTK::State& s) const override;
 
 private:
+    // The cached calcPenetrations; the State realized to Stage::Position.
+    const Penetrations& getPenetrations(const SimTK::State& s) const;
+
     std::vector<SegmentContactPair> m_pairs;
+    const SimTK::GeneralForceSubsystem& m_forces;
     UnloadingMemoryVariable m_memory;
+    mutable SimTK::CacheEntryIndex m_penetrations;  // allocated in realizeTopology()
 };
 
 }  // namespace atb::env
