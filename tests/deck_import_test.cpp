@@ -218,15 +218,17 @@ int runAtb(const std::string& arguments, const std::string& output) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// Verify `atb run DECK.lin --report-at` prints the deck's metrics at those times, and a bad time
-// is an error naming the option and the value.
+// Verify `atb run DECK.lin --report-at` prints the deck's metrics at those times (a table of
+// the report-time metrics; summary.json keeps their names), and a bad time is an error naming
+// the option and the value.
 TEST(DeckImport, RunPrintsTheDeckMetricsAtTheReportTimes) {
     const TempFolder folder;
     const std::string log = folder.path("log.txt");
     ASSERT_EQ(runAtb("run " + kSharedDecks + "lat2g.lin --report-at 100,256ms -o " + folder.path("r"), log), 0)
             << readText(log);
-    for (const char* metric : {"UT_roll_deg_256ms", "H_y_mm_100ms", "H_accel_peak_g", "harness1_belt1_peak_N"})
-        EXPECT_NE(readText(log).find(metric), std::string::npos) << metric << "\n" << readText(log);
+    for (const char* printed : {"  UT_roll_deg ", "  H_y_mm ", "100ms", "256ms", "H_accel_peak_g",
+                                "harness1_belt1_peak_N"})
+        EXPECT_NE(readText(log).find(printed), std::string::npos) << printed << "\n" << readText(log);
     EXPECT_NE(readText(folder.path("r/lat2g/summary.json")).find("\"UT_roll_deg_256ms\""), std::string::npos);
     EXPECT_EQ(runAtb("run " + kSharedDecks + "lat2g.lin --report-at 100,2x6ms", log), 2);
     EXPECT_NE(readText(log).find("--report-at '100,2x6ms': value 2 '2x6ms'"), std::string::npos)
