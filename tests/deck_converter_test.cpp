@@ -363,7 +363,8 @@ TEST(DeckConverter, ConvertsTheFrontalDeck) {
     EXPECT_EQ(e.environment.belts[1].points.size(), 18u);
     EXPECT_DOUBLE_EQ(e.simulation.duration_s, 0.3);
     EXPECT_DOUBLE_EQ(e.simulation.output_interval_s, 0.002);
-    EXPECT_TRUE(hasNote(c, NoteKind::Approximated, "C.3 acceleration table"));
+    EXPECT_EQ(e.environment.pulse->acceleration.function.kind, Function1D::Kind::QuadraticTable);
+    EXPECT_TRUE(hasNote(c, NoteKind::Exact, "C.3 acceleration table"));
     // F.8.c NF3 = 35 (R = 0.1) and NF4 = 36 (G = 0.5) are the F.9 unloading of every belt.
     for (const Belt& belt : e.environment.belts) {
         ASSERT_TRUE(belt.unloading.r_factor && belt.unloading.permanent_set) << belt.name;

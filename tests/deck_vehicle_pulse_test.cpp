@@ -1,5 +1,5 @@
 // lib/deck/vehicle_pulse_table.h: ATB option 2's quadratic interpolation through point triples,
-// its direction, and its resampling onto a linear table.
+// its direction, and the quadratic table that carries it in SI.
 
 #include <gtest/gtest.h>
 
@@ -30,31 +30,30 @@ TEST(DeckVehiclePulse, InterpolatesThroughTriples) {
     EXPECT_DOUBLE_EQ(evaluateVehicleTable(c, 1.0), 9);
 }
 
-// Verify a ramp-and-hold table (lat2g.lin) keeps only its corners and is exact.
-TEST(DeckVehiclePulse, StraightTriplesAreExact) {
+// Verify the ramp-and-hold table of lat2g.lin (0, 1, 2, 2, ... G at 5 ms steps) becomes a
+// quadratic table in SI through every point, the even count made odd: 2 G = 19.6 m/s^2 from 10 ms.
+TEST(DeckVehiclePulse, RampAndHoldInSI) {
     std::vector<double> table{0, 1};
-    table.resize(65, 2.0);
-    const ResampledPulse r = resampleVehiclePulse(makeTable(table, 0.005), 9.8, 1);
-    EXPECT_EQ(r.max_deviation_g, 0);
-    ASSERT_EQ(r.table.points.size(), 3u);
-    EXPECT_DOUBLE_EQ(r.table.points[1].first, 0.01);
-    EXPECT_DOUBLE_EQ(r.table.points[1].second, 19.6);
-    EXPECT_DOUBLE_EQ(r.table.points[2].first, 0.32);
+    table.resize(64, 2.0);
+    const Function1D f = makeVehiclePulseTable(makeTable(table, 0.005), 9.8, 1);
+    EXPECT_EQ(f.kind, Function1D::Kind::QuadraticTable);
+    ASSERT_EQ(f.points.size(), 65u);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(f, 0.0025), 4.9);  // on the ramp
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(f, 0.01), 19.6);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(f, 1.0), 19.6);  // held
 }
 
-// Verify a curved table is resampled within a small deviation, exact at the table points.
-TEST(DeckVehiclePulse, CurvedTablesAreResampledClosely) {
+// Verify a curved table (a sled pulse's start) gives ATB's interpolation to round-off
+// everywhere, its points exactly, and a one-value table is held constant.
+TEST(DeckVehiclePulse, CurvedTablesInterpolateAsAtb) {
     const VehicleCards c = makeTable(
             {0.03, 0.1, 0.0, 0.55, 1.76, 2.22, 2.75, 3.67, 4.61, 5.65, 6.59, 7.46, 8.38}, 0.004);
-    const ResampledPulse r = resampleVehiclePulse(c, 1, 1);
-    EXPECT_GT(r.max_deviation_g, 0);
-    EXPECT_LT(r.max_deviation_g, 0.01);
-    for (int i = 0; i < 13; ++i)
-        EXPECT_NEAR(env::evaluateFunction(r.table, 0.004 * i), c.table[i], 1e-12) << i;
-    for (double t = 0; t < 0.06; t += 0.0001)
-        EXPECT_NEAR(env::evaluateFunction(r.table, t), evaluateVehicleTable(c, t),
-                    1.001 * r.max_deviation_g + 1e-12)
-                << t;
+    const Function1D f = makeVehiclePulseTable(c, 1, 1);
+    for (int i = 0; i < 13; ++i) EXPECT_NEAR(env::evaluateFunction(f, 0.004 * i), c.table[i], 1e-12) << i;
+    for (double t = -0.01; t < 0.06; t += 0.0001)
+        EXPECT_NEAR(env::evaluateFunction(f, t), evaluateVehicleTable(c, t), 1e-12) << t;
+    const Function1D one = makeVehiclePulseTable(makeTable({3}, 0.01), 2, 1);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(one, 0.5), 6);
 }
 
 // Verify AX = (cos a1 cos a2, sin a1 cos a2, sin a2): ANGLE(1) = -90 deg points along -y.

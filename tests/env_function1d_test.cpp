@@ -50,6 +50,29 @@ TEST(Function1D, TableIntegralIncludesTheHeldPart) {
     EXPECT_NEAR(integrateFunction(f, 2, 0), -160.0, kTolerance);
 }
 
+// Verify a quadratic table through x^2 at 0, 1, 2 and then (2, 4), (3, 9), (5, 9): on the first
+// triple it is x^2 (value, slope 2x, integral x^3 / 3); on the second the quadratic through
+// (2, 4), (3, 9), (5, 9), e.g. 8.5 at 2.5 by hand, held at 9 beyond 5.
+TEST(Function1D, QuadraticTableInterpolatesEachTriple) {
+    Function1D f;
+    f.kind = Function1D::Kind::QuadraticTable;
+    f.points = {{0, 0}, {1, 1}, {2, 4}, {3, 9}, {5, 9}};
+    EXPECT_TRUE(isTable(f));
+    EXPECT_NEAR(evaluateFunction(f, 0.5), 0.25, kTolerance);
+    EXPECT_NEAR(evaluateFunction(f, 1.5), 2.25, kTolerance);
+    EXPECT_NEAR(evaluateSlope(f, 1.5), 3.0, kTolerance);
+    EXPECT_NEAR(integrateFunction(f, 0, 1.5), 1.125, kTolerance);
+    // (2, 4), (3, 9), (5, 9): q(x) = 4 + 5 (x - 2) - 5/3 (x - 2)(x - 3), so q(2.5) = 6.5 + 5/12.
+    EXPECT_NEAR(evaluateFunction(f, 2.5), 6.5 + 5.0 / 12, kTolerance);
+    EXPECT_NEAR(evaluateSlope(f, 2.0), 5 + 5.0 / 3, kTolerance);
+    EXPECT_NEAR(evaluateFunction(f, 4.0), 4 + 10 - 10.0 / 3, kTolerance);
+    EXPECT_NEAR(evaluateFunction(f, 7.0), 9.0, kTolerance);
+    EXPECT_EQ(evaluateSlope(f, 7.0), 0.0);
+    // Over the second triple, u = x - 2 on [0, 3]: int 4 = 12, int 5 u = 22.5, int u (u - 1) = 4.5.
+    EXPECT_NEAR(integrateFunction(f, 2, 5), 12 + 22.5 - 5.0 / 3 * 4.5, kTolerance);
+    EXPECT_NEAR(integrateFunction(f, 0, 6), 8.0 / 3 + 12 + 22.5 - 7.5 + 9, kTolerance);
+}
+
 // Verify the polynomial inside its range, held beyond it, and its integral x + x^2 + x^3.
 TEST(Function1D, PolynomialIsHeldBeyondItsRange) {
     const Function1D f = makePolynomial();

@@ -106,7 +106,7 @@ environment:
       x_unit: in/s
     damping_constant: {constant: 3, y_unit: lbf, note: a constant fits any deflection}
     friction_table:
-      table: [[0, 0.3], [0.02, 0.6]]
+      quadratic_table: [[0, 0.3], [0.01, 0.5], [0.02, 0.6]]
       x_unit: m
     friction_half: {constant: 50, y_unit: "%"}
     webbing:

@@ -20,23 +20,16 @@ Vector3 cleanDirection(Vector3 v) {
     return v;
 }
 
-void notePulseCards(const ConversionContext& c, const ResampledPulse& r) {
+void notePulseCards(const ConversionContext& c) {
     const VehicleCards& v = c.deck.c;
     c.note(NoteKind::Exact, "C.2.a vehicle option 2",
            "vehicle acceleration -G A(t) AX, i.e. G A(t) along -AX; VIPS and X0 only move the "
            "frame the body is described in; VTIME and ANGLE(3) ignored",
            v.motion_source);
-    if (r.max_deviation_g == 0)
-        c.note(NoteKind::Exact, "C.3 acceleration table",
-               "quadratic interpolation through point triples; every triple is straight, so the "
-               "linear table is the same",
-               v.table_source);
-    else
-        c.note(NoteKind::Approximated, "C.3 acceleration table",
-               "quadratic interpolation through point triples resampled onto a linear table, " +
-                       std::to_string(r.samples_per_step) + " points per ADT; largest deviation " +
-                       std::to_string(r.max_deviation_g) + " g",
-               v.table_source);
+    c.note(NoteKind::Exact, "C.3 acceleration table",
+           "a quadratic_table: ATB's quadratic (Lagrange) interpolation through the point triples "
+           "(1, 2, 3), (3, 4, 5), ..., the last value repeated for an even NATAB and held after it",
+           v.table_source);
     if (v.table_start != 0)
         c.note(NoteKind::Approximated, "C.2.a AT0 != 0",
                "times taken from AT0 throughout (ATB's interpolation mixes t and t - AT0 here, "
@@ -46,15 +39,15 @@ void notePulseCards(const ConversionContext& c, const ResampledPulse& r) {
 
 void convertPulse(const ConversionContext& c) {
     const VehicleCards& v = c.deck.c;
-    const ResampledPulse r = resampleVehiclePulse(v, c.units.getG(), c.units.time());
     const Vector3 ax = calcPulseDirection(v);
     VehiclePulse pulse;
     pulse.direction_G = cleanDirection({-ax[0], -ax[1], -ax[2]});
-    pulse.acceleration = {"c3_vehicle_acceleration", r.table};
+    pulse.acceleration = {"c3_vehicle_acceleration",
+                          makeVehiclePulseTable(v, c.units.getG(), c.units.time())};
     c.out.experiment.environment.pulse = pulse;
     c.out.provenance.pulse = v.motion_source;
     c.out.provenance.functions[pulse.acceleration.name] = v.table_source;
-    notePulseCards(c, r);
+    notePulseCards(c);
 }
 
 // The plane a contact sees by its F.1.b NX: bounded or not, and a bounded plane's edge rule.

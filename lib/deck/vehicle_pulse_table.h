@@ -14,18 +14,11 @@ namespace atb::deck {
 // AT0 = 0, the only case the decks have); A(t) = A_1 before AT0.
 double evaluateVehicleTable(const VehicleCards& c, double t);
 
-struct ResampledPulse {
-    Function1D table;            // G A(t) in m/s^2 against t in s, linear between its points
-    double max_deviation_g = 0;  // largest |linear - quadratic| found, in G
-    int samples_per_step = 0;    // table points per ADT within curved triples
-};
-
-// The quadratic interpolation resampled onto a linear table: triples whose three points lie on
-// a line keep only their ends (exact), curved triples get `samples_per_step` points per ADT;
-// points on a straight line through their neighbours are dropped. `g_m_per_s2` is the deck's
-// 1 g and `time_s` its time unit.
-ResampledPulse resampleVehiclePulse(const VehicleCards& c, double g_m_per_s2, double time_s,
-                                    int samples_per_step = 8);
+// G A(t) in m/s^2 against t in s as a quadratic table (Function1D::Kind::QuadraticTable) through
+// the points (t_i, A_i) of the table with its last value repeated for an even NATAB: the same
+// interpolation and hold as evaluateVehicleTable. A one-value table is held constant.
+// `g_m_per_s2` is the deck's 1 g and `time_s` its time unit.
+Function1D makeVehiclePulseTable(const VehicleCards& c, double g_m_per_s2, double time_s);
 
 // AX = (cos a1 cos a2, sin a1 cos a2, sin a2) of ANGLE(1), ANGLE(2) in degrees.
 Vector3 calcPulseDirection(const VehicleCards& c);

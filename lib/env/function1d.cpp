@@ -27,6 +27,42 @@ std::size_t findSegment(const Function1D& f, double x) {
     return std::min(upper == 0 ? 0 : upper - 1, f.points.size() - 2);
 }
 
+// The quadratic table's triple (first point index) holding x (x within the table's range).
+std::size_t findTriple(const Function1D& f, double x) {
+    return std::min(2 * (findSegment(f, x) / 2), f.points.size() - 3);
+}
+
+// The Lagrange quadratic through the triple starting at point i, and its slope, at x.
+double evaluateTriple(const Function1D& f, std::size_t i, double x) {
+    const auto& [x0, y0] = f.points[i];
+    const auto& [x1, y1] = f.points[i + 1];
+    const auto& [x2, y2] = f.points[i + 2];
+    return y0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2)) +
+           y1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2)) +
+           y2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+}
+
+double calcTripleSlope(const Function1D& f, std::size_t i, double x) {
+    const auto& [x0, y0] = f.points[i];
+    const auto& [x1, y1] = f.points[i + 1];
+    const auto& [x2, y2] = f.points[i + 2];
+    return y0 * (2 * x - x1 - x2) / ((x0 - x1) * (x0 - x2)) +
+           y1 * (2 * x - x0 - x2) / ((x1 - x0) * (x1 - x2)) +
+           y2 * (2 * x - x0 - x1) / ((x2 - x0) * (x2 - x1));
+}
+
+// The quadratic table's integral from its first point to x: over each triple's part below x by
+// the two-point Gauss rule (exact for quadratics).
+double integrateQuadraticTable(const Function1D& f, double x) {
+    double area = 0;
+    for (std::size_t i = 0; i + 2 < f.points.size() && f.points[i].first < x; i += 2) {
+        const double a = f.points[i].first, b = std::min(x, f.points[i + 2].first);
+        const double mid = 0.5 * (a + b), half = 0.5 * (b - a) / std::sqrt(3.0);
+        area += 0.5 * (b - a) * (evaluateTriple(f, i, mid - half) + evaluateTriple(f, i, mid + half));
+    }
+    return area;
+}
+
 // The antiderivative of the unheld function from its range start to x (x within range).
 double integrateWithinRange(const Function1D& f, double x) {
     switch (f.kind) {
@@ -40,6 +76,7 @@ double integrateWithinRange(const Function1D& f, double x) {
             }
             return b - a;
         }
+        case Function1D::Kind::QuadraticTable: return integrateQuadraticTable(f, x);
         case Function1D::Kind::Table: {
             double area = 0;
             for (std::size_t i = 0; i + 1 < f.points.size() && f.points[i].first < x; ++i) {
@@ -71,13 +108,13 @@ double calcPrimitive(const Function1D& f, double x) {
 
 }  // namespace
 
-double getRangeStart(const Function1D& f) {
-    return f.kind == Function1D::Kind::Table ? f.points.front().first : f.x_min;
+bool isTable(const Function1D& f) {
+    return f.kind == Function1D::Kind::Table || f.kind == Function1D::Kind::QuadraticTable;
 }
 
-double getRangeEnd(const Function1D& f) {
-    return f.kind == Function1D::Kind::Table ? f.points.back().first : f.x_max;
-}
+double getRangeStart(const Function1D& f) { return isTable(f) ? f.points.front().first : f.x_min; }
+
+double getRangeEnd(const Function1D& f) { return isTable(f) ? f.points.back().first : f.x_max; }
 
 double evaluateFunction(const Function1D& f, double x) {
     switch (f.kind) {
@@ -91,6 +128,10 @@ double evaluateFunction(const Function1D& f, double x) {
             const auto& [x0, y0] = f.points[i];
             const auto& [x1, y1] = f.points[i + 1];
             return y0 + (y1 - y0) * (xc - x0) / (x1 - x0);
+        }
+        case Function1D::Kind::QuadraticTable: {
+            const double xc = clampToRange(f, x);
+            return evaluateTriple(f, findTriple(f, xc), xc);
         }
     }
     return 0;
@@ -107,6 +148,7 @@ double evaluateSlope(const Function1D& f, double x) {
             slope += k * f.coefficients[k] * std::pow(x, k - 1);
         return slope;
     }
+    if (f.kind == Function1D::Kind::QuadraticTable) return calcTripleSlope(f, findTriple(f, x), x);
     const std::size_t i = findSegment(f, x);
     return (f.points[i + 1].second - f.points[i].second) / (f.points[i + 1].first - f.points[i].first);
 }

@@ -8,6 +8,9 @@ namespace atb::env {
 
 double evaluateFunction(const Function1D& f, double x);
 
+// A table interpolated linearly or by quadratics (its range is its points').
+bool isTable(const Function1D& f);
+
 // The range [start, end] outside which the function is held: a table's first and last x, else
 // [x_min, x_max] ([0, infinity) for a constant unless set; a half-sine's duration). For a
 // force-deflection function the end is ATB's extent, its maximum deflection.

@@ -50,15 +50,18 @@ std::vector<double> parsePolynomial(const YamlNode& node, double xs, double ys) 
 }
 
 TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
-    node.checkKeys({"constant", "table", "polynomial", "half_sine", "range", "x_unit", "y_unit", "note"});
+    node.checkKeys({"constant", "table", "quadratic_table", "polynomial", "half_sine", "range",
+                    "x_unit", "y_unit", "note"});
     TypedFunction t;
     t.named.name = name;
     double xs = 1, ys = 1;
     parseUnit(node, "x_unit", t.x_dimension, xs);
     parseUnit(node, "y_unit", t.y_dimension, ys);
     Function1D& f = t.named.function;
-    const int kinds = node.has("constant") + node.has("table") + node.has("polynomial") + node.has("half_sine");
-    if (kinds != 1) node.fail("a function needs exactly one of constant, table, polynomial or half_sine");
+    const int kinds = node.has("constant") + node.has("table") + node.has("quadratic_table") +
+                      node.has("polynomial") + node.has("half_sine");
+    if (kinds != 1)
+        node.fail("a function needs exactly one of constant, table, quadratic_table, polynomial or half_sine");
     if (auto h = node.find("half_sine")) {
         h->checkKeys({"peak", "duration"});
         f.kind = Function1D::Kind::HalfSine;
@@ -71,6 +74,11 @@ TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
     } else if (auto table = node.find("table")) {
         f.kind = Function1D::Kind::Table;
         f.points = parseTable(*table, xs, ys);
+    } else if (auto quadratic = node.find("quadratic_table")) {
+        f.kind = Function1D::Kind::QuadraticTable;
+        f.points = parseTable(*quadratic, xs, ys);
+        if (f.points.size() % 2 == 0)
+            quadratic->fail("a quadratic table needs an odd number of points (one quadratic per triple)");
     } else {
         f.kind = Function1D::Kind::Polynomial;
         f.coefficients = parsePolynomial(node.at("polynomial"), xs, ys);

@@ -389,7 +389,9 @@ void writeFunction(YAML::Emitter& out, const FunctionUse& use) {
             out << YAML::EndMap;
             break;
         case Function1D::Kind::Table:
-            out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        case Function1D::Kind::QuadraticTable:
+            out << YAML::Key << (f.kind == Function1D::Kind::Table ? "table" : "quadratic_table")
+                << YAML::Value << YAML::Flow << YAML::BeginSeq;
             for (const auto& [x, y] : f.points)
                 out << YAML::BeginSeq << formatNumber(x) << formatNumber(y) << YAML::EndSeq;
             out << YAML::EndSeq;

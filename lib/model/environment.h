@@ -15,11 +15,13 @@
 namespace atb {
 
 // An ATB E-card function of one variable, in SI: a constant, a table interpolated linearly, a
-// polynomial F = c0 + c1 x + ... valid on [x_min, x_max], or ATB's analytic half-sine pulse
-// F = constant sin(pi x / x_max) on [0, x_max] (C.2 option 1; 0 outside). Outside its range a
-// table or polynomial keeps its value at the nearest end (ATB: "held").
+// polynomial F = c0 + c1 x + ... valid on [x_min, x_max], ATB's analytic half-sine pulse
+// F = constant sin(pi x / x_max) on [0, x_max] (C.2 option 1; 0 outside), or a quadratic table:
+// an odd number of points interpolated by the quadratic (Lagrange) through each triple
+// (0, 1, 2), (2, 3, 4), ..., as ATB interpolates its C.3 vehicle acceleration table. Outside its
+// range a table or polynomial keeps its value at the nearest end (ATB: "held").
 struct Function1D {
-    enum class Kind { Constant, Table, Polynomial, HalfSine };
+    enum class Kind { Constant, Table, Polynomial, HalfSine, QuadraticTable };
     Kind kind = Kind::Constant;
     double constant = 0;  // also the half-sine's peak
     std::vector<std::pair<double, double>> points;  // (x, F), x strictly increasing
