@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "deck/vehicle_pulse_table.h"
 #include "env/function1d.h"
@@ -19,15 +21,29 @@ VehicleCards makeTable(std::vector<double> table, double step) {
     return c;
 }
 
+// ATB's rule as the spec states it (C cards), written out independently of the quadratic table:
+// u = (t - AT0)/ADT, the triple starting at 2 floor(u/2) (the last one at the end), Lagrange in
+// u, A_1 before AT0 and the last value after the end.
+double evaluateAtbTable(const VehicleCards& c, double t) {
+    std::vector<double> a = c.table;
+    if (a.size() % 2 == 0) a.push_back(a.back());
+    const double u = (t - c.table_start) / c.table_step;
+    if (u <= 0) return a.front();
+    if (u >= static_cast<double>(a.size() - 1)) return a.back();
+    const int i = std::min(2 * static_cast<int>(u / 2), static_cast<int>(a.size()) - 3);
+    const double v = u - i;
+    return a[i] * (v - 1) * (v - 2) / 2 - a[i + 1] * v * (v - 2) + a[i + 2] * v * (v - 1) / 2;
+}
+
 // Verify the Lagrange quadratic through (1, 2, 3), (3, 4, 5) against hand values, the repeated last
 // value for an even NATAB, and the hold after the last point.
 TEST(DeckVehiclePulse, InterpolatesThroughTriples) {
-    const VehicleCards c = makeTable({0, 1, 4, 9}, 0.01);    // -> 0, 1, 4, 9, 9
-    EXPECT_DOUBLE_EQ(evaluateVehicleTable(c, 0.005), 0.25);  // u^2 on the first triple
-    EXPECT_DOUBLE_EQ(evaluateVehicleTable(c, 0.015), 2.25);
-    EXPECT_NEAR(evaluateVehicleTable(c, 0.025), 7.125, 1e-12);  // through 4, 9, 9
-    EXPECT_DOUBLE_EQ(evaluateVehicleTable(c, 0.04), 9);
-    EXPECT_DOUBLE_EQ(evaluateVehicleTable(c, 1.0), 9);
+    const Function1D f = makeVehiclePulseTable(makeTable({0, 1, 4, 9}, 0.01), 1, 1);  // -> 0, 1, 4, 9, 9
+    EXPECT_NEAR(env::evaluateFunction(f, 0.005), 0.25, 1e-12);  // u^2 on the first triple
+    EXPECT_NEAR(env::evaluateFunction(f, 0.015), 2.25, 1e-12);
+    EXPECT_NEAR(env::evaluateFunction(f, 0.025), 7.125, 1e-12);  // through 4, 9, 9
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(f, 0.04), 9);
+    EXPECT_DOUBLE_EQ(env::evaluateFunction(f, 1.0), 9);
 }
 
 // Verify the ramp-and-hold table of lat2g.lin (0, 1, 2, 2, ... G at 5 ms steps) becomes a
@@ -51,7 +67,7 @@ TEST(DeckVehiclePulse, CurvedTablesInterpolateAsAtb) {
     const Function1D f = makeVehiclePulseTable(c, 1, 1);
     for (int i = 0; i < 13; ++i) EXPECT_NEAR(env::evaluateFunction(f, 0.004 * i), c.table[i], 1e-12) << i;
     for (double t = -0.01; t < 0.06; t += 0.0001)
-        EXPECT_NEAR(env::evaluateFunction(f, t), evaluateVehicleTable(c, t), 1e-12) << t;
+        EXPECT_NEAR(env::evaluateFunction(f, t), evaluateAtbTable(c, t), 1e-12) << t;
     const Function1D one = makeVehiclePulseTable(makeTable({3}, 0.01), 2, 1);
     EXPECT_DOUBLE_EQ(env::evaluateFunction(one, 0.5), 6);
 }

@@ -1,6 +1,5 @@
 #include "deck/vehicle_pulse_table.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "deck/deck_units.h"
@@ -16,24 +15,7 @@ std::vector<double> getOddTable(const VehicleCards& c) {
     return a;
 }
 
-// Lagrange quadratic through (0, a0), (1, a1), (2, a2) at u in [0, 2].
-double interpolateTriple(double a0, double a1, double a2, double u) {
-    return a0 * (u - 1) * (u - 2) / 2 - a1 * u * (u - 2) + a2 * u * (u - 1) / 2;
-}
-
-double evaluateOddTable(const std::vector<double>& a, const VehicleCards& c, double t) {
-    const double u = (t - c.table_start) / c.table_step;  // in table steps
-    if (u <= 0) return a.front();
-    if (u >= static_cast<double>(a.size() - 1)) return a.back();
-    const int first = std::min(2 * static_cast<int>(u / 2), static_cast<int>(a.size()) - 3);
-    return interpolateTriple(a[first], a[first + 1], a[first + 2], u - first);
-}
-
 }  // namespace
-
-double evaluateVehicleTable(const VehicleCards& c, double t) {
-    return evaluateOddTable(getOddTable(c), c, t);
-}
 
 Function1D makeVehiclePulseTable(const VehicleCards& c, double g_m_per_s2, double time_s) {
     std::vector<double> a = getOddTable(c);

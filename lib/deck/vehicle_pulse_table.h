@@ -9,14 +9,11 @@
 
 namespace atb::deck {
 
-// A(t) in G as ATB interpolates it. t is taken from AT0 for both the choice of the triple and
-// the local coordinate (ATB uses t - AT0 for the first and t for the second: the same for
-// AT0 = 0, the only case the decks have); A(t) = A_1 before AT0.
-double evaluateVehicleTable(const VehicleCards& c, double t);
-
 // G A(t) in m/s^2 against t in s as a quadratic table (Function1D::Kind::QuadraticTable) through
-// the points (t_i, A_i) of the table with its last value repeated for an even NATAB: the same
-// interpolation and hold as evaluateVehicleTable. A one-value table is held constant.
+// the points (t_i, A_i) of the table with its last value repeated for an even NATAB: ATB's
+// interpolation and hold. t is taken from AT0 for both the choice of the triple and the local
+// coordinate (ATB uses t - AT0 for the first and t for the second: the same for AT0 = 0, the only
+// case the decks have); A(t) = A_1 before AT0. A one-value table is held constant.
 // `g_m_per_s2` is the deck's 1 g and `time_s` its time unit.
 Function1D makeVehiclePulseTable(const VehicleCards& c, double g_m_per_s2, double time_s);
 
