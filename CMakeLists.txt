@@ -23,17 +23,15 @@ target_compile_options(atbcore PRIVATE -Wall -Wextra)
 # -UNDEBUG comes after CMake's -DNDEBUG on the command line and so wins, for every target that
 # links atbcore. tests/build_flags_test.cpp fails if this regresses.
 target_compile_options(atbcore PUBLIC -UNDEBUG)
-target_compile_definitions(atbcore PUBLIC ATB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB ATB_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(atb ${ATB_APP_SOURCES})
 target_link_libraries(atb PRIVATE atbcore)
+# Only the bench command needs the checkout's path (its default experiment); keeping it off every
+# other object lets a compiler cache share them between checkouts.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/app/bench_command.cpp PROPERTIES
+  COMPILE_DEFINITIONS ATB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(atb PRIVATE -Wall -Wextra)
-
-if(ATB_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-endif()
 
 # Studies over MPI ranks (lib/study/rank_group.cpp), optional: without it `atb sweep` uses the
 # threads of one machine. .ci/setup turns it on when OpenMPI (mpicxx) is installed.
@@ -42,8 +40,9 @@ if(ATB_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_link_libraries(atbcore PUBLIC MPI::MPI_CXX)
   target_compile_definitions(atbcore PUBLIC ATB_WITH_MPI)
-  if(TARGET atb_tests)
-    # tests/study_mpi_test.cpp runs `mpirun -n 2 atb sweep` against the threaded summary.
-    target_compile_definitions(atb_tests PRIVATE ATB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-  endif()
+endif()
+
+if(ATB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
 endif()

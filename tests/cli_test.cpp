@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "atb_test_paths.h"
+
 #include "support/temp_folder.h"
 
 #include <sys/wait.h>

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "atb_test_paths.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "atb_test_paths.h"
+
 #include "io/body_loader.h"
 #include "io/musculature_loader.h"
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "atb_test_paths.h"
+
 #include <algorithm>
 
 #include "io/experiment_loader.h"

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "atb_test_paths.h"
+
 #include <sys/wait.h>
 
 #include <cstdlib>

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "atb_test_paths.h"
+
 #include <string>
 
 #include "model/input_error.h"

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "atb_test_paths.h"
+
 #include <cstdlib>
 #include <string>
 
