@@ -5,6 +5,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "io/csv_writer.h"
+#include "io/output_location.h"
 #include "muscle/curve_tables.h"
 
 namespace atb::app {
@@ -22,7 +23,7 @@ int curvesCommand(const std::vector<std::string>& args) {
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     const std::optional<std::string> dir = cli.get("-o");
     if (!dir || !cli.positionals().empty()) throw UsageError("expected -o DIR and nothing else");
-    std::filesystem::create_directories(*dir);
+    io::prepareOutputDirectory(*dir);
     for (const muscle::CurveTable& table : muscle::makeCharacteristicCurves()) {
         const std::string path = (std::filesystem::path(*dir) / table.file_name).string();
         std::ofstream out(path);

@@ -7,6 +7,8 @@
 #include "deck/deck_converter.h"
 #include "deck/deck_reader.h"
 #include "deck/deck_yaml_writer.h"
+#include "io/folder_name.h"
+#include "io/output_location.h"
 #include "io/quantity.h"
 #include "model/input_error.h"
 
@@ -28,7 +30,6 @@ const char* kHelp =
         "  -o DIR             folder for the YAML file (created if missing)\n";
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
-    std::filesystem::create_directories(path.parent_path());
     std::ofstream out(path, std::ios::binary);
     out << text;
     if (!out.flush()) throw InputError(path.string() + ": cannot write the file");
@@ -55,8 +56,8 @@ void printSummary(const deck::DeckConversion& c, const std::string& path) {
 const char* const kReportAtHelp =
         "  --report-at TIMES  times of the H.3 displacement and H.6 angle metrics, e.g.\n"
         "                     100,200,256,300ms (a unit after the last value applies to all;\n"
-        "                     default: every 100 ms of the run and the report's 2 g\n"
-        "                     reading times 96, 192, 256 ms within it)\n";
+        "                     default: every 100 ms of the run, of its first 10 s at most,\n"
+        "                     and the report's 2 g reading times 96, 192, 256 ms within it)\n";
 
 deck::ConversionOptions parseConversionOptions(const CliArgs& cli) {
     deck::ConversionOptions options;
@@ -70,10 +71,13 @@ int importDeckCommand(const std::vector<std::string>& args) {
     if (cli.has("--help")) return std::fputs(kHelp, stdout), std::fputs(kReportAtHelp, stdout), 0;
     if (cli.positionals().size() != 1) throw UsageError("expected one deck file");
     const std::string deckPath = cli.positionals()[0];
+    const std::string outDir = cli.get("-o").value_or(".");
+    io::prepareOutputDirectory(outDir);
     const deck::Deck deck = deck::readDeckFile(deckPath);
     const deck::DeckConversion conversion =
             deck::convertDeck(deck, deck::makeExperimentName(deckPath), parseConversionOptions(cli));
-    const std::filesystem::path out = std::filesystem::path(cli.get("-o").value_or(".")) /
+    io::checkFolderName(conversion.experiment.name, "the experiment name from the deck's file name");
+    const std::filesystem::path out = std::filesystem::path(outDir) /
                                       (conversion.experiment.name + ".yaml");
     writeFile(out, deck::writeDeckExperimentYaml(conversion));
     printSummary(conversion, out.string());

@@ -80,6 +80,7 @@ int runCommand(const std::vector<std::string>& args) {
         throw UsageError("--report-at needs an ATB deck (.lin); a YAML experiment lists its own metrics");
     const ExperimentPlan plan = isDeckFile(file) ? loadDeckPlan(file, cli)
                                                  : io::loadExperimentPlan(file, cli.getAll("--set"));
+    io::OutputFolder folder(cli.get("-o").value_or("results"), plan.main.name);
     std::future<sim::SimulationResult> control;
     if (plan.control) control = std::async(std::launch::async, runCase, *plan.control, false);
     const sim::SimulationResult mainResult = runCase(plan.main, true);
@@ -95,9 +96,8 @@ int runCommand(const std::vector<std::string>& args) {
                                                mainResult.series, controlResult->series);
     }
     const sim::CaseOutput* controlCase = controlOutput ? &*controlOutput : nullptr;
-    const std::string folder = sim::writeRunFolder(cli.get("-o").value_or("results"), main,
-                                                   controlCase, comparisons);
-    std::fputs(sim::formatRunReport(main, controlCase, comparisons, folder).c_str(), stdout);
+    const std::string path = sim::writeRunFolder(folder, main, controlCase, comparisons);
+    std::fputs(sim::formatRunReport(main, controlCase, comparisons, path).c_str(), stdout);
     const bool completed = mainResult.completed && (!controlResult || controlResult->completed);
     return completed ? 0 : 1;
 }

@@ -5,6 +5,7 @@
 
 #include "atb_test_paths.h"
 
+#include "support/atb_process.h"
 #include "support/temp_folder.h"
 
 #include <sys/wait.h>
@@ -32,52 +33,17 @@ const std::string kIsometric = kSource + "/experiments/elbow_isometric.yaml";
 constexpr double kIsometricDuration_s = 0.5;
 constexpr double kIsometricOutputInterval_s = 0.001;
 
+using atb::testing::CommandResult;
 using atb::testing::TempFolder;
-
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using atb::testing::contains;
+using atb::testing::readFile;
+using atb::testing::runAtb;
 
 std::vector<std::string> splitLines(const std::string& text) {
     std::vector<std::string> lines;
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     return lines;
-}
-
-std::string quoteForShell(const std::string& arg) {
-    std::string out = "'";
-    for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-struct CommandResult {
-    int exit_code = -1;
-    std::string out;  // stdout
-    std::string err;  // stderr
-};
-
-// Runs the atb executable with `args`, capturing stdout and stderr in files of a temporary folder.
-CommandResult runAtb(const std::vector<std::string>& args) {
-    const TempFolder capture;
-    std::string command = quoteForShell(ATB_EXECUTABLE);
-    for (const std::string& a : args) command += " " + quoteForShell(a);
-    command += " >" + quoteForShell(capture.path("stdout")) + " 2>" +
-               quoteForShell(capture.path("stderr")) + " </dev/null";
-    const int status = std::system(command.c_str());
-    CommandResult r;
-    r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(capture.path("stdout"));
-    r.err = readFile(capture.path("stderr"));
-    return r;
-}
-
-::testing::AssertionResult contains(const std::string& text, const std::string& part) {
-    if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "'" << part << "' is not in:\n" << text;
 }
 
 // The top-level keys and raw values of a one-line JSON object such as muscle-eval prints.

@@ -86,9 +86,8 @@ void writeCase(const io::OutputFolder& folder, const std::string& prefix, const 
 
 }  // namespace
 
-std::string writeRunFolder(const std::string& parent, const CaseOutput& main, const CaseOutput* control,
+std::string writeRunFolder(io::OutputFolder& folder, const CaseOutput& main, const CaseOutput* control,
                            const std::vector<MetricValue>& comparisons) {
-    io::OutputFolder folder(parent, main.experiment.name);
     if (control) writeCase(folder, "control/", *control, makeSummary(control->experiment, control->result));
     writeCase(folder, "", main, makePlanSummary(main, control, comparisons));
     return folder.commit();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/json_writer.h"
+#include "io/output_folder.h"
 #include "model/experiment.h"
 #include "sim/simulation.h"
 
@@ -24,8 +25,9 @@ io::JsonValue makeSummary(const Experiment& experiment, const SimulationResult& 
 io::JsonValue makePlanSummary(const CaseOutput& main, const CaseOutput* control,
                               const std::vector<MetricValue>& comparisons);
 
-// Returns the folder's final path.
-std::string writeRunFolder(const std::string& parent, const CaseOutput& main,
+// Writes the files into `folder` (opened before the run, so that an unusable output location is
+// refused before any simulation) and commits it. Returns the folder's final path.
+std::string writeRunFolder(io::OutputFolder& folder, const CaseOutput& main,
                            const CaseOutput* control = nullptr,
                            const std::vector<MetricValue>& comparisons = {});
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <limits>
+#include <optional>
 
 #include "io/experiment_loader.h"
 #include "io/experiment_writer.h"
@@ -49,15 +50,16 @@ Experiment makeCaseExperiment(const Study& study, const StudyCase& c) {
 void simulateCase(const Study& study, const StudyCase& c, const std::string& cases_folder,
                   CaseResult& out) {
     const Experiment experiment = makeCaseExperiment(study, c);
+    std::optional<io::OutputFolder> folder;
+    if (!cases_folder.empty()) folder.emplace(cases_folder, experiment.name);
     const sim::ModelSystem model(experiment);
     const sim::SimulationResult result = sim::runSimulation(model);
     out.status = result.completed ? CaseStatus::Completed : CaseStatus::Failed;
     out.error = result.error;
     out.metrics = selectMetrics(study.metrics, result.metrics);
     if (!study.curve_columns.empty()) out.curve = selectColumns(study.curve_columns, result.series);
-    if (!cases_folder.empty())
-        sim::writeRunFolder(cases_folder, sim::CaseOutput{experiment, result,
-                                                          io::writeResolvedExperiment(experiment)});
+    if (folder)
+        sim::writeRunFolder(*folder, sim::CaseOutput{experiment, result, io::writeResolvedExperiment(experiment)});
 }
 
 }  // namespace

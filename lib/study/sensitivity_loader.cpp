@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "io/did_you_mean.h"
+#include "io/folder_name.h"
 #include "study/muscle_selector.h"
 
 namespace atb::study {
@@ -37,9 +38,10 @@ std::vector<SensitivityCase> parseCases(const io::YamlNode& node) {
         c.checkKeys({"id", "origin", "insertion"});
         SensitivityCase sc{c.at("id").asString(), parseFraction(c.find("origin")),
                            parseFraction(c.find("insertion"))};
-        if (sc.id.empty() || sc.id.find_first_of("/\\ ,\"") != std::string::npos)
-            c.at("id").fail(
-                "the id is a folder name and a CSV field: no spaces, slashes, commas or quotes");
+        if (const std::optional<std::string> problem = io::findFolderNameProblem(sc.id))
+            c.at("id").fail(*problem);
+        if (sc.id.find_first_of(",\"") != std::string::npos)
+            c.at("id").fail("the id is a CSV field: no commas or quotes");
         for (const SensitivityCase& earlier : cases)
             if (earlier.id == sc.id) c.at("id").fail("two cases with this id");
         cases.push_back(sc);

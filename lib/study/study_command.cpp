@@ -1,7 +1,10 @@
 #include "study/study_command.h"
 
 #include <cstdio>
+#include <optional>
 
+#include "io/output_location.h"
+#include "io/result_lock.h"
 #include "model/input_error.h"
 #include "study/sensitivity_report.h"
 #include "study/study_loader.h"
@@ -53,9 +56,12 @@ int runStudyCommand(const StudyCommandOptions& options, StudyCommandKind kind) {
         throw InputError(options.study_file +
                          ": not a sensitivity study (it has no 'sensitivity:' "
                          "section); run a design with atb sweep");
+    io::prepareOutputDirectory(options.run.output_dir);
     // MPI starts only once the study file is known to be good: a bad file ends every rank alike.
     const RankGroup ranks;
     try {
+        std::optional<io::ResultLock> lock;  // one sweep at a time writes the study's folder
+        if (ranks.isRoot()) lock.emplace(options.run.output_dir, study.name);
         const StudyRunReport report = runStudy(study, options.run, ranks);
         return ranks.broadcast(ranks.isRoot() ? reportResults(study, report) : 0);
     } catch (const std::exception& e) {

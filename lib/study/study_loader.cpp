@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/did_you_mean.h"
+#include "io/folder_name.h"
 #include "io/yaml_node.h"
 #include "model/input_error.h"
 #include "study/base_experiment.h"
@@ -29,11 +30,10 @@ std::string parseName(const io::YamlNode& root) {
     const std::optional<io::YamlNode> node = root.find("name");
     const std::string name =
         node ? node->asString() : std::filesystem::path(root.file()).stem().string();
-    if (name.empty() || name.find_first_of("/\\ ") != std::string::npos) {
-        if (node) node->fail("the name is used as a folder name: no spaces or slashes");
-        throw InputError(root.file() +
-                         ": the file name is used as the study's folder name: "
-                         "give a 'name' without spaces");
+    if (const std::optional<std::string> problem = io::findFolderNameProblem(name)) {
+        if (node) node->fail(*problem);
+        throw InputError(root.file() + ": the file name is the study's folder name (" + *problem +
+                         "): give a 'name'");
     }
     return name;
 }
