@@ -60,6 +60,12 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "atb %s: %s\n(see 'atb %s --help')\n", c.name, e.what(), c.name);
         } catch (const atb::InputError& e) {
             std::fprintf(stderr, "atb %s: error: %s\n", c.name, e.what());
+        } catch (const std::exception& e) {  // anything else: the command failed (exit 1)
+            std::fprintf(stderr, "atb %s: failed: %s\n", c.name, e.what());
+            return 1;
+        } catch (...) {
+            std::fprintf(stderr, "atb %s: failed: an unknown error\n", c.name);
+            return 1;
         }
         return 2;
     }
