@@ -21,6 +21,11 @@ void readTitle(ListDirectedReader& in, ACards& a) {
     a.title_source.last_line = title2.finish().last_line;
 }
 
+// The largest 1 g (A.3 G) in any length unit a deck may use (mm/s^2 gives 9807), and the largest
+// gravity in g: beyond them the segment masses (weight / G) are no body's.
+constexpr double kMaxOneG = 1e5;
+constexpr double kMaxGravityInG = 1000;
+
 // A.3: unit names, gravity vector and G (0: the length of GRAVTY).
 void readUnits(ListDirectedReader& in, ACards& a) {
     CardRead r = in.beginCard("A.3");
@@ -33,7 +38,13 @@ void readUnits(ListDirectedReader& in, ACards& a) {
     const double size = std::sqrt(a.gravity[0] * a.gravity[0] + a.gravity[1] * a.gravity[1] +
                                   a.gravity[2] * a.gravity[2]);
     if (a.g == 0) a.g = size;
-    if (!(a.g > 0)) failAtField(a.units_source, a.units_source.first_line, "G", "1 g must be > 0");
+    if (!(a.g > 0 && a.g <= kMaxOneG))
+        failAtField(a.units_source, a.units_source.first_line, "G",
+                    "1 g must be > 0 and at most 1e5 (length units)/s^2 (it is 9.81 m/s^2, 32.17 ft/s^2, "
+                    "386.1 in/s^2, 9807 mm/s^2; weights are divided by it)");
+    if (!(size <= kMaxGravityInG * a.g))
+        failAtField(a.units_source, a.units_source.first_line, "GRAVTY",
+                    "gravity must be at most 1000 g (1000 G)");
 }
 
 // A.4: NDINT, NSTEPS, DT, H0, HMAX, HMIN.

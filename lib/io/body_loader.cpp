@@ -1,9 +1,11 @@
 #include "io/body_loader.h"
 
+#include <map>
 #include <set>
 
 #include "io/did_you_mean.h"
 #include "io/input_error.h"
+#include "io/physical_limits.h"
 #include "io/quantity.h"
 
 namespace atb::io {
@@ -26,9 +28,9 @@ Vector3 parsePositiveVector3(const YamlNode& node, double factor) {
 double parseSegmentMass(const YamlNode& node, const UnitSystem& u) {
     if (node.has("weight") == node.has("mass")) node.fail("give exactly one of weight or mass");
     const std::optional<YamlNode> mass = node.find("mass");
-    if (!mass) return node.at("weight").asDoubleIn(1e-9, 1e9) * u.mass();
-    const double kg = parseQuantity(*mass, Dimension::Mass);
-    if (!(kg > 0)) mass->fail("must be > 0");
+    const YamlNode field = mass ? *mass : node.at("weight");
+    const double kg = mass ? parseQuantity(*mass, Dimension::Mass) : field.asDoubleIn(1e-9, 1e9) * u.mass();
+    failOnProblem(field, findMassProblem(kg, kMinMass_kg));
     return kg;
 }
 
@@ -42,12 +44,15 @@ Segment parseSegment(const YamlNode& node, const UnitSystem& u) {
     if (auto m = node.find("mirror")) s.mirror = m->asString();
     s.mass_kg = parseSegmentMass(node, u);
     s.principal_inertia_kgm2 = parsePositiveVector3(node.at("principal_inertia"), u.inertia());
+    failOnProblem(node.at("principal_inertia"), findPrincipalInertiaProblem(s.principal_inertia_kgm2));
     if (auto ypr = node.find("principal_axes_ypr"))
         s.principal_axes_ypr_rad = scale(ypr->asVector3(), u.angle_rad);
     const YamlNode ellipsoid = node.at("contact_ellipsoid");
     ellipsoid.checkKeys({"semi_axes", "center"});
     s.contact_ellipsoid.semi_axes_m = parsePositiveVector3(ellipsoid.at("semi_axes"), u.length_m);
     s.contact_ellipsoid.p_S_center_m = scale(ellipsoid.at("center").asVector3(), u.length_m);
+    failOnProblem(ellipsoid.at("semi_axes"), findBodyLengthProblem(s.contact_ellipsoid.semi_axes_m));
+    failOnProblem(ellipsoid.at("center"), findBodyLengthProblem(s.contact_ellipsoid.p_S_center_m));
     return s;
 }
 
@@ -168,6 +173,8 @@ Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
     j.type = parseJointType(node.at("type"));
     j.p_P_J_m = scale(node.at("location_in_proximal").asVector3(), u.length_m);
     j.p_D_J_m = scale(node.at("location_in_distal").asVector3(), u.length_m);
+    failOnProblem(node.at("location_in_proximal"), findBodyLengthProblem(j.p_P_J_m));
+    failOnProblem(node.at("location_in_distal"), findBodyLengthProblem(j.p_D_J_m));
     j.ypr_P_J_rad = scale(node.at("axes_ypr_in_proximal").asVector3(), u.angle_rad);
     j.ypr_D_J_rad = scale(node.at("axes_ypr_in_distal").asVector3(), u.angle_rad);
     parseSpringOrFunction(node, "flexure", u, j.flexure, j.flexure_function);
@@ -194,6 +201,25 @@ void checkSegmentName(const Body& body, const YamlNode& field) {
         field.fail("unknown segment" + didYouMean(name, getSegmentNames(body)));
 }
 
+// The joints form a tree: going from any joint to the joint whose distal segment is its
+// proximal one ends at a root, instead of coming back (given at most one joint per distal).
+void checkNoLoop(const Body& body, const std::vector<YamlNode>& joints) {
+    std::map<std::string, std::size_t> jointByDistal;
+    for (std::size_t i = 0; i < body.joints.size(); ++i) jointByDistal[body.joints[i].distal] = i;
+    for (std::size_t start = 0; start < body.joints.size(); ++start) {
+        std::string path = body.joints[start].distal;
+        std::size_t i = start;
+        for (std::size_t hops = 0;; ++hops) {
+            path += " <- " + body.joints[i].proximal;
+            const auto up = jointByDistal.find(body.joints[i].proximal);
+            if (up == jointByDistal.end()) break;
+            if (hops == body.joints.size())
+                joints[start].at("proximal").fail("the joints form a loop (" + path + "): they must form a tree");
+            i = up->second;
+        }
+    }
+}
+
 // Each segment is the distal end of at most one joint, names are unique, and every joint and
 // mirror names existing segments.
 void checkTopology(const Body& body, const YamlNode& root) {
@@ -215,6 +241,7 @@ void checkTopology(const Body& body, const YamlNode& root) {
             joints[i].at("distal").fail("segment is already the distal segment of another joint");
         if (j.proximal == j.distal) joints[i].at("distal").fail("a joint must connect two segments");
     }
+    checkNoLoop(body, joints);
 }
 
 }  // namespace

@@ -191,7 +191,7 @@ void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSys
     if (auto s = node.find("start_recruited")) spec.start_recruited = s->asBool();
     if (auto l = node.find("rest_length")) {
         spec.rest_length_m = parseInFileUnit(*l, u.length_m, Dimension::Length);
-        if (!(*spec.rest_length_m > 0)) l->fail("rest length must be > 0");
+        if (!(*spec.rest_length_m >= kMinRestLength_m)) l->fail("rest length must be at least 1 mm");
     }
     if (auto p = node.find("pre_strain")) spec.pre_strain = p->asDoubleIn(-0.9, 10);
     if (auto c = node.find("clasp_knife_rate")) {
@@ -223,9 +223,9 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
             MuscleSpec spec = makeSided(m, published, side, body);
             if (!known.insert(spec.id).second) m.node.fail("duplicate muscle id '" + spec.id + "'");
             allIds.push_back(spec.id);
-            const bool wanted = selection.include.empty() ||
-                std::find(selection.include.begin(), selection.include.end(), spec.id) !=
-                    selection.include.end();
+            const bool wanted = !selection.include ||
+                std::find(selection.include->begin(), selection.include->end(), spec.id) !=
+                    selection.include->end();
             if (!wanted) continue;
             if (auto c = selection.corrections.find(spec.id); c != selection.corrections.end())
                 for (const std::string& name : c->second)
@@ -239,7 +239,8 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
         findSelectionField(selectionNode, field, id)
             .fail("unknown muscle id '" + id + "' in " + root.file() + didYouMean(id, allIds));
     };
-    for (const std::string& id : selection.include) checkId(id, "include");
+    if (selection.include)
+        for (const std::string& id : *selection.include) checkId(id, "include");
     for (const auto& [id, names] : selection.corrections) checkId(id, "corrections");
     return out;
 }

@@ -3,6 +3,7 @@
 // choice of muscles, corrections and parameter overrides applied.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,8 @@ enum class Side { Right, Left };
 // One musculature entry of an experiment.
 struct MuscleFileSelection {
     std::vector<Side> sides{Side::Right};
-    std::vector<std::string> include;  // full ids; empty = every muscle of the chosen sides
+    // Full ids; none given = every muscle of the chosen sides, an empty list = no muscle.
+    std::optional<std::vector<std::string>> include;
     std::map<std::string, std::vector<std::string>> corrections;  // muscle id -> correction names
 };
 

@@ -10,6 +10,11 @@
 
 namespace atb {
 
+// The shortest rest length a muscle may have (given, or its path length in the posture): a
+// shorter one is an input error, not a muscle (its strains, and so its forces, would blow up).
+constexpr double kMinRestLength_m = 1e-3;
+
+
 // The F.8.C card's motor-unit parameters, as the user gives them (percent and seconds).
 struct MotorUnitSettings {
     double ftyp1_percent = 50;  // FTYP1: share of Type I (slow) motor units

@@ -1,6 +1,7 @@
 #include "sim/model_system.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -56,9 +57,15 @@ double calcRestLength(const MuscleSpec& spec, const body::BuiltBody& body) {
     if (spec.rest_length_m) return *spec.rest_length_m;
     double length = 0;
     for (double span : calcPostureSpanLengths(spec.path, body)) length += span;
-    if (!(length > 0))
-        throw InputError("muscle " + spec.id + ": its path has zero length in the posture");
-    return length / (1 + spec.pre_strain.value_or(0));
+    const double rest_m = length / (1 + spec.pre_strain.value_or(0));
+    if (!(rest_m >= kMinRestLength_m)) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%.3g", rest_m);
+        throw InputError("muscle " + spec.id + ": its rest length (its path length in the posture" +
+                         (spec.pre_strain ? " over 1 + pre_strain" : "") + ") is " + value +
+                         " m, below the minimum of 1 mm: the origin and insertion are (nearly) at one point");
+    }
+    return rest_m;
 }
 
 // Reciprocal inhibition (section IV.C): while a voluntary group recruits, the commands of its
