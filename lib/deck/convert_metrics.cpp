@@ -16,6 +16,9 @@ constexpr int kDefaultReportInterval_ms = 100;
 // The times the report reads its whole-body 2 g lateral study at (Fig. 16, validation-studies.md
 // C): added to the default grid so a deck's run compares with the report's numbers directly.
 constexpr double kReportReadingTimes_s[] = {0.096, 0.192, 0.256};
+// The default list stops after this many (10 s): a long deck (NSTEPS DT) must not bring a
+// metric per 100 ms (a deck of 1e8 steps would bring millions).
+constexpr int kMaxDefaultReportTimes = 100;
 constexpr double kTimeRoundoff_s = 1e-9;
 
 // "256ms", "12p5ms" for 12.5 ms: a time as a name part.
@@ -65,7 +68,8 @@ std::vector<double> calcReportTimes(const ConversionContext& c) {
     const double end_s = c.out.experiment.simulation.duration_s;
     std::vector<double> times = c.options.report_times_s;
     if (times.empty()) {
-        for (int k = 1; k * kDefaultReportInterval_ms / 1000.0 <= end_s + kTimeRoundoff_s; ++k)
+        for (int k = 1; k <= kMaxDefaultReportTimes && k * kDefaultReportInterval_ms / 1000.0 <= end_s + kTimeRoundoff_s;
+             ++k)
             times.push_back(k * kDefaultReportInterval_ms / 1000.0);
         for (double t : kReportReadingTimes_s)
             if (t <= end_s + kTimeRoundoff_s) times.push_back(t);
@@ -80,7 +84,7 @@ std::vector<double> calcReportTimes(const ConversionContext& c) {
     for (double t : times) list += (list.empty() ? "" : ", ") + formatMilliseconds(t);
     c.note(NoteKind::Exact, "report times of the H.3 and H.6 metrics",
            list + (c.options.report_times_s.empty()
-                       ? " (every 100 ms of the run, and the report's 2 g reading times 96, 192 "
+                       ? " (every 100 ms of the run's first 10 s at most, and the report's 2 g reading times 96, 192 "
                          "and 256 ms within it)"
                        : " (as asked)") +
                    "; atb import-deck --report-at chooses others",

@@ -1,15 +1,20 @@
 #include "io/experiment_loader.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 
 #include "io/body_loader.h"
 #include "io/did_you_mean.h"
 #include "io/environment_loader.h"
+#include "io/folder_name.h"
 #include "io/input_error.h"
 #include "io/musculature_loader.h"
+#include "io/physical_limits.h"
 #include "io/quantity.h"
+#include "sim/run_budget.h"
 
 namespace atb::io {
 
@@ -292,7 +297,10 @@ std::vector<std::string> parseVoluntaryGroups(const YamlNode& node, const Muscul
 Loading parseLoading(const YamlNode& node, const Body& body) {
     node.checkKeys({"gravity", "added_masses"});
     Loading l;
-    if (auto g = node.find("gravity")) l.gravity_G_m_per_s2 = parseVector3Quantity(*g, Dimension::Acceleration);
+    if (auto g = node.find("gravity")) {
+        l.gravity_G_m_per_s2 = parseVector3Quantity(*g, Dimension::Acceleration);
+        failOnProblem(*g, findGravityProblem(l.gravity_G_m_per_s2));
+    }
     if (auto masses = node.find("added_masses")) {
         for (const YamlNode& m : masses->elements()) {
             m.checkKeys({"name", "segment", "point", "mass"});
@@ -301,7 +309,9 @@ Loading parseLoading(const YamlNode& node, const Body& body) {
             a.segment = parseSegmentName(m.at("segment"), body);
             a.p_S_m = parseVector3Quantity(m.at("point"), Dimension::Length);
             a.mass_kg = parseQuantity(m.at("mass"), Dimension::Mass);
+            failOnProblem(m.at("mass"), findMassProblem(a.mass_kg, 0));
             if (!(a.mass_kg > 0)) m.at("mass").fail("must be > 0");
+            failOnProblem(m.at("point"), findBodyLengthProblem(a.p_S_m));
             l.added_masses.push_back(a);
         }
     }
@@ -324,8 +334,38 @@ double parsePositiveTime(const YamlNode& node) {
     return t;
 }
 
+std::string formatCount(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", x);
+    return text;
+}
+
+// A count such as max_steps: a whole number within [lo, hi].
+long parseCount(const YamlNode& node, double lo, double hi) {
+    const double x = node.asDoubleIn(lo, hi);
+    if (x != std::floor(x)) node.fail("must be a whole number");
+    return static_cast<long>(x);
+}
+
+// simulation.max_wall_time, max_steps, min_step, max_output_rows; the rows the settings imply
+// are checked here, where the error can name the line.
+void parseRunLimits(const YamlNode& node, SimulationSettings& s) {
+    RunLimits& l = s.limits;
+    if (auto w = node.find("max_wall_time")) l.max_wall_time_s = parsePositiveTime(*w);
+    if (auto n = node.find("max_steps")) l.max_steps = parseCount(*n, 1, 1e15);
+    if (auto m = node.find("min_step")) l.min_step_s = parseQuantity(*m, Dimension::Time);
+    if (!(l.min_step_s >= 0)) node.at("min_step").fail("must be >= 0 s");
+    if (auto r = node.find("max_output_rows")) l.max_output_rows = parseCount(*r, 2, 1e12);
+    const double rows = sim::calcOutputRows(s);
+    if (rows > l.max_output_rows)
+        node.at(node.has("output_interval") ? "output_interval" : "duration")
+            .fail("the run would write " + formatCount(rows) + " output rows (duration / output_interval + 1), more "
+                  "than simulation.max_output_rows = " + std::to_string(l.max_output_rows));
+}
+
 SimulationSettings parseSimulation(const YamlNode& node) {
-    node.checkKeys({"duration", "output_interval", "integrator", "accuracy", "max_step"});
+    node.checkKeys({"duration", "output_interval", "integrator", "accuracy", "max_step", "max_wall_time",
+                    "max_steps", "min_step", "max_output_rows"});
     SimulationSettings s;
     s.duration_s = parsePositiveTime(node.at("duration"));
     if (auto o = node.find("output_interval")) s.output_interval_s = parsePositiveTime(*o);
@@ -334,6 +374,7 @@ SimulationSettings parseSimulation(const YamlNode& node) {
     if (auto i = node.find("integrator")) s.integrator = parseIntegrator(*i);
     if (auto a = node.find("accuracy")) s.accuracy = a->asDoubleIn(1e-12, 0.1);
     if (auto m = node.find("max_step")) s.max_step_s = parsePositiveTime(*m);
+    parseRunLimits(node, s);
     return s;
 }
 
@@ -414,8 +455,8 @@ Experiment loadExperiment(const YamlNode& root) {
                     "control", "comparisons"});
     Experiment e;
     e.name = root.at("name").asString();
-    if (e.name.empty() || e.name.find_first_of("/\\ ") != std::string::npos)
-        root.at("name").fail("the name is used as a folder name: no spaces or slashes");
+    if (const std::optional<std::string> problem = findFolderNameProblem(e.name))
+        root.at("name").fail(*problem);
     if (auto d = root.find("description")) e.description = d->asString();
     e.source_file = root.file();
     const YamlNode bodyNode = root.at("body");

@@ -541,6 +541,10 @@ void writeSimulation(YAML::Emitter& out, const SimulationSettings& s) {
     writeField(out, "integrator", getIntegratorName(s.integrator));
     writeNumber(out, "accuracy", s.accuracy);
     if (s.max_step_s > 0) writeQuantity(out, "max_step", s.max_step_s, Dimension::Time);
+    writeQuantity(out, "max_wall_time", s.limits.max_wall_time_s, Dimension::Time);
+    writeNumber(out, "max_steps", static_cast<double>(s.limits.max_steps));
+    writeQuantity(out, "min_step", s.limits.min_step_s, Dimension::Time);
+    writeNumber(out, "max_output_rows", static_cast<double>(s.limits.max_output_rows));
     out << YAML::EndMap;
 }
 

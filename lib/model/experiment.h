@@ -10,6 +10,7 @@
 #include "model/body.h"
 #include "model/environment.h"
 #include "model/musculature.h"
+#include "model/run_limits.h"
 #include "model/vector3.h"
 
 namespace atb {
@@ -73,6 +74,7 @@ struct SimulationSettings {
     IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
     double accuracy = 1e-6;
     double max_step_s = 0;  // 0: no limit
+    RunLimits limits;
 };
 
 // The angle between one axis of two segments, e.g. the included elbow angle.

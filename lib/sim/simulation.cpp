@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/output_sampler.h"
+#include "sim/run_budget.h"
 
 namespace atb::sim {
 
@@ -24,6 +25,19 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::MultibodySystem& 
     return integ;
 }
 
+// TimeStepper::stepTo(t) in pieces: it returns after every RunBudget::kStepsPerCheck integrator
+// steps and every event (setReportAllSignificantStates), without changing the integration, so
+// that the budget is checked while a stalled integration creeps towards t.
+void stepToWithinBudget(SimTK::TimeStepper& stepper, double t, RunBudget& budget) {
+    const SimTK::Integrator& integ = stepper.getIntegrator();
+    for (;;) {
+        const SimTK::Integrator::SuccessfulStepStatus status = stepper.stepTo(t);
+        if (status == SimTK::Integrator::EndOfSimulation) return;
+        if (status == SimTK::Integrator::ReachedReportTime && integ.getTime() >= t) return;
+        budget.checkProgress(integ.getNumStepsTaken(), integ.getTime());
+    }
+}
+
 }  // namespace
 
 SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback& progress) {
@@ -31,12 +45,16 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     const Experiment& e = model.getExperiment();
     const OutputSampler sampler(model);
     checkMetricQuantities(e.metrics, sampler.getColumns());
+    checkOutputSize(e.simulation, sampler.getColumns().size());
 
     SimulationResult result;
     result.warnings = model.getWarnings();
     result.series.columns = sampler.getColumns();
     std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(model.getSystem(), e.simulation);
     SimTK::TimeStepper stepper(model.getSystem(), *integ);
+    stepper.setReportAllSignificantStates(true);
+    integ->setInternalStepLimit(RunBudget::kStepsPerCheck);
+    RunBudget budget(e.simulation.limits, e.simulation.duration_s);
     bool initialized = false;
     try {
         stepper.initialize(model.makeInitialState());
@@ -46,7 +64,7 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
         for (long k = 1; k <= outputs; ++k) {
             const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
-            stepper.stepTo(t);
+            stepToWithinBudget(stepper, t, budget);
             const SimTK::State& s = integ->getState();
             model.getSystem().realize(s, SimTK::Stage::Acceleration);
             result.series.rows.push_back(sampler.sample(s));
