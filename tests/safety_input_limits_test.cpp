@@ -97,9 +97,16 @@ TEST(SafetyInputLimits, ARestLengthBelowOneMillimetre) {
     EXPECT_TRUE(contains(e, "at least 1 mm"));
 }
 
+// Brachialis from the elbow centre in the upper arm to the elbow centre in the forearm (the RE
+// joint's locations in the two segments): its path length in the posture is zero.
 TEST(SafetyInputLimits, APathRestLengthBelowOneMillimetre) {
-    const Experiment e =
-        io::loadExperimentFile(kIsometric, {"muscle_parameters.muscles.brachialis_r.pre_strain=1e6"});
+    const TempFolder t;
+    std::string text = readFile(kSource + "/muscles/elbow.yaml");
+    text.replace(text.find("point: [0.39, 0.0, -2.68]"), 25, "point: [-0.64, -0.41, 5.04]");
+    text.replace(text.find("point: [0.39, 0.0, -7.15]"), 25, "point: [-0.51, 0.30, -7.08]");
+    const Experiment e = io::loadExperimentFile(
+        kIsometric, {"musculature[0].file=" + t.write("elbow.yaml", text), "musculature[0].include=[brachialis_r]",
+                     "musculature[0].corrections={}"});
     EXPECT_TRUE(contains(getInputErrorMessage([&] { sim::ModelSystem model(e); }), "below the minimum of 1 mm"));
 }
 

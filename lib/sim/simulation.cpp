@@ -32,9 +32,9 @@ void stepToWithinBudget(SimTK::TimeStepper& stepper, double t, RunBudget& budget
     const SimTK::Integrator& integ = stepper.getIntegrator();
     for (;;) {
         const SimTK::Integrator::SuccessfulStepStatus status = stepper.stepTo(t);
+        budget.checkProgress(integ.getNumStepsTaken(), integ.getTime());
         if (status == SimTK::Integrator::EndOfSimulation) return;
         if (status == SimTK::Integrator::ReachedReportTime && integ.getTime() >= t) return;
-        budget.checkProgress(integ.getNumStepsTaken(), integ.getTime());
     }
 }
 
