@@ -39,6 +39,13 @@ using atb::testing::contains;
 using atb::testing::readFile;
 using atb::testing::runAtb;
 
+// Whether `dir` holds a partial folder of elbow_isometric (".elbow_isometric.partial.XXXXXX").
+bool hasPartialFolder(const std::string& dir) {
+    for (const auto& entry : fs::directory_iterator(dir))
+        if (entry.path().filename().string().rfind(".elbow_isometric.partial", 0) == 0) return true;
+    return false;
+}
+
 std::vector<std::string> splitLines(const std::string& text) {
     std::vector<std::string> lines;
     std::istringstream in(text);
@@ -326,7 +333,7 @@ TEST_F(CliRun, ExitsZero) {
 TEST_F(CliRun, WritesResultFolderAndNoPartial) {
     for (const char* file : {"timeseries.csv", "summary.json", "experiment.resolved.yaml"})
         EXPECT_TRUE(fs::is_regular_file(resultPath(file))) << file;
-    EXPECT_FALSE(fs::exists(s_folder->path("out") + "/.elbow_isometric.partial"));
+    EXPECT_FALSE(hasPartialFolder(s_folder->path("out")));
 }
 
 // timeseries.csv's header starts with time and has every documented column of every muscle.
@@ -405,14 +412,14 @@ TEST(CliRunOptions, NoExperimentExitsTwo) {
     EXPECT_EQ(runAtb({"run"}).exit_code, 2);
 }
 
-// A run whose integration fails exits 1 and still writes its folder: summary.json with status
-// "failed" and the error, and timeseries.csv with the rows computed before the failure. A free
-// arm under 1e300 g makes every Simbody step fail at t = 0, so the only row is the initial one.
+// A run that fails exits 1 and still writes its folder: summary.json with status "failed" and
+// the error, and timeseries.csv with the rows computed before the failure. A wall-clock budget of
+// 1 ns is used up at the first check, before the first output time, so the only row is the
+// initial one. (Gravity of 1e300 g, which once made Simbody fail, is now an input error.)
 TEST(CliRunOptions, FailedIntegrationExitsOneAndWritesResults) {
     const TempFolder folder;
     const CommandResult r = runAtb({"run", kIsometric, "-o", folder.path("out"), "--set",
-                                    "body.base_joint=free", "--set",
-                                    "loading.gravity=[0, 0, 1e300 g]"});
+                                    "simulation.max_wall_time=1e-9 s"});
     EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
     const std::string dir = folder.path("out") + "/elbow_isometric/";
     const std::string summary = readFile(dir + "summary.json");
@@ -422,7 +429,7 @@ TEST(CliRunOptions, FailedIntegrationExitsOneAndWritesResults) {
     ASSERT_EQ(lines.size(), 2u) << "expected the header and the t = 0 row";
     EXPECT_EQ(lines[0].rfind("time,", 0), 0u);
     EXPECT_EQ(lines[1].rfind("0,", 0), 0u);
-    EXPECT_FALSE(fs::exists(folder.path("out") + "/.elbow_isometric.partial"));
+    EXPECT_FALSE(hasPartialFolder(folder.path("out")));
 }
 
 }  // namespace

@@ -309,8 +309,8 @@ Loading parseLoading(const YamlNode& node, const Body& body) {
             a.segment = parseSegmentName(m.at("segment"), body);
             a.p_S_m = parseVector3Quantity(m.at("point"), Dimension::Length);
             a.mass_kg = parseQuantity(m.at("mass"), Dimension::Mass);
-            failOnProblem(m.at("mass"), findMassProblem(a.mass_kg, 0));
             if (!(a.mass_kg > 0)) m.at("mass").fail("must be > 0");
+            failOnProblem(m.at("mass"), findMassProblem(a.mass_kg, 0));
             failOnProblem(m.at("point"), findBodyLengthProblem(a.p_S_m));
             l.added_masses.push_back(a);
         }

@@ -44,7 +44,7 @@ std::optional<std::string> findBodyLengthProblem(const Vector3& p_m) {
 }
 
 std::optional<std::string> findGravityProblem(const Vector3& g) {
-    const double size = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    const double size = std::hypot(g[0], g[1], g[2]);
     if (size <= kMaxGravity_m_per_s2) return std::nullopt;
     return format("gravity of %.4g m/s^2 (%.4g g) is beyond the limit of 1000 g", size, size / 9.80665);
 }
