@@ -5,6 +5,7 @@
 
 #include "atb_test_paths.h"
 
+#include "support/atb_process.h"
 #include "support/temp_folder.h"
 
 #include <sys/wait.h>
@@ -32,13 +33,17 @@ const std::string kIsometric = kSource + "/experiments/elbow_isometric.yaml";
 constexpr double kIsometricDuration_s = 0.5;
 constexpr double kIsometricOutputInterval_s = 0.001;
 
+using atb::testing::CommandResult;
 using atb::testing::TempFolder;
+using atb::testing::contains;
+using atb::testing::readFile;
+using atb::testing::runAtb;
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+// Whether `dir` holds a partial folder of elbow_isometric (".elbow_isometric.partial.XXXXXX").
+bool hasPartialFolder(const std::string& dir) {
+    for (const auto& entry : fs::directory_iterator(dir))
+        if (entry.path().filename().string().rfind(".elbow_isometric.partial", 0) == 0) return true;
+    return false;
 }
 
 std::vector<std::string> splitLines(const std::string& text) {
@@ -46,38 +51,6 @@ std::vector<std::string> splitLines(const std::string& text) {
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     return lines;
-}
-
-std::string quoteForShell(const std::string& arg) {
-    std::string out = "'";
-    for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-struct CommandResult {
-    int exit_code = -1;
-    std::string out;  // stdout
-    std::string err;  // stderr
-};
-
-// Runs the atb executable with `args`, capturing stdout and stderr in files of a temporary folder.
-CommandResult runAtb(const std::vector<std::string>& args) {
-    const TempFolder capture;
-    std::string command = quoteForShell(ATB_EXECUTABLE);
-    for (const std::string& a : args) command += " " + quoteForShell(a);
-    command += " >" + quoteForShell(capture.path("stdout")) + " 2>" +
-               quoteForShell(capture.path("stderr")) + " </dev/null";
-    const int status = std::system(command.c_str());
-    CommandResult r;
-    r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(capture.path("stdout"));
-    r.err = readFile(capture.path("stderr"));
-    return r;
-}
-
-::testing::AssertionResult contains(const std::string& text, const std::string& part) {
-    if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "'" << part << "' is not in:\n" << text;
 }
 
 // The top-level keys and raw values of a one-line JSON object such as muscle-eval prints.
@@ -360,7 +333,7 @@ TEST_F(CliRun, ExitsZero) {
 TEST_F(CliRun, WritesResultFolderAndNoPartial) {
     for (const char* file : {"timeseries.csv", "summary.json", "experiment.resolved.yaml"})
         EXPECT_TRUE(fs::is_regular_file(resultPath(file))) << file;
-    EXPECT_FALSE(fs::exists(s_folder->path("out") + "/.elbow_isometric.partial"));
+    EXPECT_FALSE(hasPartialFolder(s_folder->path("out")));
 }
 
 // timeseries.csv's header starts with time and has every documented column of every muscle.
@@ -439,14 +412,14 @@ TEST(CliRunOptions, NoExperimentExitsTwo) {
     EXPECT_EQ(runAtb({"run"}).exit_code, 2);
 }
 
-// A run whose integration fails exits 1 and still writes its folder: summary.json with status
-// "failed" and the error, and timeseries.csv with the rows computed before the failure. A free
-// arm under 1e300 g makes every Simbody step fail at t = 0, so the only row is the initial one.
+// A run that fails exits 1 and still writes its folder: summary.json with status "failed" and
+// the error, and timeseries.csv with the rows computed before the failure. A wall-clock budget of
+// 1 ns is used up at the first check, before the first output time, so the only row is the
+// initial one. (Gravity of 1e300 g, which once made Simbody fail, is now an input error.)
 TEST(CliRunOptions, FailedIntegrationExitsOneAndWritesResults) {
     const TempFolder folder;
     const CommandResult r = runAtb({"run", kIsometric, "-o", folder.path("out"), "--set",
-                                    "body.base_joint=free", "--set",
-                                    "loading.gravity=[0, 0, 1e300 g]"});
+                                    "simulation.max_wall_time=1e-9 s"});
     EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
     const std::string dir = folder.path("out") + "/elbow_isometric/";
     const std::string summary = readFile(dir + "summary.json");
@@ -456,7 +429,7 @@ TEST(CliRunOptions, FailedIntegrationExitsOneAndWritesResults) {
     ASSERT_EQ(lines.size(), 2u) << "expected the header and the t = 0 row";
     EXPECT_EQ(lines[0].rfind("time,", 0), 0u);
     EXPECT_EQ(lines[1].rfind("0,", 0), 0u);
-    EXPECT_FALSE(fs::exists(folder.path("out") + "/.elbow_isometric.partial"));
+    EXPECT_FALSE(hasPartialFolder(folder.path("out")));
 }
 
 }  // namespace
