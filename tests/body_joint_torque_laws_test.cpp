@@ -530,5 +530,48 @@ TEST(JointFunctionResistance, ReplacesTheSpringsInThePassiveTorque) {
     EXPECT_NEAR(calcPassiveJointTorque(k, joint)[2], 0, kTolerance);
 }
 
+// Verify the passive torque by source on a ball joint flexed past its stop (theta = 0.7, loading
+// at 1 rad/s about the flexure axis y), twisted inside the torsion stop (psi = 0.3) and turning at
+// w = (0, 1, 0.25) rad/s, beyond the Coulomb threshold: spring -(2 * 0.7) y - (2 * 0.3) z,
+// stop -(30 + 400 * 0.2) 0.2^2 y = -4.4 y, damping -0.647 w, friction -(2 / |w|) w; the parts sum
+// to the torque the force element applies.
+TEST(PassiveJointTorqueParts, SplitTheTorqueBySource) {
+    Joint joint;
+    joint.flexure = fullSpring();
+    joint.torsion = fullSpring();
+    joint.damping = testDamping();
+    JointKinematics k;  // identity R_J1J2: zJ2 = (0, 0, 1)
+    k.w_J1J2_J1 = SimTK::Vec3(0, 1, 0.25);
+    k.angles.flexure_rad = 0.7;
+    k.angles.flexure_axis_J1 = {0, 1, 0};
+    k.angles.torsion_rad = 0.3;
+    const PassiveJointTorque t = calcPassiveJointTorqueParts(k, joint);
+    const double speed = std::sqrt(1 + 0.25 * 0.25);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(t.spring_J1[i], SimTK::Vec3(0, -1.4, -0.6)[i], kTolerance) << i;
+        EXPECT_NEAR(t.stop_J1[i], SimTK::Vec3(0, -4.4, 0)[i], kTolerance) << i;
+        EXPECT_NEAR(t.damping_J1[i], -0.647 * k.w_J1J2_J1[i], kTolerance) << i;
+        EXPECT_NEAR(t.friction_J1[i], -2 / speed * k.w_J1J2_J1[i], kTolerance) << i;
+        EXPECT_NEAR(t.calcTotal()[i], calcPassiveJointTorque(k, joint)[i], kTolerance) << i;
+    }
+    EXPECT_NEAR(calcFrictionCoefficient(speed, joint.damping) + 0.647,
+                calcDampingCoefficient(speed, joint.damping), kTolerance);
+}
+
+// Verify the spring's two terms add up to calcSpringTorque and the stop term is 0 inside the stop
+// and without one.
+TEST(SpringTorqueParts, LinearAndStopTerms) {
+    const JointSpring s = fullSpring();
+    const SpringTorqueParts beyond = calcSpringTorqueParts(-0.7, -1.0, s);  // loading
+    EXPECT_NEAR(beyond.spring, -1.4, kTolerance);
+    EXPECT_NEAR(beyond.stop, -4.4, kTolerance);
+    EXPECT_EQ(beyond.spring + beyond.stop, calcSpringTorque(-0.7, -1.0, s));
+    EXPECT_EQ(calcSpringTorqueParts(0.3, 1.0, s).stop, 0.0);
+    JointSpring noStop = s;
+    noStop.stop_angle_rad = 0;
+    EXPECT_EQ(calcSpringTorqueParts(0.7, -1.0, noStop).stop, 0.0);
+    EXPECT_NEAR(calcSpringTorqueParts(0.7, -1.0, noStop).spring, 0.7, kTolerance);  // X K1 theta
+}
+
 }  // namespace
 }  // namespace atb::body

@@ -29,34 +29,43 @@ JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j)
     return k;
 }
 
-Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint) {
+PassiveJointTorque calcPassiveJointTorqueParts(const JointKinematics& k, const Joint& joint) {
     const Vec3 axis_J1(k.angles.flexure_axis_J1[0], k.angles.flexure_axis_J1[1],
                        k.angles.flexure_axis_J1[2]);
     const double flexureRate = ~k.w_J1J2_J1 * axis_J1;
     // Vispr: an E.7 function (JOINTF) replaces EFUNCT; FNTERP(θ, φ) for the flexure.
-    const double flexure =
+    const SpringTorqueParts flexure =
             joint.flexure_function
-                    ? calcJointFunctionTorque(*joint.flexure_function, k.angles.flexure_rad,
-                                              k.angles.azimuth_rad)
-                    : calcSpringTorque(k.angles.flexure_rad, flexureRate, joint.flexure);
-    Vec3 torque_J1 = -flexure * axis_J1;
+                    ? SpringTorqueParts{calcJointFunctionTorque(*joint.flexure_function,
+                                                                k.angles.flexure_rad,
+                                                                k.angles.azimuth_rad), 0}
+                    : calcSpringTorqueParts(k.angles.flexure_rad, flexureRate, joint.flexure);
+    PassiveJointTorque t;
+    t.spring_J1 = -flexure.spring * axis_J1;
+    t.stop_J1 = -flexure.stop * axis_J1;
     if (joint.type == JointType::Ball) {
         const Vec3 z_J2_J1 = k.R_J1J2.z();
         const double torsionRate = ~k.w_J1J2_J1 * z_J2_J1;
         const double psi = k.angles.torsion_rad;
         // Vispr: torsion = SIGN(FNTERP(|ψ|, φ), ψ) with φ = 0 for ψ >= 0 and −π for ψ < 0.
-        const double torsion =
+        const SpringTorqueParts torsion =
                 joint.torsion_function
-                        ? std::copysign(calcJointFunctionTorque(*joint.torsion_function,
-                                                                std::abs(psi),
-                                                                psi < 0 ? -SimTK::Pi : 0.0),
-                                        psi)
-                        : calcSpringTorque(psi, torsionRate, joint.torsion);
-        torque_J1 -= torsion * z_J2_J1;
+                        ? SpringTorqueParts{std::copysign(
+                                  calcJointFunctionTorque(*joint.torsion_function, std::abs(psi),
+                                                          psi < 0 ? -SimTK::Pi : 0.0),
+                                  psi), 0}
+                        : calcSpringTorqueParts(psi, torsionRate, joint.torsion);
+        t.spring_J1 -= torsion.spring * z_J2_J1;
+        t.stop_J1 -= torsion.stop * z_J2_J1;
     }
     const double speed = k.w_J1J2_J1.norm();
-    torque_J1 -= calcDampingCoefficient(speed, joint.damping) * k.w_J1J2_J1;
-    return torque_J1;
+    t.damping_J1 = -joint.damping.viscous_Nms_per_rad * k.w_J1J2_J1;
+    t.friction_J1 = -calcFrictionCoefficient(speed, joint.damping) * k.w_J1J2_J1;
+    return t;
+}
+
+Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint) {
+    return calcPassiveJointTorqueParts(k, joint).calcTotal();
 }
 
 void JointResistance::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,

@@ -32,7 +32,22 @@ struct JointKinematics {
 
 JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j);
 
-// The torque on the distal segment, expressed in J1 (the proximal gets its negative).
+// The torque on the distal segment by its four sources, each expressed in J1: the linear
+// springs (or E.7 functions) of flexure and torsion, their joint stops, the viscous damping
+// Cv·ω and the smoothed Coulomb friction (Cc/Z)·ω.
+struct PassiveJointTorque {
+    SimTK::Vec3 spring_J1{0};
+    SimTK::Vec3 stop_J1{0};
+    SimTK::Vec3 damping_J1{0};
+    SimTK::Vec3 friction_J1{0};
+
+    SimTK::Vec3 calcTotal() const { return spring_J1 + stop_J1 + damping_J1 + friction_J1; }
+};
+
+PassiveJointTorque calcPassiveJointTorqueParts(const JointKinematics& k, const Joint& joint);
+
+// The torque on the distal segment, expressed in J1 (the proximal gets its negative): the sum
+// of calcPassiveJointTorqueParts.
 SimTK::Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint);
 
 class JointResistance : public SimTK::Force::Custom::Implementation {

@@ -58,17 +58,23 @@ double calcSpringDissipationFactor(double angle_rad, double angular_rate_rad_per
     return 0.5 * (1 + energy_dissipation + q * (1 - energy_dissipation));
 }
 
-double calcSpringTorque(double angle_rad, double angular_rate_rad_per_s,
-                        const JointSpring& spring) {
+SpringTorqueParts calcSpringTorqueParts(double angle_rad, double angular_rate_rad_per_s,
+                                        const JointSpring& spring) {
     const double linear = spring.k1_Nm_per_rad * angle_rad;
     const double x = calcSpringDissipationFactor(angle_rad, angular_rate_rad_per_s,
                                                  spring.energy_dissipation);
     // EFUNCT: with no stop angle the factor X scales the linear term and K2, K3 are unused.
-    if (spring.stop_angle_rad <= 0) return x * linear;
-    if (std::abs(angle_rad) < spring.stop_angle_rad) return linear;
+    if (spring.stop_angle_rad <= 0) return {x * linear, 0};
+    if (std::abs(angle_rad) < spring.stop_angle_rad) return {linear, 0};
     const double z = std::abs(angle_rad) - spring.stop_angle_rad;
     const double stop = x * (spring.k2_Nm_per_rad2 + spring.k3_Nm_per_rad3 * z) * z * z;
-    return linear + std::copysign(stop, angle_rad);
+    return {linear, std::copysign(stop, angle_rad)};
+}
+
+double calcSpringTorque(double angle_rad, double angular_rate_rad_per_s,
+                        const JointSpring& spring) {
+    const SpringTorqueParts parts = calcSpringTorqueParts(angle_rad, angular_rate_rad_per_s, spring);
+    return parts.spring + parts.stop;
 }
 
 double calcSpringPotentialEnergy(double angle_rad, const JointSpring& spring) {
@@ -80,12 +86,16 @@ double calcSpringPotentialEnergy(double angle_rad, const JointSpring& spring) {
     return linear + (spring.k2_Nm_per_rad2 / 3 + spring.k3_Nm_per_rad3 * z / 4) * z * z * z;
 }
 
-double calcDampingCoefficient(double angular_speed_rad_per_s, const JointDamping& d) {
-    // VISCOS: Z = ZD, or ωc / (2 − ZD/ωc) below ωc; returns Cv + Cc/Z.
+double calcFrictionCoefficient(double angular_speed_rad_per_s, const JointDamping& d) {
+    // VISCOS: Z = ZD, or ωc / (2 − ZD/ωc) below ωc; the Coulomb part is Cc/Z.
     const double speed = std::abs(angular_speed_rad_per_s);
     const double full = d.coulomb_full_velocity_rad_per_s;
     const double z = speed >= full ? speed : full / (2 - speed / full);
-    return d.viscous_Nms_per_rad + d.coulomb_Nm / z;
+    return d.coulomb_Nm / z;
+}
+
+double calcDampingCoefficient(double angular_speed_rad_per_s, const JointDamping& d) {
+    return d.viscous_Nms_per_rad + calcFrictionCoefficient(angular_speed_rad_per_s, d);  // VISCOS
 }
 
 double calcDampingTorque(double angular_rate_rad_per_s, const JointDamping& d) {

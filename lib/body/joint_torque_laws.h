@@ -41,6 +41,15 @@ double calcSpringDissipationFactor(double angle_rad, double angular_rate_rad_per
 double calcSpringTorque(double angle_rad, double angular_rate_rad_per_s,
                         const JointSpring& spring);
 
+// calcSpringTorque split into its two terms, spring + stop = T exactly: the linear spring
+// K1·θ (X·K1·θ without a stop) and the stop term sign(θ)·X·(K2 + K3·z)·z² (0 inside the stop).
+struct SpringTorqueParts {
+    double spring = 0;
+    double stop = 0;
+};
+SpringTorqueParts calcSpringTorqueParts(double angle_rad, double angular_rate_rad_per_s,
+                                        const JointSpring& spring);
+
 // The elastic potential of calcSpringTorque taken with ED = 1, V(θ) = ∫₀^θ T dθ:
 //     V = K1·θ²/2                               for |θ| < θs (and for any θ if θs <= 0),
 //     V = K1·θ²/2 + K2·z³/3 + K3·z⁴/4           for |θ| >= θs, z = |θ| − θs.
@@ -66,6 +75,9 @@ double calcJointFunctionTorque(const JointTorqueFunction& f, double theta_rad, d
 // -c(|ω|)·ω to the relative angular velocity vector ω, as ATB Vispr does.
 // Requires ωc > 0 (ATB stops with error 294 otherwise); the loader must check it.
 double calcDampingCoefficient(double angular_speed_rad_per_s, const JointDamping& d);
+
+// The Coulomb part Cc/Z of calcDampingCoefficient (the smoothed friction), in N·m·s/rad.
+double calcFrictionCoefficient(double angular_speed_rad_per_s, const JointDamping& d);
 
 // The damping torque (Cv + Cc/Z)·ω for a signed rate ω about one axis, with Z as in
 // calcDampingCoefficient. It has the sign of ω; apply -T about the axis.
