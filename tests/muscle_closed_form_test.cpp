@@ -43,6 +43,16 @@ TEST(MuscleForceTerms, EvaluatesEveryElement) {
     EXPECT_DOUBLE_EQ(t.u, calcRecruitedArea(0.5));
 }
 
+// Below zero strain the atb1989 variant takes the listing's negative FSP; freivalds keeps
+// f_PE = 0 (eq. 2 in stretch only).
+TEST(MuscleForceTerms, Atb1989PassiveTermIsNotClippedInCompression) {
+    const ForceTerms listing = calcForceTerms(MuscleVariant::Atb1989, -0.1, 0, 10, 0.5, 0.5);
+    EXPECT_NEAR(listing.f_pe, -0.00087217095, 1e-11);  // 0.0016296 (exp(-0.76616) - 1)
+    EXPECT_LT(combineForce(listing, MuscleVariant::Atb1989),
+              (listing.f_q * listing.f_l * listing.f_v + listing.f_de) * listing.u);
+    EXPECT_EQ(calcForceTerms(MuscleVariant::Freivalds, -0.1, 0, 10, 0.5, 0.5).f_pe, 0);
+}
+
 TEST(MuscleForceTerms, Atb1989DampingUsesNormalisedVelocity) {
     // v = 2 / 10 = 0.2: 0.138 * 0.2 = 0.0276.
     const ForceTerms t = calcForceTerms(MuscleVariant::Atb1989, 0.1, 2, 10, 0.5, 0.5);

@@ -46,6 +46,16 @@ TEST(MuscleCurves, ParallelElasticMatchesHandCalculation) {
     EXPECT_NEAR(calcParallelElasticForce(0.5), 0.07349399, kHand);
 }
 
+// The listing's FSP has no clip: negative below zero strain, towards -0.0016296.
+TEST(MuscleCurves, ListingParallelElasticIsNegativeInCompression) {
+    // e = -0.1: exp(-0.76616) = 0.46479, minus 1 = -0.53521, times 0.0016296 = -0.00087217095.
+    EXPECT_NEAR(calcParallelElasticForceAtb1989(-0.1), -0.00087217095, kHand);
+    // e = -0.3: exp(-2.29848) = 0.10042, (0.10042 - 1) * 0.0016296 = -0.00146596966.
+    EXPECT_NEAR(calcParallelElasticForceAtb1989(-0.3), -0.00146596966, kHand);
+    EXPECT_EQ(calcParallelElasticForceAtb1989(0), 0);
+    EXPECT_EQ(calcParallelElasticForceAtb1989(0.1), calcParallelElasticForce(0.1));  // same in stretch
+}
+
 TEST(MuscleCurves, ParallelElasticIncreasesWithStrain) {
     expectStrictlyIncreasing([](double e) { return calcParallelElasticForce(e); }, 0, 0.8, 81);
 }

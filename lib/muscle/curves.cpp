@@ -7,7 +7,11 @@ namespace atb::muscle {
 
 double calcParallelElasticForce(double strain, const ParallelElasticParams& p) {
     if (strain <= 0) return 0;
-    return p.scale * std::expm1(p.exponent * strain);  // eq. 2
+    return calcParallelElasticForceAtb1989(strain, p);  // eq. 2
+}
+
+double calcParallelElasticForceAtb1989(double strain, const ParallelElasticParams& p) {
+    return p.scale * std::expm1(p.exponent * strain);  // listing: FSP=.0016296*(EXP(7.6616*D)-1.)
 }
 
 double calcDampingForce(double strain_rate_per_s, const DampingParams& p) {

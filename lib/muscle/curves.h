@@ -16,6 +16,10 @@ struct ParallelElasticParams {
 // Domain: any strain; increasing for e > 0, f_PE(0.8) = 0.7465.
 double calcParallelElasticForce(double strain, const ParallelElasticParams& p = {});
 
+// The Fortran listing's passive term, FSP = a (exp(b e) - 1) for every strain: without the
+// clip, so negative (down to -a) below zero strain (variant atb1989).
+double calcParallelElasticForceAtb1989(double strain, const ParallelElasticParams& p = {});
+
 // Eq. 4 and the Fortran listing's damping line.
 struct DampingParams {
     double eta_d_s = 0.139;             // eta_d: passive damping coefficient (eq. 4), in s

@@ -14,9 +14,9 @@ ForceTerms calcForceTerms(MuscleVariant variant, double strain, double strain_ra
                           double strain_rate_max_per_s, double activation_g, double n) {
     const double v = strain_rate_per_s / strain_rate_max_per_s;  // eq. 13
     ForceTerms terms;
-    terms.f_pe = calcParallelElasticForce(strain);
-    terms.f_de = variant == MuscleVariant::Atb1989 ? calcDampingForceAtb1989(v)
-                                                   : calcDampingForce(strain_rate_per_s);
+    const bool listing = variant == MuscleVariant::Atb1989;
+    terms.f_pe = listing ? calcParallelElasticForceAtb1989(strain) : calcParallelElasticForce(strain);
+    terms.f_de = listing ? calcDampingForceAtb1989(v) : calcDampingForce(strain_rate_per_s);
     terms.f_l = calcLengthTension(strain);
     terms.f_v = calcForceVelocity(v);
     terms.f_q = calcActiveState(activation_g);
