@@ -103,6 +103,17 @@ std::vector<AngularOutput> parseAngularOutputs(const YamlNode& node, const Exper
     return out;
 }
 
+// outputs.muscle_moments: joints between simulated segments, each once.
+std::vector<std::string> parseMuscleMomentJoints(const YamlNode& node, const Experiment& e) {
+    std::vector<std::string> out;
+    for (const YamlNode& j : node.elements()) {
+        const std::string name = parseSimulatedJoint(j, e.body, e.selection, "a muscle_moments joint").name;
+        if (contains(out, name)) j.fail("joint listed twice");
+        out.push_back(name);
+    }
+    return out;
+}
+
 std::vector<JointLoadOutput> parseJointLoadOutputs(const YamlNode& node, const Experiment& e) {
     std::vector<JointLoadOutput> out;
     for (const YamlNode& n : node.elements()) {
@@ -440,7 +451,7 @@ Experiment loadExperiment(const YamlNode& root) {
     e.simulation = parseSimulation(root.at("simulation"));
     if (auto o = root.find("outputs")) {
         o->checkKeys({"segments", "points", "accelerometers", "segment_angles", "angular",
-                      "joint_loads", "sums"});
+                      "joint_loads", "muscle_moments", "sums"});
         if (auto points = o->find("points"))
             for (const YamlNode& p : points->elements()) e.point_outputs.push_back(parsePointOutput(p, e));
         if (auto accelerometers = o->find("accelerometers"))
@@ -452,6 +463,7 @@ Experiment loadExperiment(const YamlNode& root) {
         if (auto a = o->find("segment_angles")) e.segment_angles = parseSegmentAngles(*a, e.body);
         if (auto a = o->find("angular")) e.angular_outputs = parseAngularOutputs(*a, e);
         if (auto loads = o->find("joint_loads")) e.joint_loads = parseJointLoadOutputs(*loads, e);
+        if (auto m = o->find("muscle_moments")) e.muscle_moment_joints = parseMuscleMomentJoints(*m, e);
         if (auto s = o->find("sums")) e.sums = parseSums(*s);
     }
     if (auto metrics = root.find("metrics"))

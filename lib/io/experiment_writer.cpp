@@ -595,6 +595,7 @@ void writeOutputs(YAML::Emitter& out, const Experiment& e) {
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;
+    writeStrings(out, "muscle_moments", e.muscle_moment_joints);
     out << YAML::Key << "sums" << YAML::Value << YAML::BeginSeq;
     for (const SumOutput& sum : e.sums) {
         out << YAML::BeginMap;

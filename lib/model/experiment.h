@@ -174,6 +174,7 @@ struct Experiment {
     std::vector<SegmentAngleOutput> segment_angles;
     std::vector<AngularOutput> angular_outputs;
     std::vector<JointLoadOutput> joint_loads;
+    std::vector<std::string> muscle_moment_joints;  // outputs.muscle_moments (sim/muscle_moments.h)
     std::vector<SumOutput> sums;
     std::vector<MetricSpec> metrics;
 };

@@ -5,10 +5,12 @@
 
 #include "body/frames.h"
 #include "body/joint_resistance.h"
+#include "body/lateral_flexion.h"
 #include "env/vehicle_pulse.h"
 #include "io/did_you_mean.h"
 #include "io/quantity.h"
 #include "model/input_error.h"
+#include "sim/muscle_moments.h"
 
 namespace atb::sim {
 
@@ -81,6 +83,8 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     for (const SegmentAngleOutput& a : model.getExperiment().segment_angles) addSegmentAngle(a);
     for (const AngularOutput& a : model.getExperiment().angular_outputs) addAngularColumns(a);
     for (const JointLoadOutput& j : model.getExperiment().joint_loads) addJointLoadColumns(j);
+    for (const std::string& joint : model.getExperiment().muscle_moment_joints)
+        for (auto& [column, probe] : makeMuscleMomentColumns(model, joint)) add(column, std::move(probe));
     addContactColumns();
     addSegmentContactColumns();
     addBeltColumns();
@@ -168,6 +172,9 @@ void OutputSampler::addJointColumns(const body::SimulatedJoint& j) {
     add(p + "torsion_deg", [frames](const State& s) {
         return body::calcJointKinematics(s, frames).angles.torsion_rad * kDegreesPerRadian;
     });
+    add(p + "lateral_flexion_deg", [frames](const State& s) {
+        return body::calcLateralFlexionAngle(body::calcJointKinematics(s, frames).R_J1J2) * kDegreesPerRadian;
+    });
 }
 
 void OutputSampler::addSegmentAngle(const SegmentAngleOutput& a) {
@@ -191,6 +198,9 @@ void OutputSampler::addSegmentKinematics(const std::string& segment) {
     const SimTK::MobilizedBody body = m_model.getBody().getMobilizedBody(segment);
     addStationColumns(p, body, SimTK::Vec3(0), findReferenceFrame(m_model.getBody(), kVehicleReference));
     addYawPitchRollColumns(p, [body](const State& s) { return body.getBodyRotation(s); });
+    add(p + "lateral_tilt_deg", [body](const State& s) {
+        return body::calcLateralTiltAngle(body.getBodyRotation(s)) * kDegreesPerRadian;
+    });
 }
 
 // ATB's yaw, pitch and roll (z-y-x body sequence, deg) of the rotation R_RS(s).
