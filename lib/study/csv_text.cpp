@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+
+#include "study/atomic_file.h"
 
 namespace atb::study {
 
@@ -64,6 +67,29 @@ std::string formatExactNumber(double value) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.17g", value);
     return buf;
+}
+
+std::map<std::string, std::vector<std::string>> readCsvColumns(const std::string& path) {
+    const std::optional<std::string> text = readTextFile(path);
+    std::map<std::string, std::vector<std::string>> columns;
+    if (!text) return columns;
+    const std::vector<std::vector<std::string>> rows = parseCsv(*text);
+    if (rows.empty()) return columns;
+    for (std::size_t r = 1; r < rows.size(); ++r)
+        for (std::size_t c = 0; c < rows[0].size() && c < rows[r].size(); ++c)
+            columns[rows[0][c]].push_back(rows[r][c]);
+    for (const std::string& name : rows[0]) columns[name];  // headers of empty files too
+    return columns;
+}
+
+std::vector<double> parseNumbers(const std::vector<std::string>& fields) {
+    std::vector<double> out;
+    for (const std::string& f : fields) {
+        char* end = nullptr;
+        const double value = std::strtod(f.c_str(), &end);
+        out.push_back(f.empty() || *end != '\0' ? NAN : value);
+    }
+    return out;
 }
 
 }  // namespace atb::study

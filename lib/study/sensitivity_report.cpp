@@ -19,37 +19,12 @@ namespace {
 
 constexpr int kGridPoints = 200;
 
-// The columns of a CSV file by header name, as text; none if the file is missing.
-std::map<std::string, std::vector<std::string>> readColumns(const std::string& path) {
-    const std::optional<std::string> text = readTextFile(path);
-    std::map<std::string, std::vector<std::string>> columns;
-    if (!text) return columns;
-    const std::vector<std::vector<std::string>> rows = parseCsv(*text);
-    if (rows.empty()) return columns;
-    for (std::size_t r = 1; r < rows.size(); ++r)
-        for (std::size_t c = 0; c < rows[0].size() && c < rows[r].size(); ++c)
-            columns[rows[0][c]].push_back(rows[r][c]);
-    for (const std::string& name : rows[0]) columns[name];  // headers of empty files too
-    return columns;
-}
-
-// Empty (the writer's NaN) or unreadable fields become NaN, which the curves skip.
-std::vector<double> toNumbers(const std::vector<std::string>& fields) {
-    std::vector<double> out;
-    for (const std::string& f : fields) {
-        char* end = nullptr;
-        const double value = std::strtod(f.c_str(), &end);
-        out.push_back(f.empty() || *end != '\0' ? NAN : value);
-    }
-    return out;
-}
-
 // muscle -> case -> its first sweep, for the cases whose run completed.
 using CurveSet = std::map<std::string, std::map<std::string, ForceAngleCurve>>;
 
 CurveSet readCurves(const Study& study, const std::string& folder, SensitivityResult& result) {
     const Sensitivity& s = *study.sensitivity;
-    auto summary = readColumns(folder + "/summary.csv");
+    auto summary = readCsvColumns(folder + "/summary.csv");
     std::map<std::string, std::string> status;
     for (std::size_t i = 0; i < summary["case"].size() && i < summary["status"].size(); ++i)
         status[summary["case"][i]] = summary["status"][i];
@@ -60,11 +35,11 @@ CurveSet readCurves(const Study& study, const std::string& folder, SensitivityRe
                                    (status[c.id].empty() ? "unknown" : status[c.id]));
             continue;
         }
-        auto columns = readColumns(getCurvePath(folder, c.id));
-        const std::vector<double> angle = toNumbers(columns[s.angle_column]);
+        auto columns = readCsvColumns(getCurvePath(folder, c.id));
+        const std::vector<double> angle = parseNumbers(columns[s.angle_column]);
         for (const std::string& m : s.muscles)
             curves[m][c.id] =
-                extractFirstSweep(angle, toNumbers(columns["muscle." + m + ".force"]));
+                extractFirstSweep(angle, parseNumbers(columns["muscle." + m + ".force"]));
     }
     return curves;
 }
