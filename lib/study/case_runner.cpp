@@ -9,6 +9,7 @@
 #include "sim/run_outputs.h"
 #include "sim/simulation.h"
 #include "study/attachment_displacement.h"
+#include "study/kept_muscles.h"
 
 namespace atb::study {
 
@@ -42,6 +43,7 @@ Experiment makeCaseExperiment(const Study& study, const StudyCase& c) {
     overrides.insert(overrides.end(), c.overrides.begin(), c.overrides.end());
     Experiment e = io::loadExperimentFile(study.base_file, overrides);
     if (c.displacement) displaceAttachments(e, *c.displacement);
+    if (c.kept_muscles) keepOnlyMuscles(e, *c.kept_muscles);
     e.name = c.id;  // its run folder's name
     return e;
 }

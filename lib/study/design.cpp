@@ -76,6 +76,34 @@ std::vector<StudyCase> expandDesign(const Design& d) {
     return cases;
 }
 
+// The base's muscles without those of `unit`.
+std::vector<std::string> findOthers(const Ablation& a, const AblationUnit& unit) {
+    std::vector<std::string> others;
+    for (const std::string& id : a.muscles)
+        if (std::find(unit.muscles.begin(), unit.muscles.end(), id) == unit.muscles.end())
+            others.push_back(id);
+    return others;
+}
+
+std::vector<StudyCase> expandAblation(const Ablation& a) {
+    std::vector<StudyCase> cases;
+    const auto add = [&cases](const std::string& kind, const std::string& unit,
+                              std::optional<std::vector<std::string>> kept) {
+        StudyCase& c = cases.emplace_back();
+        c.index = static_cast<int>(cases.size() - 1);
+        c.id = unit.empty() ? kind : kind + "-" + unit;
+        c.varied_values = {kind, unit};
+        c.kept_muscles = std::move(kept);
+    };
+    add("full", "", std::nullopt);
+    add("control", "", a.base_has_control ? std::nullopt : std::optional(std::vector<std::string>{}));
+    if (a.base_has_control) cases.back().overrides = a.control_overrides;
+    for (const AblationUnit& u : a.units) add("without", u.name, findOthers(a, u));
+    if (a.only)
+        for (const AblationUnit& u : a.units) add("only", u.name, u.muscles);
+    return cases;
+}
+
 std::vector<StudyCase> expandSensitivity(const Sensitivity& s) {
     const double sign = s.towards_joint ? -1.0 : 1.0;
     std::vector<StudyCase> cases;
@@ -103,6 +131,10 @@ std::string calcDefinitionHash(const Study& study, const StudyCase& c) {
         h = calcTextHash(c.displacement->joint + "\n", h);
         for (const std::string& m : c.displacement->muscles) h = calcTextHash(m + ",", h);
         for (const std::string& v : c.varied_values) h = calcTextHash(v + "\n", h);
+    }
+    if (c.kept_muscles) {
+        h = calcTextHash("kept muscles:", h);
+        for (const std::string& m : *c.kept_muscles) h = calcTextHash(m + ",", h);
     }
     char buf[20];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -148,14 +180,16 @@ std::vector<std::vector<double>> calcRandomSamples(int samples, int factors, std
 
 std::vector<std::string> getVariedColumns(const Study& study) {
     if (study.sensitivity) return {"origin_fraction", "insertion_fraction"};
+    if (study.design->ablation) return {"ablation", study.design->ablation->by};
     std::vector<std::string> out;
     for (const Factor& f : study.design->factors) out.push_back(f.name);
     return out;
 }
 
 std::vector<StudyCase> expandCases(const Study& study) {
-    std::vector<StudyCase> cases =
-        study.sensitivity ? expandSensitivity(*study.sensitivity) : expandDesign(*study.design);
+    std::vector<StudyCase> cases = study.sensitivity ? expandSensitivity(*study.sensitivity)
+                                   : study.design->ablation ? expandAblation(*study.design->ablation)
+                                                            : expandDesign(*study.design);
     for (StudyCase& c : cases) c.definition_hash = calcDefinitionHash(study, c);
     return cases;
 }

@@ -10,15 +10,16 @@ namespace atb::study {
 
 namespace {
 
-const std::vector<std::string> kDesignKinds{"grid", "latin_hypercube", "random"};
+const std::vector<std::string> kDesignKinds{"grid", "latin_hypercube", "random", "ablation"};
 
 DesignKind parseKind(const io::YamlNode& node) {
     const std::string kind = node.asString();
     if (kind == "grid") return DesignKind::Grid;
     if (kind == "latin_hypercube") return DesignKind::LatinHypercube;
     if (kind == "random") return DesignKind::Random;
+    if (kind == "ablation") return DesignKind::Ablation;
     node.fail("unknown design kind" + io::didYouMean(kind, kDesignKinds) +
-              "; known: grid, latin_hypercube, random");
+              "; known: grid, latin_hypercube, random, ablation");
 }
 
 std::uint64_t parseSeed(const io::YamlNode& node) {
@@ -152,9 +153,50 @@ Factor parseFactor(const io::YamlNode& node, DesignKind kind, const BaseExperime
     return f;
 }
 
+// The units of an ablation by group (the base's groups in the order their first muscle comes;
+// muscles without a group stay in every case) or by muscle.
+std::vector<AblationUnit> findAblationUnits(const Experiment& e, bool by_group) {
+    std::vector<AblationUnit> units;
+    for (const MuscleSpec& m : e.musculature.muscles) {
+        const std::string name = by_group ? m.group : m.id;
+        if (name.empty()) continue;
+        auto it = std::find_if(units.begin(), units.end(),
+                               [&](const AblationUnit& u) { return u.name == name; });
+        if (it == units.end()) it = units.insert(units.end(), AblationUnit{name, {}});
+        it->muscles.push_back(m.id);
+    }
+    return units;
+}
+
+// design: {kind: ablation, by: group | muscle, only: true | false}
+Design parseAblation(const io::YamlNode& node, const BaseExperiment& base) {
+    node.checkKeys({"kind", "by", "only"});
+    Ablation a;
+    a.by = node.at("by").asString();
+    if (a.by != "group" && a.by != "muscle")
+        node.at("by").fail("expected group or muscle" + io::didYouMean(a.by, {"group", "muscle"}));
+    if (auto only = node.find("only")) a.only = only->asBool();
+    a.muscles = getMuscleIds(base.experiment);
+    a.units = findAblationUnits(base.experiment, a.by == "group");
+    if (a.units.empty())
+        node.fail(base.experiment.name + " has no " + (a.by == "group" ? "muscle group" : "muscle") +
+                  " to leave out");
+    if (auto control = base.root.find("control")) {
+        a.base_has_control = true;
+        if (auto set = control->find("set"))
+            for (const auto& [path, value] : set->entries())
+                a.control_overrides.push_back(path + "=" + value.text());
+    }
+    Design d;
+    d.kind = DesignKind::Ablation;
+    d.ablation = std::move(a);
+    return d;
+}
+
 }  // namespace
 
 Design parseDesign(const io::YamlNode& node, const BaseExperiment& base) {
+    if (parseKind(node.at("kind")) == DesignKind::Ablation) return parseAblation(node, base);
     node.checkKeys({"kind", "samples", "seed", "factors"});
     Design d;
     d.kind = parseKind(node.at("kind"));

@@ -15,6 +15,8 @@ namespace atb::study {
 // group:<name> | region:<name> | <id> | [ids]}, which sets muscle_parameters.all, .groups.<name>
 // or .muscles.<id> of the base experiment. Each factor must load with at least one of its
 // values (a typo in a path fails here, not in every case).
+// Or design: {kind: ablation, by: group | muscle, only: true}: the cases of study.h's Ablation,
+// the units taken from the base's muscles and its control from the base's control.set.
 Design parseDesign(const io::YamlNode& node, const BaseExperiment& base);
 
 }  // namespace atb::study

@@ -10,7 +10,7 @@
 
 namespace atb::study {
 
-enum class DesignKind { Grid, LatinHypercube, Random };
+enum class DesignKind { Grid, LatinHypercube, Random, Ablation };
 
 // One varied quantity. Every path gets the same value, as a --set assignment PATH=VALUE on the
 // base experiment, so one factor can set e.g. FMU of several muscles at once.
@@ -23,11 +23,30 @@ struct Factor {
     std::string unit;  // sampled: written after each value, e.g. "s"; may be ""
 };
 
+// What an ablation leaves out: a muscle group of the base experiment, or one muscle.
+struct AblationUnit {
+    std::string name;                  // the group's name or the muscle's id
+    std::vector<std::string> muscles;  // ids
+};
+
+// An ablation study: the base with all its muscles (case `full`), its control (case `control`:
+// the base's control case, or the base without muscles if it declares none), and per unit the
+// base without it (`without-<unit>`) and, unless `only` is false, with only it (`only-<unit>`).
+struct Ablation {
+    std::string by;  // "group" or "muscle", also the summary column naming the unit
+    bool only = true;
+    std::vector<std::string> muscles;            // the base's, in order
+    std::vector<AblationUnit> units;
+    std::vector<std::string> control_overrides;  // PATH=VALUE of the base's control.set
+    bool base_has_control = false;
+};
+
 struct Design {
     DesignKind kind = DesignKind::Grid;
     int samples = 0;         // sampled designs
     std::uint64_t seed = 0;  // sampled designs
     std::vector<Factor> factors;
+    std::optional<Ablation> ablation;  // kind Ablation: instead of factors
 };
 
 // Moves muscle attachment points along the line from a joint centre through the point, by a
@@ -82,6 +101,9 @@ struct StudyCase {
     std::vector<std::string> varied_values;  // one per Study varied column, as text
     std::vector<std::string> overrides;      // PATH=VALUE, after the common ones
     std::optional<AttachmentDisplacement> displacement;
+    // An ablation case: the base's muscles it keeps, in the base's order (the others are left
+    // out of the experiment); nothing: all of them.
+    std::optional<std::vector<std::string>> kept_muscles;
     std::string definition_hash;  // of everything that defines the case, hex
 };
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "model/input_error.h"
+#include "study/ablation_report.h"
 #include "study/sensitivity_report.h"
 #include "study/study_loader.h"
 
@@ -28,16 +29,25 @@ std::string formatRunReport(const Study& study, const StudyRunReport& r) {
     return out + "  summary: " + r.folder + "/summary.csv\n";
 }
 
+// The comparison table of a sensitivity or an ablation study, printed; nothing for others.
+void printComparison(const Study& study, const std::string& folder) {
+    if (study.sensitivity) {
+        const SensitivityResult result = analyseSensitivity(study, folder);
+        std::fputs(formatSensitivityTable(study, result).c_str(), stdout);
+        std::printf("  curves: %s/force_vs_angle_<muscle>.csv, table: %s/deviation.csv\n",
+                    folder.c_str(), folder.c_str());
+    } else if (study.design->ablation) {
+        std::fputs(formatAblationTable(study, analyseAblation(study, folder)).c_str(), stdout);
+        std::printf("  table: %s/ablation.csv\n", folder.c_str());
+    }
+}
+
 // Rank 0, after the run. Returns the exit code.
 int reportResults(const Study& study, const StudyRunReport& report) {
     std::fputs(formatRunReport(study, report).c_str(), stdout);
     int code = report.failed + report.invalid > 0 ? 1 : 0;
-    if (!study.sensitivity) return code;
     try {
-        const SensitivityResult result = analyseSensitivity(study, report.folder);
-        std::fputs(formatSensitivityTable(study, result).c_str(), stdout);
-        std::printf("  curves: %s/force_vs_angle_<muscle>.csv, table: %s/deviation.csv\n",
-                    report.folder.c_str(), report.folder.c_str());
+        printComparison(study, report.folder);
     } catch (const std::runtime_error& e) {
         std::fprintf(stderr, "atb: %s\n", e.what());
         code = 1;
