@@ -135,6 +135,16 @@ metrics:
     at: 256 ms
     relative_to_initial: true
     scale: -1000
+  # The sideways lean without the yaw and pitch that ATB's z-y-x roll mixes in: the upper torso's
+  # z axis against the vehicle's x-z plane, and each spine and neck joint's lateral flexion (the
+  # distal z axis in the proximal y-z plane), towards the side the body falls to (-y).
+  - {name: ut_tilt_deg_096ms, quantity: segment.UT.lateral_tilt_deg, at: 96 ms, scale: -1}
+  - {name: ut_tilt_deg_192ms, quantity: segment.UT.lateral_tilt_deg, at: 192 ms, scale: -1}
+  - {name: ut_tilt_deg_256ms, quantity: segment.UT.lateral_tilt_deg, at: 256 ms, scale: -1}
+  - {name: p_lateral_flexion_deg_256ms, quantity: joint.P.lateral_flexion_deg, at: 256 ms, scale: -1}
+  - {name: w_lateral_flexion_deg_256ms, quantity: joint.W.lateral_flexion_deg, at: 256 ms, scale: -1}
+  - {name: np_lateral_flexion_deg_256ms, quantity: joint.NP.lateral_flexion_deg, at: 256 ms, scale: -1}
+  - {name: hp_lateral_flexion_deg_256ms, quantity: joint.HP.lateral_flexion_deg, at: 256 ms, scale: -1}
 control:
   name: lateral_2gy_control
   description: The same seated body and loading without musculature
@@ -148,3 +158,5 @@ comparisons:
     lag: {quantity: segment.UT.roll_deg, until: 256 ms, max_shift: 100 ms}
     reference: 40
     reference_note: "report VII.A: the muscle case lags by up to 40 ms"
+  - name: tilt_reduction_deg_256ms
+    difference: ut_tilt_deg_256ms

@@ -176,12 +176,12 @@ TEST(WholeBody, LateralStudyRunsBothCasesWithFiniteMetrics) {
     EXPECT_EQ(plan.main.musculature.muscles.size(), 34u);
     EXPECT_TRUE(plan.control->musculature.muscles.empty());
     for (const SimulationResult* r : {&main, &control}) {
-        ASSERT_EQ(r->metrics.size(), 4u);
+        ASSERT_EQ(r->metrics.size(), 11u);
         for (const MetricValue& m : r->metrics) EXPECT_TRUE(std::isfinite(m.value)) << m.name;
     }
     const std::vector<MetricValue> comparisons =
         evaluateComparisons(plan.comparisons, main.metrics, control.metrics, main.series, control.series);
-    ASSERT_EQ(comparisons.size(), 2u);
+    ASSERT_EQ(comparisons.size(), 3u);
     for (const MetricValue& c : comparisons) EXPECT_TRUE(std::isfinite(c.value)) << c.name;
 }
 
