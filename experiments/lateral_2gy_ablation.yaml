@@ -4,8 +4,7 @@
 # without it (without-<group>) and with only it (only-<group>). `atb sweep` writes summary.csv and
 # ablation.csv (per group and metric: without - full, only - control) and prints the table.
 # Run: atb sweep experiments/lateral_2gy_ablation.yaml -o results
-# Per section instead of per group (70 cases): --set is for the base, so copy this file with
-# `by: muscle`.
+# Per section instead of per group: lateral_2gy_ablation_muscles.yaml.
 name: lateral_2gy_ablation
 description: Each neck and trunk muscle group of the 2 g lateral study left out, and alone
 base: lateral_2gy.yaml
