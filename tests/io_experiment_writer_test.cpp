@@ -178,6 +178,7 @@ outputs:
   joint_loads:
     - {joint: RE, axes: UT}
     - {joint: RE}
+  muscle_moments: [RE]
   sums:
     - {name: both_angles, columns: [elbow_angle, arm_x]}
 metrics:
@@ -539,6 +540,7 @@ void expectExperimentsEqual(const Experiment& a, const Experiment& b) {
     expectSegmentAnglesEqual(a.segment_angles, b.segment_angles);
     EXPECT_TRUE(a.angular_outputs == b.angular_outputs);
     EXPECT_TRUE(a.joint_loads == b.joint_loads);
+    EXPECT_EQ(a.muscle_moment_joints, b.muscle_moment_joints);
     ASSERT_EQ(a.sums.size(), b.sums.size());
     for (std::size_t i = 0; i < a.sums.size(); ++i) {
         EXPECT_EQ(a.sums[i].name, b.sums[i].name);
@@ -625,6 +627,7 @@ TEST(ExperimentWriter, BuiltExperimentRoundTrips) {
     EXPECT_EQ(e.angular_outputs[1].relative_to, "vehicle");
     ASSERT_EQ(e.joint_loads.size(), 2u);
     EXPECT_EQ(e.joint_loads[1].axes, "vehicle");
+    EXPECT_EQ(e.muscle_moment_joints, std::vector<std::string>{"RE"});
     EXPECT_TRUE(e.metrics[3].relative_to_initial);
     expectRoundTrip(e);
 }
