@@ -5,6 +5,7 @@
 
 #include "io/csv_writer.h"
 #include "io/output_folder.h"
+#include "sim/geometry_writer.h"
 
 namespace atb::sim {
 
@@ -75,11 +76,17 @@ JsonValue makePlanSummary(const CaseOutput& main, const CaseOutput* control,
 
 namespace {
 
+std::string formatCsv(const TimeSeries& series) {
+    std::ostringstream csv;
+    io::writeCsv(csv, series.columns, series.rows);
+    return csv.str();
+}
+
 void writeCase(const io::OutputFolder& folder, const std::string& prefix, const CaseOutput& c,
                const JsonValue& summary) {
-    std::ostringstream csv;
-    io::writeCsv(csv, c.result.series.columns, c.result.series.rows);
-    folder.writeFile(prefix + "timeseries.csv", csv.str());
+    folder.writeFile(prefix + "timeseries.csv", formatCsv(c.result.series));
+    folder.writeFile(prefix + "geometry.json", makeGeometry(c.experiment).dump() + "\n");
+    folder.writeFile(prefix + "poses.csv", formatCsv(c.result.poses));
     folder.writeFile(prefix + "experiment.resolved.yaml", c.resolved_yaml);
     folder.writeFile(prefix + "summary.json", summary.dump() + "\n");
 }

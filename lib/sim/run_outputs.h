@@ -1,7 +1,8 @@
 #pragma once
-// The files of one run: DIR/<experiment>/timeseries.csv, summary.json (written last) and
-// experiment.resolved.yaml, and for a plan with a control case the same three files of the
-// control under control/; all published together only once written (io/OutputFolder).
+// The files of one run: DIR/<experiment>/timeseries.csv, summary.json (written last),
+// experiment.resolved.yaml and for drawing geometry.json and poses.csv (docs/drawing.md), and for
+// a plan with a control case the same files of the control under control/; all published
+// together only once written (io/OutputFolder).
 
 #include <string>
 #include <vector>

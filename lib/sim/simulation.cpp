@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/output_sampler.h"
+#include "sim/pose_sampler.h"
 
 namespace atb::sim {
 
@@ -30,11 +31,13 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     const auto start = std::chrono::steady_clock::now();
     const Experiment& e = model.getExperiment();
     const OutputSampler sampler(model);
+    const PoseSampler poses(model);
     checkMetricQuantities(e.metrics, sampler.getColumns());
 
     SimulationResult result;
     result.warnings = model.getWarnings();
     result.series.columns = sampler.getColumns();
+    result.poses.columns = poses.getColumns();
     std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(model.getSystem(), e.simulation);
     SimTK::TimeStepper stepper(model.getSystem(), *integ);
     bool initialized = false;
@@ -43,6 +46,7 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
         initialized = true;
         model.getSystem().realize(integ->getState(), SimTK::Stage::Acceleration);
         result.series.rows.push_back(sampler.sample(integ->getState()));
+        result.poses.rows.push_back(poses.sample(integ->getState()));
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
         for (long k = 1; k <= outputs; ++k) {
             const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
@@ -50,6 +54,7 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
             const SimTK::State& s = integ->getState();
             model.getSystem().realize(s, SimTK::Stage::Acceleration);
             result.series.rows.push_back(sampler.sample(s));
+            result.poses.rows.push_back(poses.sample(s));
             if (progress) progress(s.getTime());
         }
         result.completed = true;

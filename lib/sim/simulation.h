@@ -25,6 +25,7 @@ struct SimulationResult {
     bool completed = false;
     std::string error;
     TimeSeries series;
+    TimeSeries poses;  // the same rows' segment poses and belt paths (sim/pose_sampler.h)
     RunStatistics statistics;
     std::vector<MetricValue> metrics;
     std::vector<std::string> warnings;
