@@ -19,6 +19,12 @@ int benchCommand(const std::vector<std::string>& args);
 int importDeckCommand(const std::vector<std::string>& args);
 int sweepCommand(const std::vector<std::string>& args);
 int sensitivityCommand(const std::vector<std::string>& args);
+int drawCommand(const std::vector<std::string>& args);
+int replayCommand(const std::vector<std::string>& args);
+
+// atb run's pictures (draw, front view) and replay page of a result folder, in app/run_pictures.cpp;
+// returns the lines that say where they are.
+std::string writeRunPictures(const std::string& folder);
 
 // The arguments `atb sweep` and `atb sensitivity` share (app/sweep_command.cpp); nothing when
 // --help is asked for.

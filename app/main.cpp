@@ -23,6 +23,8 @@ const char* kUsage =
     "  import-deck DECK.lin convert an ATB input deck into an experiment YAML file\n"
     "  sweep STUDY.yaml     run every case of a parameter study on all cores or MPI ranks\n"
     "  sensitivity STUDY    run origin/insertion sensitivity cases, compare their forces\n"
+    "  draw RESULT_DIR      pictures of the body at chosen times (PNG, SVG)\n"
+    "  replay RESULT_DIR    a 3-D replay of the run in one HTML file\n"
     "\n"
     "'atb <command> --help' describes each command. Exit codes: 0 success, 1 simulation failed,\n"
     "2 bad input or usage.\n";
@@ -40,6 +42,8 @@ const Command kCommands[] = {
     {"import-deck", atb::app::importDeckCommand},
     {"sweep", atb::app::sweepCommand},
     {"sensitivity", atb::app::sensitivityCommand},
+    {"draw", atb::app::drawCommand},
+    {"replay", atb::app::replayCommand},
 };
 
 }  // namespace

@@ -1,10 +1,11 @@
 find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)  # the drawing tests look at the pictures (tests/support/png_image.h)
 include(GoogleTest)
 
 file(GLOB_RECURSE ATB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(atb_tests ${ATB_TEST_SOURCES})
 target_include_directories(atb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(atb_tests PRIVATE atbcore GTest::gtest_main)
+target_link_libraries(atb_tests PRIVATE atbcore GTest::gtest_main PNG::PNG)
 # The checkout's and the atb executable's paths (and mpirun's, for tests/study_mpi_test.cpp), in a
 # generated header rather than on every compile line, so that the other test objects do not
 # depend on where the checkout is.
