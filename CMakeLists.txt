@@ -18,6 +18,10 @@ add_library(atbcore STATIC ${ATB_LIB_SOURCES})
 target_include_directories(atbcore PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(atbcore PUBLIC SimTKsimbody yaml-cpp)
 target_compile_options(atbcore PRIVATE -Wall -Wextra)
+# Where atb replay finds the pinned three.js (replay/package.json, installed by npm ci), on this
+# one file only so that the other objects do not depend on the checkout's path.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/replay/three_assets.cpp PROPERTIES
+  COMPILE_DEFINITIONS ATB_REPLAY_THREE_DIR="${PROJECT_SOURCE_DIR}/replay/node_modules/three")
 # Debian's libSimTK* was built without NDEBUG, and StateImpl's layout depends on it: code that
 # includes Simbody headers with -DNDEBUG crashes inside realizeTopology (shared/notes, section 0).
 # -UNDEBUG comes after CMake's -DNDEBUG on the command line and so wins, for every target that

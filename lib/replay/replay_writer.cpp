@@ -1,0 +1,36 @@
+#include "replay/replay_writer.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "model/input_error.h"
+#include "replay/replay_page.h"
+
+namespace atb::replay {
+
+namespace fs = std::filesystem;
+
+std::string writeReplay(const ReplayOptions& options) {
+    ReplayContent content{draw::readResultFolder(options.result_folder), {}};
+    for (const std::string& column : options.extra_metrics)
+        draw::findColumn(content.cases[0].series, column, content.cases[0].folder + "/timeseries.csv");
+    content.metric_columns = options.extra_metrics;
+    for (const std::string& column : findMetricColumns(content.cases[0])) content.metric_columns.push_back(column);
+    const std::string page = makeReplayPage(content, loadThreeAssets(findThreeFolder()));
+    const fs::path file = options.output_file.empty() ? fs::path(options.result_folder) / "replay.html"
+                                                      : fs::path(options.output_file);
+    const fs::path partial = file.string() + ".partial";  // renamed once complete
+    {
+        std::ofstream out(partial, std::ios::binary);
+        out << page;
+        if (!out.flush()) {
+            fs::remove(partial);
+            throw std::runtime_error("cannot write " + partial.string());
+        }
+    }
+    fs::rename(partial, file);
+    return file.string();
+}
+
+}  // namespace atb::replay
