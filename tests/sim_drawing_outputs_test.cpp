@@ -43,8 +43,10 @@ TempFolder* DrawingOutputs::s_folder = nullptr;
 std::string DrawingOutputs::s_result;
 
 // geometry.json states its format and units and holds the body, its planes, belt and muscles;
-// the control (no musculature) has its own without muscles.
-TEST_F(DrawingOutputs, GeometryHoldsTheBodyAndItsSurroundings) {
+// the control (no musculature) has its own without muscles. In the scene drawn from it the belt
+// spans run between the points on the path and carry the belt's tensions, the largest being
+// timeseries.csv's belt.<name>.max_force; every muscle is a line with its force.
+TEST_F(DrawingOutputs, GeometryAndSceneHoldTheBodyAndItsForces) {
     const YAML::Node g = YAML::LoadFile(s_result + "/geometry.json");
     EXPECT_EQ(g["format"].as<std::string>(), "atb-geometry");
     EXPECT_EQ(g["version"].as<int>(), 1);
@@ -58,13 +60,30 @@ TEST_F(DrawingOutputs, GeometryHoldsTheBodyAndItsSurroundings) {
     const atb::draw::DrawingCase control = atb::draw::readDrawingCase(s_result + "/control");
     EXPECT_TRUE(control.geometry.muscles.empty());
     EXPECT_EQ(control.geometry.segments.size(), 15u);
+
+    const atb::draw::DrawingCase c = atb::draw::readDrawingCase(s_result);
+    const std::string belt = c.geometry.belts.at(0).name;
+    const int max_force = atb::draw::findColumn(c.series, "belt." + belt + ".max_force", "timeseries.csv");
+    const int on_path = atb::draw::findColumn(c.series, "belt." + belt + ".points_on_path", "timeseries.csv");
+    const std::size_t last = c.poses.rows.size() - 1;
+    const atb::draw::BodyScene scene = atb::draw::makeBodyScene(c, last);
+    double largest = 0;
+    for (const atb::draw::SceneLine& span : scene.belt_spans) largest = std::max(largest, span.force_N);
+    EXPECT_NEAR(largest, c.series.rows[last][max_force], 1e-6 * largest);
+    EXPECT_GT(largest, 100);
+    EXPECT_EQ(static_cast<double>(scene.belt_spans.size() + 1), c.series.rows[last][on_path]);
+    EXPECT_EQ(scene.muscles.size(), 34u);
+    EXPECT_EQ(scene.ellipsoids.size(), 15u);
+    EXPECT_NEAR(scene.time_s, 0.256, 1e-9);
 }
 
 // Each joint centre, placed in the vehicle frame through the proximal and through the distal
 // segment's pose, is the same point at every output time (the mobilizers hold it exactly, the
-// joints to the welded feet through constraints to the integration's accuracy).
-TEST_F(DrawingOutputs, JointCentresMeetInBothSegments) {
+// joints to the welded feet through constraints, as closely). The quaternions
+// are unit, and the positions are the time series' segment.<name>.x|y|z (outputs.segments).
+TEST_F(DrawingOutputs, PosesHoldTheJointsAndAgreeWithTheTimeSeries) {
     const atb::draw::DrawingCase c = atb::draw::readDrawingCase(s_result);
+    EXPECT_EQ(c.poses.rows.size(), 65u);  // 0 to 256 ms every 4 ms
     const YAML::Node joints = YAML::LoadFile(s_result + "/geometry.json")["joints"];
     double worst_m = 0;
     for (std::size_t row = 0; row < c.poses.rows.size(); ++row)
@@ -76,13 +95,8 @@ TEST_F(DrawingOutputs, JointCentresMeetInBothSegments) {
             };
             worst_m = std::max(worst_m, (at("proximal", "center_in_proximal") - at("distal", "center_in_distal")).norm());
         }
-    EXPECT_LT(worst_m, 1e-4);
-    EXPECT_EQ(c.poses.rows.size(), 65u);  // 0 to 256 ms every 4 ms
-}
+    EXPECT_LT(worst_m, 1e-6);  // 5e-9 m measured, the files' 9 digits; the inverse rotations give 0.78 m
 
-// Unit quaternions; the positions are the time series' segment.<name>.x|y|z (outputs.segments).
-TEST_F(DrawingOutputs, PosesAgreeWithTheTimeSeries) {
-    const atb::draw::DrawingCase c = atb::draw::readDrawingCase(s_result);
     for (const char* segment : {"LT", "UT", "H"}) {
         const int pose = atb::draw::findColumn(c.poses, std::string("seg.") + segment + ".x", "poses.csv");
         int series[3];
@@ -98,25 +112,6 @@ TEST_F(DrawingOutputs, PosesAgreeWithTheTimeSeries) {
     // The head falls to -y (the side the 2 g push the body to, relative to the vehicle).
     const int head_y = atb::draw::findColumn(c.poses, "seg.H.y", "poses.csv");
     EXPECT_LT(c.poses.rows.back()[head_y] - c.poses.rows.front()[head_y], -0.2);
-}
-
-// The scene's belt spans run between the points on the path and carry the belt's tensions: the
-// largest is timeseries.csv's belt.<name>.max_force; every muscle is a line with its force.
-TEST_F(DrawingOutputs, SceneCarriesBeltAndMuscleForces) {
-    const atb::draw::DrawingCase c = atb::draw::readDrawingCase(s_result);
-    const std::string belt = c.geometry.belts.at(0).name;
-    const int max_force = atb::draw::findColumn(c.series, "belt." + belt + ".max_force", "timeseries.csv");
-    const int on_path = atb::draw::findColumn(c.series, "belt." + belt + ".points_on_path", "timeseries.csv");
-    const std::size_t last = c.poses.rows.size() - 1;
-    const atb::draw::BodyScene scene = atb::draw::makeBodyScene(c, last);
-    double largest = 0;
-    for (const atb::draw::SceneLine& span : scene.belt_spans) largest = std::max(largest, span.force_N);
-    EXPECT_NEAR(largest, c.series.rows[last][max_force], 1e-6 * largest);
-    EXPECT_GT(largest, 100);
-    EXPECT_EQ(static_cast<double>(scene.belt_spans.size() + 1), c.series.rows[last][on_path]);
-    EXPECT_EQ(scene.muscles.size(), 34u);
-    EXPECT_EQ(scene.ellipsoids.size(), 15u);
-    EXPECT_NEAR(scene.time_s, 0.256, 1e-9);
 }
 
 // A folder from before these files existed is refused by name, not read half.
