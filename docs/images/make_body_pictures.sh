@@ -8,7 +8,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 ./build/atb run experiments/lateral_2gy.yaml -o "$out" --no-plots >/dev/null
 for view in front side; do
-  ./build/atb draw "$out/lateral_2gy" --at 96,192,256ms --view "$view" --size 1200,1000 -o "$out/pictures" >/dev/null
+  ./build/atb draw "$out/lateral_2gy" --at 96,192,256ms --view "$view" -o "$out/pictures" >/dev/null
   cp "$out/pictures/body_$view.png" "docs/images/lateral_2gy_$view.png"
   echo "docs/images/lateral_2gy_$view.png"
 done

@@ -42,8 +42,8 @@ PictureSpec makeSpec(const DrawOptions& options, const std::vector<DrawingCase>&
             row.push_back({c.geometry.experiment + ", " + formatTime(t), makeBodyScene(c, findRow(c.poses, t))});
         spec.rows.push_back(std::move(row));
     }
-    spec.width_px = options.width_px > 0 ? options.width_px : 400 * static_cast<int>(times.size());
-    spec.height_px = options.height_px > 0 ? options.height_px : 480 * static_cast<int>(cases.size()) + 60;
+    spec.width_px = options.width_px;
+    spec.height_px = options.height_px;
     return spec;
 }
 

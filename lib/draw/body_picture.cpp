@@ -57,6 +57,13 @@ long calcBeltColour(double force_N, double largest_N) {
     return (mix(0xb0, 0x00) << 16) | (mix(0xe0, 0x60) << 8) | mix(0xb0, 0x00);
 }
 
+// The smallest of 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2 m that puts at most five tics on the range.
+double findTicStep(double range_m) {
+    for (double step : {0.05, 0.1, 0.2, 0.25, 0.5, 1.0})
+        if (range_m / step <= 5) return step;
+    return 2.0;
+}
+
 class ScriptWriter {
 public:
     ScriptWriter(const PictureSpec& spec) : m_spec(spec), m_view(makeView(spec.view)) {
@@ -65,7 +72,18 @@ public:
                 for (const Ellipse& e : projectEllipsoids(m_view, p.scene)) addEllipse(m_bounds, e);
                 m_largest_muscle_N = std::max(m_largest_muscle_N, findLargestForce(p.scene.muscles));
                 m_largest_belt_N = std::max(m_largest_belt_N, findLargestForce(p.scene.belt_spans));
+                m_has_muscles = m_has_muscles || !p.scene.muscles.empty();
+                m_has_belts = m_has_belts || !p.scene.belt_spans.empty();
             }
+    }
+
+    // A panel's height for its width from the drawing's shape (the axes have one scale), plus
+    // room for its title and labels.
+    int calcDefaultHeight(int width_px) const {
+        const double columns = m_spec.rows.empty() ? 1 : m_spec.rows[0].size();
+        const double aspect = (m_bounds.y_max - m_bounds.y_min) / std::max(1e-9, m_bounds.x_max - m_bounds.x_min);
+        const double panel_px = std::clamp((width_px / columns - 110) * aspect, 250.0, 800.0) + 110;
+        return static_cast<int>(panel_px * m_spec.rows.size() + 60);
     }
 
     std::string write(PictureFormat format, const std::string& output_file) {
@@ -79,8 +97,10 @@ public:
 private:
     void writeHeader(PictureFormat format, const std::string& output_file) {
         const std::size_t columns = m_spec.rows.empty() ? 1 : m_spec.rows[0].size();
+        const int width_px = m_spec.width_px > 0 ? m_spec.width_px : 400 * static_cast<int>(columns);
+        const int height_px = m_spec.height_px > 0 ? m_spec.height_px : calcDefaultHeight(width_px);
         m_out << (format == PictureFormat::Png ? "set terminal pngcairo" : "set terminal svg")
-              << " size " << m_spec.width_px << "," << m_spec.height_px
+              << " size " << width_px << "," << height_px
               << " noenhanced font 'DejaVu Sans,10' background rgb 'white'\n"
               << "set output '" << output_file << "'\n"
               << "set size ratio -1\nset key off\nunset colorbox\n"
@@ -93,18 +113,30 @@ private:
                                                              : "y (m, body's right)";
         m_out << "set xlabel \"" << x_label << "\"\nset ylabel \""
               << (front_or_side ? "-z (m, up)" : "x (m, forward)") << "\"\n";
-        char legend[200];
-        std::snprintf(legend, sizeof legend,
-                      "muscles: blue 0 N to red %.0f N;  belt: light to dark green, 0 to %.0f N",
-                      m_largest_muscle_N, m_largest_belt_N);
         m_out << "set multiplot layout " << m_spec.rows.size() << "," << columns
-              << " title \"" << m_spec.title << "\\n" << legend << "\"\n";
+              << " title \"" << m_spec.title << makeLegend() << "\"\n";
+    }
+
+    // The colour scales of what the picture has, on a second title line.
+    std::string makeLegend() const {
+        char text[160] = "";
+        if (m_has_muscles && m_has_belts)
+            std::snprintf(text, sizeof text, "\\nmuscles: blue 0 N to red %.0f N;  belt: light to dark green, 0 to %.0f N",
+                          m_largest_muscle_N, m_largest_belt_N);
+        else if (m_has_muscles)
+            std::snprintf(text, sizeof text, "\\nmuscles: blue 0 N to red %.0f N", m_largest_muscle_N);
+        else if (m_has_belts)
+            std::snprintf(text, sizeof text, "\\nbelt: light to dark green, 0 to %.0f N", m_largest_belt_N);
+        return text;
     }
 
     void writeRanges() {
         const double margin = 0.05 * std::max(m_bounds.x_max - m_bounds.x_min, m_bounds.y_max - m_bounds.y_min);
+        const double x_range = m_bounds.x_max - m_bounds.x_min + 2 * margin;
+        const double y_range = m_bounds.y_max - m_bounds.y_min + 2 * margin;
         m_out << "set xrange [" << m_bounds.x_min - margin << ":" << m_bounds.x_max + margin << "]\n"
-              << "set yrange [" << m_bounds.y_min - margin << ":" << m_bounds.y_max + margin << "]\n";
+              << "set yrange [" << m_bounds.y_min - margin << ":" << m_bounds.y_max + margin << "]\n"
+              << "set xtics " << findTicStep(x_range) << "\nset ytics " << findTicStep(y_range) << "\n";
     }
 
     void writePoint(const Vec2& p) { m_out << p[0] << " " << p[1]; }
@@ -146,6 +178,8 @@ private:
     Bounds m_bounds;
     double m_largest_muscle_N = 0;
     double m_largest_belt_N = 0;
+    bool m_has_muscles = false;
+    bool m_has_belts = false;
     std::ostringstream m_out;
 };
 

@@ -23,8 +23,8 @@ struct PictureSpec {
     std::string title;
     ViewName view = ViewName::Front;
     std::vector<std::vector<PicturePanel>> rows;  // rows[case][time]
-    int width_px = 1200;
-    int height_px = 800;
+    int width_px = 0;   // 0: 400 per column
+    int height_px = 0;  // 0: each row as tall as the drawing's shape needs at that width (250 to 800)
 };
 
 // The ellipsoid fill colour of row r's panels (the run's, its control's, ...), as "#rrggbb".
