@@ -78,7 +78,10 @@ const blue = new THREE.Color(0x2040ff), red = new THREE.Color(0xff0000);
 const lightGreen = new THREE.Color(0xb0e0b0), darkGreen = new THREE.Color(0x006000);
 const muscleColour = (f, out) => out.copy(blue).lerp(red, Math.min(1, Math.max(0, f / maxMuscle)));
 const beltColour = (f, out) => out.copy(lightGreen).lerp(darkGreen, Math.min(1, Math.max(0, f / maxBelt)));
-$('legend').textContent = `muscles: blue 0 N to red ${maxMuscle.toFixed(0)} N; belt: light to dark green, 0 to ${maxBelt.toFixed(0)} N`;
+const hasMuscles = data.cases.some((c) => c.geometry.muscles.length > 0);
+const hasBelts = data.cases.some((c) => c.geometry.belts.length > 0);
+$('legend').textContent = [hasMuscles ? `muscles: blue 0 N to red ${maxMuscle.toFixed(0)} N` : '',
+                           hasBelts ? `belt: light to dark green, 0 to ${maxBelt.toFixed(0)} N` : ''].filter((t) => t).join('; ');
 
 // A point fixed in a segment (or the vehicle) at one row, in Ground.
 function makeLocator(c) {
