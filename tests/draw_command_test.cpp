@@ -76,6 +76,23 @@ TEST(DrawCommand, PicturesOfTheRunAndItsControl) {
     EXPECT_NE(readText(log).find("'diagonal' is not one of front, side, top"), std::string::npos) << readText(log);
     EXPECT_EQ(runShell(atb("draw '" + result + "' --at 400ms"), log), 2);
     EXPECT_NE(readText(log).find("outside the run (0 to 256 ms)"), std::string::npos) << readText(log);
+
+    // Without three.js the replay page is not written (exit 1), and the message says how to install it.
+    EXPECT_EQ(runShell("ATB_THREE_DIR='" + folder.path("nothing") + "' " + atb("replay '" + result + "' -o '" +
+                                                                                  folder.path("page.html") + "'"), log), 1);
+    EXPECT_NE(readText(log).find("three.js is not installed"), std::string::npos) << readText(log);
+    EXPECT_FALSE(std::filesystem::exists(folder.path("page.html")));
+}
+
+TEST(DrawCommand, HelpAndUsage) {
+    const TempFolder folder;
+    const std::string log = folder.path("log");
+    for (const char* command : {"draw", "replay"}) {
+        EXPECT_EQ(runShell(atb(std::string(command) + " --help"), log), 0);
+        EXPECT_NE(readText(log).find(std::string("usage: atb ") + command + " RESULT_DIR"), std::string::npos);
+        EXPECT_EQ(runShell(atb(command), log), 2);  // no result folder
+    }
+    EXPECT_NE(readText(log).find("expected one result folder"), std::string::npos) << readText(log);
 }
 
 // A result folder written before geometry.json and poses.csv existed: exit 2, the reason, no
