@@ -128,6 +128,20 @@ TEST(DrawingCaseReader, OldFolderIsRefusedWithTheReason) {
     }
 }
 
+// A field that is not a number names the file, the line and the field.
+TEST(DrawingCaseReader, FieldThatIsNotANumberIsAnError) {
+    const TempFolder folder;
+    folder.write("geometry.json", R"({"experiment": "e", "segments": [], "planes": [], "belts": [], "muscles": []})");
+    folder.write("poses.csv", "time\n0\n0.0x1\n");
+    folder.write("timeseries.csv", "time\n0\n0.001\n");
+    try {
+        atb::draw::readDrawingCase(folder.path());
+        FAIL() << "no error";
+    } catch (const atb::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("poses.csv: line 3: '0.0x1' is not a number"), std::string::npos) << e.what();
+    }
+}
+
 // A time outside the run by more than half an output interval is an error naming the range.
 TEST(DrawingCaseReader, TimeOutsideTheRunIsAnError) {
     const atb::sim::TimeSeries t{{"time"}, {{0.0}, {0.004}, {0.008}}};

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,7 +40,12 @@ sim::TimeSeries readTable(const fs::path& path) {
                              std::to_string(rows[r].size()) + " fields, the header " +
                              std::to_string(table.columns.size()));
         std::vector<double> row;
-        for (const std::string& field : rows[r]) row.push_back(field.empty() ? NAN : std::stod(field));
+        for (const std::string& field : rows[r]) {
+            char* end = nullptr;
+            row.push_back(field.empty() ? NAN : std::strtod(field.c_str(), &end));
+            if (!field.empty() && *end != '\0')
+                throw InputError(path.string() + ": line " + std::to_string(r + 1) + ": '" + field + "' is not a number");
+        }
         table.rows.push_back(std::move(row));
     }
     return table;
