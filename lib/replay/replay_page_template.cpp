@@ -216,9 +216,10 @@ const times = data.cases[0].times;
 const slider = $('time');
 slider.max = String(times.length - 1);
 
-function rowAt(t) {
+// The row of `series` (times in s) nearest to t.
+function rowAt(t, series = times) {
   let best = 0;
-  for (let r = 1; r < times.length; ++r) if (Math.abs(times[r] - t) < Math.abs(times[best] - t)) best = r;
+  for (let r = 1; r < series.length; ++r) if (Math.abs(series[r] - t) < Math.abs(series[best] - t)) best = r;
   return best;
 }
 
@@ -226,11 +227,12 @@ for (const column of data.metric_columns) $('metric').add(new Option(column, col
 
 function showRow(row) {
   slider.value = String(row);
-  for (const v of views) v.show(Math.min(row, v.c.times.length - 1));
+  const caseRows = views.map((v) => rowAt(times[row], v.c.times));  // a control may have other times
+  views.forEach((v, i) => v.show(caseRows[i]));
   const column = $('metric').value;
   const values = views.filter((v) => v.group.visible).map((v) => {
     const series = v.c.metrics[column];
-    const value = series ? series[Math.min(row, series.length - 1)] : null;
+    const value = series ? series[caseRows[v.index]] : null;
     return `${v.c.name}: ${value === null || value === undefined ? '-' : Number(value).toFixed(3)}`;
   });
   $('readout').textContent = `t = ${(1000 * times[row]).toFixed(1)} ms    ${column}    ${values.join('    ')}`;
