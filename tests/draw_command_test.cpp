@@ -1,6 +1,7 @@
 // atb draw on the 2 g study with its control: a PNG and an SVG of the requested size, in the
 // SVG one outline per segment ellipsoid and panel (each case's fill colour counted), and the
-// errors a person gets for an old folder, a bad view or a time outside the run.
+// errors a person gets for an old folder, a bad view or a time outside the run; atb run itself
+// ends with the pictures and the replay page and says where they are.
 
 #include <gtest/gtest.h>
 
@@ -50,8 +51,13 @@ std::size_t countEllipsoids(const std::string& geometry_file) {
 TEST(DrawCommand, PicturesOfTheRunAndItsControl) {
     if (!atb::plot::isGnuplotAvailable()) GTEST_SKIP() << "gnuplot is not installed (Debian package gnuplot-nox)";
     const TempFolder folder;
-    const std::string result = runLateral256ms(folder);
-    ASSERT_FALSE(result.empty()) << readText(folder.path("run.log"));
+    const std::string result = runLateral256ms(folder, "");  // with the run's own pictures and replay
+    const std::string run_log = readText(folder.path("run.log"));
+    ASSERT_FALSE(result.empty()) << run_log;
+    EXPECT_NE(run_log.find("pictures: " + result + "/pictures/body_front.png"), std::string::npos) << run_log;
+    EXPECT_NE(run_log.find("replay: " + result + "/replay.html"), std::string::npos) << run_log;
+    EXPECT_TRUE(std::filesystem::exists(result + "/pictures/body_front.svg"));
+    EXPECT_TRUE(std::filesystem::exists(result + "/replay.html"));
     const std::string log = folder.path("draw.log");
     ASSERT_EQ(runShell(atb("draw '" + result + "' --at 96,192,256ms --size 1100,800 -o '" + folder.path("pictures") + "'"), log), 0)
         << readText(log);
