@@ -57,6 +57,16 @@ long calcBeltColour(double force_N, double largest_N) {
     return (mix(0xb0, 0x00) << 16) | (mix(0xe0, 0x60) << 8) | mix(0xb0, 0x00);
 }
 
+// The text for a gnuplot string in double quotes.
+std::string escape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out;
+}
+
 // The smallest of 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2 m that puts at most five tics on the range.
 double findTicStep(double range_m) {
     for (double step : {0.05, 0.1, 0.2, 0.25, 0.5, 1.0})
@@ -114,7 +124,7 @@ private:
         m_out << "set xlabel \"" << x_label << "\"\nset ylabel \""
               << (front_or_side ? "-z (m, up)" : "x (m, forward)") << "\"\n";
         m_out << "set multiplot layout " << m_spec.rows.size() << "," << columns
-              << " title \"" << m_spec.title << makeLegend() << "\"\n";
+              << " title \"" << escape(m_spec.title) << makeLegend() << "\"\n";
     }
 
     // The colour scales of what the picture has, on a second title line.
@@ -139,15 +149,15 @@ private:
               << "set xtics " << findTicStep(x_range) << "\nset ytics " << findTicStep(y_range) << "\n";
     }
 
-    void writePoint(const Vec2& p) { m_out << p[0] << " " << p[1]; }
+    std::ostream& writePoint(const Vec2& p) { return m_out << p[0] << " " << p[1]; }
 
     void writePanel(std::size_t r, std::size_t c) {
         const PicturePanel& panel = m_spec.rows[r][c];
         const std::string name = "$p" + std::to_string(r) + "_" + std::to_string(c);
         m_out << name << "_planes << EOD\n";
         for (const ScenePolygon& p : panel.scene.planes) {
-            for (const Vec3& corner : p.corners_G) writePoint(projectPoint(m_view, corner)), m_out << "\n";
-            writePoint(projectPoint(m_view, p.corners_G.front())), m_out << "\n\n";
+            for (const Vec3& corner : p.corners_G) writePoint(projectPoint(m_view, corner)) << "\n";
+            writePoint(projectPoint(m_view, p.corners_G.front())) << "\n\n";
         }
         m_out << "EOD\n" << name << "_ellipses << EOD\n";
         for (const Ellipse& e : projectEllipsoids(m_view, panel.scene))
@@ -158,7 +168,7 @@ private:
         m_out << "EOD\n" << name << "_belts << EOD\n";
         for (const SceneLine& l : panel.scene.belt_spans)
             writeLine(l, static_cast<double>(calcBeltColour(l.force_N, m_largest_belt_N)));
-        m_out << "EOD\nset title \"" << panel.title << "\"\n"
+        m_out << "EOD\nset title \"" << escape(panel.title) << "\"\n"
               << "plot " << name << "_planes using 1:2 with filledcurves closed fc rgb '#d8d8d8' "
               << "fs transparent solid 0.5 noborder, "
               << name << "_planes using 1:2 with lines lc rgb '#909090', "
@@ -169,7 +179,7 @@ private:
     }
 
     void writeLine(const SceneLine& line, double value) {
-        for (const Vec3& p : line.points_G) writePoint(projectPoint(m_view, p)), m_out << " " << value << "\n";
+        for (const Vec3& p : line.points_G) writePoint(projectPoint(m_view, p)) << " " << value << "\n";
         m_out << "\n";
     }
 

@@ -126,6 +126,12 @@ std::string makeData(const ReplayContent& content, const ThreeAssets& three) {
     return data;
 }
 
+std::string escapeHtml(const std::string& text) {
+    std::string out;
+    for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return out;
+}
+
 void replace(std::string& text, const std::string& key, const std::string& value) {
     const std::size_t at = text.find(key);
     if (at != std::string::npos) text.replace(at, key.size(), value);
@@ -151,7 +157,7 @@ std::vector<std::string> findMetricColumns(const draw::DrawingCase& c) {
 
 std::string makeReplayPage(const ReplayContent& content, const ThreeAssets& three) {
     std::string page = kReplayPageTemplate;
-    replace(page, "@TITLE@", content.cases.at(0).geometry.experiment);
+    replace(page, "@TITLE@", escapeHtml(content.cases.at(0).geometry.experiment));
     replace(page, "@IMPORTMAP@", makeImportMap(three));
     replace(page, "@DATA@", makeData(content, three));
     return page;
