@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/output_sampler.h"
+#include "sim/pose_sampler.h"
 #include "sim/run_budget.h"
 
 namespace atb::sim {
@@ -44,12 +45,14 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     const auto start = std::chrono::steady_clock::now();
     const Experiment& e = model.getExperiment();
     const OutputSampler sampler(model);
+    const PoseSampler poses(model);
     checkMetricQuantities(e.metrics, sampler.getColumns());
     checkOutputSize(e.simulation, sampler.getColumns().size());
 
     SimulationResult result;
     result.warnings = model.getWarnings();
     result.series.columns = sampler.getColumns();
+    result.poses.columns = poses.getColumns();
     std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(model.getSystem(), e.simulation);
     SimTK::TimeStepper stepper(model.getSystem(), *integ);
     stepper.setReportAllSignificantStates(true);
@@ -61,6 +64,7 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
         initialized = true;
         model.getSystem().realize(integ->getState(), SimTK::Stage::Acceleration);
         result.series.rows.push_back(sampler.sample(integ->getState()));
+        result.poses.rows.push_back(poses.sample(integ->getState()));
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
         for (long k = 1; k <= outputs; ++k) {
             const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
@@ -68,6 +72,7 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
             const SimTK::State& s = integ->getState();
             model.getSystem().realize(s, SimTK::Stage::Acceleration);
             result.series.rows.push_back(sampler.sample(s));
+            result.poses.rows.push_back(poses.sample(s));
             if (progress) progress(s.getTime());
         }
         result.completed = true;
