@@ -19,11 +19,16 @@ int benchCommand(const std::vector<std::string>& args);
 int importDeckCommand(const std::vector<std::string>& args);
 int sweepCommand(const std::vector<std::string>& args);
 int sensitivityCommand(const std::vector<std::string>& args);
+int plotCommand(const std::vector<std::string>& args);
+
+// Plots a result folder into <folder>/plots at the end of a command (app/plot_command.cpp):
+// says where on stdout, or on why not (gnuplot missing, a plot failed); never fails the command.
+void writePlotsAfter(const std::string& folder, const char* command);
 
 // The arguments `atb sweep` and `atb sensitivity` share (app/sweep_command.cpp); nothing when
-// --help is asked for.
+// --help is asked for. `command` names the command in messages.
 std::optional<study::StudyCommandOptions> parseStudyCommandOptions(
-    const std::vector<std::string>& args);
+    const std::vector<std::string>& args, const char* command);
 
 // The deck conversion options that `atb run DECK.lin` and `atb import-deck` share
 // (--report-at), in app/import_deck_command.cpp.

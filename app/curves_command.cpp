@@ -11,14 +11,15 @@ namespace atb::app {
 
 namespace {
 const char* kHelp =
-    "usage: atb curves -o DIR\n"
+    "usage: atb curves -o DIR [--no-plots]\n"
     "\n"
     "Writes the report's characteristic curves (Figs. 5-10 and 12, and the mean contraction\n"
-    "time) as CSV files into DIR, one file per figure, for plotting.\n";
+    "time) as CSV files into DIR, one file per figure, and plots them into DIR/plots/ (PNG and\n"
+    "SVG; --no-plots: not).\n";
 }
 
 int curvesCommand(const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"-o"}, {"--help"});
+    const CliArgs cli(args, {"-o"}, {"--help", "--no-plots"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     const std::optional<std::string> dir = cli.get("-o");
     if (!dir || !cli.positionals().empty()) throw UsageError("expected -o DIR and nothing else");
@@ -34,6 +35,7 @@ int curvesCommand(const std::vector<std::string>& args) {
         }
         std::printf("%s  (%s)\n", path.c_str(), table.title.c_str());
     }
+    if (!cli.has("--no-plots")) writePlotsAfter(*dir, "curves");
     return 0;
 }
 

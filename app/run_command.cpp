@@ -33,6 +33,7 @@ const char* kHelp =
     "  -o DIR             parent folder of the results\n"
     "  --set PATH=VALUE   override one value of the file, e.g. --set simulation.duration='0.2 s'\n"
     "                     or --set muscle_parameters.all.fmu=80 (repeatable)\n"
+    "  --no-plots         do not plot the results into DIR/<name>/plots/ (see atb plot --help)\n"
     "A deck's metrics (summary.json, terminal) are the peak H.1 accelerometer resultants (g) and\n"
     "belt forces (N), and at the report times the H.3 displacements from the start (mm) and the\n"
     "H.6 yaw, pitch, roll (deg) relative to the vehicle:\n";
@@ -72,7 +73,7 @@ sim::SimulationResult runCase(const Experiment& experiment, bool showProgress) {
 }  // namespace
 
 int runCommand(const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"-o", "--report-at"}, {"--help"}, {"--set"});
+    const CliArgs cli(args, {"-o", "--report-at"}, {"--help", "--no-plots"}, {"--set"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), std::fputs(kReportAtHelp, stdout), 0;
     if (cli.positionals().size() != 1) throw UsageError("expected one experiment file");
     const std::string& file = cli.positionals()[0];
@@ -98,6 +99,7 @@ int runCommand(const std::vector<std::string>& args) {
     const std::string folder = sim::writeRunFolder(cli.get("-o").value_or("results"), main,
                                                    controlCase, comparisons);
     std::fputs(sim::formatRunReport(main, controlCase, comparisons, folder).c_str(), stdout);
+    if (!cli.has("--no-plots")) writePlotsAfter(folder, "run");
     const bool completed = mainResult.completed && (!controlResult || controlResult->completed);
     return completed ? 0 : 1;
 }

@@ -17,12 +17,13 @@ const char* kHelp =
     "time), force_vs_angle_<muscle>.csv (every case on a common angle grid) and deviation.csv,\n"
     "and prints the average and maximum percentage deviation of each muscle's force from the\n"
     "control over the angle range all cases cover, next to the report's values. Resumes, threads\n"
-    "and MPI as atb sweep (see 'atb sweep --help' for the options).\n";
+    "and MPI as atb sweep (see 'atb sweep --help' for the options), and plots into\n"
+    "DIR/<study>/plots/ unless --no-plots.\n";
 
 }  // namespace
 
 int sensitivityCommand(const std::vector<std::string>& args) {
-    const std::optional<study::StudyCommandOptions> options = parseStudyCommandOptions(args);
+    const std::optional<study::StudyCommandOptions> options = parseStudyCommandOptions(args, "sensitivity");
     if (!options) return std::fputs(kHelp, stdout), 0;
     return study::runStudyCommand(*options, study::StudyCommandKind::Sensitivity);
 }

@@ -27,16 +27,17 @@ const char* kHelp =
     "                     between the MPI ranks on it)\n"
     "  --set PATH=VALUE   override a value of the base experiment for every case (repeatable)\n"
     "  --fresh            ignore an earlier summary.csv and run every case\n"
-    "  --quiet            no progress display or per-case log\n";
+    "  --quiet            no progress display or per-case log\n"
+    "  --no-plots         do not plot the results into DIR/<study>/plots/ (see atb plot --help)\n";
 
 }  // namespace
 
 std::optional<study::StudyCommandOptions> parseStudyCommandOptions(
-    const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"-o", "-j"}, {"--help", "--fresh", "--quiet"}, {"--set"});
+    const std::vector<std::string>& args, const char* command) {
+    const CliArgs cli(args, {"-o", "-j"}, {"--help", "--fresh", "--quiet", "--no-plots"}, {"--set"});
     if (cli.has("--help")) return std::nullopt;
     if (cli.positionals().size() != 1) throw UsageError("expected one study file");
-    study::StudyCommandOptions options{cli.positionals()[0], cli.getAll("--set"), {}};
+    study::StudyCommandOptions options{cli.positionals()[0], cli.getAll("--set"), {}, {}};
     options.run.output_dir = cli.get("-o").value_or("results");
     const double threads = cli.getNumber("-j", 0);
     if (cli.has("-j") && (threads < 1 || threads != std::floor(threads) || threads > 4096))
@@ -44,11 +45,13 @@ std::optional<study::StudyCommandOptions> parseStudyCommandOptions(
     options.run.threads = static_cast<int>(threads);
     options.run.fresh = cli.has("--fresh");
     options.run.show_progress = !cli.has("--quiet");
+    if (!cli.has("--no-plots"))
+        options.after_report = [command](const std::string& folder) { writePlotsAfter(folder, command); };
     return options;
 }
 
 int sweepCommand(const std::vector<std::string>& args) {
-    const std::optional<study::StudyCommandOptions> options = parseStudyCommandOptions(args);
+    const std::optional<study::StudyCommandOptions> options = parseStudyCommandOptions(args, "sweep");
     if (!options) return std::fputs(kHelp, stdout), 0;
     return study::runStudyCommand(*options, study::StudyCommandKind::Sweep);
 }

@@ -25,7 +25,7 @@ double findMetric(const std::vector<MetricValue>& metrics, const std::string& na
 }
 
 MetricValue evaluateLag(const ComparisonSpec& c, const TimeSeries& a, const TimeSeries& b) {
-    MetricValue v{c.name, kNaN, "", c.reference, c.reference_note};
+    MetricValue v{c.name, kNaN, "", c.reference, c.reference_note, ""};
     const int ia = a.findColumn(c.quantity), ib = b.findColumn(c.quantity);
     if (ia < 0 || ib < 0) {
         v.note = "no column '" + c.quantity + "' in both runs";
@@ -78,7 +78,7 @@ std::vector<MetricValue> evaluateComparisons(const std::vector<ComparisonSpec>& 
         }
         const double value = findMetric(controlMetrics, c.metric) - findMetric(caseMetrics, c.metric);
         out.push_back({c.name, value, std::isnan(value) ? "a metric is missing" : "", c.reference,
-                       c.reference_note});
+                       c.reference_note, c.metric});
     }
     return out;
 }

@@ -24,7 +24,7 @@ double interpolate(double x0, double y0, double x1, double y1, double x) {
 }
 
 MetricValue evaluateAtTime(const MetricSpec& m, const std::vector<double>& t, const std::vector<double>& q) {
-    MetricValue v{m.name, kNaN, "", m.reference, m.reference_note};
+    MetricValue v{m.name, kNaN, "", m.reference, m.reference_note, ""};
     for (std::size_t i = 0; i < t.size(); ++i) {
         if (std::abs(t[i] - m.time_s) < 1e-12) return v.value = q[i], v;
         if (i > 0 && t[i - 1] < m.time_s && m.time_s < t[i])
@@ -36,7 +36,7 @@ MetricValue evaluateAtTime(const MetricSpec& m, const std::vector<double>& t, co
 
 MetricValue evaluateAtCondition(const MetricSpec& m, const std::vector<double>& q,
                                 const std::vector<double>& c) {
-    MetricValue v{m.name, kNaN, "", m.reference, m.reference_note};
+    MetricValue v{m.name, kNaN, "", m.reference, m.reference_note, ""};
     const auto crossed = [&](double x) {
         return m.direction == CrossingDirection::RisesAbove ? x > m.threshold : x < m.threshold;
     };
@@ -70,7 +70,7 @@ std::vector<MetricValue> evaluateMetrics(const std::vector<MetricSpec>& metrics,
             case MetricKind::AtTime: out.push_back(evaluateAtTime(m, t, q)); break;
             case MetricKind::Max:
             case MetricKind::Min: {
-                MetricValue v{m.name, kNaN, "no samples", m.reference, m.reference_note};
+                MetricValue v{m.name, kNaN, "no samples", m.reference, m.reference_note, ""};
                 if (!q.empty()) {
                     v.value = m.kind == MetricKind::Max ? *std::max_element(q.begin(), q.end())
                                                         : *std::min_element(q.begin(), q.end());

@@ -16,6 +16,7 @@ struct MetricValue {
     std::string note;   // why it is NaN
     std::optional<double> reference;
     std::string reference_note;
+    std::string difference_of;  // a comparison's metric (control minus case), for the plots
 };
 
 // Throws InputError (naming the metric's file position) if a quantity is not a column.

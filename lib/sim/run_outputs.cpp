@@ -41,6 +41,7 @@ JsonValue makeMetrics(const std::vector<MetricValue>& values) {
         if (m.reference) o.emplace_back("reference", *m.reference);
         if (!m.reference_note.empty()) o.emplace_back("reference_note", m.reference_note);
         if (!m.note.empty()) o.emplace_back("note", m.note);
+        if (!m.difference_of.empty()) o.emplace_back("difference_of", m.difference_of);
         metrics.emplace_back(m.name, JsonValue(std::move(o)));
     }
     return JsonValue(std::move(metrics));

@@ -28,8 +28,9 @@ std::string formatRunReport(const Study& study, const StudyRunReport& r) {
     return out + "  summary: " + r.folder + "/summary.csv\n";
 }
 
-// Rank 0, after the run. Returns the exit code.
-int reportResults(const Study& study, const StudyRunReport& report) {
+// Rank 0, after the run: the report, and for a sensitivity study its analysis. Returns the
+// exit code.
+int reportStudy(const Study& study, const StudyRunReport& report) {
     std::fputs(formatRunReport(study, report).c_str(), stdout);
     int code = report.failed + report.invalid > 0 ? 1 : 0;
     if (!study.sensitivity) return code;
@@ -45,6 +46,12 @@ int reportResults(const Study& study, const StudyRunReport& report) {
     return code;
 }
 
+int reportResults(const Study& study, const StudyRunReport& report, const StudyCommandOptions& options) {
+    const int code = reportStudy(study, report);
+    if (options.after_report) options.after_report(report.folder);
+    return code;
+}
+
 }  // namespace
 
 int runStudyCommand(const StudyCommandOptions& options, StudyCommandKind kind) {
@@ -57,7 +64,7 @@ int runStudyCommand(const StudyCommandOptions& options, StudyCommandKind kind) {
     const RankGroup ranks;
     try {
         const StudyRunReport report = runStudy(study, options.run, ranks);
-        return ranks.broadcast(ranks.isRoot() ? reportResults(study, report) : 0);
+        return ranks.broadcast(ranks.isRoot() ? reportResults(study, report, options) : 0);
     } catch (const std::exception& e) {
         if (ranks.getSize() > 1) ranks.abortAll(e.what(), 1);
         std::fprintf(stderr, "atb: error: %s\n", e.what());

@@ -1,0 +1,112 @@
+#include "plot/column_labels.h"
+
+#include <map>
+#include <utility>
+
+namespace atb::plot {
+
+namespace {
+
+std::vector<std::string> splitDots(const std::string& text) {
+    std::vector<std::string> parts;
+    std::string::size_type start = 0;
+    for (;;) {
+        const std::string::size_type dot = text.find('.', start);
+        parts.push_back(text.substr(start, dot - start));
+        if (dot == std::string::npos) return parts;
+        start = dot + 1;
+    }
+}
+
+bool endsWith(const std::string& text, const std::string& suffix) {
+    return text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Unit suffixes of names (metrics, curve columns, segment angles), longest first.
+const std::pair<const char*, const char*> kSuffixUnits[] = {
+        {"_per_s", "1/s"}, {"_deg", "deg"}, {"_Nm", "N m"}, {"_mm", "mm"}, {"_ms", "ms"},
+        {"_N", "N"},       {"_J", "J"},     {"_m", "m"},    {"_s", "s"},   {"_g", "g"},
+};
+
+// The leaves of timeseries.csv whose unit the name does not carry.
+const std::map<std::string, std::string>& getLeafUnits() {
+    static const std::map<std::string, std::string> units{
+            {"force", "N"},          {"max_force", "N"},       {"first_force", "N"},
+            {"last_force", "N"},     {"length", "m"},          {"deflection", "m"},
+            {"strain_rate", "1/s"},  {"time_past_endurance", "s"}, {"work", "J"},
+            {"muscle_torque", "N m"}, {"passive_torque", "N m"}, {"kinetic", "J"},
+            {"potential", "J"},      {"muscle_work", "J"},     {"x", "m"},
+            {"y", "m"},              {"z", "m"},               {"vx", "m/s"},
+            {"vy", "m/s"},           {"vz", "m/s"},            {"ax", "m/s^2"},
+            {"ay", "m/s^2"},         {"az", "m/s^2"},          {"wx", "rad/s"},
+            {"wy", "rad/s"},         {"wz", "rad/s"},          {"alx", "rad/s^2"},
+            {"aly", "rad/s^2"},      {"alz", "rad/s^2"},       {"fx", "N"},
+            {"fy", "N"},             {"fz", "N"},              {"mx", "N m"},
+            {"my", "N m"},           {"mz", "N m"},            {"time", "s"},
+    };
+    return units;
+}
+
+// Words for the leaves whose name is an abbreviation.
+const std::map<std::string, std::string>& getLeafWords() {
+    static const std::map<std::string, std::string> words{
+            {"recruitment", "recruitment n"}, {"activation", "activation g"},
+            {"f", "F/FSCALE"},                {"latched", "clasp-knife latch"},
+            {"kinetic", "kinetic energy"},    {"potential", "potential energy"},
+            {"muscle_work", "muscle work"},   {"points_on_path", "points on path"},
+            {"resultant", "resultant"},       {"strain_rate", "strain rate"},
+    };
+    return words;
+}
+
+std::string stripUnitSuffix(const std::string& leaf) {
+    for (const auto& [suffix, unit] : kSuffixUnits)
+        if (endsWith(leaf, suffix)) return leaf.substr(0, leaf.size() - std::string(suffix).size());
+    if (leaf.rfind("percent_", 0) == 0) return leaf.substr(8);
+    return leaf;
+}
+
+}  // namespace
+
+std::string findUnit(const std::string& column) {
+    const std::string leaf = splitDots(column).back();
+    const auto known = getLeafUnits().find(leaf);
+    if (known != getLeafUnits().end()) return known->second;
+    for (const auto& [suffix, unit] : kSuffixUnits)
+        if (endsWith(leaf, suffix)) return unit;
+    if (leaf.rfind("percent_", 0) == 0) return "%";
+    return "";
+}
+
+std::string describeLeaf(const std::string& column) {
+    const std::string leaf = splitDots(column).back();
+    const auto word = getLeafWords().find(leaf);
+    if (word != getLeafWords().end()) return word->second;
+    std::string text = stripUnitSuffix(leaf);
+    return text.empty() ? leaf : text;
+}
+
+ColumnLabel describeColumn(const std::string& column) {
+    const std::vector<std::string> parts = splitDots(column);
+    const std::string leaf = describeLeaf(column);
+    std::string quantity;
+    if (parts.size() >= 2) {
+        // kind.object[.reference].leaf: the object, then the leaf, then "in/rel." the reference
+        const std::string& kind = parts[0];
+        quantity = parts[1] + " " + leaf;
+        if (parts.size() >= 4 && kind == "angular") quantity += " rel. " + parts[2];
+        else if (parts.size() >= 4 && kind == "joint_load") quantity += " in " + parts[2] + " axes";
+        else if (parts.size() >= 4) quantity = parts[1] + " " + parts[2] + " " + leaf;
+        if (kind == "energy") quantity = leaf;
+        if (kind == "group") quantity = parts[1] + " (group) " + leaf;
+    } else {
+        quantity = leaf;
+    }
+    return {quantity, findUnit(column)};
+}
+
+std::string formatAxisLabel(const ColumnLabel& label) {
+    return label.quantity + " (" + (label.unit.empty() ? "-" : label.unit) + ")";
+}
+
+}  // namespace atb::plot

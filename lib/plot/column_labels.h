@@ -1,0 +1,29 @@
+#pragma once
+// What a result column holds, read from its name by the conventions of a run's timeseries.csv
+// (README "What a run writes"), a study's summary.csv and the curve tables: the quantity in
+// words and its unit, for axis labels and legends.
+
+#include <string>
+#include <vector>
+
+namespace atb::plot {
+
+struct ColumnLabel {
+    std::string quantity;  // e.g. "UT roll", "biceps_long_r force"
+    std::string unit;      // e.g. "deg", "N", "m/s^2"; "" for a number without unit
+};
+
+ColumnLabel describeColumn(const std::string& column);
+
+// "quantity (unit)", or "quantity (-)" without a unit.
+std::string formatAxisLabel(const ColumnLabel& label);
+
+// The last part of a dotted column name without its unit suffix, in words: "roll", "force",
+// "x": what several columns of one object have in common differs only here.
+std::string describeLeaf(const std::string& column);
+
+// The unit of a value read from a name: its suffix (_deg, _N, _Nm, _s, _ms, _mm, _m, _g, _J,
+// _per_s, percent_), or the unit of a known leaf (force, x, vx, ax, wx, alx, fx, mx, energy...).
+std::string findUnit(const std::string& column);
+
+}  // namespace atb::plot

@@ -1,0 +1,169 @@
+#include "plot/gnuplot_script.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace atb::plot {
+
+namespace {
+
+void writeNumber(std::ostream& out, double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", value);
+    out << text;
+}
+
+// A series with no finite point would stop gnuplot ("all points undefined"): it is left out.
+bool hasPoint(const Series& s) {
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) return true;
+    return false;
+}
+
+std::string getBlockName(std::size_t panel, std::size_t series) {
+    return "$p" + std::to_string(panel) + "s" + std::to_string(series);
+}
+
+// One row per point; a non-finite value ends the line there (a blank line breaks it in gnuplot).
+void writeDatablock(std::ostream& out, const std::string& name, const Series& s) {
+    out << name << " << EOD\n";
+    const bool cells = s.style == SeriesStyle::Cells || s.style == SeriesStyle::Labels;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        const double z = cells ? s.z[i] : 0;
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(z)) {
+            out << '\n';
+            continue;
+        }
+        writeNumber(out, s.x[i]);
+        out << ' ';
+        writeNumber(out, s.y[i]);
+        if (cells) {
+            for (double v : {z, s.style == SeriesStyle::Cells ? s.dx[i] : 0.0,
+                             s.style == SeriesStyle::Cells ? s.dy[i] : 0.0}) {
+                out << ' ';
+                writeNumber(out, v);
+            }
+        }
+        out << '\n';
+    }
+    out << "EOD\n";
+}
+
+std::string formatStyle(const Series& s, int color) {
+    const std::string lc = " lc " + std::to_string(color);
+    switch (s.style) {
+        case SeriesStyle::Line: return "using 1:2 with lines lw 1.5" + lc;
+        case SeriesStyle::DashedLine: return "using 1:2 with lines lw 1.5 dt 2" + lc;
+        case SeriesStyle::Points: return "using 1:2 with points pt 7 ps 1.2" + lc;
+        case SeriesStyle::LinePoints: return "using 1:2 with linespoints pt 7 ps 0.8 lw 1.5" + lc;
+        case SeriesStyle::Cells:
+            return "using 1:2:($1-$4):($1+$4):($2-$5):($2+$5):3 with boxxyerror fc palette";
+        case SeriesStyle::Labels: return "using 1:2:(sprintf('%.4g', $3)) with labels";
+    }
+    return "";
+}
+
+bool hasLegend(const Panel& p) {
+    return p.legend && std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return !s.title.empty(); });
+}
+
+// `title`: the plot's (a single panel) or the panel's own (one of several). `margins`: the
+// left and right edges of the panels of a multi-panel plot, so that their axes line up.
+void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std::string& title,
+                const std::string& margins) {
+    out << "reset\nset grid\n" << margins;
+    if (!title.empty()) out << "set title " << quoteGnuplotString(title) << " font ',12'\n";
+    out << "set xlabel " << quoteGnuplotString(p.x_label) << "\n";
+    out << "set ylabel " << quoteGnuplotString(p.y_label) << "\n";
+    out << (hasLegend(p) ? "set key outside right top vertical spacing 1.1 font ',9' noautotitle\n" : "unset key\n");
+    if (!p.color_label.empty()) {
+        out << "set cblabel " << quoteGnuplotString(p.color_label) << "\n"
+            << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
+            << "set style fill solid 1.0 noborder\nset autoscale fix\n";
+    }
+    if (!p.y_tics.empty()) {
+        out << "set ytics (";
+        for (std::size_t i = 0; i < p.y_tics.size(); ++i)
+            out << (i ? ", " : "") << quoteGnuplotString(p.y_tics[i].second) << ' ' << p.y_tics[i].first;
+        out << ") font ',8'\nset offsets 0, 0, 0.8, 0.8\n";
+    }
+    int arrowTag = 1;
+    for (const Arrow& a : p.arrows) {
+        out << "set arrow " << arrowTag++ << " from ";
+        writeNumber(out, a.x_from);
+        out << ',';
+        writeNumber(out, a.y_from);
+        out << " to ";
+        writeNumber(out, a.x_to);
+        out << ',';
+        writeNumber(out, a.y_to);
+        out << " head filled size screen 0.012,20 lw 2 lc rgb '#cc0000' front\n";
+        out << "set label " << quoteGnuplotString(a.text) << " at ";
+        writeNumber(out, a.x_from);
+        out << ',';
+        writeNumber(out, a.y_from);
+        out << " offset 0.5,0.8 tc rgb '#cc0000' front\n";
+    }
+    if (!std::any_of(p.series.begin(), p.series.end(), hasPoint)) {
+        out << "set label 'no data' at graph 0.5,0.5 center\nset xrange [0:1]\nset yrange [0:1]\n"
+               "plot 2 notitle\n";
+        return;
+    }
+    out << "plot ";
+    bool first = true;
+    for (std::size_t i = 0; i < p.series.size(); ++i) {
+        const Series& s = p.series[i];
+        if (!hasPoint(s)) continue;
+        const int color = s.color > 0 ? s.color : static_cast<int>(i) + 1;
+        out << (first ? "" : ", \\\n     ") << getBlockName(index, i) << ' ' << formatStyle(s, color) << ' '
+            << (s.title.empty() ? "notitle" : "title " + quoteGnuplotString(s.title));
+        first = false;
+    }
+    out << '\n';
+}
+
+void writeFigure(std::ostream& out, const Plot& plot) {
+    const bool several = plot.panels.size() > 1;
+    std::string margins;
+    if (several) {
+        out << "set multiplot layout " << plot.panels.size() << ",1 title "
+            << quoteGnuplotString(plot.title) << " font ',12'\n";
+        const bool legends = std::any_of(plot.panels.begin(), plot.panels.end(), hasLegend);
+        margins = std::string("set lmargin at screen 0.1\nset rmargin at screen ") + (legends ? "0.7" : "0.95") + "\n";
+    }
+    for (std::size_t i = 0; i < plot.panels.size(); ++i)
+        writePanel(out, plot.panels[i], i, several ? plot.panels[i].title : plot.title, margins);
+    if (several) out << "unset multiplot\n";
+}
+
+}  // namespace
+
+std::string quoteGnuplotString(const std::string& text) {
+    std::string out = "'";
+    for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string buildGnuplotScript(const Plot& plot, const PlotSize& size, const std::string& output_dir) {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < plot.panels.size(); ++i)
+        for (std::size_t k = 0; k < plot.panels[i].series.size(); ++k)
+            writeDatablock(out, getBlockName(i, k), plot.panels[i].series[k]);
+    const std::string base = output_dir + "/" + plot.name;
+    const std::string dims = std::to_string(size.width) + "," + std::to_string(size.height);
+    const char* const terminals[2][2] = {
+            {"pngcairo size ", " noenhanced font 'sans,10'"},
+            {"svg size ", " fixed noenhanced font 'sans,10' background '#ffffff'"}};
+    const char* const extensions[2] = {".png", ".svg"};
+    for (int k = 0; k < 2; ++k) {
+        out << "set terminal " << terminals[k][0] << dims << terminals[k][1] << "\n";
+        out << "set output " << quoteGnuplotString(base + extensions[k]) << "\n";
+        writeFigure(out, plot);
+        out << "unset output\n";
+    }
+    return out.str();
+}
+
+}  // namespace atb::plot

@@ -1,0 +1,134 @@
+#include "plot/run_folder_reader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "model/input_error.h"
+
+namespace atb::plot {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kRunFiles[] = {"timeseries.csv", "summary.json", "experiment.resolved.yaml"};
+
+void checkFiles(const fs::path& folder, const std::string& what) {
+    std::string missing;
+    for (const char* name : kRunFiles)
+        if (!fs::is_regular_file(folder / name)) missing += std::string(missing.empty() ? "" : ", ") + name;
+    if (!missing.empty())
+        throw InputError(folder.string() + ": not a complete " + what + " folder: missing " + missing +
+                         " (atb run writes timeseries.csv, summary.json and experiment.resolved.yaml)");
+}
+
+YAML::Node loadYaml(const fs::path& file) {
+    try {
+        return YAML::LoadFile(file.string());
+    } catch (const YAML::Exception& e) {
+        throw InputError(file.string() + ": cannot be read: " + e.what());
+    }
+}
+
+// "0.096 s" (a resolved file's SI value with its unit) or a plain number.
+double readSeconds(const YAML::Node& node) {
+    return std::strtod(node.as<std::string>().c_str(), nullptr);
+}
+
+MetricMark readMetric(const YAML::Node& m) {
+    MetricMark mark;
+    mark.name = m["name"].as<std::string>();
+    mark.quantity = m["quantity"].as<std::string>();
+    if (m["at"]) mark.at_s = readSeconds(m["at"]);
+    if (m["peak"]) mark.kind = m["peak"].as<std::string>() == "min" ? MetricMark::Kind::PeakMin
+                                                                   : MetricMark::Kind::PeakMax;
+    if (const YAML::Node when = m["when"]) {
+        mark.kind = MetricMark::Kind::When;
+        mark.condition_quantity = when["quantity"].as<std::string>();
+        mark.rises_above = static_cast<bool>(when["rises_above"]);
+        mark.threshold = (mark.rises_above ? when["rises_above"] : when["falls_below"]).as<double>();
+    }
+    if (m["relative_to_initial"]) mark.relative_to_initial = m["relative_to_initial"].as<bool>();
+    if (m["scale"]) mark.scale = m["scale"].as<double>();
+    return mark;
+}
+
+// Muscle ids are <muscle>[_<section>]_<r|l>: the resolved musculature gives each its group.
+void readMuscleGroups(const YAML::Node& musculature, RunData& run) {
+    std::map<std::string, std::string> byName;
+    for (const YAML::Node& entry : musculature) {
+        const YAML::Node muscles = entry["inline"] ? entry["inline"]["muscles"] : entry["muscles"];
+        for (const YAML::Node& m : muscles) {
+            if (!m["muscle"] || !m["group"]) continue;
+            const std::string name = m["muscle"].as<std::string>() +
+                                     (m["section"] ? "_" + m["section"].as<std::string>() : "");
+            byName[name] = m["group"].as<std::string>();
+        }
+    }
+    for (const std::string& column : run.main.columns) {
+        if (column.rfind("muscle.", 0) != 0) continue;
+        const std::string id = column.substr(7, column.find('.', 7) - 7);
+        const auto g = byName.find(id.size() > 2 ? id.substr(0, id.size() - 2) : id);
+        if (g != byName.end()) run.muscle_groups[id] = g->second;
+    }
+}
+
+void readResolvedExperiment(const fs::path& file, RunData& run) {
+    const YAML::Node e = loadYaml(file);
+    try {
+        run.name = e["name"].as<std::string>();
+        for (const YAML::Node& m : e["metrics"]) run.metrics.push_back(readMetric(m));
+        if (e["outputs"] && e["outputs"]["segment_angles"])
+            for (const YAML::Node& a : e["outputs"]["segment_angles"])
+                if (a["included"] && a["included"].as<bool>()) run.included_angles.push_back(a["name"].as<std::string>());
+        if (e["musculature"]) readMuscleGroups(e["musculature"], run);
+    } catch (const YAML::Exception& x) {
+        throw InputError(file.string() + ": not a resolved experiment as atb run writes it: " + x.what());
+    }
+}
+
+void readComparisons(const fs::path& file, RunData& run) {
+    const YAML::Node s = loadYaml(file);
+    try {
+        if (s["control"] && s["control"]["experiment"]) run.control_name = s["control"]["experiment"].as<std::string>();
+        for (const auto& c : s["comparisons"]) {
+            ComparisonMark mark{c.first.as<std::string>(), "", std::nullopt, ""};
+            if (c.second["difference_of"]) mark.difference_of = c.second["difference_of"].as<std::string>();
+            if (c.second["reference"]) mark.reference = c.second["reference"].as<double>();
+            if (c.second["reference_note"]) mark.reference_note = c.second["reference_note"].as<std::string>();
+            run.comparisons.push_back(mark);
+        }
+    } catch (const YAML::Exception& x) {
+        throw InputError(file.string() + ": not a run summary as atb run writes it: " + x.what());
+    }
+}
+
+}  // namespace
+
+bool isRunFolder(const std::string& folder) {
+    return fs::is_regular_file(fs::path(folder) / "summary.json") ||
+           fs::is_regular_file(fs::path(folder) / "timeseries.csv");
+}
+
+RunData readRunFolder(const std::string& folder) {
+    const fs::path dir(folder);
+    checkFiles(dir, "run");
+    RunData run;
+    run.main = readResultTable((dir / "timeseries.csv").string());
+    if (!run.main.hasColumn("time"))
+        throw InputError((dir / "timeseries.csv").string() + ": has no 'time' column");
+    readResolvedExperiment(dir / "experiment.resolved.yaml", run);
+    readComparisons(dir / "summary.json", run);
+    if (fs::exists(dir / "control")) {
+        checkFiles(dir / "control", "control case");
+        run.control = readResultTable((dir / "control" / "timeseries.csv").string());
+        if (!run.control->hasColumn("time"))
+            throw InputError((dir / "control" / "timeseries.csv").string() + ": has no 'time' column");
+        if (run.control_name.empty()) run.control_name = run.name + " control";
+    }
+    return run;
+}
+
+}  // namespace atb::plot
