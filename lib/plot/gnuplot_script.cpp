@@ -72,12 +72,16 @@ bool hasLegend(const Panel& p) {
 // `title`: the plot's (a single panel) or the panel's own (one of several). `margins`: the
 // left and right edges of the panels of a multi-panel plot, so that their axes line up.
 void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std::string& title,
-                const std::string& margins) {
+                const std::string& margins, bool oneLegend) {
     out << "reset\nset grid\n" << margins;
     if (!title.empty()) out << "set title " << quoteGnuplotString(title) << " font ',12'\n";
     out << "set xlabel " << quoteGnuplotString(p.x_label) << "\n";
     out << "set ylabel " << quoteGnuplotString(p.y_label) << "\n";
-    out << (hasLegend(p) ? "set key outside right top vertical spacing 1.1 font ',9' noautotitle\n" : "unset key\n");
+    // one legend: in one column right of the panels, over the figure's whole height; a legend
+    // per panel: beside its panel
+    const char* key = oneLegend ? "set key at screen 0.73, 0.93 left top Left reverse" : "set key outside right top";
+    if (hasLegend(p)) out << key << " vertical maxcols 1 spacing 1.1 font ',9' noautotitle\n";
+    else out << "unset key\n";
     if (!p.color_label.empty()) {
         out << "set cblabel " << quoteGnuplotString(p.color_label) << "\n"
             << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
@@ -101,10 +105,10 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
         writeNumber(out, a.y_to);
         out << " head filled size screen 0.012,20 lw 2 lc rgb '#cc0000' front\n";
         out << "set label " << quoteGnuplotString(a.text) << " at ";
-        writeNumber(out, a.x_from);
+        writeNumber(out, a.x_to);
         out << ',';
-        writeNumber(out, a.y_from);
-        out << " offset 0.5,0.8 tc rgb '#cc0000' front\n";
+        writeNumber(out, a.y_to);
+        out << " right offset -1,0 tc rgb '#cc0000' front\n";
     }
     if (!std::any_of(p.series.begin(), p.series.end(), hasPoint)) {
         out << "set label 'no data' at graph 0.5,0.5 center\nset xrange [0:1]\nset yrange [0:1]\n"
@@ -126,15 +130,14 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
 
 void writeFigure(std::ostream& out, const Plot& plot) {
     const bool several = plot.panels.size() > 1;
-    std::string margins;
-    if (several) {
+    if (several)
         out << "set multiplot layout " << plot.panels.size() << ",1 title "
             << quoteGnuplotString(plot.title) << " font ',12'\n";
-        const bool legends = std::any_of(plot.panels.begin(), plot.panels.end(), hasLegend);
-        margins = std::string("set lmargin at screen 0.1\nset rmargin at screen ") + (legends ? "0.7" : "0.95") + "\n";
-    }
+    const auto legends = std::count_if(plot.panels.begin(), plot.panels.end(), hasLegend);
+    const std::string margins =
+            std::string("set lmargin at screen 0.09\nset rmargin at screen ") + (legends > 0 ? "0.71" : "0.95") + "\n";
     for (std::size_t i = 0; i < plot.panels.size(); ++i)
-        writePanel(out, plot.panels[i], i, several ? plot.panels[i].title : plot.title, margins);
+        writePanel(out, plot.panels[i], i, several ? plot.panels[i].title : plot.title, margins, legends == 1);
     if (several) out << "unset multiplot\n";
 }
 

@@ -26,7 +26,7 @@ struct Series {
     int color = 0;  // 1, 2, ...: gnuplot's line type colours; 0: the series' place in its panel
 };
 
-// An arrow with a text at its tail, in plot coordinates.
+// An arrow with a text left of its head, in plot coordinates.
 struct Arrow {
     double x_from = 0, y_from = 0, x_to = 0, y_to = 0;
     std::string text;

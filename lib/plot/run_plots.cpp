@@ -48,7 +48,9 @@ Series makeTimeSeries(const ResultTable& t, const std::string& column, const Tim
 // The column of the case, and of the control dashed in the same colour when it has the column.
 void addCaseColumn(Panel& panel, const Cases& c, const std::string& column, const std::string& title,
                    const TransformFor& transformFor = {}) {
-    const int color = static_cast<int>(panel.series.size()) + 1;
+    const int color = 1 + static_cast<int>(std::count_if(panel.series.begin(), panel.series.end(), [](const Series& s) {
+                              return s.style != SeriesStyle::DashedLine;
+                          }));
     const bool withControl = c.run.control && c.run.control->hasColumn(column);
     const auto transform = [&](const ResultTable& t) { return transformFor ? transformFor(t) : Transform(); };
     Series s = makeTimeSeries(c.run.main, column, c.axis, transform(c.run.main));
@@ -83,12 +85,6 @@ std::vector<std::string> findObjects(const ResultTable& t, const std::string& pr
         if (std::find(objects.begin(), objects.end(), object) == objects.end()) objects.push_back(object);
     }
     return objects;
-}
-
-std::vector<std::string> makeColumns(const std::string& prefix, const std::vector<std::string>& leaves) {
-    std::vector<std::string> columns;
-    for (const std::string& leaf : leaves) columns.push_back(prefix + leaf);
-    return columns;
 }
 
 std::string makeUnitLabel(const std::string& quantity, const std::string& column) {
@@ -149,7 +145,7 @@ void addReferenceArrows(Panel& p, const Cases& c, const MetricMark& m, const Ser
         const double x = m.at_s * c.axis.factor;
         const double y = interpolateAt(control.x, control.y, x);
         if (!std::isfinite(y)) continue;
-        const std::string text = "report: " + (k.reference_note.empty() ? k.name : k.reference_note);
+        const std::string text = k.reference_note.empty() ? "report: " + k.name : k.reference_note;
         p.arrows.push_back({x, y, x, y - *k.reference, text});
     }
 }
@@ -281,17 +277,23 @@ void addForceAnglePlots(std::vector<Plot>& plots, const Cases& c) {
 // --- kinematics and the rest -------------------------------------------------------------------
 
 // A panel per leaf group (x|y|z, vx|vy|vz, ...) of the object's columns that exist.
+// A panel's quantity and the leaves of its columns.
+struct LeafGroup {
+    std::string quantity;
+    std::vector<std::string> leaves;
+};
+
 Plot makeObjectPlot(const Cases& c, const std::string& prefix, const std::string& name, const std::string& title,
-                    const std::vector<std::vector<std::string>>& leafGroups) {
+                    const std::vector<LeafGroup>& leafGroups) {
     Plot plot{makeFileStem(name), c.run.name + ": " + title, {}};
-    for (const std::vector<std::string>& leaves : leafGroups) {
+    for (const auto& [quantity, leaves] : leafGroups) {
         std::vector<std::string> columns;
-        for (const std::string& column : makeColumns(prefix, leaves))
-            if (c.run.main.hasColumn(column)) columns.push_back(column);
+        for (const std::string& leaf : leaves)
+            if (c.run.main.hasColumn(prefix + leaf)) columns.push_back(prefix + leaf);
         if (columns.empty()) continue;
         Panel p;
         p.x_label = c.axis.label;
-        p.y_label = makeUnitLabel(describeLeaf(columns.front()), columns.front());
+        p.y_label = makeUnitLabel(quantity, columns.front());
         for (const std::string& column : columns) addCaseColumn(p, c, column, describeLeaf(column));
         plot.panels.push_back(std::move(p));
     }
@@ -299,10 +301,12 @@ Plot makeObjectPlot(const Cases& c, const std::string& prefix, const std::string
 }
 
 void addKinematicPlots(std::vector<Plot>& plots, const Cases& c) {
-    const std::vector<std::vector<std::string>> motion{{"x", "y", "z"}, {"vx", "vy", "vz"}, {"ax", "ay", "az"}};
-    const std::vector<std::string> angles{"yaw_deg", "pitch_deg", "roll_deg"};
+    const std::vector<LeafGroup> motion{{"position", {"x", "y", "z"}},
+                                        {"velocity", {"vx", "vy", "vz"}},
+                                        {"acceleration", {"ax", "ay", "az"}}};
+    const LeafGroup angles{"angle", {"yaw_deg", "pitch_deg", "roll_deg"}};
     for (const std::string& s : findObjects(c.run.main, "segment.", "x")) {
-        auto groups = motion;
+        std::vector<LeafGroup> groups = motion;
         groups.push_back(angles);
         plots.push_back(makeObjectPlot(c, "segment." + s + ".", "segment_" + s, "segment " + s +
                                        " (centre of mass relative to the vehicle)", groups));
@@ -311,14 +315,15 @@ void addKinematicPlots(std::vector<Plot>& plots, const Cases& c) {
         plots.push_back(makeObjectPlot(c, "point." + s + ".", "point_" + s, "point " + s, motion));
     for (const std::string& s : findObjects(c.run.main, "accel.", "resultant_g"))
         plots.push_back(makeObjectPlot(c, "accel." + s + ".", "accelerometer_" + s, "accelerometer " + s,
-                                       {{"x_g", "y_g", "z_g", "resultant_g"}}));
+                                       {{"acceleration", {"x_g", "y_g", "z_g", "resultant_g"}}}));
     for (const std::string& s : findObjects(c.run.main, "angular.", "wx"))
         plots.push_back(makeObjectPlot(c, "angular." + s + ".", "angular_" + s, "angular motion " + s +
                                        " (segment.reference)",
-                                       {{"wx", "wy", "wz"}, {"alx", "aly", "alz"}, angles}));
+                                       {{"angular velocity", {"wx", "wy", "wz"}},
+                                        {"angular acceleration", {"alx", "aly", "alz"}}, angles}));
     for (const std::string& s : findObjects(c.run.main, "joint_load.", "fx"))
         plots.push_back(makeObjectPlot(c, "joint_load." + s + ".", "joint_load_" + s, "joint load " + s +
-                                       " (joint.axes)", {{"fx", "fy", "fz"}, {"mx", "my", "mz"}}));
+                                       " (joint.axes)", {{"force", {"fx", "fy", "fz"}}, {"moment", {"mx", "my", "mz"}}}));
 }
 
 std::vector<std::string> findColumnsEnding(const ResultTable& t, const std::string& prefix, const std::string& leaf) {
