@@ -93,6 +93,7 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
             out << (i ? ", " : "") << quoteGnuplotString(p.y_tics[i].second) << ' ' << p.y_tics[i].first;
         out << ") font ',8'\nset offsets 0, 0, 0.8, 0.8\n";
     }
+    if (!p.arrows.empty()) out << "set style textbox opaque noborder\n";
     int arrowTag = 1;
     for (const Arrow& a : p.arrows) {
         out << "set arrow " << arrowTag++ << " from ";
@@ -108,7 +109,7 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
         writeNumber(out, a.x_to);
         out << ',';
         writeNumber(out, a.y_to);
-        out << " right offset -1,0 tc rgb '#cc0000' front\n";
+        out << " right offset -1,0 tc rgb '#cc0000' boxed front\n";
     }
     if (!std::any_of(p.series.begin(), p.series.end(), hasPoint)) {
         out << "set label 'no data' at graph 0.5,0.5 center\nset xrange [0:1]\nset yrange [0:1]\n"

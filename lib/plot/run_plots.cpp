@@ -174,8 +174,15 @@ Plot makeMetricPlot(const Cases& c, const std::vector<const MetricMark*>& marks)
 
 // One plot per quantity the metrics read (with the same view of it), in the metrics' order.
 void addMetricPlots(std::vector<Plot>& plots, const Cases& c) {
+    // a time metric ("time when the angle rises above 170 deg") is read off its condition's curve
+    std::vector<MetricMark> metrics = c.run.metrics;
+    for (MetricMark& m : metrics)
+        if (m.quantity == "time" && m.kind == MetricMark::Kind::When) m = {m.name, m.condition_quantity, m.kind, 0,
+                                                                           m.condition_quantity, m.rises_above,
+                                                                           m.threshold, false, 1};
     std::vector<std::vector<const MetricMark*>> byQuantity;
-    for (const MetricMark& m : c.run.metrics) {
+    for (const MetricMark& m : metrics) {
+        if (m.quantity == "time") continue;
         if (!c.run.main.hasColumn(m.quantity)) continue;
         auto same = std::find_if(byQuantity.begin(), byQuantity.end(), [&](const auto& list) {
             return list.front()->quantity == m.quantity;
