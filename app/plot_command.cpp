@@ -13,18 +13,18 @@ namespace atb::app {
 namespace {
 
 const char* kHelp =
-    "usage: atb plot RESULT_DIR [-o DIR] [--size WIDTHxHEIGHT]\n"
-    "\n"
-    "Plots a result folder with gnuplot, each plot as PNG and SVG (default DIR: RESULT_DIR/plots):\n"
-    "a run (atb run: metrics' quantities against time, both cases where there is a control,\n"
-    "muscles by group, clasp-knife trips, energy, the recorded kinematics, force against an\n"
-    "included angle), a sweep (each metric against each varied value, a map for a two-factor\n"
-    "grid), a sensitivity study (force against angle per muscle and case, deviation from the\n"
-    "control) or the curve tables of atb curves (Figs. 5-10, 12). docs/plots.md lists the files.\n"
-    "atb run, sweep, sensitivity and curves plot their results this way unless --no-plots.\n"
-    "\n"
-    "  -o DIR                 where the plots go\n"
-    "  --size WIDTHxHEIGHT    pixels of each plot (default 1000x700)\n";
+        "usage: atb plot RESULT_DIR [-o DIR] [--size WIDTHxHEIGHT]\n"
+        "\n"
+        "Plots a result folder with gnuplot, each plot as PNG and SVG (default DIR: RESULT_DIR/plots):\n"
+        "a run (atb run: metrics' quantities against time, both cases where there is a control,\n"
+        "muscles by group, clasp-knife trips, energy, the recorded kinematics, force against an\n"
+        "included angle), a sweep (each metric against each varied value, a map for a two-factor\n"
+        "grid), a sensitivity study (force against angle per muscle and case, deviation from the\n"
+        "control) or the curve tables of atb curves (Figs. 5-10, 12). docs/plots.md lists the files.\n"
+        "atb run, sweep, sensitivity and curves plot their results this way unless --no-plots.\n"
+        "\n"
+        "  -o DIR                 where the plots go\n"
+        "  --size WIDTHxHEIGHT    pixels of each plot (default 1000x700)\n";
 
 plot::PlotSize parseSize(const std::string& text) {
     int width = 0, height = 0;
@@ -46,7 +46,8 @@ int plotCommand(const std::vector<std::string>& args) {
     if (cli.has("--size")) options.size = parseSize(*cli.get("--size"));
     plot::detectResultKind(cli.positionals()[0]);
     if (!plot::isGnuplotAvailable()) {
-        std::fputs("atb plot: gnuplot is not installed (Debian package gnuplot-nox; .ci/setup installs it)\n", stderr);
+        std::fputs("atb plot: gnuplot is not installed (Debian package gnuplot-nox; .ci/setup installs it)\n",
+                   stderr);
         return 1;
     }
     try {

@@ -33,14 +33,17 @@ std::size_t countSeries(const Plot& p) {
 TEST(PlotColumnLabels, UnitsFollowTheColumnNamingConventions) {
     EXPECT_EQ(formatAxisLabel(describeColumn("segment.UT.roll_deg")), "UT roll (deg)");
     EXPECT_EQ(formatAxisLabel(describeColumn("muscle.brachialis_r.force")), "brachialis_r force (N)");
-    EXPECT_EQ(formatAxisLabel(describeColumn("muscle.brachialis_r.strain_rate")), "brachialis_r strain rate (1/s)");
-    EXPECT_EQ(formatAxisLabel(describeColumn("muscle.brachialis_r.recruitment")), "brachialis_r recruitment n (-)");
+    EXPECT_EQ(formatAxisLabel(describeColumn("muscle.brachialis_r.strain_rate")),
+              "brachialis_r strain rate (1/s)");
+    EXPECT_EQ(formatAxisLabel(describeColumn("muscle.brachialis_r.recruitment")),
+              "brachialis_r recruitment n (-)");
     EXPECT_EQ(formatAxisLabel(describeColumn("segment.H.az")), "H az (m/s^2)");
     EXPECT_EQ(formatAxisLabel(describeColumn("accel.head.resultant_g")), "head resultant (g)");
     EXPECT_EQ(formatAxisLabel(describeColumn("angular.RUA.UT.wx")), "RUA wx rel. UT (rad/s)");
     EXPECT_EQ(formatAxisLabel(describeColumn("joint_load.RE.UT.mx")), "RE mx in UT axes (N m)");
     EXPECT_EQ(formatAxisLabel(describeColumn("energy.kinetic")), "kinetic energy (J)");
-    EXPECT_EQ(formatAxisLabel(describeColumn("contact.seat_back.UT.deflection")), "seat_back UT deflection (m)");
+    EXPECT_EQ(formatAxisLabel(describeColumn("contact.seat_back.UT.deflection")),
+              "seat_back UT deflection (m)");
     // summary.csv metrics and the curve tables name their unit as a suffix
     EXPECT_EQ(formatAxisLabel(describeColumn("peak_force_brachialis_N")), "peak_force_brachialis (N)");
     EXPECT_EQ(formatAxisLabel(describeColumn("time_to_170deg_s")), "time_to_170deg (s)");
@@ -53,8 +56,9 @@ TEST(PlotColumnLabels, UnitsFollowTheColumnNamingConventions) {
 // 0 to 0.3 s; the case's UT roll -100 t deg (so towards -y: 100 t with scale -1), the
 // control's -150 t; one muscle of group neck that latches at 0.2 s.
 RunData makeLateralLikeRun() {
-    std::string main = "time,segment.UT.roll_deg,muscle.m_r.force,muscle.m_r.recruitment,muscle.m_r.activation,"
-                       "muscle.m_r.latched,group.neck.force,energy.kinetic\n";
+    std::string main =
+            "time,segment.UT.roll_deg,muscle.m_r.force,muscle.m_r.recruitment,muscle.m_r.activation,"
+            "muscle.m_r.latched,group.neck.force,energy.kinetic\n";
     std::string control = "time,segment.UT.roll_deg,energy.kinetic\n";
     for (int i = 0; i <= 300; ++i) {
         const double t = i / 1000.0;
@@ -124,9 +128,10 @@ TEST(PlotRunPlots, MusclesByGroupClaspKnifeAndEnergy) {
 
 // A 2 x 2 grid; the last case failed (its error quoted, with a comma) or completed.
 std::string makeGridSummary(bool lastFailed) {
-    return std::string("case,fmu[all],del[all],status,error,peak_N,definition_hash\n"
-                       "c001,60,0 s,completed,,1,h\nc002,60,0.1 s,completed,,2,h\n"
-                       "c003,100,0 s,completed,,3,h\n") +
+    return std::string(
+                   "case,fmu[all],del[all],status,error,peak_N,definition_hash\n"
+                   "c001,60,0 s,completed,,1,h\nc002,60,0.1 s,completed,,2,h\n"
+                   "c003,100,0 s,completed,,3,h\n") +
            (lastFailed ? "c004,100,0.1 s,failed,\"boom, it said\",,h\n" : "c004,100,0.1 s,completed,,4,h\n");
 }
 
@@ -155,7 +160,8 @@ TEST(PlotStudyPlots, NotASummaryIsAnInputError) {
 }
 
 TEST(PlotStudyPlots, SensitivityForceAndDeviationFromTheControl) {
-    const ResultTable t = parseResultTable("elbow_included_angle_deg,case1_force_N,case5_force_N\n90,110,100\n100,90,100\n");
+    const ResultTable t = parseResultTable(
+            "elbow_included_angle_deg,case1_force_N,case5_force_N\n90,110,100\n100,90,100\n");
     const std::vector<Plot> plots = makeSensitivityPlots("s", {{"brachialis_r", t}});
     ASSERT_EQ(plots.size(), 2u);
     EXPECT_EQ(plots[0].name, "force_vs_angle_brachialis_r");

@@ -44,8 +44,8 @@ struct Outcome {
 
 // atb with the arguments (already shell-quoted where needed), `environment` before it.
 Outcome runAtb(const TempFolder& folder, const std::string& arguments, const std::string& environment = "") {
-    const std::string command = environment + " '" + ATB_EXECUTABLE + "' " + arguments + " >'" + folder.path("out.txt") +
-                                "' 2>'" + folder.path("err.txt") + "' </dev/null";
+    const std::string command = environment + " '" + ATB_EXECUTABLE + "' " + arguments + " >'" +
+                                folder.path("out.txt") + "' 2>'" + folder.path("err.txt") + "' </dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readBytes(folder.path("out.txt")),
             readBytes(folder.path("err.txt"))};
@@ -69,9 +69,9 @@ void expectPng(const std::string& path, const PlotSize& size) {
 
 struct SvgDocument {
     bool well_formed = false;
-    std::string root;                  // the root element's name
-    std::string root_tag;              // its start tag
-    int plot_groups = 0;               // <g id="gnuplot_plot_...">
+    std::string root;      // the root element's name
+    std::string root_tag;  // its start tag
+    int plot_groups = 0;   // <g id="gnuplot_plot_...">
 };
 
 // Parses the element structure: every start tag closed in order, one root element.
@@ -123,7 +123,8 @@ int countDrawnSeries(const Plot& plot) {
         int drawn = 0;
         for (const Series& s : panel.series) {
             bool any = false;
-            for (std::size_t i = 0; i < s.x.size(); ++i) any = any || (std::isfinite(s.x[i]) && std::isfinite(s.y[i]));
+            for (std::size_t i = 0; i < s.x.size(); ++i)
+                any = any || (std::isfinite(s.x[i]) && std::isfinite(s.y[i]));
             drawn += any;
         }
         n += drawn > 0 ? drawn : 1;
@@ -155,8 +156,10 @@ const Plot& getPlot(const std::vector<Plot>& plots, const std::string& name) {
 
 TEST(PlotCli, RunEndsWithItsPlotsAndAtbPlotRedrawsThemAtAnotherSize) {
     const TempFolder folder;
-    const Outcome run = runAtb(folder, "run '" + kExperiments + "elbow_eccentric_60lb.yaml' --set "
-                                       "simulation.duration='0.05 s' -o '" + folder.path("r") + "'");
+    const Outcome run = runAtb(folder, "run '" + kExperiments +
+                                               "elbow_eccentric_60lb.yaml' --set "
+                                               "simulation.duration='0.05 s' -o '" +
+                                               folder.path("r") + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::string result = folder.path("r/elbow_eccentric_60lb");
     EXPECT_NE(run.out.find("plots: " + result + "/plots/"), std::string::npos) << run.out;
@@ -166,7 +169,8 @@ TEST(PlotCli, RunEndsWithItsPlotsAndAtbPlotRedrawsThemAtAnotherSize) {
     EXPECT_EQ(countDrawnSeries(getPlot(plots, "force_vs_elbow_included_angle_deg")), 4);
     EXPECT_EQ(countDrawnSeries(getPlot(plots, "clasp_knife")), 4);
 
-    const Outcome replot = runAtb(folder, "plot '" + result + "' -o '" + folder.path("small") + "' --size 640x480");
+    const Outcome replot =
+            runAtb(folder, "plot '" + result + "' -o '" + folder.path("small") + "' --size 640x480");
     ASSERT_EQ(replot.exit_code, 0) << replot.err;
     expectPlots(result, folder.path("small"), PlotSize{640, 480});
     EXPECT_EQ(runAtb(folder, "plot '" + result + "' --size 640").exit_code, 2);
@@ -174,8 +178,10 @@ TEST(PlotCli, RunEndsWithItsPlotsAndAtbPlotRedrawsThemAtAnotherSize) {
 
 TEST(PlotCli, ARunWithAControlDrawsBothCasesOnOneAxis) {
     const TempFolder folder;
-    const Outcome run = runAtb(folder, "run '" + kExperiments + "lateral_2gy.yaml' --set "
-                                       "simulation.duration='0.01 s' -o '" + folder.path("r") + "'");
+    const Outcome run = runAtb(folder, "run '" + kExperiments +
+                                               "lateral_2gy.yaml' --set "
+                                               "simulation.duration='0.01 s' -o '" +
+                                               folder.path("r") + "'");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::string result = folder.path("r/lateral_2gy");
     expectPlots(result, result + "/plots", PlotSize{});
@@ -199,9 +205,11 @@ TEST(PlotCli, StudyFoldersPlotTheirMetricsMapsAndForceAngleCurves) {
     EXPECT_EQ(countDrawnSeries(getPlot(sweep, "sweep_peak_N")), 4);      // 2 panels x 2 lines
     EXPECT_EQ(countDrawnSeries(getPlot(sweep, "sweep_map_peak_N")), 2);  // cells and their values
 
-    folder.write("sens/summary.csv", "case,origin_fraction,status,error,definition_hash\ncase1,0.1,completed,,h\n");
+    folder.write("sens/summary.csv",
+                 "case,origin_fraction,status,error,definition_hash\ncase1,0.1,completed,,h\n");
     folder.write("sens/force_vs_angle_m_r.csv",
-                 "elbow_included_angle_deg,case1_force_N,case2_force_N,case5_force_N\n90,110,100,100\n100,90,95,100\n");
+                 "elbow_included_angle_deg,case1_force_N,case2_force_N,case5_force_N\n90,110,100,100\n100,90,"
+                 "95,100\n");
     ASSERT_EQ(runAtb(folder, "plot '" + folder.path("sens") + "'").exit_code, 0);
     expectPlots(folder.path("sens"), folder.path("sens/plots"), PlotSize{});
     const std::vector<Plot> sens = makeFolderPlots(folder.path("sens"));
@@ -238,7 +246,8 @@ TEST(PlotCli, AFolderWithoutResultsIsBadInputNamingWhatIsMissing) {
 
 TEST(PlotCli, WithoutGnuplotARunSucceedsAndSaysWhyThereAreNoPlots) {
     const TempFolder folder;
-    const std::string args = "run '" + kExperiments + "elbow_isometric.yaml' --set simulation.duration='0.01 s'";
+    const std::string args =
+            "run '" + kExperiments + "elbow_isometric.yaml' --set simulation.duration='0.01 s'";
     const Outcome run = runAtb(folder, args + " -o '" + folder.path("r") + "'", "PATH=/nonexistent");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_NE(run.out.find("plots: skipped, gnuplot is not installed"), std::string::npos) << run.out;

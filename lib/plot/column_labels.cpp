@@ -19,7 +19,8 @@ std::vector<std::string> splitDots(const std::string& text) {
 }
 
 bool endsWith(const std::string& text, const std::string& suffix) {
-    return text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return text.size() > suffix.size() &&
+           text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Unit suffixes of names (metrics, curve columns, segment angles), longest first.
@@ -28,33 +29,41 @@ const std::pair<const char*, const char*> kSuffixUnits[] = {
         {"_N", "N"},       {"_J", "J"},     {"_m", "m"},    {"_s", "s"},   {"_g", "g"},
 };
 
-// The leaves of timeseries.csv whose unit the name does not carry.
+// The leaves of timeseries.csv whose unit the name does not carry, by unit.
 const std::map<std::string, std::string>& getLeafUnits() {
-    static const std::map<std::string, std::string> units{
-            {"force", "N"},          {"max_force", "N"},       {"first_force", "N"},
-            {"last_force", "N"},     {"length", "m"},          {"deflection", "m"},
-            {"strain_rate", "1/s"},  {"time_past_endurance", "s"}, {"work", "J"},
-            {"muscle_torque", "N m"}, {"passive_torque", "N m"}, {"kinetic", "J"},
-            {"potential", "J"},      {"muscle_work", "J"},     {"x", "m"},
-            {"y", "m"},              {"z", "m"},               {"vx", "m/s"},
-            {"vy", "m/s"},           {"vz", "m/s"},            {"ax", "m/s^2"},
-            {"ay", "m/s^2"},         {"az", "m/s^2"},          {"wx", "rad/s"},
-            {"wy", "rad/s"},         {"wz", "rad/s"},          {"alx", "rad/s^2"},
-            {"aly", "rad/s^2"},      {"alz", "rad/s^2"},       {"fx", "N"},
-            {"fy", "N"},             {"fz", "N"},              {"mx", "N m"},
-            {"my", "N m"},           {"mz", "N m"},            {"time", "s"},
-    };
+    static const std::map<std::string, std::string> units = [] {
+        const std::pair<const char*, std::vector<const char*>> byUnit[] = {
+                {"N", {"force", "max_force", "first_force", "last_force", "fx", "fy", "fz"}},
+                {"N m", {"muscle_torque", "passive_torque", "mx", "my", "mz"}},
+                {"m", {"length", "deflection", "x", "y", "z"}},
+                {"m/s", {"vx", "vy", "vz"}},
+                {"m/s^2", {"ax", "ay", "az"}},
+                {"rad/s", {"wx", "wy", "wz"}},
+                {"rad/s^2", {"alx", "aly", "alz"}},
+                {"1/s", {"strain_rate"}},
+                {"s", {"time", "time_past_endurance"}},
+                {"J", {"work", "kinetic", "potential", "muscle_work"}},
+        };
+        std::map<std::string, std::string> map;
+        for (const auto& [unit, leaves] : byUnit)
+            for (const char* leaf : leaves) map[leaf] = unit;
+        return map;
+    }();
     return units;
 }
 
 // Words for the leaves whose name is an abbreviation.
 const std::map<std::string, std::string>& getLeafWords() {
     static const std::map<std::string, std::string> words{
-            {"recruitment", "recruitment n"}, {"activation", "activation g"},
-            {"f", "F/FSCALE"},                {"latched", "clasp-knife latch"},
-            {"kinetic", "kinetic energy"},    {"potential", "potential energy"},
-            {"muscle_work", "muscle work"},   {"points_on_path", "points on path"},
-            {"resultant", "resultant"},       {"strain_rate", "strain rate"},
+            {"recruitment", "recruitment n"},
+            {"activation", "activation g"},
+            {"f", "F/FSCALE"},
+            {"latched", "clasp-knife latch"},
+            {"kinetic", "kinetic energy"},
+            {"potential", "potential energy"},
+            {"muscle_work", "muscle work"},
+            {"points_on_path", "points on path"},
+            {"strain_rate", "strain rate"},
     };
     return words;
 }
@@ -94,9 +103,12 @@ ColumnLabel describeColumn(const std::string& column) {
         // kind.object[.reference].leaf: the object, then the leaf, then "in/rel." the reference
         const std::string& kind = parts[0];
         quantity = parts[1] + " " + leaf;
-        if (parts.size() >= 4 && kind == "angular") quantity += " rel. " + parts[2];
-        else if (parts.size() >= 4 && kind == "joint_load") quantity += " in " + parts[2] + " axes";
-        else if (parts.size() >= 4) quantity = parts[1] + " " + parts[2] + " " + leaf;
+        if (parts.size() >= 4 && kind == "angular")
+            quantity += " rel. " + parts[2];
+        else if (parts.size() >= 4 && kind == "joint_load")
+            quantity += " in " + parts[2] + " axes";
+        else if (parts.size() >= 4)
+            quantity = parts[1] + " " + parts[2] + " " + leaf;
         if (kind == "energy") quantity = leaf;
         if (kind == "group") quantity = parts[1] + " (group) " + leaf;
     } else {

@@ -66,7 +66,8 @@ std::string formatStyle(const Series& s, int color) {
 }
 
 bool hasLegend(const Panel& p) {
-    return p.legend && std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return !s.title.empty(); });
+    return p.legend &&
+           std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return !s.title.empty(); });
 }
 
 // `title`: the plot's (a single panel) or the panel's own (one of several). `margins`: the
@@ -79,9 +80,12 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
     out << "set ylabel " << quoteGnuplotString(p.y_label) << "\n";
     // one legend: in one column right of the panels, over the figure's whole height; a legend
     // per panel: beside its panel
-    const char* key = oneLegend ? "set key at screen 0.73, 0.93 left top Left reverse" : "set key outside right top";
-    if (hasLegend(p)) out << key << " vertical maxcols 1 spacing 1.1 font ',9' noautotitle\n";
-    else out << "unset key\n";
+    const char* key =
+            oneLegend ? "set key at screen 0.73, 0.93 left top Left reverse" : "set key outside right top";
+    if (hasLegend(p))
+        out << key << " vertical maxcols 1 spacing 1.1 font ',9' noautotitle\n";
+    else
+        out << "unset key\n";
     if (!p.color_label.empty()) {
         out << "set cblabel " << quoteGnuplotString(p.color_label) << "\n"
             << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
@@ -132,13 +136,14 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
 void writeFigure(std::ostream& out, const Plot& plot) {
     const bool several = plot.panels.size() > 1;
     if (several)
-        out << "set multiplot layout " << plot.panels.size() << ",1 title "
-            << quoteGnuplotString(plot.title) << " font ',12'\n";
+        out << "set multiplot layout " << plot.panels.size() << ",1 title " << quoteGnuplotString(plot.title)
+            << " font ',12'\n";
     const auto legends = std::count_if(plot.panels.begin(), plot.panels.end(), hasLegend);
-    const std::string margins =
-            std::string("set lmargin at screen 0.09\nset rmargin at screen ") + (legends > 0 ? "0.71" : "0.95") + "\n";
+    const std::string margins = std::string("set lmargin at screen 0.09\nset rmargin at screen ") +
+                                (legends > 0 ? "0.71" : "0.95") + "\n";
     for (std::size_t i = 0; i < plot.panels.size(); ++i)
-        writePanel(out, plot.panels[i], i, several ? plot.panels[i].title : plot.title, margins, legends == 1);
+        writePanel(out, plot.panels[i], i, several ? plot.panels[i].title : plot.title, margins,
+                   legends == 1);
     if (several) out << "unset multiplot\n";
 }
 

@@ -14,8 +14,8 @@ enum class SeriesStyle {
     DashedLine,  // the control case of a run: the same colour as its case, dashed
     Points,
     LinePoints,
-    Cells,       // a 2-D map: x, y, cell half-widths dx, dy and the colour value z
-    Labels,      // z printed at (x, y)
+    Cells,   // a 2-D map: x, y, cell half-widths dx, dy and the colour value z
+    Labels,  // z printed at (x, y)
 };
 
 struct Series {
@@ -33,7 +33,7 @@ struct Arrow {
 };
 
 struct Panel {
-    std::string title;  // above this panel (in a multi-panel plot); may be empty
+    std::string title;                          // above this panel (in a multi-panel plot); may be empty
     std::string x_label, y_label, color_label;  // color_label: the colour bar of Cells
     std::vector<Series> series;
     std::vector<Arrow> arrows;
@@ -42,8 +42,8 @@ struct Panel {
 };
 
 struct Plot {
-    std::string name;   // file stem: <name>.png and <name>.svg
-    std::string title;  // names the experiment or study
+    std::string name;           // file stem: <name>.png and <name>.svg
+    std::string title;          // names the experiment or study
     std::vector<Panel> panels;  // stacked top to bottom
 };
 

@@ -23,11 +23,13 @@ const char* const kSensitivityPrefix = "force_vs_angle_";
 const char* const kCurvesMarker = "fig05_parallel_elastic.csv";
 
 // The folder's <prefix>*.csv files by name, each with the part of its stem after the prefix.
-std::vector<std::pair<std::string, ResultTable>> readTables(const fs::path& folder, const std::string& prefix) {
+std::vector<std::pair<std::string, ResultTable>> readTables(const fs::path& folder,
+                                                            const std::string& prefix) {
     std::vector<fs::path> files;
     for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
         const std::string name = e.path().filename().string();
-        if (e.is_regular_file() && e.path().extension() == ".csv" && name.rfind(prefix, 0) == 0) files.push_back(e.path());
+        if (e.is_regular_file() && e.path().extension() == ".csv" && name.rfind(prefix, 0) == 0)
+            files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
     std::vector<std::pair<std::string, ResultTable>> tables;
@@ -53,13 +55,16 @@ void runScripts(const std::vector<Plot>& plots, const PlotFolderOptions& options
     std::vector<std::string> scripts(processes);
     std::vector<std::size_t> load(processes, 0);
     for (const Plot& p : plots) {
-        const std::size_t k = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+        const std::size_t k =
+                static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
         scripts[k] += buildGnuplotScript(p, options.size, dir);
         load[k] += countPoints(p);
     }
     std::vector<std::future<void>> runs;
     for (const std::string& script : scripts)
-        if (!script.empty()) runs.push_back(std::async(std::launch::async, runGnuplot, GnuplotRun{script, ".", options.timeout_s}));
+        if (!script.empty())
+            runs.push_back(
+                    std::async(std::launch::async, runGnuplot, GnuplotRun{script, ".", options.timeout_s}));
     for (std::future<void>& r : runs) r.get();
 }
 
@@ -76,11 +81,13 @@ ResultKind detectResultKind(const std::string& folder) {
     if (isRunFolder(folder)) return ResultKind::Run;
     if (fs::is_regular_file(dir / "summary.csv")) {
         for (const fs::directory_entry& e : fs::directory_iterator(dir))
-            if (e.path().filename().string().rfind(kSensitivityPrefix, 0) == 0) return ResultKind::Sensitivity;
+            if (e.path().filename().string().rfind(kSensitivityPrefix, 0) == 0)
+                return ResultKind::Sensitivity;
         return ResultKind::Sweep;
     }
     if (fs::is_regular_file(dir / kCurvesMarker)) return ResultKind::Curves;
-    throw InputError(folder + ": not a result folder: it has none of timeseries.csv and summary.json "
+    throw InputError(folder +
+                     ": not a result folder: it has none of timeseries.csv and summary.json "
                      "(atb run), summary.csv (atb sweep, atb sensitivity) or " +
                      std::string(kCurvesMarker) + " (atb curves)");
 }
@@ -91,7 +98,8 @@ std::vector<Plot> makeFolderPlots(const std::string& folder) {
         case ResultKind::Run: return makeRunPlots(readRunFolder(folder));
         case ResultKind::Sweep:
             return makeSweepPlots(getStudyName(dir), readResultTable((dir / "summary.csv").string()));
-        case ResultKind::Sensitivity: return makeSensitivityPlots(getStudyName(dir), readTables(dir, kSensitivityPrefix));
+        case ResultKind::Sensitivity:
+            return makeSensitivityPlots(getStudyName(dir), readTables(dir, kSensitivityPrefix));
         case ResultKind::Curves: return makeCurvePlots(readTables(dir, ""));
     }
     return {};
@@ -99,7 +107,8 @@ std::vector<Plot> makeFolderPlots(const std::string& folder) {
 
 PlotFolderReport plotResultFolder(const std::string& folder, const PlotFolderOptions& options) {
     const std::vector<Plot> plots = makeFolderPlots(folder);
-    PlotFolderReport report{options.output_dir.empty() ? (fs::path(folder) / "plots").string() : options.output_dir, {}};
+    PlotFolderReport report{
+            options.output_dir.empty() ? (fs::path(folder) / "plots").string() : options.output_dir, {}};
     fs::create_directories(report.output_dir);
     for (const Plot& p : plots)
         for (const char* extension : {".png", ".svg"})

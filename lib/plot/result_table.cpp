@@ -50,7 +50,8 @@ ResultTable parseResultTable(const std::string& csv_text) {
     table.values.assign(table.columns.size(), {});
     for (std::size_t r = 1; r < rows.size(); ++r) {
         rows[r].resize(table.columns.size());
-        for (std::size_t c = 0; c < table.columns.size(); ++c) table.values[c].push_back(parseNumber(rows[r][c]));
+        for (std::size_t c = 0; c < table.columns.size(); ++c)
+            table.values[c].push_back(parseNumber(rows[r][c]));
         table.text.push_back(std::move(rows[r]));
     }
     return table;

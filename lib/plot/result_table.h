@@ -11,8 +11,8 @@ namespace atb::plot {
 struct ResultTable {
     std::string title;  // the '#' lines without '#', joined
     std::vector<std::string> columns;
-    std::vector<std::vector<double>> values;      // per column, one value per row
-    std::vector<std::vector<std::string>> text;   // per row, the fields as written
+    std::vector<std::vector<double>> values;     // per column, one value per row
+    std::vector<std::vector<std::string>> text;  // per row, the fields as written
 
     int findColumn(const std::string& name) const;  // -1 if absent
     bool hasColumn(const std::string& name) const { return findColumn(name) >= 0; }

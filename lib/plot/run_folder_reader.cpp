@@ -42,8 +42,9 @@ MetricMark readMetric(const YAML::Node& m) {
     mark.name = m["name"].as<std::string>();
     mark.quantity = m["quantity"].as<std::string>();
     if (m["at"]) mark.at_s = readSeconds(m["at"]);
-    if (m["peak"]) mark.kind = m["peak"].as<std::string>() == "min" ? MetricMark::Kind::PeakMin
-                                                                   : MetricMark::Kind::PeakMax;
+    if (m["peak"])
+        mark.kind =
+                m["peak"].as<std::string>() == "min" ? MetricMark::Kind::PeakMin : MetricMark::Kind::PeakMax;
     if (const YAML::Node when = m["when"]) {
         mark.kind = MetricMark::Kind::When;
         mark.condition_quantity = when["quantity"].as<std::string>();
@@ -82,7 +83,8 @@ void readResolvedExperiment(const fs::path& file, RunData& run) {
         for (const YAML::Node& m : e["metrics"]) run.metrics.push_back(readMetric(m));
         if (e["outputs"] && e["outputs"]["segment_angles"])
             for (const YAML::Node& a : e["outputs"]["segment_angles"])
-                if (a["included"] && a["included"].as<bool>()) run.included_angles.push_back(a["name"].as<std::string>());
+                if (a["included"] && a["included"].as<bool>())
+                    run.included_angles.push_back(a["name"].as<std::string>());
         if (e["musculature"]) readMuscleGroups(e["musculature"], run);
     } catch (const YAML::Exception& x) {
         throw InputError(file.string() + ": not a resolved experiment as atb run writes it: " + x.what());
@@ -92,12 +94,14 @@ void readResolvedExperiment(const fs::path& file, RunData& run) {
 void readComparisons(const fs::path& file, RunData& run) {
     const YAML::Node s = loadYaml(file);
     try {
-        if (s["control"] && s["control"]["experiment"]) run.control_name = s["control"]["experiment"].as<std::string>();
+        if (s["control"] && s["control"]["experiment"])
+            run.control_name = s["control"]["experiment"].as<std::string>();
         for (const auto& c : s["comparisons"]) {
             ComparisonMark mark{c.first.as<std::string>(), "", std::nullopt, ""};
             if (c.second["difference_of"]) mark.difference_of = c.second["difference_of"].as<std::string>();
             if (c.second["reference"]) mark.reference = c.second["reference"].as<double>();
-            if (c.second["reference_note"]) mark.reference_note = c.second["reference_note"].as<std::string>();
+            if (c.second["reference_note"])
+                mark.reference_note = c.second["reference_note"].as<std::string>();
             run.comparisons.push_back(mark);
         }
     } catch (const YAML::Exception& x) {

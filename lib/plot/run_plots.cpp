@@ -48,9 +48,10 @@ Series makeTimeSeries(const ResultTable& t, const std::string& column, const Tim
 // The column of the case, and of the control dashed in the same colour when it has the column.
 void addCaseColumn(Panel& panel, const Cases& c, const std::string& column, const std::string& title,
                    const TransformFor& transformFor = {}) {
-    const int color = 1 + static_cast<int>(std::count_if(panel.series.begin(), panel.series.end(), [](const Series& s) {
-                              return s.style != SeriesStyle::DashedLine;
-                          }));
+    const int color =
+            1 + static_cast<int>(std::count_if(panel.series.begin(), panel.series.end(), [](const Series& s) {
+                return s.style != SeriesStyle::DashedLine;
+            }));
     const bool withControl = c.run.control && c.run.control->hasColumn(column);
     const auto transform = [&](const ResultTable& t) { return transformFor ? transformFor(t) : Transform(); };
     Series s = makeTimeSeries(c.run.main, column, c.axis, transform(c.run.main));
@@ -76,7 +77,8 @@ Panel makeTimePanel(const Cases& c, const std::vector<std::string>& columns, con
 }
 
 // The columns "<prefix><object>.<leaf>" of the case: the objects in column order.
-std::vector<std::string> findObjects(const ResultTable& t, const std::string& prefix, const std::string& leaf) {
+std::vector<std::string> findObjects(const ResultTable& t, const std::string& prefix,
+                                     const std::string& leaf) {
     std::vector<std::string> objects;
     for (const std::string& c : t.columns) {
         if (c.rfind(prefix, 0) != 0 || c.size() <= prefix.size() + leaf.size() + 1) continue;
@@ -105,8 +107,10 @@ std::string describeMetricView(const MetricMark& m) {
     std::string quantity = label.quantity + (m.relative_to_initial ? " from its start" : "");
     std::string unit = label.unit;
     const double magnitude = std::abs(m.scale);
-    if (magnitude == 1000 && unit == "m") unit = "mm";
-    else if (magnitude != 1) unit = (unit.empty() ? "" : unit + " x ") + std::to_string(magnitude);
+    if (magnitude == 1000 && unit == "m")
+        unit = "mm";
+    else if (magnitude != 1)
+        unit = (unit.empty() ? "" : unit + " x ") + std::to_string(magnitude);
     if (m.scale < 0) quantity += ", sign reversed";
     return formatAxisLabel({quantity, unit});
 }
@@ -169,7 +173,9 @@ Plot makeMetricPlot(const Cases& c, const std::vector<const MetricMark*>& marks)
         points.y.push_back(interpolateAt(curve.x, curve.y, x));
     }
     p.series.push_back(std::move(points));
-    return {"metric_" + makeFileStem(m.quantity), c.run.name + ": " + describeColumn(m.quantity).quantity, {p}};
+    return {"metric_" + makeFileStem(m.quantity),
+            c.run.name + ": " + describeColumn(m.quantity).quantity,
+            {p}};
 }
 
 // One plot per quantity the metrics read (with the same view of it), in the metrics' order.
@@ -177,18 +183,19 @@ void addMetricPlots(std::vector<Plot>& plots, const Cases& c) {
     // a time metric ("time when the angle rises above 170 deg") is read off its condition's curve
     std::vector<MetricMark> metrics = c.run.metrics;
     for (MetricMark& m : metrics)
-        if (m.quantity == "time" && m.kind == MetricMark::Kind::When) m = {m.name, m.condition_quantity, m.kind, 0,
-                                                                           m.condition_quantity, m.rises_above,
-                                                                           m.threshold, false, 1};
+        if (m.quantity == "time" && m.kind == MetricMark::Kind::When)
+            m = {m.name,        m.condition_quantity, m.kind, 0, m.condition_quantity,
+                 m.rises_above, m.threshold,          false,  1};
     std::vector<std::vector<const MetricMark*>> byQuantity;
     for (const MetricMark& m : metrics) {
         if (m.quantity == "time") continue;
         if (!c.run.main.hasColumn(m.quantity)) continue;
-        auto same = std::find_if(byQuantity.begin(), byQuantity.end(), [&](const auto& list) {
-            return list.front()->quantity == m.quantity;
-        });
-        if (same == byQuantity.end()) byQuantity.push_back({&m});
-        else same->push_back(&m);
+        auto same = std::find_if(byQuantity.begin(), byQuantity.end(),
+                                 [&](const auto& list) { return list.front()->quantity == m.quantity; });
+        if (same == byQuantity.end())
+            byQuantity.push_back({&m});
+        else
+            same->push_back(&m);
     }
     for (const auto& marks : byQuantity) plots.push_back(makeMetricPlot(c, marks));
 }
@@ -200,9 +207,12 @@ std::vector<std::pair<std::string, std::vector<std::string>>> groupMuscles(const
     for (const std::string& id : findObjects(run.main, "muscle.", "force")) {
         const auto g = run.muscle_groups.find(id);
         const std::string group = g == run.muscle_groups.end() ? "ungrouped" : g->second;
-        auto same = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == group; });
-        if (same == groups.end()) groups.push_back({group, {id}});
-        else same->second.push_back(id);
+        auto same =
+                std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == group; });
+        if (same == groups.end())
+            groups.push_back({group, {id}});
+        else
+            same->second.push_back(id);
     }
     return groups;
 }
@@ -220,14 +230,17 @@ Panel makeMusclePanel(const Cases& c, const std::vector<std::string>& ids, const
 void addMusclePlots(std::vector<Plot>& plots, const Cases& c) {
     const std::vector<std::string> groupColumns = [&] {
         std::vector<std::string> columns;
-        for (const std::string& g : findObjects(c.run.main, "group.", "force")) columns.push_back("group." + g + ".force");
+        for (const std::string& g : findObjects(c.run.main, "group.", "force"))
+            columns.push_back("group." + g + ".force");
         return columns;
     }();
     if (!groupColumns.empty())
-        plots.push_back({"group_forces", c.run.name + ": muscle group forces (sum of the group's muscles)",
+        plots.push_back({"group_forces",
+                         c.run.name + ": muscle group forces (sum of the group's muscles)",
                          {makeTimePanel(c, groupColumns, "force (N)")}});
     for (const auto& [group, ids] : groupMuscles(c.run)) {
-        plots.push_back({"muscles_" + makeFileStem(group), c.run.name + ": muscles of " + group,
+        plots.push_back({"muscles_" + makeFileStem(group),
+                         c.run.name + ": muscles of " + group,
                          {makeMusclePanel(c, ids, "force", "force"),
                           makeMusclePanel(c, ids, "recruitment", "recruitment (fraction of motor units)"),
                           makeMusclePanel(c, ids, "activation", "activation (active state)")}});
@@ -253,8 +266,9 @@ void addClaspKnifePlot(std::vector<Plot>& plots, const Cases& c) {
         p.y_tics.push_back({row, ids[i]});
         p.series.push_back(std::move(s));
     }
-    plots.push_back({"clasp_knife", c.run.name + ": clasp-knife reflex, " + std::to_string(tripped) + " of " +
-                                            std::to_string(ids.size()) + " muscles tripped",
+    plots.push_back({"clasp_knife",
+                     c.run.name + ": clasp-knife reflex, " + std::to_string(tripped) + " of " +
+                             std::to_string(ids.size()) + " muscles tripped",
                      {p}});
 }
 
@@ -273,10 +287,12 @@ void addForceAnglePlots(std::vector<Plot>& plots, const Cases& c) {
         };
         for (std::size_t i = 0; i < ids.size(); ++i) {
             add(c.run.main, ids[i], ids[i], SeriesStyle::Line, static_cast<int>(i) + 1);
-            if (c.run.control) add(*c.run.control, ids[i], ids[i] + ", control", SeriesStyle::DashedLine, static_cast<int>(i) + 1);
+            if (c.run.control)
+                add(*c.run.control, ids[i], ids[i] + ", control", SeriesStyle::DashedLine,
+                    static_cast<int>(i) + 1);
         }
-        plots.push_back({"force_vs_" + makeFileStem(angle), c.run.name + ": muscle force against " +
-                                                                      describeColumn(angle).quantity,
+        plots.push_back({"force_vs_" + makeFileStem(angle),
+                         c.run.name + ": muscle force against " + describeColumn(angle).quantity,
                          {p}});
     }
 }
@@ -290,8 +306,8 @@ struct LeafGroup {
     std::vector<std::string> leaves;
 };
 
-Plot makeObjectPlot(const Cases& c, const std::string& prefix, const std::string& name, const std::string& title,
-                    const std::vector<LeafGroup>& leafGroups) {
+Plot makeObjectPlot(const Cases& c, const std::string& prefix, const std::string& name,
+                    const std::string& title, const std::vector<LeafGroup>& leafGroups) {
     Plot plot{makeFileStem(name), c.run.name + ": " + title, {}};
     for (const auto& [quantity, leaves] : leafGroups) {
         std::vector<std::string> columns;
@@ -315,8 +331,8 @@ void addKinematicPlots(std::vector<Plot>& plots, const Cases& c) {
     for (const std::string& s : findObjects(c.run.main, "segment.", "x")) {
         std::vector<LeafGroup> groups = motion;
         groups.push_back(angles);
-        plots.push_back(makeObjectPlot(c, "segment." + s + ".", "segment_" + s, "segment " + s +
-                                       " (centre of mass relative to the vehicle)", groups));
+        plots.push_back(makeObjectPlot(c, "segment." + s + ".", "segment_" + s,
+                                       "segment " + s + " (centre of mass relative to the vehicle)", groups));
     }
     for (const std::string& s : findObjects(c.run.main, "point.", "x"))
         plots.push_back(makeObjectPlot(c, "point." + s + ".", "point_" + s, "point " + s, motion));
@@ -324,23 +340,26 @@ void addKinematicPlots(std::vector<Plot>& plots, const Cases& c) {
         plots.push_back(makeObjectPlot(c, "accel." + s + ".", "accelerometer_" + s, "accelerometer " + s,
                                        {{"acceleration", {"x_g", "y_g", "z_g", "resultant_g"}}}));
     for (const std::string& s : findObjects(c.run.main, "angular.", "wx"))
-        plots.push_back(makeObjectPlot(c, "angular." + s + ".", "angular_" + s, "angular motion " + s +
-                                       " (segment.reference)",
+        plots.push_back(makeObjectPlot(c, "angular." + s + ".", "angular_" + s,
+                                       "angular motion " + s + " (segment.reference)",
                                        {{"angular velocity", {"wx", "wy", "wz"}},
-                                        {"angular acceleration", {"alx", "aly", "alz"}}, angles}));
+                                        {"angular acceleration", {"alx", "aly", "alz"}},
+                                        angles}));
     for (const std::string& s : findObjects(c.run.main, "joint_load.", "fx"))
-        plots.push_back(makeObjectPlot(c, "joint_load." + s + ".", "joint_load_" + s, "joint load " + s +
-                                       " (joint.axes)", {{"force", {"fx", "fy", "fz"}}, {"moment", {"mx", "my", "mz"}}}));
+        plots.push_back(makeObjectPlot(c, "joint_load." + s + ".", "joint_load_" + s,
+                                       "joint load " + s + " (joint.axes)",
+                                       {{"force", {"fx", "fy", "fz"}}, {"moment", {"mx", "my", "mz"}}}));
 }
 
-std::vector<std::string> findColumnsEnding(const ResultTable& t, const std::string& prefix, const std::string& leaf) {
+std::vector<std::string> findColumnsEnding(const ResultTable& t, const std::string& prefix,
+                                           const std::string& leaf) {
     std::vector<std::string> columns;
     for (const std::string& o : findObjects(t, prefix, leaf)) columns.push_back(prefix + o + "." + leaf);
     return columns;
 }
 
-void addPanelIfAny(Plot& plot, const Cases& c, const std::vector<std::string>& columns, const std::string& y_label,
-                   const std::string& title) {
+void addPanelIfAny(Plot& plot, const Cases& c, const std::vector<std::string>& columns,
+                   const std::string& y_label, const std::string& title) {
     if (!columns.empty()) plot.panels.push_back(makeTimePanel(c, columns, y_label, title));
 }
 
@@ -351,7 +370,8 @@ void addJointContactBeltEnergyPlots(std::vector<Plot>& plots, const Cases& c) {
     addPanelIfAny(joints, c, findColumnsEnding(t, "joint.", "flexure_deg"), "flexure (deg)", "ball joints");
     if (!joints.panels.empty()) plots.push_back(std::move(joints));
     Plot contacts{"contacts", c.run.name + ": contact forces", {}};
-    addPanelIfAny(contacts, c, findColumnsEnding(t, "contact.", "force"), "normal force (N)", "plane contacts");
+    addPanelIfAny(contacts, c, findColumnsEnding(t, "contact.", "force"), "normal force (N)",
+                  "plane contacts");
     addPanelIfAny(contacts, c, findColumnsEnding(t, "segment_contact.", "force"), "normal force (N)",
                   "segment contacts");
     if (!contacts.panels.empty()) plots.push_back(std::move(contacts));

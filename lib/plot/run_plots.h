@@ -19,8 +19,8 @@ struct MetricMark {
     std::string name;
     std::string quantity;  // a timeseries.csv column
     Kind kind = Kind::At;
-    double at_s = 0;                   // At
-    std::string condition_quantity;    // When: the first time this crosses the threshold
+    double at_s = 0;                 // At
+    std::string condition_quantity;  // When: the first time this crosses the threshold
     bool rises_above = true;
     double threshold = 0;
     bool relative_to_initial = false;  // as the metric: subtract the value at t = 0, then scale

@@ -34,7 +34,8 @@ SweepColumns findSweepColumns(const std::string& study, const ResultTable& t) {
     c.status = t.findColumn("status");
     const int error = t.findColumn("error");
     if (t.columns.empty() || t.columns.front() != "case" || c.status < 1 || error != c.status + 1)
-        throw InputError(study + "/summary.csv: not a study summary (expected the columns case, "
+        throw InputError(study +
+                         "/summary.csv: not a study summary (expected the columns case, "
                          "<varied values>, status, error, <metrics>, definition_hash)");
     for (int i = 1; i < c.status; ++i) c.varied.push_back(i);
     for (int i = error + 1; i < static_cast<int>(t.columns.size()); ++i)
@@ -72,9 +73,9 @@ Panel makeSweepPanel(const ResultTable& t, const SweepColumns& c, int metric, in
         s.x.push_back(splitValue(t.text[r][varied]).first);
         s.y.push_back(t.values[metric][r]);
     }
-    const bool grid = order.size() <= 12 && std::all_of(order.begin(), order.end(), [&](const std::string& k) {
-        return byOthers[k].x.size() > 1;
-    });
+    const bool grid =
+            order.size() <= 12 && std::all_of(order.begin(), order.end(),
+                                              [&](const std::string& k) { return byOthers[k].x.size() > 1; });
     if (!grid) {
         Series all{"cases", {}, {}, {}, {}, {}, SeriesStyle::Points, 1};
         for (const std::string& k : order) {
@@ -126,7 +127,8 @@ bool isTwoFactorGrid(const ResultTable& t, const SweepColumns& c, const std::vec
     return cells.size() == rows.size() && a.size() > 1 && b.size() > 1 && a.size() * b.size() == rows.size();
 }
 
-Panel makeMapPanel(const ResultTable& t, const SweepColumns& c, int metric, const std::vector<std::size_t>& rows) {
+Panel makeMapPanel(const ResultTable& t, const SweepColumns& c, int metric,
+                   const std::vector<std::size_t>& rows) {
     Panel p;
     p.x_label = makeVariedLabel(t, c.varied[0], rows);
     p.y_label = makeVariedLabel(t, c.varied[1], rows);
@@ -149,7 +151,8 @@ Panel makeMapPanel(const ResultTable& t, const SweepColumns& c, int metric, cons
     return p;
 }
 
-Series makeColumnSeries(const ResultTable& t, int x, int y, const std::string& title, SeriesStyle style, int color) {
+Series makeColumnSeries(const ResultTable& t, int x, int y, const std::string& title, SeriesStyle style,
+                        int color) {
     return {title, t.values[x], t.values[y], {}, {}, {}, style, color};
 }
 
@@ -171,7 +174,9 @@ std::vector<Plot> makeSweepPlots(const std::string& study, const ResultTable& su
         for (int varied : c.varied) plot.panels.push_back(makeSweepPanel(summary, c, metric, varied, rows));
         plots.push_back(std::move(plot));
         if (grid)
-            plots.push_back({"sweep_map_" + makeFileStem(name), study + ": " + name, {makeMapPanel(summary, c, metric, rows)}});
+            plots.push_back({"sweep_map_" + makeFileStem(name),
+                             study + ": " + name,
+                             {makeMapPanel(summary, c, metric, rows)}});
     }
     return plots;
 }
@@ -180,7 +185,9 @@ std::vector<Plot> makeSensitivityPlots(const std::string& study,
                                        const std::vector<std::pair<std::string, ResultTable>>& curves) {
     std::vector<Plot> plots;
     for (const auto& [muscle, t] : curves) {
-        if (t.columns.size() < 3) throw InputError(study + "/force_vs_angle_" + muscle + ".csv: expected the angle and two or more cases");
+        if (t.columns.size() < 3)
+            throw InputError(study + "/force_vs_angle_" + muscle +
+                             ".csv: expected the angle and two or more cases");
         const int control = static_cast<int>(t.columns.size()) - 1;
         Panel force;
         force.x_label = formatAxisLabel(describeColumn(t.columns[0]));
@@ -191,17 +198,19 @@ std::vector<Plot> makeSensitivityPlots(const std::string& study,
         for (int k = 1; k <= control; ++k) {
             const bool isControl = k == control;
             const std::string title = describeCase(t.columns[k]) + (isControl ? " (control)" : "");
-            force.series.push_back(makeColumnSeries(t, 0, k, title, isControl ? SeriesStyle::DashedLine : SeriesStyle::Line, k));
+            force.series.push_back(makeColumnSeries(
+                    t, 0, k, title, isControl ? SeriesStyle::DashedLine : SeriesStyle::Line, k));
             if (isControl) continue;
             Series d = makeColumnSeries(t, 0, k, title, SeriesStyle::Line, k);
-            for (std::size_t i = 0; i < d.y.size(); ++i) d.y[i] = 100 * (d.y[i] - t.values[control][i]) / t.values[control][i];
+            for (std::size_t i = 0; i < d.y.size(); ++i)
+                d.y[i] = 100 * (d.y[i] - t.values[control][i]) / t.values[control][i];
             deviation.series.push_back(std::move(d));
         }
-        plots.push_back({"force_vs_angle_" + makeFileStem(muscle), study + ": " + muscle + " force against " +
-                                                                       describeColumn(t.columns[0]).quantity,
+        plots.push_back({"force_vs_angle_" + makeFileStem(muscle),
+                         study + ": " + muscle + " force against " + describeColumn(t.columns[0]).quantity,
                          {force}});
-        plots.push_back({"deviation_" + makeFileStem(muscle), study + ": " + muscle + " force, deviation from " +
-                                                                  describeCase(t.columns[control]),
+        plots.push_back({"deviation_" + makeFileStem(muscle),
+                         study + ": " + muscle + " force, deviation from " + describeCase(t.columns[control]),
                          {deviation}});
     }
     return plots;
@@ -222,7 +231,8 @@ std::vector<Plot> makeCurvePlots(const std::vector<std::pair<std::string, Result
         p.y_label = formatAxisLabel(describeColumn(common));
         p.legend = t.columns.size() > 2;
         for (std::size_t k = 1; k < t.columns.size(); ++k)
-            p.series.push_back(makeColumnSeries(t, 0, static_cast<int>(k), t.columns[k], SeriesStyle::Line, static_cast<int>(k)));
+            p.series.push_back(makeColumnSeries(t, 0, static_cast<int>(k), t.columns[k], SeriesStyle::Line,
+                                                static_cast<int>(k)));
         plots.push_back({stem, t.title.empty() ? stem : t.title, {p}});
     }
     return plots;
