@@ -171,6 +171,14 @@ TEST(PlotStudyPlots, SensitivityForceAndDeviationFromTheControl) {
     EXPECT_DOUBLE_EQ(plots[1].panels[0].series[0].y[1], -10);
 }
 
+TEST(PlotStudyPlots, FitHistoryEveryNumericColumnAgainstTheEvaluation) {
+    const ResultTable t = parseResultTable("evaluation,status,objective,fmu\n1,completed,4,60\n2,failed,,70\n");
+    const std::vector<Plot> plots = makeHistoryPlots("fit", t);
+    ASSERT_EQ(plots.size(), 2u);  // the status column has no number
+    EXPECT_EQ(plots[0].name, "history_objective");
+    EXPECT_EQ(plots[1].panels[0].series[0].y[1], 70);
+}
+
 TEST(PlotGnuplotScript, BothFilesAtTheSizeWithDataInlineAndBrokenAtGaps) {
     Plot plot{"p", "it's a title", {}};
     Panel panel;

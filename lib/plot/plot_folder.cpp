@@ -78,6 +78,7 @@ std::string getStudyName(const fs::path& folder) {
 ResultKind detectResultKind(const std::string& folder) {
     const fs::path dir(folder);
     if (!fs::is_directory(dir)) throw InputError(folder + ": no such folder");
+    if (fs::is_regular_file(dir / "history.csv")) return ResultKind::Fit;
     if (isRunFolder(folder)) return ResultKind::Run;
     if (fs::is_regular_file(dir / "summary.csv")) {
         for (const fs::directory_entry& e : fs::directory_iterator(dir))
@@ -88,8 +89,8 @@ ResultKind detectResultKind(const std::string& folder) {
     if (fs::is_regular_file(dir / kCurvesMarker)) return ResultKind::Curves;
     throw InputError(folder +
                      ": not a result folder: it has none of timeseries.csv and summary.json "
-                     "(atb run), summary.csv (atb sweep, atb sensitivity) or " +
-                     std::string(kCurvesMarker) + " (atb curves)");
+                     "(atb run), summary.csv (atb sweep, atb sensitivity), " +
+                     std::string(kCurvesMarker) + " (atb curves) or history.csv (atb fit)");
 }
 
 std::vector<Plot> makeFolderPlots(const std::string& folder) {
@@ -100,6 +101,8 @@ std::vector<Plot> makeFolderPlots(const std::string& folder) {
             return makeSweepPlots(getStudyName(dir), readResultTable((dir / "summary.csv").string()));
         case ResultKind::Sensitivity:
             return makeSensitivityPlots(getStudyName(dir), readTables(dir, kSensitivityPrefix));
+        case ResultKind::Fit:
+            return makeHistoryPlots(getStudyName(dir), readResultTable((dir / "history.csv").string()));
         case ResultKind::Curves: return makeCurvePlots(readTables(dir, ""));
     }
     return {};

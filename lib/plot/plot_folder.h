@@ -1,6 +1,6 @@
 #pragma once
 // `atb plot`: the plots of a result folder of any kind (a run, a sweep, a sensitivity study,
-// `atb curves` tables), each as <name>.png and <name>.svg in the output folder, made by one
+// `atb curves` tables, a fit's history.csv), each as <name>.png and <name>.svg in the output folder, made by one
 // gnuplot process.
 
 #include <string>
@@ -10,7 +10,7 @@
 
 namespace atb::plot {
 
-enum class ResultKind { Run, Sweep, Sensitivity, Curves };
+enum class ResultKind { Run, Sweep, Sensitivity, Curves, Fit };
 
 // What the folder holds, by its files. Throws InputError naming the folder and the files that
 // would make it a result folder when it is none of them (or does not exist).

@@ -216,6 +216,22 @@ std::vector<Plot> makeSensitivityPlots(const std::string& study,
     return plots;
 }
 
+std::vector<Plot> makeHistoryPlots(const std::string& fit, const ResultTable& history) {
+    std::vector<Plot> plots;
+    for (std::size_t k = 1; k < history.columns.size(); ++k) {
+        const std::vector<double>& v = history.values[k];
+        if (std::none_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) continue;
+        Panel p;
+        p.x_label = formatAxisLabel(describeColumn(history.columns[0]));
+        p.y_label = formatAxisLabel(describeColumn(history.columns[k]));
+        p.legend = false;
+        p.series.push_back(makeColumnSeries(history, 0, static_cast<int>(k), "", SeriesStyle::LinePoints, 1));
+        plots.push_back({"history_" + makeFileStem(history.columns[k]),
+                         fit + ": " + history.columns[k] + " per evaluation", {p}});
+    }
+    return plots;
+}
+
 std::vector<Plot> makeCurvePlots(const std::vector<std::pair<std::string, ResultTable>>& tables) {
     std::vector<Plot> plots;
     for (const auto& [stem, t] : tables) {

@@ -23,6 +23,10 @@ std::vector<Plot> makeSweepPlots(const std::string& study, const ResultTable& su
 std::vector<Plot> makeSensitivityPlots(const std::string& study,
                                        const std::vector<std::pair<std::string, ResultTable>>& curves);
 
+// A fit's history.csv (atb fit: one row per evaluation): every other numeric column against the
+// first, one plot each, named history_<column>.
+std::vector<Plot> makeHistoryPlots(const std::string& fit, const ResultTable& history);
+
 // One plot per curve table, named after its file stem; the abscissa its first column.
 std::vector<Plot> makeCurvePlots(const std::vector<std::pair<std::string, ResultTable>>& tables);
 
