@@ -190,7 +190,10 @@ TEST(PlotGnuplotScript, BothFilesAtTheSizeWithDataInlineAndBrokenAtGaps) {
     EXPECT_NE(script.find("set terminal svg size 640,480 fixed"), std::string::npos);
     EXPECT_NE(script.find("set output '/out/p.png'"), std::string::npos);
     EXPECT_NE(script.find("set output '/out/p.svg'"), std::string::npos);
-    EXPECT_NE(script.find("$p0s0 << EOD\n0 1\n\n2 3\nEOD\n"), std::string::npos);
+    // the first series in the panel's block (NaN breaks its line); the other, on other
+    // abscissae, in a block of its own
+    EXPECT_NE(script.find("$p0 << EOD\n0 1\n1 NaN\n2 3\nEOD\n"), std::string::npos);
+    EXPECT_NE(script.find("$p0s1 << EOD\n\nEOD\n"), std::string::npos);
     EXPECT_NE(script.find("'it''s a title'"), std::string::npos);
     EXPECT_EQ(script.find("$p0s1 using"), std::string::npos);  // no finite point: left out
 }

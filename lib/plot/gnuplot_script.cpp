@@ -22,14 +22,28 @@ bool hasPoint(const Series& s) {
     return false;
 }
 
+bool isColumnStyle(SeriesStyle style) {
+    return style != SeriesStyle::Cells && style != SeriesStyle::Labels;
+}
+
+// The series of a panel that share the first series' abscissae (a time plot's) go into one
+// datablock as its columns 2, 3, ...: gnuplot reads a datablock line by line, and one line per
+// time instead of one per time and series makes it several times faster.
+bool isShared(const Panel& p, std::size_t k) {
+    return isColumnStyle(p.series[0].style) && isColumnStyle(p.series[k].style) &&
+           p.series[k].x == p.series[0].x && p.series[k].y.size() == p.series[0].x.size();
+}
+
+std::string getBlockName(std::size_t panel) { return "$p" + std::to_string(panel); }
+
 std::string getBlockName(std::size_t panel, std::size_t series) {
-    return "$p" + std::to_string(panel) + "s" + std::to_string(series);
+    return getBlockName(panel) + "s" + std::to_string(series);
 }
 
 // One row per point; a non-finite value ends the line there (a blank line breaks it in gnuplot).
 void writeDatablock(std::ostream& out, const std::string& name, const Series& s) {
     out << name << " << EOD\n";
-    const bool cells = s.style == SeriesStyle::Cells || s.style == SeriesStyle::Labels;
+    const bool cells = !isColumnStyle(s.style);
     for (std::size_t i = 0; i < s.x.size(); ++i) {
         const double z = cells ? s.z[i] : 0;
         if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(z)) {
@@ -51,18 +65,60 @@ void writeDatablock(std::ostream& out, const std::string& name, const Series& s)
     out << "EOD\n";
 }
 
+// The shared block (x, then each shared series' y; NaN, which gnuplot reads as undefined and
+// breaks the line at) and a block of its own for every other series.
+void writePanelData(std::ostream& out, const Panel& p, std::size_t index) {
+    if (p.series.empty()) return;
+    std::vector<std::size_t> shared;
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+        if (isShared(p, k)) shared.push_back(k);
+        else writeDatablock(out, getBlockName(index, k), p.series[k]);
+    }
+    if (shared.empty()) return;
+    out << getBlockName(index) << " << EOD\n";
+    const std::vector<double>& x = p.series[0].x;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        writeNumber(out, x[i]);
+        for (std::size_t k : shared) {
+            out << ' ';
+            if (std::isfinite(p.series[k].y[i])) writeNumber(out, p.series[k].y[i]);
+            else out << "NaN";
+        }
+        out << '\n';
+    }
+    out << "EOD\n";
+}
+
+// The block and columns of series k of the panel.
+std::string formatSource(const Panel& p, std::size_t index, std::size_t k) {
+    if (!isShared(p, k)) return getBlockName(index, k) + " using 1:2";
+    int column = 2;
+    for (std::size_t j = 0; j < k; ++j) column += isShared(p, j);
+    return getBlockName(index) + " using 1:" + std::to_string(column);
+}
+
 std::string formatStyle(const Series& s, int color) {
     const std::string lc = " lc " + std::to_string(color);
     switch (s.style) {
-        case SeriesStyle::Line: return "using 1:2 with lines lw 1.5" + lc;
-        case SeriesStyle::DashedLine: return "using 1:2 with lines lw 1.5 dt 2" + lc;
-        case SeriesStyle::Points: return "using 1:2 with points pt 7 ps 1.2" + lc;
-        case SeriesStyle::LinePoints: return "using 1:2 with linespoints pt 7 ps 0.8 lw 1.5" + lc;
-        case SeriesStyle::Cells:
-            return "using 1:2:($1-$4):($1+$4):($2-$5):($2+$5):3 with boxxyerror fc palette";
-        case SeriesStyle::Labels: return "using 1:2:(sprintf('%.4g', $3)) with labels";
+        case SeriesStyle::Line: return "with lines lw 1.5" + lc;
+        case SeriesStyle::DashedLine: return "with lines lw 1.5 dt 2" + lc;
+        case SeriesStyle::Points: return "with points pt 7 ps 1.2" + lc;
+        case SeriesStyle::LinePoints: return "with linespoints pt 7 ps 0.8 lw 1.5" + lc;
+        case SeriesStyle::Cells: return "with boxxyerror fc palette";
+        case SeriesStyle::Labels: return "with labels";
     }
     return "";
+}
+
+std::string formatPlotElement(const Panel& p, std::size_t index, std::size_t k) {
+    const Series& s = p.series[k];
+    const int color = s.color > 0 ? s.color : static_cast<int>(k) + 1;
+    const std::string block = getBlockName(index, k);
+    std::string source = formatSource(p, index, k);
+    if (s.style == SeriesStyle::Cells) source = block + " using 1:2:($1-$4):($1+$4):($2-$5):($2+$5):3";
+    if (s.style == SeriesStyle::Labels) source = block + " using 1:2:(sprintf('%.4g', $3))";
+    return source + ' ' + formatStyle(s, color) + ' ' +
+           (s.title.empty() ? "notitle" : "title " + quoteGnuplotString(s.title));
 }
 
 bool hasLegend(const Panel& p) {
@@ -123,11 +179,8 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
     out << "plot ";
     bool first = true;
     for (std::size_t i = 0; i < p.series.size(); ++i) {
-        const Series& s = p.series[i];
-        if (!hasPoint(s)) continue;
-        const int color = s.color > 0 ? s.color : static_cast<int>(i) + 1;
-        out << (first ? "" : ", \\\n     ") << getBlockName(index, i) << ' ' << formatStyle(s, color) << ' '
-            << (s.title.empty() ? "notitle" : "title " + quoteGnuplotString(s.title));
+        if (!hasPoint(p.series[i])) continue;
+        out << (first ? "" : ", \\\n     ") << formatPlotElement(p, index, i);
         first = false;
     }
     out << '\n';
@@ -157,9 +210,7 @@ std::string quoteGnuplotString(const std::string& text) {
 
 std::string buildGnuplotScript(const Plot& plot, const PlotSize& size, const std::string& output_dir) {
     std::ostringstream out;
-    for (std::size_t i = 0; i < plot.panels.size(); ++i)
-        for (std::size_t k = 0; k < plot.panels[i].series.size(); ++k)
-            writeDatablock(out, getBlockName(i, k), plot.panels[i].series[k]);
+    for (std::size_t i = 0; i < plot.panels.size(); ++i) writePanelData(out, plot.panels[i], i);
     const std::string base = output_dir + "/" + plot.name;
     const std::string dims = std::to_string(size.width) + "," + std::to_string(size.height);
     const char* const terminals[2][2] = {
