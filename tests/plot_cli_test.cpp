@@ -116,7 +116,8 @@ std::string getAttribute(const std::string& tag, const std::string& name) {
     return tag.substr(start, tag.find('"', start) - start);
 }
 
-// What gnuplot draws of a plot: its series with a finite point, or a "no data" mark per panel.
+// What gnuplot draws of a plot: its series with a finite point (a map's cells: with a finite
+// value), or a "no data" mark per panel.
 int countDrawnSeries(const Plot& plot) {
     int n = 0;
     for (const Panel& panel : plot.panels) {
@@ -124,7 +125,7 @@ int countDrawnSeries(const Plot& plot) {
         for (const Series& s : panel.series) {
             bool any = false;
             for (std::size_t i = 0; i < s.x.size(); ++i)
-                any = any || (std::isfinite(s.x[i]) && std::isfinite(s.y[i]));
+                any = any || (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (s.z.empty() || std::isfinite(s.z[i])));
             drawn += any;
         }
         n += drawn > 0 ? drawn : 1;
@@ -189,6 +190,41 @@ TEST(PlotCli, ARunWithAControlDrawsBothCasesOnOneAxis) {
     // the case and its control (the metrics are read after the 10 ms run: no marks)
     EXPECT_EQ(countDrawnSeries(getPlot(plots, "metric_segment_UT_roll_deg")), 2);
     EXPECT_EQ(countDrawnSeries(getPlot(plots, "energy")), 6);  // kinetic, potential, muscle work x 2
+}
+
+TEST(PlotCli, ADeckRunPlotsTheTimeHistoriesItsHCardsAskFor) {
+    const TempFolder folder;
+    const Outcome run = runAtb(folder, "run '" + std::string(ATB_SOURCE_DIR) +
+                                               "/tests/fixtures/decks/two_segments_si.lin' -o '" +
+                                               folder.path("r") + "'");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::string result = folder.path("r/two_segments_si");
+    expectPlots(result, result + "/plots", PlotSize{});
+    const std::vector<Plot> plots = makeFolderPlots(result);
+    // H.2/H.3 of both centres of gravity and H.6 of UP (outputs.segments), H.3 of a point on UP
+    // (outputs.points), and the metrics the converter declares from them
+    EXPECT_EQ(getPlot(plots, "segment_LO").panels.size(), 4u);  // position, velocity, acceleration, angle
+    EXPECT_EQ(getPlot(plots, "point_UP_point1").panels.size(), 3u);
+    EXPECT_EQ(countDrawnSeries(getPlot(plots, "metric_segment_UP_roll_deg")), 2);  // curve, marks
+    EXPECT_NO_THROW(getPlot(plots, "metric_belt_harness1_belt1_max_force"));
+}
+
+TEST(PlotCli, ASweepEndsWithItsPlots) {
+    const TempFolder folder;
+    folder.write("study.yaml", "name: tiny\nbase: " + kExperiments + "elbow_isometric.yaml\n" +
+                                       "set: {simulation.duration: 0.01 s, \"metrics[0].at\": 0.01 s}\n"
+                                       "metrics: [elbow_flexion_torque_Nm]\n"
+                                       "design:\n  kind: grid\n  factors:\n"
+                                       "    - {parameter: fmu, muscles: all, values: [60, 100]}\n"
+                                       "    - {parameter: ftyp1, muscles: all, values: [30, 70]}\n");
+    const Outcome sweep = runAtb(folder, "sweep '" + folder.path("study.yaml") + "' -j 1 --quiet -o '" +
+                                                 folder.path("r") + "'");
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+    EXPECT_NE(sweep.out.find("plots: " + folder.path("r/tiny") + "/plots/"), std::string::npos) << sweep.out;
+    expectPlots(folder.path("r/tiny"), folder.path("r/tiny/plots"), PlotSize{});
+    const std::vector<Plot> plots = makeFolderPlots(folder.path("r/tiny"));
+    EXPECT_EQ(countDrawnSeries(getPlot(plots, "sweep_elbow_flexion_torque_Nm")), 4);  // 2 panels x 2 lines
+    EXPECT_EQ(countDrawnSeries(getPlot(plots, "sweep_map_elbow_flexion_torque_Nm")), 2);
 }
 
 TEST(PlotCli, StudyFoldersPlotTheirMetricsMapsAndForceAngleCurves) {

@@ -17,8 +17,9 @@ void writeNumber(std::ostream& out, double value) {
 
 // A series with no finite point would stop gnuplot ("all points undefined"): it is left out.
 bool hasPoint(const Series& s) {
+    const bool cells = s.style == SeriesStyle::Cells || s.style == SeriesStyle::Labels;
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
-        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) return true;
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!cells || std::isfinite(s.z[i]))) return true;
     return false;
 }
 
