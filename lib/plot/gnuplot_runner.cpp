@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -46,13 +47,30 @@ int waitWithTimeout(pid_t child, double timeout_s) {
     }
 }
 
+// "line <digits>:" somewhere in the text: how gnuplot starts a message about a script line.
+bool namesScriptLine(const std::string& text) {
+    for (std::string::size_type at = text.find("line "); at != std::string::npos; at = text.find("line ", at + 1)) {
+        std::string::size_type i = at + 5;
+        while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+        if (i > at + 5 && i < text.size() && text[i] == ':') return true;
+    }
+    return false;
+}
+
+// gnuplot's error message: the first "line N: ..." that is not a warning (it echoes the failing
+// command and a caret before it), else the first non-empty line.
 std::string readFirstErrorLine(const std::string& log_file) {
     std::ifstream in(log_file);
-    std::string line, first;
-    while (std::getline(in, line))
-        if (first.empty() && line.find_first_not_of(' ') != std::string::npos)
-            first = line.substr(line.find_first_not_of(' '));
-    return first;
+    std::string line, first, error;
+    while (std::getline(in, line)) {
+        const std::string::size_type start = line.find_first_not_of(' ');
+        if (start == std::string::npos) continue;
+        const std::string text = line.substr(start);
+        if (first.empty()) first = text;
+        if (error.empty() && namesScriptLine(text) && text.find("warning:") == std::string::npos)
+            error = text;
+    }
+    return error.empty() ? first : error;
 }
 
 std::string makeTempName(const char* suffix) {
