@@ -165,6 +165,7 @@ TEST(PlotCli, RunEndsWithItsPlotsAndAtbPlotRedrawsThemAtAnotherSize) {
     const std::string result = folder.path("r/elbow_eccentric_60lb");
     EXPECT_NE(run.out.find("plots: " + result + "/plots/"), std::string::npos) << run.out;
     expectPlots(result, result + "/plots", PlotSize{});
+    EXPECT_FALSE(fs::exists(result + "/plots/.plots.partial"));
     const std::vector<Plot> plots = makeFolderPlots(result);
     EXPECT_EQ(countDrawnSeries(getPlot(plots, "muscles_elbow_flexors")), 12);  // 4 muscles x 3 panels
     EXPECT_EQ(countDrawnSeries(getPlot(plots, "force_vs_elbow_included_angle_deg")), 4);

@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* const kSensitivityPrefix = "force_vs_angle_";
+const char* const kPartialFolder = ".plots.partial";
 // The first table atb curves writes; the others are every *.csv beside it.
 const char* const kCurvesMarker = "fig05_parallel_elastic.csv";
 
@@ -112,13 +113,26 @@ PlotFolderReport plotResultFolder(const std::string& folder, const PlotFolderOpt
     const std::vector<Plot> plots = makeFolderPlots(folder);
     PlotFolderReport report{
             options.output_dir.empty() ? (fs::path(folder) / "plots").string() : options.output_dir, {}};
-    fs::create_directories(report.output_dir);
-    for (const Plot& p : plots)
-        for (const char* extension : {".png", ".svg"})
-            report.files.push_back((fs::path(report.output_dir) / (p.name + extension)).string());
+    // drawn into a hidden folder and moved out once all are written: no half-written plot is left
+    // in the output folder if gnuplot fails or is stopped
+    const fs::path partial = fs::path(report.output_dir) / kPartialFolder;
+    fs::create_directories(partial);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const unsigned processes = std::min({cores, kMaxGnuplotProcesses, static_cast<unsigned>(plots.size())});
-    if (!plots.empty()) runScripts(plots, options, fs::absolute(report.output_dir).string(), processes);
+    try {
+        if (!plots.empty()) runScripts(plots, options, fs::absolute(partial).string(), processes);
+    } catch (...) {
+        fs::remove_all(partial);
+        throw;
+    }
+    for (const Plot& p : plots) {
+        for (const char* extension : {".png", ".svg"}) {
+            const fs::path file = fs::path(report.output_dir) / (p.name + extension);
+            fs::rename(partial / file.filename(), file);
+            report.files.push_back(file.string());
+        }
+    }
+    fs::remove(partial);
     return report;
 }
 
