@@ -141,6 +141,7 @@ TEST(PlotStudyPlots, SweepMetricAgainstEachVariedValueAndTheMapOfAGrid) {
     std::vector<Plot> plots = makeSweepPlots("study", summary);
     ASSERT_EQ(plots.size(), 1u);
     ASSERT_EQ(plots[0].panels.size(), 2u);
+    EXPECT_EQ(plots[0].panels[0].x_label, "fmu[all] (%)");  // FMU is in percent
     EXPECT_EQ(plots[0].panels[1].x_label, "del[all] (s)");
     EXPECT_EQ(plots[0].panels[0].y_label, "peak (N)");
     summary = parseResultTable(makeGridSummary(false));

@@ -106,7 +106,7 @@ std::string formatStyle(const Series& s, int color) {
         case SeriesStyle::Points: return "with points pt 7 ps 1.2" + lc;
         case SeriesStyle::LinePoints: return "with linespoints pt 7 ps 0.8 lw 1.5" + lc;
         case SeriesStyle::Cells: return "with boxxyerror fc palette";
-        case SeriesStyle::Labels: return "with labels";
+        case SeriesStyle::Labels: return "with labels boxed";
     }
     return "";
 }
@@ -146,7 +146,8 @@ void writePanel(std::ostream& out, const Panel& p, std::size_t index, const std:
     if (!p.color_label.empty()) {
         out << "set cblabel " << quoteGnuplotString(p.color_label) << "\n"
             << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
-            << "set style fill solid 1.0 noborder\nset autoscale fix\n";
+            << "set style fill solid 1.0 noborder\nset autoscale fix\n"
+            << "set style textbox opaque noborder\n";
     }
     if (!p.y_tics.empty()) {
         out << "set ytics (";
@@ -193,8 +194,10 @@ void writeFigure(std::ostream& out, const Plot& plot) {
         out << "set multiplot layout " << plot.panels.size() << ",1 title " << quoteGnuplotString(plot.title)
             << " font ',12'\n";
     const auto legends = std::count_if(plot.panels.begin(), plot.panels.end(), hasLegend);
+    const bool colorBar = std::any_of(plot.panels.begin(), plot.panels.end(),
+                                      [](const Panel& p) { return !p.color_label.empty(); });
     const std::string margins = std::string("set lmargin at screen 0.09\nset rmargin at screen ") +
-                                (legends > 0 ? "0.71" : "0.95") + "\n";
+                                (legends > 0 ? "0.71" : colorBar ? "0.82" : "0.95") + "\n";
     for (std::size_t i = 0; i < plot.panels.size(); ++i)
         writePanel(out, plot.panels[i], i, several ? plot.panels[i].title : plot.title, margins,
                    legends == 1);

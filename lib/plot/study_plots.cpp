@@ -50,8 +50,12 @@ std::vector<std::size_t> findCompletedRows(const ResultTable& t, int status) {
     return rows;
 }
 
+// The unit of a varied value: its text's ("0.05 s"), or for the muscle parameters given in
+// percent (fmu[all], ftyp1[group:...]) "%".
 std::string makeVariedLabel(const ResultTable& t, int column, const std::vector<std::size_t>& rows) {
-    const std::string unit = rows.empty() ? "" : splitValue(t.text[rows.front()][column]).second;
+    std::string unit = rows.empty() ? "" : splitValue(t.text[rows.front()][column]).second;
+    const std::string parameter = t.columns[column].substr(0, t.columns[column].find('['));
+    if (unit.empty() && (parameter == "fmu" || parameter == "ftyp1")) unit = "%";
     return formatAxisLabel({t.columns[column], unit});
 }
 
