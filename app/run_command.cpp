@@ -100,7 +100,10 @@ int runCommand(const std::vector<std::string>& args) {
     const sim::CaseOutput* controlCase = controlOutput ? &*controlOutput : nullptr;
     const std::string path = sim::writeRunFolder(folder, main, controlCase, comparisons);
     std::fputs(sim::formatRunReport(main, controlCase, comparisons, path).c_str(), stdout);
-    if (!cli.has("--no-plots")) std::fputs(writeRunPictures(path).c_str(), stdout);
+    if (!cli.has("--no-plots")) {
+        writePlotsAfter(path, "run");
+        std::fputs(writeRunPictures(path).c_str(), stdout);
+    }
     const bool completed = mainResult.completed && (!controlResult || controlResult->completed);
     return completed ? 0 : 1;
 }

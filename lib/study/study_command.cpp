@@ -45,8 +45,9 @@ void printComparison(const Study& study, const std::string& folder) {
     }
 }
 
-// Rank 0, after the run. Returns the exit code.
-int reportResults(const Study& study, const StudyRunReport& report) {
+// Rank 0, after the run: the report, and for a sensitivity or ablation study its table. Returns
+// the exit code.
+int reportStudy(const Study& study, const StudyRunReport& report) {
     std::fputs(formatRunReport(study, report).c_str(), stdout);
     int code = report.failed + report.invalid > 0 ? 1 : 0;
     try {
@@ -55,6 +56,12 @@ int reportResults(const Study& study, const StudyRunReport& report) {
         std::fprintf(stderr, "atb: %s\n", e.what());
         code = 1;
     }
+    return code;
+}
+
+int reportResults(const Study& study, const StudyRunReport& report, const StudyCommandOptions& options) {
+    const int code = reportStudy(study, report);
+    if (options.after_report) options.after_report(report.folder);
     return code;
 }
 
@@ -73,7 +80,7 @@ int runStudyCommand(const StudyCommandOptions& options, StudyCommandKind kind) {
         std::optional<io::ResultLock> lock;  // one sweep at a time writes the study's folder
         if (ranks.isRoot()) lock.emplace(options.run.output_dir, study.name);
         const StudyRunReport report = runStudy(study, options.run, ranks);
-        return ranks.broadcast(ranks.isRoot() ? reportResults(study, report) : 0);
+        return ranks.broadcast(ranks.isRoot() ? reportResults(study, report, options) : 0);
     } catch (const std::exception& e) {
         if (ranks.getSize() > 1) ranks.abortAll(e.what(), 1);
         std::fprintf(stderr, "atb: error: %s\n", e.what());
