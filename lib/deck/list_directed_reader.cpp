@@ -3,9 +3,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
+#include "io/input_file.h"
 #include "model/input_error.h"
 
 namespace atb::deck {
@@ -226,11 +226,7 @@ ListDirectedReader::ListDirectedReader(const std::string& text, std::string file
     : m_lines(splitLines(text)), m_file(std::move(file)) {}
 
 ListDirectedReader ListDirectedReader::openFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open the deck (missing or unreadable)");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return ListDirectedReader(text.str(), path);
+    return ListDirectedReader(io::readInputFile(path, "the deck"), path);
 }
 
 void ListDirectedReader::skipComments() {

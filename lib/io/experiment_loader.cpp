@@ -1,13 +1,13 @@
 #include "io/experiment_loader.h"
 
 #include <algorithm>
-#include <fstream>
 #include <set>
 
 #include "io/body_loader.h"
 #include "io/did_you_mean.h"
 #include "io/environment_loader.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 #include "io/musculature_loader.h"
 #include "io/quantity.h"
 
@@ -136,12 +136,17 @@ void checkSeatingPlanes(const YamlNode& node, const Experiment& e) {
             planes[i].fail("unknown plane" + didYouMean(e.posture.seating->planes[i], names));
 }
 
-// The file a `file:` field names, relative to the experiment; a missing file is an error at
-// that field.
+// The file a `file:` field names, relative to the experiment; a file that cannot be read (see
+// readInputFile) is an error at that field.
 YamlNode loadReferencedFile(const YamlNode& field) {
     const std::string path = field.resolveRelativePath(field.asString());
-    if (!std::ifstream(path)) field.fail("cannot open file " + path + " (missing or unreadable)");
-    return YamlNode::loadFile(path);
+    std::string text;
+    try {
+        text = readInputFile(path);
+    } catch (const InputError& e) {
+        field.fail(e.what());
+    }
+    return YamlNode::parse(text, path);
 }
 
 Body parseBodySource(const YamlNode& node) {

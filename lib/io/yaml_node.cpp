@@ -1,11 +1,11 @@
 #include "io/yaml_node.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "io/did_you_mean.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 namespace atb::io {
 
@@ -68,11 +68,7 @@ YamlNode& YamlNode::operator=(const YamlNode& other) {
 }
 
 YamlNode YamlNode::loadFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), path);
+    return parse(readInputFile(path), path);
 }
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& source_name) {

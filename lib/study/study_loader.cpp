@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "io/did_you_mean.h"
+#include "io/input_file.h"
 #include "io/yaml_node.h"
 #include "model/input_error.h"
 #include "study/base_experiment.h"
@@ -38,11 +37,13 @@ std::string parseName(const io::YamlNode& root) {
     return name;
 }
 
-std::uint64_t hashFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return calcTextHash(text.str());
+// The base experiment's text hash; a base that cannot be read is an error at `base:`.
+std::uint64_t hashBaseFile(const io::YamlNode& baseNode, const std::string& path) {
+    try {
+        return calcTextHash(io::readInputFile(path));
+    } catch (const InputError& e) {
+        baseNode.fail(e.what());
+    }
 }
 
 // `set: {PATH: VALUE, ...}` as PATH=VALUE assignments.
@@ -105,9 +106,7 @@ Study loadStudyFile(const std::string& path, const std::vector<std::string>& ove
     if (auto d = root.find("description")) study.description = d->asString();
     const io::YamlNode baseNode = root.at("base");
     study.base_file = baseNode.resolveRelativePath(baseNode.asString());
-    if (!std::filesystem::is_regular_file(study.base_file))
-        baseNode.fail("no such experiment file: " + study.base_file);
-    study.base_text_hash = hashFile(study.base_file);
+    study.base_text_hash = hashBaseFile(baseNode, study.base_file);
     if (auto set = root.find("set")) study.common_overrides = parseCommonOverrides(*set);
     study.common_overrides.insert(study.common_overrides.end(), overrides.begin(), overrides.end());
     const BaseExperiment base = loadBaseExperiment(study.base_file, study.common_overrides);
