@@ -1,5 +1,7 @@
 #include "io/yaml_node.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -37,21 +39,75 @@ std::string joinWords(const std::vector<std::string>& words) {
     return out;
 }
 
-// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
-std::vector<std::string> splitOverridePath(const std::string& path) {
-    std::vector<std::string> parts;
-    std::string current;
-    for (char c : path) {
-        if (c == '.' || c == '[') {
-            if (!current.empty()) parts.push_back(current);
-            current = c == '[' ? "[" : "";
-        } else {
-            current += c;
+// One step of a --set path: a map key, or (key empty) a list index.
+struct OverrideStep {
+    std::string key;
+    std::size_t index = 0;
+    bool isIndex() const { return key.empty(); }
+    std::string text() const { return isIndex() ? "[" + std::to_string(index) + "]" : key; }
+};
+
+// Reads "a.b[2].c" as a, b, [2], c: keys are not empty and hold no '.', '[' or ']', an index is
+// a plain non-negative decimal number. Anything else is an InputError naming the assignment.
+class OverridePathParser {
+public:
+    OverridePathParser(const std::string& path, const std::string& assignment)
+        : m_path(path), m_assignment(assignment) {}
+
+    std::vector<OverrideStep> parse() {
+        std::vector<OverrideStep> steps{readKey()};
+        while (m_at < m_path.size()) {
+            if (m_path[m_at] == '.') {
+                ++m_at;
+                steps.push_back(readKey());
+            } else if (m_path[m_at] == '[') {
+                steps.push_back(readIndex());
+            } else {
+                fail("expected '.' or '[' after ']' at character " + std::to_string(m_at + 1));
+            }
         }
+        return steps;
     }
-    if (!current.empty()) parts.push_back(current);
-    return parts;
-}
+
+private:
+    [[noreturn]] void fail(const std::string& why) const {
+        throw InputError("--set " + m_assignment + ": bad path '" + m_path + "': " + why);
+    }
+
+    OverrideStep readKey() {
+        const std::size_t end = std::min(m_path.find_first_of(".[]", m_at), m_path.size());
+        if (end == m_at) {
+            const std::string where = m_at < m_path.size() ? "before '" + std::string(1, m_path[m_at]) + "'"
+                                                           : "at the end";
+            fail("a field name is missing " + where + " (character " + std::to_string(m_at + 1) + ")");
+        }
+        if (end < m_path.size() && m_path[end] == ']')
+            fail("']' at character " + std::to_string(end + 1) + " closes no '['");
+        OverrideStep step{m_path.substr(m_at, end - m_at)};
+        m_at = end;
+        return step;
+    }
+
+    OverrideStep readIndex() {
+        const std::size_t close = m_path.find(']', m_at);
+        if (close == std::string::npos)
+            fail("'[' at character " + std::to_string(m_at + 1) + " is not closed by ']'");
+        const std::string digits = m_path.substr(m_at + 1, close - m_at - 1);
+        const std::string index = "[" + digits + "]";
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+            fail("the list index '" + index + "' is not a plain non-negative decimal number, e.g. [0]");
+        OverrideStep step;
+        const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), step.index);
+        if (error != std::errc() || end != digits.data() + digits.size())
+            fail("the list index '" + index + "' is too large");
+        m_at = close + 1;
+        return step;
+    }
+
+    const std::string& m_path;
+    const std::string& m_assignment;
+    std::size_t m_at = 0;
+};
 
 }  // namespace
 
@@ -92,30 +148,29 @@ void YamlNode::applyOverride(const std::string& assignment) {
     } catch (const YAML::Exception& e) {
         throw InputError("--set " + assignment + ": value is not valid YAML: " + e.msg);
     }
+    const std::vector<OverrideStep> steps = OverridePathParser(path, assignment).parse();
     YAML::Node target = node_;
-    const std::vector<std::string> parts = splitOverridePath(path);
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-        const std::string& part = parts[i];
-        if (part.front() == '[') {
-            const std::size_t index = std::stoul(part.substr(1, part.size() - 2));
-            if (!target.IsSequence() || index >= target.size())
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const OverrideStep& step = steps[i];
+        if (step.isIndex()) {
+            if (!target.IsSequence() || step.index >= target.size())
                 throw InputError("--set " + assignment + ": '" + path + "' has no element " +
-                                 part + " in " + source_->file);
-            target.reset(target[index]);
+                                 step.text() + " in " + source_->file);
+            target.reset(target[step.index]);
         } else {
             if (!target.IsMap() && !target.IsNull())
                 throw InputError("--set " + assignment + ": '" + path + "' does not name a field of " +
                                  source_->file);
             // A missing intermediate map is created, so deep paths can add new sections.
-            if (i + 1 < parts.size() && !target[part].IsDefined())
-                target[part] = YAML::Node(YAML::NodeType::Map);
-            target.reset(target[part]);
+            if (i + 1 < steps.size() && !target[step.key].IsDefined())
+                target[step.key] = YAML::Node(YAML::NodeType::Map);
+            target.reset(target[step.key]);
         }
     }
     target = value;
     std::string normalized;
-    for (const std::string& part : splitOverridePath(path))
-        normalized += part.front() == '[' ? part : (normalized.empty() ? part : "." + part);
+    for (const OverrideStep& step : steps)
+        normalized += step.isIndex() || normalized.empty() ? step.text() : "." + step.text();
     source_->overrides.emplace_back(normalized, assignment);
 }
 
