@@ -37,6 +37,16 @@ void notePulseCards(const ConversionContext& c) {
                v.motion_source);
 }
 
+// A_i G in m/s^2 and t_i in s overflow for an A.3 G or a time unit near the largest number: an
+// error at C.3 instead of a table of infinities (which no experiment file can hold).
+void checkPulseTableIsFinite(const Function1D& table, const VehicleCards& v) {
+    for (const auto& [t_s, a] : table.points)
+        if (!std::isfinite(t_s) || !std::isfinite(a))
+            failAtCard(v.table_source, "the table in SI (t_i in s, A_i G in m/s^2) overflows: point (" +
+                                               std::to_string(t_s) + ", " + std::to_string(a) +
+                                               "); check G on card A.3");
+}
+
 void convertPulse(const ConversionContext& c) {
     const VehicleCards& v = c.deck.c;
     const Vector3 ax = calcPulseDirection(v);
@@ -44,6 +54,7 @@ void convertPulse(const ConversionContext& c) {
     pulse.direction_G = cleanDirection({-ax[0], -ax[1], -ax[2]});
     pulse.acceleration = {"c3_vehicle_acceleration",
                           makeVehiclePulseTable(v, c.units.getG(), c.units.time())};
+    checkPulseTableIsFinite(pulse.acceleration.function, v);
     c.out.experiment.environment.pulse = pulse;
     c.out.provenance.pulse = v.motion_source;
     c.out.provenance.functions[pulse.acceleration.name] = v.table_source;

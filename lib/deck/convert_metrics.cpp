@@ -17,6 +17,8 @@ constexpr int kDefaultReportInterval_ms = 100;
 // C): added to the default grid so a deck's run compares with the report's numbers directly.
 constexpr double kReportReadingTimes_s[] = {0.096, 0.192, 0.256};
 constexpr double kTimeRoundoff_s = 1e-9;
+// The default grid of a run up to 100 s; a longer run names its times (--report-at).
+constexpr int kMaxDefaultReportTimes = 1000;
 
 // "256ms", "12p5ms" for 12.5 ms: a time as a name part.
 std::string formatTimeLabel(double t_s) {
@@ -65,6 +67,12 @@ std::vector<double> calcReportTimes(const ConversionContext& c) {
     const double end_s = c.out.experiment.simulation.duration_s;
     std::vector<double> times = c.options.report_times_s;
     if (times.empty()) {
+        const double count = std::floor((end_s + kTimeRoundoff_s) * 1000.0 / kDefaultReportInterval_ms);
+        if (!(count <= kMaxDefaultReportTimes))
+            failAtCard(c.deck.a.time_source,
+                       "the run is " + formatMilliseconds(end_s) + " long (NSTEPS DT): its default report "
+                       "times, every 100 ms, would be more than " + std::to_string(kMaxDefaultReportTimes) +
+                       "; give the times with --report-at");
         for (int k = 1; k * kDefaultReportInterval_ms / 1000.0 <= end_s + kTimeRoundoff_s; ++k)
             times.push_back(k * kDefaultReportInterval_ms / 1000.0);
         for (double t : kReportReadingTimes_s)
