@@ -13,6 +13,13 @@ option(ATB_BUILD_TESTS "Build the GoogleTest suite" ON)
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED)
 
+# The libFuzzer targets of the input readers (fuzz/, docs/fuzzing.md) instead of the program.
+option(ATB_FUZZ "Build only the fuzz targets (clang++, own build folder)" OFF)
+if(ATB_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 file(GLOB_RECURSE ATB_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
 add_library(atbcore STATIC ${ATB_LIB_SOURCES})
 target_include_directories(atbcore PUBLIC ${PROJECT_SOURCE_DIR}/lib)

@@ -507,6 +507,10 @@ ComparisonSpec parseComparison(const YamlNode& node, const Experiment& main) {
 ExperimentPlan loadExperimentPlan(const std::string& path, const std::vector<std::string>& overrides) {
     YamlNode root = YamlNode::loadFile(path);
     for (const std::string& o : overrides) root.applyOverride(o);
+    return loadExperimentPlan(root);
+}
+
+ExperimentPlan loadExperimentPlan(const YamlNode& root) {
     ExperimentPlan plan{loadExperiment(root), std::nullopt, {}};
     if (auto control = root.find("control")) plan.control = loadControl(root, *control);
     if (auto comparisons = root.find("comparisons")) {

@@ -19,5 +19,7 @@ Experiment loadExperiment(const YamlNode& root);
 // control case, with the file's `comparisons:`.
 ExperimentPlan loadExperimentPlan(const std::string& path,
                                   const std::vector<std::string>& overrides = {});
+// The same for a document already read (and overridden).
+ExperimentPlan loadExperimentPlan(const YamlNode& root);
 
 }  // namespace atb::io

@@ -269,7 +269,7 @@ void applyMuscleParameters(const YamlNode& node, Musculature& musculature) {
         for (const auto& [id, params] : muscles->entries()) {
             params.checkKeys(keys);
             auto it = std::find_if(musculature.muscles.begin(), musculature.muscles.end(),
-                                   [&](const MuscleSpec& m) { return m.id == id; });
+                                   [&id = id](const MuscleSpec& m) { return m.id == id; });
             if (it == musculature.muscles.end())
                 params.fail("unknown muscle id '" + id + "'" + didYouMean(id, ids));
             parseMuscleParameters(params, *it, UnitSystem{});

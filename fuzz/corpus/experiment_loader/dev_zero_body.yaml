@@ -1,0 +1,2 @@
+name: dev_zero_body
+body: {file: /dev/zero, base: RUA}

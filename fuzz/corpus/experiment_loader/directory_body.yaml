@@ -1,0 +1,2 @@
+name: directory_body
+body: {file: ../bodies, base: RUA}
