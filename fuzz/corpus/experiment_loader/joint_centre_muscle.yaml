@@ -4,8 +4,10 @@ musculature:
   - file: ../muscles/elbow.yaml
     side: right
     include: []
-  - inline:
+  - side: right
+    inline:
       region: test
+      side: right
       units: {length: in, force: lbf}
       groups: [{name: g}]
       muscles:
@@ -14,5 +16,7 @@ musculature:
 environment:
   functions:
     stiff: {table: [[0, 0], [1, 1e12]], x_unit: m, y_unit: N}
+    slip: {constant: 0.3}
   planes: [{name: p, points: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], unit: m}]
-  contacts: [{plane: p, segments: [RLA], force: stiff}]
+  contacts: [{plane: p, segments: [RLA], force: stiff, friction: slip}]
+simulation: {duration: 0.01 s, output_interval: 1 ms}
