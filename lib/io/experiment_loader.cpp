@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
 
 #include "io/body_loader.h"
@@ -11,6 +10,7 @@
 #include "io/environment_loader.h"
 #include "io/folder_name.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 #include "io/musculature_loader.h"
 #include "io/physical_limits.h"
 #include "io/quantity.h"
@@ -152,12 +152,17 @@ void checkSeatingPlanes(const YamlNode& node, const Experiment& e) {
             planes[i].fail("unknown plane" + didYouMean(e.posture.seating->planes[i], names));
 }
 
-// The file a `file:` field names, relative to the experiment; a missing file is an error at
-// that field.
+// The file a `file:` field names, relative to the experiment; a file that cannot be read (see
+// readInputFile) is an error at that field.
 YamlNode loadReferencedFile(const YamlNode& field) {
     const std::string path = field.resolveRelativePath(field.asString());
-    if (!std::ifstream(path)) field.fail("cannot open file " + path + " (missing or unreadable)");
-    return YamlNode::loadFile(path);
+    std::string text;
+    try {
+        text = readInputFile(path);
+    } catch (const InputError& e) {
+        field.fail(e.what());
+    }
+    return YamlNode::parse(text, path);
 }
 
 Body parseBodySource(const YamlNode& node) {
@@ -555,6 +560,10 @@ ComparisonSpec parseComparison(const YamlNode& node, const Experiment& main) {
 ExperimentPlan loadExperimentPlan(const std::string& path, const std::vector<std::string>& overrides) {
     YamlNode root = YamlNode::loadFile(path);
     for (const std::string& o : overrides) root.applyOverride(o);
+    return loadExperimentPlan(root);
+}
+
+ExperimentPlan loadExperimentPlan(const YamlNode& root) {
     ExperimentPlan plan{loadExperiment(root), std::nullopt, {}};
     if (auto control = root.find("control")) plan.control = loadControl(root, *control);
     if (auto comparisons = root.find("comparisons")) {
