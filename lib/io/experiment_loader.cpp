@@ -430,6 +430,7 @@ Experiment loadExperiment(const YamlNode& root) {
                                                     "needs body.base_joint: free");
     if (auto m = root.find("musculature")) e.musculature = parseMusculature(*m, e.body);
     if (auto params = root.find("muscle_parameters")) applyMuscleParameters(*params, e.musculature);
+    foldFscaleFactors(e.musculature);
     if (auto v = root.find("voluntary_groups")) e.voluntary_groups = parseVoluntaryGroups(*v, e.musculature);
     if (auto l = root.find("loading")) e.loading = parseLoading(*l, e.body);
     if (auto env = root.find("environment")) {

@@ -172,7 +172,7 @@ std::string getSideSuffix(Side side) { return side == Side::Right ? "r" : "l"; }
 const std::vector<std::string>& getMuscleParameterKeys() {
     static const std::vector<std::string> keys{"variant", "ftyp1", "fmu", "rectim", "del",
                                                "start_recruited", "rest_length", "pre_strain",
-                                               "latch_release", "clasp_knife_rate"};
+                                               "latch_release", "clasp_knife_rate", "fscale_factor"};
     return keys;
 }
 
@@ -194,6 +194,7 @@ void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSys
         if (!(*spec.rest_length_m > 0)) l->fail("rest length must be > 0");
     }
     if (auto p = node.find("pre_strain")) spec.pre_strain = p->asDoubleIn(-0.9, 10);
+    if (auto f = node.find("fscale_factor")) spec.fscale_factor = f->asDoubleIn(0, 100);
     if (auto c = node.find("clasp_knife_rate")) {
         spec.clasp_knife_rate_per_s = parseInFileUnit(*c, 1.0 / u.time_s, Dimension::Rate);
         if (!(spec.clasp_knife_rate_per_s > 0)) c->fail("must be > 0 /s");
@@ -274,6 +275,13 @@ void applyMuscleParameters(const YamlNode& node, Musculature& musculature) {
                 params.fail("unknown muscle id '" + id + "'" + didYouMean(id, ids));
             parseMuscleParameters(params, *it, UnitSystem{});
         }
+    }
+}
+
+void foldFscaleFactors(Musculature& musculature) {
+    for (MuscleSpec& m : musculature.muscles) {
+        m.fscale_N *= m.fscale_factor;
+        m.fscale_factor = 1;
     }
 }
 

@@ -30,6 +30,10 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
 // Applies `muscle_parameters: {all: {...}, groups: {name: {...}}, muscles: {id: {...}}}`.
 void applyMuscleParameters(const YamlNode& node, Musculature& musculature);
 
+// FSCALE x fscale_factor for every muscle, once all parameter layers are applied (the factor is
+// then 1, so a resolved file, which writes FSCALE, reads back the same).
+void foldFscaleFactors(Musculature& musculature);
+
 // The per-muscle keys shared by muscle files and experiment overrides; plain numbers are in `u`
 // (the file's units; SI in experiments), values with a unit name are converted from it.
 void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSystem& u);

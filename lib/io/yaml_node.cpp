@@ -153,6 +153,12 @@ std::string YamlNode::text() const {
     return out.c_str();
 }
 
+std::string YamlNode::dump() const {
+    YAML::Emitter out;
+    out << node_;
+    return std::string(out.c_str()) + "\n";
+}
+
 void YamlNode::fail(const std::string& why) const {
     std::string message = location() + ": field '" + path_ + "'";
     if (node_.IsDefined() && !node_.IsNull()) {

@@ -65,6 +65,8 @@ public:
 
     // The value's text as written, for messages.
     std::string text() const;
+    // The value as a YAML document in block style (comments are not kept).
+    std::string dump() const;
 
     // Throws InputError "file:line:col: field 'path' = 'value': why".
     [[noreturn]] void fail(const std::string& why) const;

@@ -32,6 +32,9 @@ struct MuscleSpec {
     std::string group;    // functional group for reciprocal inhibition, e.g. elbow_flexors
     std::string region;   // musculature file region, e.g. elbow
     double fscale_N = 0;  // FSCALE: maximum isometric force
+    // A multiplier on FSCALE set through muscle_parameters (layered like the others); the loader
+    // folds it into fscale_N once every layer is applied, so it is 1 afterwards.
+    double fscale_factor = 1;
     std::vector<PathPoint> path;  // origin, via points, insertion
     MotorUnitSettings motor_units;
     MuscleVariant variant = MuscleVariant::Freivalds;

@@ -21,6 +21,8 @@ DesignKind parseKind(const io::YamlNode& node) {
               "; known: grid, latin_hypercube, random");
 }
 
+}  // namespace
+
 std::uint64_t parseSeed(const io::YamlNode& node) {
     const std::string text = node.asString();
     std::size_t used = 0;
@@ -34,6 +36,8 @@ std::uint64_t parseSeed(const io::YamlNode& node) {
         node.fail("expected a whole number >= 0");
     return seed;
 }
+
+namespace {
 
 // The shorthand's paths: one layer of muscle_parameters for all or a group, else one per muscle.
 std::vector<std::string> makeParameterPaths(const std::string& parameter,
@@ -56,6 +60,8 @@ std::string describeSelection(const std::optional<io::YamlNode>& muscles) {
         joined += (joined.empty() ? "" : "+") + id;
     return joined;
 }
+
+}  // namespace
 
 void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Factor& f) {
     if (node.has("path") == node.has("parameter"))
@@ -83,7 +89,6 @@ void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Fac
     f.name += "[" + describeSelection(muscles) + "]";
 }
 
-// "0.05 s" -> 0.05 and "s"; a plain number has no unit.
 std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node) {
     const std::string text = node.asString();
     const std::size_t space = text.find(' ');
@@ -100,6 +105,8 @@ std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node) {
         space == std::string::npos ? text.size() : text.find_first_not_of(' ', space);
     return {value, text.substr(std::min(unit, text.size()))};
 }
+
+namespace {
 
 void parseFactorValues(const io::YamlNode& node, DesignKind kind, Factor& f) {
     if (kind == DesignKind::Grid) {
@@ -127,6 +134,8 @@ std::vector<std::string> getProbeValues(const Factor& f, DesignKind kind) {
     return {std::to_string(f.min) + unit, std::to_string(f.max) + unit};
 }
 
+}  // namespace
+
 void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind,
                       const BaseExperiment& base) {
     std::optional<std::string> firstError;
@@ -139,6 +148,8 @@ void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind
     }
     node.fail("no value of this factor gives a valid experiment; with the first: " + *firstError);
 }
+
+namespace {
 
 Factor parseFactor(const io::YamlNode& node, DesignKind kind, const BaseExperiment& base) {
     node.checkKeys({"name", "path", "parameter", "muscles", "values", "min", "max"});

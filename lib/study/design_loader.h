@@ -2,6 +2,10 @@
 // A study's `design:` section: grid, latin_hypercube or random over factors, each an experiment
 // path (as for --set) or a muscle-parameter shorthand, checked against the base experiment.
 
+#include <cstdint>
+#include <string>
+#include <utility>
+
 #include "io/yaml_node.h"
 #include "study/base_experiment.h"
 #include "study/study.h"
@@ -16,5 +20,16 @@ namespace atb::study {
 // or .muscles.<id> of the base experiment. Each factor must load with at least one of its
 // values (a typo in a path fails here, not in every case).
 Design parseDesign(const io::YamlNode& node, const BaseExperiment& base);
+
+// The pieces of a factor that `atb fit`'s free parameters share with the designs:
+// A whole number >= 0 (a seed).
+std::uint64_t parseSeed(const io::YamlNode& node);
+// The factor's paths and default name from its 'path' or 'parameter'/'muscles' keys.
+void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Factor& f);
+// "0.05 s" -> 0.05 and "s"; a plain number has no unit.
+std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node);
+// Fails at `node` if no value of the factor (grid: its values; sampled: min, max) loads.
+void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind,
+                      const BaseExperiment& base);
 
 }  // namespace atb::study

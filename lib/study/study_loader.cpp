@@ -25,6 +25,8 @@ void appendUnique(std::vector<std::string>& items, const std::string& item) {
     if (!contains(items, item)) items.push_back(item);
 }
 
+}  // namespace
+
 std::string parseName(const io::YamlNode& root) {
     const std::optional<io::YamlNode> node = root.find("name");
     const std::string name =
@@ -45,12 +47,13 @@ std::uint64_t hashFile(const std::string& path) {
     return calcTextHash(text.str());
 }
 
-// `set: {PATH: VALUE, ...}` as PATH=VALUE assignments.
 std::vector<std::string> parseCommonOverrides(const io::YamlNode& node) {
     std::vector<std::string> out;
     for (const auto& [path, value] : node.entries()) out.push_back(path + "=" + value.text());
     return out;
 }
+
+namespace {
 
 std::vector<std::string> parseMetrics(const std::optional<io::YamlNode>& node,
                                       const Experiment& base) {

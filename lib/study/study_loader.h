@@ -11,14 +11,24 @@
 //   metrics: [peak_force_brachialis_N] # the base experiment's metrics to collect; default all
 //   outputs: {per_case: false, columns: [elbow_included_angle_deg]}
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "io/yaml_node.h"
 #include "study/study.h"
 
 namespace atb::study {
 
 // `overrides` are the command line's --set assignments, applied to the base after `set:`.
 Study loadStudyFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Shared with `atb fit`'s files:
+// `name:` (a folder name, no spaces or slashes), default the file name's stem.
+std::string parseName(const io::YamlNode& root);
+// The FNV-1a hash of a file's text (0 bytes if unreadable).
+std::uint64_t hashFile(const std::string& path);
+// `set: {PATH: VALUE, ...}` as PATH=VALUE assignments.
+std::vector<std::string> parseCommonOverrides(const io::YamlNode& node);
 
 }  // namespace atb::study
