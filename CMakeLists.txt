@@ -12,11 +12,14 @@ option(ATB_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED)
+# Debian's libnlopt-cxx-dev: the C++ interface (nlopt.hpp, libnlopt_cxx) for `atb fit`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 file(GLOB_RECURSE ATB_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
 add_library(atbcore STATIC ${ATB_LIB_SOURCES})
 target_include_directories(atbcore PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-target_link_libraries(atbcore PUBLIC SimTKsimbody yaml-cpp)
+target_link_libraries(atbcore PUBLIC SimTKsimbody yaml-cpp PkgConfig::NLOPT_CXX)
 target_compile_options(atbcore PRIVATE -Wall -Wextra)
 # Debian's libSimTK* was built without NDEBUG, and StateImpl's layout depends on it: code that
 # includes Simbody headers with -DNDEBUG crashes inside realizeTopology (shared/notes, section 0).

@@ -19,8 +19,9 @@ int benchCommand(const std::vector<std::string>& args);
 int importDeckCommand(const std::vector<std::string>& args);
 int sweepCommand(const std::vector<std::string>& args);
 int sensitivityCommand(const std::vector<std::string>& args);
+int fitCommand(const std::vector<std::string>& args);
 
-// The arguments `atb sweep` and `atb sensitivity` share (app/sweep_command.cpp); nothing when
+// The arguments `atb sweep`, `atb sensitivity` and `atb fit` share (app/sweep_command.cpp); nothing when
 // --help is asked for.
 std::optional<study::StudyCommandOptions> parseStudyCommandOptions(
     const std::vector<std::string>& args);

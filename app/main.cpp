@@ -23,6 +23,7 @@ const char* kUsage =
     "  import-deck DECK.lin convert an ATB input deck into an experiment YAML file\n"
     "  sweep STUDY.yaml     run every case of a parameter study on all cores or MPI ranks\n"
     "  sensitivity STUDY    run origin/insertion sensitivity cases, compare their forces\n"
+    "  fit FIT.yaml         identify free parameters against targets (NLopt)\n"
     "\n"
     "'atb <command> --help' describes each command. Exit codes: 0 success, 1 simulation failed,\n"
     "2 bad input or usage.\n";
@@ -40,6 +41,7 @@ const Command kCommands[] = {
     {"import-deck", atb::app::importDeckCommand},
     {"sweep", atb::app::sweepCommand},
     {"sensitivity", atb::app::sensitivityCommand},
+    {"fit", atb::app::fitCommand},
 };
 
 }  // namespace
