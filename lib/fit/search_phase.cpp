@@ -99,7 +99,10 @@ std::vector<std::vector<double>> collectValueFreePoints(const FitProblem& proble
                                                         const PhaseSettings& phase,
                                                         const EvaluationLog& log, int count) {
     std::vector<std::vector<double>> points;
+    // NLopt may call the objective again after a forced stop (CRS2 ends its initial loop): a
+    // point past `count` depends on the placeholders and is not collected.
     const Objective dry = [&](const std::vector<double>& u) {
+        if (static_cast<int>(points.size()) >= count) throw nlopt::forced_stop();
         const std::vector<double> x = mapToParameters(problem, u);
         if (!log.isKnown(x) && std::find(points.begin(), points.end(), x) == points.end())
             points.push_back(x);
