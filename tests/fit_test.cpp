@@ -141,8 +141,10 @@ TEST(FitRun, SameHistoryOnTwoThreadsAndOnResumeWithoutRunningAgain) {
     const fit::FitReport parallel = fit::runFit(problem, two);
     EXPECT_GT(parallel.phases[0].run_ahead, 1);  // CRS2's first population ran on the threads
     EXPECT_EQ(*study::readTextFile(one.folder + "/history.csv"), historyOne);
-    const fit::FitReport resumed = fit::runFit(problem, makeOptions(tmp, 1));
+    // On two threads, so that the run-ahead passes too must find every point known.
+    const fit::FitReport resumed = fit::runFit(problem, makeOptions(tmp, 2));
     EXPECT_EQ(resumed.run, 0);
+    for (const fit::PhaseResult& p : resumed.phases) EXPECT_EQ(p.run_ahead, 0);
     EXPECT_EQ(resumed.evaluations, one.evaluations);
     EXPECT_EQ(*study::readTextFile(one.folder + "/history.csv"), historyOne);
 }

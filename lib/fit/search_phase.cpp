@@ -94,19 +94,21 @@ std::string runOptimizer(const FitProblem& problem, const PhaseSettings& phase,
     }
 }
 
-// The dry pass: the first `count` points the method asks for that the log does not know.
+// The dry pass: of the first `count` points the method asks for, those the log does not know.
+// NLopt may call the objective again after a forced stop (CRS2 ends its initial loop): a point
+// past `count` depends on the placeholder values and is not collected.
 std::vector<std::vector<double>> collectValueFreePoints(const FitProblem& problem,
                                                         const PhaseSettings& phase,
                                                         const EvaluationLog& log, int count) {
     std::vector<std::vector<double>> points;
-    // NLopt may call the objective again after a forced stop (CRS2 ends its initial loop): a
-    // point past `count` depends on the placeholders and is not collected.
+    int requests = 0;
     const Objective dry = [&](const std::vector<double>& u) {
-        if (static_cast<int>(points.size()) >= count) throw nlopt::forced_stop();
+        if (requests >= count) throw nlopt::forced_stop();
+        ++requests;
         const std::vector<double> x = mapToParameters(problem, u);
         if (!log.isKnown(x) && std::find(points.begin(), points.end(), x) == points.end())
             points.push_back(x);
-        if (static_cast<int>(points.size()) >= count) throw nlopt::forced_stop();
+        if (requests >= count) throw nlopt::forced_stop();
         return 0.0;
     };
     runOptimizer(problem, phase, dry);
@@ -119,6 +121,7 @@ int runAhead(const FitProblem& problem, const PhaseSettings& phase, EvaluationLo
                                phase.budget);
     if (threads < 2 || count < 2) return 0;
     const std::vector<std::vector<double>> points = collectValueFreePoints(problem, phase, log, count);
+    if (points.size() < 2) return 0;
     std::vector<int> indices(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) indices[i] = static_cast<int>(i);
     study::runOnThreads(
