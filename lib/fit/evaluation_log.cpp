@@ -32,7 +32,7 @@ double EvaluationLog::request(const std::vector<double>& x, const std::string& p
     entry.index = static_cast<int>(m_history.size()) + 1;
     entry.phase = phase;
     m_history.push_back(std::move(entry));
-    if (m_observer) m_observer(m_history.back(), ran);
+    if (m_observer) m_observer(*this, m_history.back(), ran);
     return m_history.back().objective.value;
 }
 

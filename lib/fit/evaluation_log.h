@@ -16,8 +16,8 @@ namespace atb::fit {
 
 class EvaluationLog {
 public:
-    // Called after each request with the new history entry and whether it was run now.
-    using Observer = std::function<void(const Evaluation&, bool ran)>;
+    // Called after each request with the log, its new history entry and whether it was run now.
+    using Observer = std::function<void(const EvaluationLog&, const Evaluation&, bool ran)>;
 
     EvaluationLog(const FitProblem& problem, Evaluator& evaluator,
                   const std::vector<Evaluation>& known, Observer observer);

@@ -1,6 +1,7 @@
 #include "fit/fit_loader.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "fit/target_curve.h"
@@ -134,6 +135,8 @@ OptimizerSettings parseOptimizer(const io::YamlNode& node) {
     if (auto step = node.find("local_step")) s.local_step = step->asDoubleIn(1e-6, 0.5);
     if (auto tol = node.find("x_tolerance")) s.x_tolerance = tol->asDoubleIn(0, 0.5);
     if (auto p = node.find("penalty")) s.penalty = p->asDoubleIn(1e-12, 1e300);
+    if (s.global == GlobalMethod::None && s.local == LocalMethod::None)
+        node.fail("global and local are both none: nothing would be searched");
     return s;
 }
 

@@ -68,14 +68,13 @@ FitReport runFit(const FitProblem& problem, const FitOptions& options) {
     const std::vector<Evaluation> earlier =
         options.fresh ? std::vector<Evaluation>{} : readEarlierHistory(problem, report.folder);
     Evaluator evaluator(problem);
-    EvaluationLog* logPointer = nullptr;
-    EvaluationLog log(problem, evaluator, earlier, [&](const Evaluation& e, bool ran) {
-        study::writeFileAtomically(report.folder + "/history.csv",
-                                   formatHistory(problem, logPointer->getHistory()));
-        if (options.show_progress)
-            showEvaluation(problem, e, ran, logPointer->getBest()->objective.value);
-    });
-    logPointer = &log;
+    EvaluationLog log(problem, evaluator, earlier,
+                      [&](const EvaluationLog& l, const Evaluation& e, bool ran) {
+                          study::writeFileAtomically(report.folder + "/history.csv",
+                                                     formatHistory(problem, l.getHistory()));
+                          if (options.show_progress)
+                              showEvaluation(problem, e, ran, l.getBest()->objective.value);
+                      });
     for (PhaseSettings& phase : makePhases(problem)) {
         // The local search starts from the best point found so far.
         if (phase.name == "local" && log.getBest())
