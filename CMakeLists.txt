@@ -12,6 +12,9 @@ option(ATB_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED)
+# Debian's libnlopt-cxx-dev: the C++ interface (nlopt.hpp, libnlopt_cxx) for `atb fit`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 # The libFuzzer targets of the input readers (fuzz/, docs/fuzzing.md) instead of the program.
 option(ATB_FUZZ "Build only the fuzz targets (clang++, own build folder)" OFF)
@@ -23,7 +26,7 @@ endif()
 file(GLOB_RECURSE ATB_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
 add_library(atbcore STATIC ${ATB_LIB_SOURCES})
 target_include_directories(atbcore PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-target_link_libraries(atbcore PUBLIC SimTKsimbody yaml-cpp)
+target_link_libraries(atbcore PUBLIC SimTKsimbody yaml-cpp PkgConfig::NLOPT_CXX)
 target_compile_options(atbcore PRIVATE -Wall -Wextra)
 # Where atb replay finds the pinned three.js (replay/package.json, installed by npm ci), on this
 # one file only so that the other objects do not depend on the checkout's path.

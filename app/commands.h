@@ -32,8 +32,10 @@ int plotCommand(const std::vector<std::string>& args);
 // says where on stdout, or on why not (gnuplot missing, a plot failed); never fails the command.
 void writePlotsAfter(const std::string& folder, const char* command);
 
-// The arguments `atb sweep` and `atb sensitivity` share (app/sweep_command.cpp); nothing when
-// --help is asked for. `command` names the command in messages.
+int fitCommand(const std::vector<std::string>& args);
+
+// The arguments `atb sweep`, `atb sensitivity` and `atb fit` share (app/sweep_command.cpp);
+// nothing when --help is asked for. `command` names the command in messages.
 std::optional<study::StudyCommandOptions> parseStudyCommandOptions(
     const std::vector<std::string>& args, const char* command);
 

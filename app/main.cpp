@@ -26,6 +26,7 @@ const char* kUsage =
     "  draw RESULT_DIR      pictures of the body at chosen times (PNG, SVG)\n"
     "  replay RESULT_DIR    a 3-D replay of the run in one HTML file\n"
     "  plot RESULT_DIR      plot a run, study or curves folder (PNG and SVG, with gnuplot)\n"
+    "  fit FIT.yaml         identify free parameters against targets (NLopt)\n"
     "\n"
     "'atb <command> --help' describes each command. Exit codes: 0 success, 1 simulation failed,\n"
     "2 bad input or usage.\n";
@@ -46,6 +47,7 @@ const Command kCommands[] = {
     {"draw", atb::app::drawCommand},
     {"replay", atb::app::replayCommand},
     {"plot", atb::app::plotCommand},
+    {"fit", atb::app::fitCommand},
 };
 
 }  // namespace

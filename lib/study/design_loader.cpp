@@ -22,6 +22,8 @@ DesignKind parseKind(const io::YamlNode& node) {
               "; known: grid, latin_hypercube, random, ablation");
 }
 
+}  // namespace
+
 std::uint64_t parseSeed(const io::YamlNode& node) {
     const std::string text = node.asString();
     std::size_t used = 0;
@@ -35,6 +37,8 @@ std::uint64_t parseSeed(const io::YamlNode& node) {
         node.fail("expected a whole number >= 0");
     return seed;
 }
+
+namespace {
 
 // The shorthand's paths: one layer of muscle_parameters for all or a group, else one per muscle.
 std::vector<std::string> makeParameterPaths(const std::string& parameter,
@@ -57,6 +61,8 @@ std::string describeSelection(const std::optional<io::YamlNode>& muscles) {
         joined += (joined.empty() ? "" : "+") + id;
     return joined;
 }
+
+}  // namespace
 
 void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Factor& f) {
     if (node.has("path") == node.has("parameter"))
@@ -84,7 +90,6 @@ void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Fac
     f.name += "[" + describeSelection(muscles) + "]";
 }
 
-// "0.05 s" -> 0.05 and "s"; a plain number has no unit.
 std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node) {
     const std::string text = node.asString();
     const std::size_t space = text.find(' ');
@@ -101,6 +106,8 @@ std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node) {
         space == std::string::npos ? text.size() : text.find_first_not_of(' ', space);
     return {value, text.substr(std::min(unit, text.size()))};
 }
+
+namespace {
 
 void parseFactorValues(const io::YamlNode& node, DesignKind kind, Factor& f) {
     if (kind == DesignKind::Grid) {
@@ -128,6 +135,8 @@ std::vector<std::string> getProbeValues(const Factor& f, DesignKind kind) {
     return {std::to_string(f.min) + unit, std::to_string(f.max) + unit};
 }
 
+}  // namespace
+
 void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind,
                       const BaseExperiment& base) {
     std::optional<std::string> firstError;
@@ -140,6 +149,8 @@ void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind
     }
     node.fail("no value of this factor gives a valid experiment; with the first: " + *firstError);
 }
+
+namespace {
 
 Factor parseFactor(const io::YamlNode& node, DesignKind kind, const BaseExperiment& base) {
     node.checkKeys({"name", "path", "parameter", "muscles", "values", "min", "max"});
