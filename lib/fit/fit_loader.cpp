@@ -187,9 +187,7 @@ FitProblem loadFitFile(const std::string& path, const std::vector<std::string>& 
     if (auto d = root.find("description")) p.description = d->asString();
     const io::YamlNode baseNode = root.at("base");
     p.base_file = baseNode.resolveRelativePath(baseNode.asString());
-    if (!std::filesystem::is_regular_file(p.base_file))
-        baseNode.fail("no such experiment file: " + p.base_file);
-    p.base_text_hash = study::hashFile(p.base_file);
+    p.base_text_hash = study::hashBaseFile(baseNode, p.base_file);
     if (auto set = root.find("set")) p.common_overrides = study::parseCommonOverrides(*set);
     p.common_overrides.insert(p.common_overrides.end(), overrides.begin(), overrides.end());
     const study::BaseExperiment base = study::loadBaseExperiment(p.base_file, p.common_overrides);

@@ -39,7 +39,6 @@ std::string parseName(const io::YamlNode& root) {
     return name;
 }
 
-// The base experiment's text hash; a base that cannot be read is an error at `base:`.
 std::uint64_t hashBaseFile(const io::YamlNode& baseNode, const std::string& path) {
     try {
         return calcTextHash(io::readInputFile(path));

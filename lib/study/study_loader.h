@@ -26,8 +26,9 @@ Study loadStudyFile(const std::string& path, const std::vector<std::string>& ove
 // Shared with `atb fit`'s files:
 // `name:` (a folder name, no spaces or slashes), default the file name's stem.
 std::string parseName(const io::YamlNode& root);
-// The FNV-1a hash of a file's text (0 bytes if unreadable).
-std::uint64_t hashFile(const std::string& path);
+// The FNV-1a hash of the base experiment's text; a base that cannot be read is an error at
+// `base:` (baseNode).
+std::uint64_t hashBaseFile(const io::YamlNode& baseNode, const std::string& path);
 // `set: {PATH: VALUE, ...}` as PATH=VALUE assignments.
 std::vector<std::string> parseCommonOverrides(const io::YamlNode& node);
 
