@@ -59,13 +59,19 @@ TEST(FuzzRegression, HundredSecondRunKeepsTheDefaultGrid) {
     EXPECT_EQ(getConversionError(deck), "");
 }
 
-// G = 1e308 on A.3: the C.3 vehicle table in m/s^2 was written as inf (import-deck exit 0, then
-// `atb run` of its YAML refused it; `atb run DECK.lin` ran on infinities).
+// A C.3 acceleration of 1e308 G: the vehicle table in m/s^2 was written as inf (import-deck exit
+// 0, then `atb run` of its YAML refused it; `atb run DECK.lin` ran on infinities). The fuzzer
+// found it with A.3 G = 1e308, which card A.3 itself now refuses.
 TEST(FuzzRegression, VehicleTableThatOverflowsIsRefusedAtC3) {
-    const std::string deck = editDeck(" \"M.\" \"N.\" \"SEC.\"", " \"M.\" \"N.\" \"SEC.\"   0.0  0.0  1.0E308  1.0E308   Card A.3");
+    const std::string deck = editDeck("   4.0 9.0", "   4.0 1.0E308");
     const std::string message = getConversionError(deck);
     EXPECT_NE(message.find("card C.3"), std::string::npos) << message;
     EXPECT_NE(message.find("the table in SI (t_i in s, A_i G in m/s^2) overflows"), std::string::npos) << message;
+}
+
+TEST(FuzzRegression, GravityConstantOf1e308IsRefusedAtA3) {
+    const std::string deck = editDeck(" \"M.\" \"N.\" \"SEC.\"", " \"M.\" \"N.\" \"SEC.\"   0.0  0.0  1.0E308  1.0E308   Card A.3");
+    EXPECT_NE(getConversionError(deck).find("card A.3, field G"), std::string::npos);
 }
 
 }  // namespace

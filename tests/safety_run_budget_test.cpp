@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -136,19 +137,29 @@ TEST(RunBudgetCli, ADeckWithAHugeStepCountIsRefusedBeforeRunning) {
     const std::string deck = t.write("long.lin", text);
     const CommandResult r = runAtb({"run", deck, "-o", t.path("out")});
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "1e+08 output rows"));
+    EXPECT_TRUE(contains(r.err, "long.lin:9: card A.4: the run is 1e+08 ms long")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(t.path("out/long")));
 }
 
-TEST(RunBudgetCli, ADeckWithAHugeIntervalImportsWithABoundedReportList) {
+TEST(RunBudgetCli, ADeckWithAHugeStepCountAndItsReportTimesIsRefusedForItsRows) {
+    const TempFolder t;
+    std::string text = readFile(kSource + "/tests/fixtures/decks/two_segments_si.lin");
+    text.replace(text.find("   4  100  0.001"), 16, "   4  100000000  0.001");
+    const std::string deck = t.write("long.lin", text);
+    const CommandResult r = runAtb({"run", deck, "--report-at", "100ms", "-o", t.path("out")});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "1e+08 output rows")) << r.err;
+}
+
+TEST(RunBudgetCli, ADeckWithAHugeIntervalImportsWithTheReportTimesItIsGiven) {
     const TempFolder t;
     std::string text = readFile(kSource + "/tests/fixtures/decks/two_segments_si.lin");
     text.replace(text.find("   4  100  0.001"), 16, "   4  100  1000.0");
     const std::string deck = t.write("slow.lin", text);
-    const CommandResult r = runAtb({"import-deck", deck, "-o", t.path("out")});
+    EXPECT_EQ(runAtb({"import-deck", deck, "-o", t.path("out")}).exit_code, 2);
+    const CommandResult r = runAtb({"import-deck", deck, "--report-at", "100,10000ms", "-o", t.path("out")});
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    const std::string yaml = readFile(t.path("out/slow.yaml"));
-    EXPECT_TRUE(contains(yaml, "10000 ms"));  // the last default report time, 10 s
-    EXPECT_FALSE(contains(yaml, "10100 ms"));
+    EXPECT_TRUE(contains(readFile(t.path("out/slow.yaml")), "10000 ms"));
 }
 
 }  // namespace
