@@ -2,6 +2,7 @@
 // The atb subcommands. Each returns the process exit code: 0 success, 1 simulation failed,
 // 2 bad input or usage (thrown as UsageError or InputError and reported by main).
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ int replayCommand(const std::vector<std::string>& args);
 std::string writeRunPictures(const std::string& folder);
 
 int plotCommand(const std::vector<std::string>& args);
+
+// Runs `write` (app/drawing_failures.cpp): an InputError passes on to main (exit 2), any other
+// std::runtime_error (gnuplot or three.js missing, a file not written) is printed as
+// "atb <command>: <reason>" and gives exit code 1; 0 when it succeeds.
+int runReportingDrawingFailures(const char* command, const std::function<void()>& write);
 
 // Plots a result folder into <folder>/plots at the end of a command (app/plot_command.cpp):
 // says where on stdout, or on why not (gnuplot missing, a plot failed); never fails the command.

@@ -4,7 +4,6 @@
 #include "commands.h"
 #include "draw/body_drawing.h"
 #include "io/quantity.h"
-#include "model/input_error.h"
 
 namespace atb::app {
 
@@ -41,15 +40,9 @@ int drawCommand(const std::vector<std::string>& args) {
         options.width_px = w, options.height_px = h;
     }
     options.output_folder = cli.get("-o").value_or("");
-    try {
+    return runReportingDrawingFailures("draw", [&] {
         for (const std::string& file : draw::drawBody(options)) std::printf("%s\n", file.c_str());
-    } catch (const InputError&) {
-        throw;  // exit 2, reported by main
-    } catch (const std::runtime_error& e) {  // gnuplot or three.js missing, a file not written
-        std::fprintf(stderr, "atb draw: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+    });
 }
 
 }  // namespace atb::app

@@ -2,7 +2,6 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "model/input_error.h"
 #include "replay/replay_writer.h"
 
 namespace atb::app {
@@ -29,16 +28,10 @@ int replayCommand(const std::vector<std::string>& args) {
     const CliArgs cli(args, {"-o"}, {"--help"}, {"--metric"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     if (cli.positionals().size() != 1) throw UsageError("expected one result folder");
-    try {
+    return runReportingDrawingFailures("replay", [&] {
         std::printf("%s\n", replay::writeReplay({cli.positionals()[0], cli.get("-o").value_or(""),
                                                  cli.getAll("--metric")}).c_str());
-    } catch (const InputError&) {
-        throw;  // exit 2, reported by main
-    } catch (const std::runtime_error& e) {  // gnuplot or three.js missing, a file not written
-        std::fprintf(stderr, "atb replay: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+    });
 }
 
 }  // namespace atb::app
