@@ -3,7 +3,10 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "deck/deck_converter.h"
+#include "deck/deck_reader.h"
 #include "io/experiment_loader.h"
+#include "sim/metric_agreement.h"
 #include "muscle/force_terms.h"
 #include "muscle/motor_units.h"
 #include "sim/simulation.h"
@@ -18,7 +21,17 @@ const char* kHelp =
     "Measures (1) one evaluation of the pure muscle laws and (2) of one muscle's dynamics\n"
     "(path kinematics and laws, uncached), in ns, and (3) the wall time per simulated second, integrator\n"
     "steps and realizations of an experiment (default experiments/elbow_eccentric_60lb.yaml),\n"
-    "and with segment contacts (4) one evaluation of their force element and of one pair.\n";
+    "and with segment contacts (4) one evaluation of their force element and of one pair.\n"
+    "\n"
+    "usage: atb bench --integrators [--experiment FILE.yaml|DECK.lin] [--set PATH=VALUE ...]\n"
+    "                 [--implicit-accuracy A]\n"
+    "\n"
+    "Runs each experiment (default: lateral_2gy with its control, lat2g.lin, human.lin and\n"
+    "elbow_eccentric_60lb) with rk_merson and with implicit_damping back to back, at the file's\n"
+    "accuracy (implicit_damping at A if given), and prints steps, realizations, us per\n"
+    "realization, wall s per simulated s and the\n"
+    "ratios rk_merson / implicit_damping; then both runs' metrics against rk_merson at accuracy\n"
+    "1e-6 (largest differences: angles deg, displacements mm, other metrics %).\n";
 
 // The pure laws alone, evaluated on a sweep of strains, rates and recruitments.
 double benchmarkLawEvaluation(long evaluations) {
@@ -76,11 +89,99 @@ void benchmarkSegmentContacts(const sim::ModelSystem& model, long evaluations) {
                 std::chrono::duration<double>(end - middle).count() / n * 1e9);
 }
 
+struct BenchCase {
+    std::string label;
+    Experiment experiment;
+};
+
+std::vector<BenchCase> loadBenchCases(const std::string& file, const std::vector<std::string>& sets) {
+    const bool deck = file.size() > 4 && file.substr(file.size() - 4) == ".lin";
+    if (deck) {
+        if (!sets.empty()) throw UsageError("--set needs a YAML experiment: run atb import-deck first");
+        return {{file, deck::convertDeck(deck::readDeckFile(file), deck::makeExperimentName(file)).experiment}};
+    }
+    const ExperimentPlan plan = io::loadExperimentPlan(file, sets);
+    std::vector<BenchCase> cases{{plan.main.name, plan.main}};
+    if (plan.control) cases.push_back({plan.control->name, *plan.control});
+    return cases;
+}
+
+sim::SimulationResult runWith(Experiment e, IntegratorKind kind, double accuracy) {
+    e.simulation.integrator = kind;
+    e.simulation.accuracy = accuracy;
+    const sim::ModelSystem model(e);
+    return sim::runSimulation(model);
+}
+
+void printRun(const char* integrator, const sim::SimulationResult& r) {
+    const sim::RunStatistics& st = r.statistics;
+    std::printf("  %-17s %s %6ld steps %7ld realizations %6.1f us each %7.3f s wall per simulated s\n",
+                integrator, r.completed ? "ok    " : "FAILED", st.steps, st.realizations,
+                st.wall_s / static_cast<double>(st.realizations) * 1e6, st.wall_s / st.simulated_s);
+}
+
+void printAgreement(const char* integrator, const sim::SimulationResult& r,
+                    const sim::SimulationResult& reference) {
+    const sim::MetricAgreement a = sim::compareMetrics(r.metrics, reference.metrics);
+    std::printf("  %-17s vs rk_merson 1e-6 (%d metrics): %.3f deg (%s), %.2f mm (%s), %.2f %% (%s): %s\n",
+                integrator, a.compared, a.max_angle_deg, a.worst_angle.c_str(), a.max_displacement_mm,
+                a.worst_displacement.c_str(), a.max_relative_percent, a.worst_relative.c_str(),
+                sim::isWithin(a) ? "within 0.1 deg, 1 mm, 1 %" : "OUTSIDE 0.1 deg, 1 mm, 1 %");
+}
+
+// rk_merson and implicit_damping back to back on one case, as ratios, and their accuracy.
+bool compareIntegrators(const BenchCase& c, double implicitAccuracy) {
+    const double accuracy = c.experiment.simulation.accuracy;
+    if (!(implicitAccuracy > 0)) implicitAccuracy = accuracy;
+    std::printf("%s (%.3f s, rk_merson accuracy %g, implicit_damping accuracy %g):\n", c.label.c_str(),
+                c.experiment.simulation.duration_s, accuracy, implicitAccuracy);
+    std::fflush(stdout);
+    const sim::SimulationResult rk = runWith(c.experiment, IntegratorKind::RungeKuttaMerson, accuracy);
+    printRun("rk_merson", rk);
+    std::fflush(stdout);
+    const sim::SimulationResult id = runWith(c.experiment, IntegratorKind::ImplicitDamping, implicitAccuracy);
+    printRun("implicit_damping", id);
+    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    std::printf("  ratio rk_merson / implicit_damping: steps %.2f, realizations %.2f, us per realization "
+                "%.2f, wall %.2f\n",
+                ratio(rk.statistics.steps, id.statistics.steps),
+                ratio(rk.statistics.realizations, id.statistics.realizations),
+                ratio(rk.statistics.wall_s / rk.statistics.realizations,
+                      id.statistics.wall_s / id.statistics.realizations),
+                ratio(rk.statistics.wall_s, id.statistics.wall_s));
+    std::fflush(stdout);
+    const sim::SimulationResult reference = runWith(c.experiment, IntegratorKind::RungeKuttaMerson, 1e-6);
+    printAgreement("rk_merson", rk, reference);
+    printAgreement("implicit_damping", id, reference);
+    return rk.completed && id.completed && reference.completed;
+}
+
+int benchIntegrators(const CliArgs& cli) {
+    std::vector<std::string> files;
+    if (const std::optional<std::string> file = cli.get("--experiment")) {
+        files.push_back(*file);
+    } else {
+        const std::string dir = std::string(ATB_SOURCE_DIR) + "/experiments/";
+        files = {dir + "lateral_2gy.yaml", dir + "atb_decks/lat2g.lin", dir + "atb_decks/human.lin",
+                 dir + "elbow_eccentric_60lb.yaml"};
+    }
+    const double implicitAccuracy = cli.getNumber("--implicit-accuracy", 0);
+    if (cli.has("--implicit-accuracy") && !(implicitAccuracy > 0))
+        throw UsageError("--implicit-accuracy must be > 0");
+    bool ok = true;
+    for (const std::string& file : files)
+        for (const BenchCase& c : loadBenchCases(file, cli.getAll("--set")))
+            ok = compareIntegrators(c, implicitAccuracy) && ok;
+    return ok ? 0 : 1;
+}
+
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"--experiment", "--evaluations"}, {"--help"}, {"--set"});
+    const CliArgs cli(args, {"--experiment", "--evaluations", "--implicit-accuracy"}, {"--help", "--integrators"},
+                      {"--set"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
+    if (cli.has("--integrators")) return benchIntegrators(cli);
     const long evaluations = static_cast<long>(cli.getNumber("--evaluations", 2e6));
     if (evaluations < 1) throw UsageError("--evaluations must be >= 1");
     std::printf("muscle laws (pure functions): %.1f ns per evaluation (%ld calls)\n",

@@ -178,7 +178,11 @@ BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSu
     if (built.m_mobods.size() != simulated.size())
         throw InputError(e.source_file + ": the simulated segments are not one tree through " +
                          e.selection.base);
-    if (!resisted.empty()) SimTK::Force::Custom(forces, new JointResistance(std::move(resisted)));
+    if (!resisted.empty()) {
+        auto* resistance = new JointResistance(std::move(resisted));
+        SimTK::Force::Custom(forces, resistance);  // owns it
+        built.m_resistance = resistance;
+    }
     return built;
 }
 

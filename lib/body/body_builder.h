@@ -39,6 +39,8 @@ public:
     const SimTK::Transform& getPosturePose(const std::string& segment) const;
     const std::vector<SimulatedJoint>& getJoints() const { return m_joints; }
     const SimulatedJoint* findJoint(const Joint& joint) const;  // nullptr if not simulated
+    // The passive joint torques' force element (nullptr if no joint is resisted).
+    const JointResistance* getResistance() const { return m_resistance; }
 
     // Sets the generalized coordinates of a default State to the posture. Throws InputError
     // if a joint cannot reach it (e.g. a pin asked to twist), naming the segment and the miss.
@@ -58,6 +60,7 @@ private:
     void checkVelocities(const SimTK::State& s) const;
 
     SimTK::MobilizedBody m_ground;
+    const JointResistance* m_resistance = nullptr;
     std::map<std::string, SimTK::MobilizedBody> m_mobods;
     std::map<std::string, SimTK::Transform> m_X_GS;
     std::map<std::string, SimTK::Vec3> m_w_GS;  // initial angular velocities, in Ground

@@ -29,31 +29,36 @@ JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j)
     return k;
 }
 
-Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint) {
-    const Vec3 axis_J1(k.angles.flexure_axis_J1[0], k.angles.flexure_axis_J1[1],
-                       k.angles.flexure_axis_J1[2]);
-    const double flexureRate = ~k.w_J1J2_J1 * axis_J1;
+namespace {
+
+Vec3 getFlexureAxis(const JointKinematics& k) {
+    return Vec3(k.angles.flexure_axis_J1[0], k.angles.flexure_axis_J1[1], k.angles.flexure_axis_J1[2]);
+}
+
+// The flexure spring's torque magnitude at the flexure angle theta (the rate from k).
+double calcFlexureTorque(const JointKinematics& k, const Joint& joint, double theta_rad) {
     // Vispr: an E.7 function (JOINTF) replaces EFUNCT; FNTERP(θ, φ) for the flexure.
-    const double flexure =
-            joint.flexure_function
-                    ? calcJointFunctionTorque(*joint.flexure_function, k.angles.flexure_rad,
-                                              k.angles.azimuth_rad)
-                    : calcSpringTorque(k.angles.flexure_rad, flexureRate, joint.flexure);
-    Vec3 torque_J1 = -flexure * axis_J1;
-    if (joint.type == JointType::Ball) {
-        const Vec3 z_J2_J1 = k.R_J1J2.z();
-        const double torsionRate = ~k.w_J1J2_J1 * z_J2_J1;
-        const double psi = k.angles.torsion_rad;
-        // Vispr: torsion = SIGN(FNTERP(|ψ|, φ), ψ) with φ = 0 for ψ >= 0 and −π for ψ < 0.
-        const double torsion =
-                joint.torsion_function
-                        ? std::copysign(calcJointFunctionTorque(*joint.torsion_function,
-                                                                std::abs(psi),
-                                                                psi < 0 ? -SimTK::Pi : 0.0),
-                                        psi)
-                        : calcSpringTorque(psi, torsionRate, joint.torsion);
-        torque_J1 -= torsion * z_J2_J1;
-    }
+    return joint.flexure_function
+                   ? calcJointFunctionTorque(*joint.flexure_function, theta_rad, k.angles.azimuth_rad)
+                   : calcSpringTorque(theta_rad, ~k.w_J1J2_J1 * getFlexureAxis(k), joint.flexure);
+}
+
+// The torsion spring's signed torque at the torsion angle psi (the rate from k).
+double calcTorsionTorque(const JointKinematics& k, const Joint& joint, double psi_rad) {
+    // Vispr: torsion = SIGN(FNTERP(|ψ|, φ), ψ) with φ = 0 for ψ >= 0 and −π for ψ < 0.
+    if (joint.torsion_function)
+        return std::copysign(calcJointFunctionTorque(*joint.torsion_function, std::abs(psi_rad),
+                                                     psi_rad < 0 ? -SimTK::Pi : 0.0),
+                             psi_rad);
+    return calcSpringTorque(psi_rad, ~k.w_J1J2_J1 * k.R_J1J2.z(), joint.torsion);
+}
+
+}  // namespace
+
+Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint) {
+    Vec3 torque_J1 = -calcFlexureTorque(k, joint, k.angles.flexure_rad) * getFlexureAxis(k);
+    if (joint.type == JointType::Ball)
+        torque_J1 -= calcTorsionTorque(k, joint, k.angles.torsion_rad) * k.R_J1J2.z();
     const double speed = k.w_J1J2_J1.norm();
     torque_J1 -= calcDampingCoefficient(speed, joint.damping) * k.w_J1J2_J1;
     return torque_J1;
@@ -67,6 +72,35 @@ void JointResistance::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spa
                               calcPassiveJointTorque(k, *j.joint);
         j.distal.applyBodyTorque(s, torque_G, bodyForces);
         j.proximal.applyBodyTorque(s, -torque_G, bodyForces);
+    }
+}
+
+void JointResistance::addForceJacobian(const SimTK::State& s,
+                                          sim::ForceJacobian& jacobian) const {
+    // Differences well inside the laws' smoothing widths (EFUNCT's X saturates at 0.1 rad/s).
+    constexpr double kRateStep_rad_per_s = 1e-4;
+    constexpr double kAngleStep_rad = 1e-6;
+    for (const JointFrames& j : m_joints) {
+        const JointKinematics k = calcJointKinematics(s, j);
+        const Rotation R_GJ1 = j.proximal.getBodyRotation(s) * j.R_P_J1;
+        const auto torque_G = [&](const Vec3& w_G) {
+            JointKinematics perturbed = k;
+            perturbed.w_J1J2_J1 = ~R_GJ1 * w_G;
+            return R_GJ1 * calcPassiveJointTorque(perturbed, *j.joint);
+        };
+        // Stiffness: the springs' slopes about their axes (a small rotation about the flexure
+        // axis changes the flexure angle by its component along it, likewise the torsion).
+        const Vec3 axis_G = R_GJ1 * getFlexureAxis(k);
+        const auto flexure = [&](double theta) { return calcFlexureTorque(k, *j.joint, theta); };
+        SimTK::Mat33 S_G = sim::calcSlope(flexure, k.angles.flexure_rad, kAngleStep_rad) * (axis_G * ~axis_G);
+        if (j.joint->type == JointType::Ball) {
+            const Vec3 z_G = R_GJ1 * k.R_J1J2.z();
+            const auto torsion = [&](double psi) { return calcTorsionTorque(k, *j.joint, psi); };
+            S_G += sim::calcSlope(torsion, k.angles.torsion_rad, kAngleStep_rad) * (z_G * ~z_G);
+        }
+        jacobian.addAngularBlock(j.distal, j.proximal,
+                                 sim::calcNegativeSlope(torque_G, R_GJ1 * k.w_J1J2_J1, kRateStep_rad_per_s),
+                                 S_G);
     }
 }
 

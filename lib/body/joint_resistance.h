@@ -11,6 +11,7 @@
 
 #include "body/joint_torque_laws.h"
 #include "model/body.h"
+#include "sim/force_jacobian.h"
 
 namespace atb::body {
 
@@ -35,7 +36,8 @@ JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j)
 // The torque on the distal segment, expressed in J1 (the proximal gets its negative).
 SimTK::Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint);
 
-class JointResistance : public SimTK::Force::Custom::Implementation {
+class JointResistance : public SimTK::Force::Custom::Implementation,
+                        public sim::ForceJacobianSource {
 public:
     explicit JointResistance(std::vector<JointFrames> joints) : m_joints(std::move(joints)) {}
 
@@ -47,6 +49,10 @@ public:
     // gradient of a potential of the joint orientation in general, so no energy is defined for it.
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
     bool dependsOnlyOnPositions() const override { return false; }
+    // Per joint an angular block: -d(torque)/d(relative angular velocity) of calcPassiveJointTorque
+    // (viscous and smoothed Coulomb damping, the stop's dissipation factor X) and the flexure and
+    // torsion springs' slopes.
+    void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
 
 private:
     std::vector<JointFrames> m_joints;

@@ -51,6 +51,16 @@ double getMemoryDeflection(const PairGeometry& g) {
     return g.in_contact ? g.penetration.deflection_m : std::min(g.penetration.deflection_m, 0.0);
 }
 
+// The total force on the segment (normal plus friction) for the deflection d, its rate and the
+// segment's velocity v_G relative to the plane's body at the contact point.
+Vec3 calcPairForce(const PlaneContact& spec, const UnloadingMemory& memory, double d_m,
+                   double ddot_m_per_s, const Vec3& normal_G, const Vec3& v_G) {
+    const double normal = calcNormalForce(spec, memory, d_m, ddot_m_per_s);
+    const Vec3 v_slip_G = v_G - (~normal_G * v_G) * normal_G;  // tangential part
+    const double mu = evaluateFunction(spec.friction.function, d_m);
+    return normal * normal_G + calcFrictionForce(mu, normal, v_slip_G, spec.friction_velocity_m_per_s);
+}
+
 // The one per-pair evaluation behind calcForce and calcContactStates.
 ContactState calcPairState(const State& s, const ContactPair& pair, const UnloadingMemory& memory) {
     const PlaneContact& spec = *pair.spec;
@@ -67,10 +77,7 @@ ContactState calcPairState(const State& s, const ContactPair& pair, const Unload
     if (!g.in_contact) return c;
     c.normal_force_N = calcNormalForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s);
     const Vec3 v_G = calcRelativeVelocity(s, pair.segment_body, pair.plane_body, c.point_G);
-    const Vec3 v_slip_G = v_G - (~g.normal_G * v_G) * g.normal_G;  // tangential part
-    const double mu = evaluateFunction(spec.friction.function, c.deflection_m);
-    c.force_G = c.normal_force_N * g.normal_G +
-                calcFrictionForce(mu, c.normal_force_N, v_slip_G, spec.friction_velocity_m_per_s);
+    c.force_G = calcPairForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s, g.normal_G, v_G);
     return c;
 }
 
@@ -120,6 +127,10 @@ std::vector<ContactState> PlaneContactForce::calcContactStates(const State& s) c
     return states;
 }
 
+ContactState PlaneContactForce::calcContactState(const State& s, std::size_t i) const {
+    return calcPairState(s, m_pairs.at(i), m_memory.get(s).at(i));
+}
+
 void PlaneContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                   SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
@@ -129,6 +140,34 @@ void PlaneContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialV
         if (c.normal_force_N == 0) continue;  // no normal force means no friction either
         applyForceAtGroundPoint(s, pair.segment_body, c.point_G, c.force_G, bodyForces);
         applyForceAtGroundPoint(s, pair.plane_body, c.point_G, -c.force_G, bodyForces);
+    }
+}
+
+// Damping: the rate of deflection is taken at the contact point (it is the deepest point's, which differs
+// by the rotation over fraction x d, negligible for the Jacobian); the difference step is well
+// inside the friction's full-strength speed and the rate factor's range. Stiffness: F(d) and the
+// friction's mu(d) F_n by the deflection.
+void PlaneContactForce::addForceJacobian(const State& s, sim::ForceJacobian& jacobian) const {
+    const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    for (std::size_t i = 0; i < m_pairs.size(); ++i) {
+        const ContactPair& pair = m_pairs[i];
+        const ContactState c = calcPairState(s, pair, memory[i]);
+        if (c.normal_force_N == 0) continue;
+        const PairGeometry g = calcPairGeometry(s, pair);
+        const Vec3 v0_G = calcRelativeVelocity(s, pair.segment_body, pair.plane_body, c.point_G);
+        const auto force_G = [&](const Vec3& v_G) {
+            const double ddot = c.deflection_rate_m_per_s - ~g.normal_G * (v_G - v0_G);
+            return calcPairForce(*pair.spec, memory[i], c.deflection_m, ddot, g.normal_G, v_G);
+        };
+        // The segment displaced by x_G relative to the plane deflects by -n . x_G.
+        const auto displacedForce_G = [&](const Vec3& x_G) {
+            return calcPairForce(*pair.spec, memory[i], c.deflection_m - ~g.normal_G * x_G,
+                                 c.deflection_rate_m_per_s, g.normal_G, v0_G);
+        };
+        constexpr double kDisplacementStep_m = 1e-6;
+        jacobian.addPointBlock(pair.segment_body, pair.plane_body, c.point_G,
+                               sim::calcNegativeSlope(force_G, v0_G, 1e-3 * pair.spec->friction_velocity_m_per_s),
+                               sim::calcNegativeSlope(displacedForce_G, Vec3(0), kDisplacementStep_m));
     }
 }
 

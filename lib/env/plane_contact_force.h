@@ -21,6 +21,7 @@
 #include "env/plane_contact_law.h"
 #include "env/unloading_memory.h"
 #include "model/environment.h"
+#include "sim/force_jacobian.h"
 
 namespace atb::env {
 
@@ -54,7 +55,8 @@ void applyForceAtGroundPoint(const SimTK::State& s, const SimTK::MobilizedBody& 
                              const SimTK::Vec3& p_G, const SimTK::Vec3& force_G,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces);
 
-class PlaneContactForce : public SimTK::Force::Custom::Implementation {
+class PlaneContactForce : public SimTK::Force::Custom::Implementation,
+                          public sim::ForceJacobianSource {
 public:
     // `forces` is the subsystem the element is added to (for its State variables).
     // @throws std::invalid_argument for a pair without a spec, with a semi-axis <= 0, a friction
@@ -65,6 +67,8 @@ public:
 
     // One entry per pair, in order; the State must be realized to Stage::Velocity at least.
     std::vector<ContactState> calcContactStates(const SimTK::State& s) const;
+    // The same for pair i alone (an output column needs one pair, not all).
+    ContactState calcContactState(const SimTK::State& s, std::size_t i) const;
 
     // Force::Custom::Implementation
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -77,6 +81,9 @@ public:
     void realizeTopology(SimTK::State& s) const override;
     // Computes the next step's F.9 memories from the current deflections.
     void realizePosition(const SimTK::State& s) const override;
+    // Per pair in contact a point block: -dF/dv of the normal force's rate terms and the
+    // friction at the contact point, and -dF/dx of F(d) and the friction, by central differences.
+    void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
 
 private:
     std::vector<ContactPair> m_pairs;

@@ -314,8 +314,10 @@ IntegratorKind parseIntegrator(const YamlNode& node) {
     if (name == "rk3") return IntegratorKind::RungeKutta3;
     if (name == "rk_feldberg") return IntegratorKind::RungeKuttaFeldberg;
     if (name == "cpodes") return IntegratorKind::CPodes;
-    const std::vector<std::string> known{"rk_merson", "rk3", "rk_feldberg", "cpodes"};
-    node.fail("unknown integrator" + didYouMean(name, known) + "; known: rk_merson, rk3, rk_feldberg, cpodes");
+    if (name == "implicit_damping") return IntegratorKind::ImplicitDamping;
+    const std::vector<std::string> known{"rk_merson", "rk3", "rk_feldberg", "cpodes", "implicit_damping"};
+    node.fail("unknown integrator" + didYouMean(name, known) +
+              "; known: rk_merson, rk3, rk_feldberg, cpodes, implicit_damping");
 }
 
 double parsePositiveTime(const YamlNode& node) {

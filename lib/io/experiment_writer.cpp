@@ -530,6 +530,7 @@ const char* getIntegratorName(IntegratorKind kind) {
         case IntegratorKind::RungeKutta3: return "rk3";
         case IntegratorKind::RungeKuttaFeldberg: return "rk_feldberg";
         case IntegratorKind::CPodes: return "cpodes";
+        case IntegratorKind::ImplicitDamping: return "implicit_damping";
     }
     return "";
 }

@@ -65,7 +65,8 @@ struct Loading {
     std::vector<AddedMass> added_masses;
 };
 
-enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, RungeKuttaFeldberg, CPodes };
+// ImplicitDamping: sim/implicit_damping_integrator.h (ROS2, implicit in the stiff dampers).
+enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, RungeKuttaFeldberg, CPodes, ImplicitDamping };
 
 struct SimulationSettings {
     double duration_s = 0.5;

@@ -193,16 +193,42 @@ const MuscleDynamics& MuscleForceImpl::getDynamics(const State& s) const {
 void MuscleForceImpl::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
     const MuscleDynamics& d = getDynamics(s);
-    if (d.force_N == 0) return;
+    if (d.force_N != 0) applyTension(d, d.force_N, bodyForces);
+}
+
+void MuscleForceImpl::applyTension(const MuscleDynamics& d, double tension_N,
+                                   SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
     for (std::size_t i = 0; i + 1 < m_config.path.size(); ++i) {
         const SimTK::MobilizedBodyIndex a = m_config.path[i].body.getMobilizedBodyIndex();
         const SimTK::MobilizedBodyIndex b = m_config.path[i + 1].body.getMobilizedBodyIndex();
         if (a == b) continue;
         const PathSegmentGeometry& g = d.segments[i];
-        const Vec3 f_A_G = d.force_N * g.unit_G;
+        const Vec3 f_A_G = tension_N * g.unit_G;
         bodyForces[a] += SimTK::SpatialVec(g.r_A_G % f_A_G, f_A_G);
         bodyForces[b] -= SimTK::SpatialVec(g.r_B_G % f_A_G, f_A_G);
     }
+}
+
+// dF/dldot (f_v, f_DE) and dF/dl (f_l, f_PE) at the current strain and rate, by central
+// differences of the laws (everything else held), with the path's unit-tension forces.
+void MuscleForceImpl::addForceJacobian(const State& s, sim::ForceJacobian& jacobian) const {
+    const MuscleDynamics& d = getDynamics(s);
+    if (d.force_N == 0) return;
+    const double g = std::clamp(getActivation(s), 0.0, 1.0);
+    const double pastEndurance = getTimePastEndurance(s);
+    const auto force = [&](double strain, double rate) {
+        const ForceTerms terms = calcForceTerms(m_config.variant, strain, rate, d.strain_rate_max_per_s, g, d.n);
+        return m_config.fscale_N * applyFatigue(combineForce(terms, m_config.variant), pastEndurance);
+    };
+    const double dF_dRate = sim::calcSlope([&](double r) { return force(d.strain, r); },
+                                           d.strain_rate_per_s, 1e-4 * d.strain_rate_max_per_s);
+    const double dF_dStrain = sim::calcSlope([&](double e) { return force(e, d.strain_rate_per_s); },
+                                             d.strain, 1e-6);
+    SimTK::Vector_<SimTK::SpatialVec> unit(m_config.path.front().body.getMatterSubsystem().getNumBodies(),
+                                           SimTK::SpatialVec(Vec3(0), Vec3(0)));
+    applyTension(d, 1.0, unit);
+    const double l0 = m_config.rest_length_m;
+    jacobian.addPathBlock(unit, dF_dRate / l0, dF_dStrain / l0);
 }
 
 void MuscleForceImpl::realizeDynamics(const State& s) const {

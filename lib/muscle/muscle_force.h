@@ -16,6 +16,7 @@
 #include "model/muscle_variant.h"
 #include "muscle/force_terms.h"
 #include "muscle/motor_units.h"
+#include "sim/force_jacobian.h"
 
 namespace atb::muscle {
 
@@ -74,7 +75,8 @@ struct MuscleDynamics {
     double force_rate_per_s = 0;  // (f - phi)/tau_f, the reflex's rate estimate
 };
 
-class MuscleForceImpl : public SimTK::Force::Custom::Implementation {
+class MuscleForceImpl : public SimTK::Force::Custom::Implementation,
+                        public sim::ForceJacobianSource {
 public:
     MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces, MuscleForceConfig config);
 
@@ -120,6 +122,8 @@ public:
     bool dependsOnlyOnPositions() const override { return false; }
     void realizeTopology(SimTK::State& s) const override;
     void realizeDynamics(const SimTK::State& s) const override;
+    // A path block: dF/dldot of f_v and f_DE, dF/dl of f_l and f_PE (sim/force_jacobian.h).
+    void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
 
 private:
     enum ZSlot { kRecruitment, kActivation, kFatigueDose, kTimePastEndurance, kFilteredForce, kWork,
@@ -130,6 +134,9 @@ private:
     double calcStimulation(double time_s) const;
     void resetFilteredForce(SimTK::State& s) const;
     void calcPathKinematics(const SimTK::State& s, MuscleDynamics& d) const;
+    // The path's forces for a tension, added to bodyForces.
+    void applyTension(const MuscleDynamics& d, double tension_N,
+                      SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
     std::array<double, 5> getDynamicsInputs(const SimTK::State& s) const;
 
     const SimTK::GeneralForceSubsystem& m_forces;

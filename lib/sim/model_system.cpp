@@ -256,6 +256,14 @@ SimTK::State ModelSystem::makeInitialState() const {
     return s;
 }
 
+std::vector<const ForceJacobianSource*> ModelSystem::getForceJacobianSources() const {
+    std::vector<const ForceJacobianSource*> sources;
+    if (m_body.getResistance()) sources.push_back(m_body.getResistance());
+    if (m_contacts) sources.push_back(m_contacts);
+    for (const muscle::MuscleForceImpl* m : m_muscles) sources.push_back(m);
+    return sources;
+}
+
 SimTK::Vector ModelSystem::calcMuscleGeneralizedForces(const SimTK::State& s) const {
     SimTK::Vector_<SimTK::SpatialVec> bodyForces(m_matter.getNumBodies(), SimTK::SpatialVec(Vec3(0), Vec3(0)));
     SimTK::Vector_<Vec3> particleForces;

@@ -47,6 +47,9 @@ public:
     const env::SegmentContactForce* getSegmentContacts() const { return m_segment_contacts; }
     const std::vector<const env::BeltForce*>& getBelts() const { return m_belts; }
 
+    // The force elements that report their velocity Jacobian (sim/force_jacobian.h).
+    std::vector<const ForceJacobianSource*> getForceJacobianSources() const;
+
     // The sum of all muscles' forces as generalized forces (one per mobility).
     SimTK::Vector calcMuscleGeneralizedForces(const SimTK::State& s) const;
 

@@ -212,8 +212,8 @@ void OutputSampler::addContactColumns() {
     for (std::size_t i = 0; i < contacts->getPairs().size(); ++i) {
         const PlaneContact& c = *contacts->getPairs()[i].spec;
         const std::string p = "contact." + c.plane + "." + c.segment + ".";
-        add(p + "force", [contacts, i](const State& s) { return contacts->calcContactStates(s)[i].normal_force_N; });
-        add(p + "deflection", [contacts, i](const State& s) { return contacts->calcContactStates(s)[i].deflection_m; });
+        add(p + "force", [contacts, i](const State& s) { return contacts->calcContactState(s, i).normal_force_N; });
+        add(p + "deflection", [contacts, i](const State& s) { return contacts->calcContactState(s, i).deflection_m; });
     }
 }
 

@@ -5,26 +5,9 @@
 #include <memory>
 
 #include "sim/output_sampler.h"
+#include "sim/stepper.h"
 
 namespace atb::sim {
-
-namespace {
-
-std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::MultibodySystem& system,
-                                                  const SimulationSettings& settings) {
-    std::unique_ptr<SimTK::Integrator> integ;
-    switch (settings.integrator) {
-        case IntegratorKind::RungeKuttaMerson: integ.reset(new SimTK::RungeKuttaMersonIntegrator(system)); break;
-        case IntegratorKind::RungeKutta3: integ.reset(new SimTK::RungeKutta3Integrator(system)); break;
-        case IntegratorKind::RungeKuttaFeldberg: integ.reset(new SimTK::RungeKuttaFeldbergIntegrator(system)); break;
-        case IntegratorKind::CPodes: integ.reset(new SimTK::CPodesIntegrator(system)); break;
-    }
-    integ->setAccuracy(settings.accuracy);
-    if (settings.max_step_s > 0) integ->setMaximumStepSize(settings.max_step_s);
-    return integ;
-}
-
-}  // namespace
 
 SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback& progress) {
     const auto start = std::chrono::steady_clock::now();
@@ -35,19 +18,17 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     SimulationResult result;
     result.warnings = model.getWarnings();
     result.series.columns = sampler.getColumns();
-    std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(model.getSystem(), e.simulation);
-    SimTK::TimeStepper stepper(model.getSystem(), *integ);
-    bool initialized = false;
+    const std::unique_ptr<Stepper> stepper =
+        makeStepper(model.getSystem(), e.simulation, model.getForceJacobianSources());
     try {
-        stepper.initialize(model.makeInitialState());
-        initialized = true;
-        model.getSystem().realize(integ->getState(), SimTK::Stage::Acceleration);
-        result.series.rows.push_back(sampler.sample(integ->getState()));
+        stepper->initialize(model.makeInitialState());
+        model.getSystem().realize(stepper->getState(), SimTK::Stage::Acceleration);
+        result.series.rows.push_back(sampler.sample(stepper->getState()));
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
         for (long k = 1; k <= outputs; ++k) {
             const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
-            stepper.stepTo(t);
-            const SimTK::State& s = integ->getState();
+            stepper->stepTo(t);
+            const SimTK::State& s = stepper->getState();
             model.getSystem().realize(s, SimTK::Stage::Acceleration);
             result.series.rows.push_back(sampler.sample(s));
             if (progress) progress(s.getTime());
@@ -57,10 +38,8 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
         result.error = ex.what();
     }
     result.statistics.simulated_s = result.series.rows.empty() ? 0 : result.series.rows.back()[0];
-    if (initialized) {  // an uninitialised integrator aborts on these queries
-        result.statistics.steps = integ->getNumStepsTaken();
-        result.statistics.realizations = integ->getNumRealizations();
-    }
+    result.statistics.steps = stepper->getNumStepsTaken();
+    result.statistics.realizations = stepper->getNumRealizations();
     for (std::size_t i = 0; i < model.getMuscles().size(); ++i)
         result.statistics.reflex_trips.emplace_back(model.getMuscles()[i]->getConfig().id,
                                                     model.getReflexes()[i]->getNumberOfTrips());

@@ -1,0 +1,291 @@
+#include "sim/implicit_damping_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace atb::sim {
+
+using SimTK::Matrix;
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Vector;
+
+namespace {
+
+// ROS2's gamma = 1 + 1/sqrt(2): L-stable, and the same W for both stages (one factorization).
+const double kGamma = 1 + 1 / std::sqrt(2.0);
+// Step-size controller for an error of order h^2: h_new = h min(kMaxGrowth, max(kMinShrink,
+// kSafety / sqrt(error))).
+constexpr double kSafety = 0.9;
+constexpr double kMaxGrowth = 5;
+constexpr double kMinShrink = 0.1;
+constexpr double kMinStep_s = 1e-12;
+// The bracket of a localized event keeps this fraction clear of its ends (Simbody's buffer).
+constexpr double kBracketBuffer = 0.1;
+
+// Simbody's relative scaling of u and z: min(w_i, 1/|y_i|).
+Vector calcRelativeScaling(const Vector& y, const Vector& w) {
+    Vector scale(y.size());
+    for (int i = 0; i < y.size(); ++i) {
+        const double yi = std::abs(y[i]);
+        scale[i] = yi * w[i] > 1 ? 1 / yi : w[i];
+    }
+    return scale;
+}
+
+double calcScaledRMS(const Vector& scale, const Vector& error) {
+    if (error.size() == 0) return 0;
+    double sum = 0;
+    for (int i = 0; i < error.size(); ++i) sum += (scale[i] * error[i]) * (scale[i] * error[i]);
+    return std::sqrt(sum / error.size());
+}
+
+// The rows of the velocity constraints: Simbody's G, then one unit row for every mobility whose
+// motion is prescribed (locked joints, MobilizedBody::lock).
+Matrix calcConstraintRows(const SimTK::SimbodyMatterSubsystem& matter, const State& s) {
+    Matrix G;
+    matter.calcG(s, G);
+    std::vector<int> fixed;
+    for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+        const SimTK::MobilizedBody& mb = matter.getMobilizedBody(b);
+        if (mb.getUMotionMethod(s) == SimTK::Motion::Free) continue;
+        for (int k = 0; k < mb.getNumU(s); ++k) fixed.push_back(mb.getFirstUIndex(s) + k);
+    }
+    Matrix rows(G.nrow() + static_cast<int>(fixed.size()), s.getNU(), 0.0);
+    if (G.nrow() > 0) rows(0, 0, G.nrow(), s.getNU()) = G;
+    for (std::size_t i = 0; i < fixed.size(); ++i) rows(G.nrow() + static_cast<int>(i), fixed[i]) = 1;
+    return rows;
+}
+
+}  // namespace
+
+ImplicitDampingIntegrator::ImplicitDampingIntegrator(const SimTK::MultibodySystem& system,
+                                                     std::vector<const ForceJacobianSource*> sources,
+                                                     double accuracy, double max_step_s)
+    : m_system(system), m_sources(std::move(sources)), m_accuracy(accuracy), m_maxStep(max_step_s),
+      m_hNext(system.getDefaultTimeScale() / 10) {  // Simbody's first trial step
+    if (!(accuracy > 0)) throw std::invalid_argument("implicit_damping: accuracy must be > 0");
+}
+
+void ImplicitDampingIntegrator::realize(State& s) {
+    if (s.getSystemStage() < Stage::Acceleration) ++m_realizations;
+    m_system.realize(s, Stage::Acceleration);
+}
+
+// Prescribed motion, projection onto the constraints to accuracy / 10 (Simbody's default
+// constraint tolerance), the auto-update discrete variables of the new step start swapped in
+// (their updates are computed from the configuration at Stage::Position), then realized.
+void ImplicitDampingIntegrator::finishState(State& s) {
+    const double tolerance = m_accuracy / 10;
+    m_system.realize(s, Stage::Time);
+    m_system.prescribeQ(s);
+    m_system.realize(s, Stage::Position);
+    m_system.projectQ(s, tolerance);
+    m_system.prescribeU(s);
+    m_system.realize(s, Stage::Velocity);
+    m_system.projectU(s, tolerance);
+    m_system.realize(s, Stage::Velocity);
+    s.autoUpdateDiscreteVariables();
+    realize(s);
+}
+
+void ImplicitDampingIntegrator::initialize(const State& s) {
+    m_state = s;
+    finishState(m_state);
+    prepareStepStart();
+}
+
+void ImplicitDampingIntegrator::prepareStepStart() {
+    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
+    const State& s = m_state;
+    matter.calcM(s, m_M);
+    m_constraintRows = calcConstraintRows(matter, s);
+    ForceJacobian jacobian(matter, s);
+    for (const ForceJacobianSource* source : m_sources) source->addForceJacobian(s, jacobian);
+    m_D = jacobian.getD();
+    m_K = jacobian.getK();
+    m_uScale = calcRelativeScaling(s.getU(), s.getUWeights());
+    m_zScale = calcRelativeScaling(s.getZ(), s.getZWeights());
+    m_witnesses = s.getEventTriggers();
+    m_system.calcEventTriggerInfo(s, m_triggerInfo);
+    m_factoredStep = -1;
+}
+
+void ImplicitDampingIntegrator::factorize(double h) {
+    const int nu = m_M.nrow();
+    const int nc = m_constraintRows.nrow();
+    Matrix W(nu + nc, nu + nc, 0.0);
+    W(0, 0, nu, nu) = m_M + (kGamma * h) * m_D + (kGamma * h) * (kGamma * h) * m_K;
+    if (nc > 0) {
+        W(nu, 0, nc, nu) = m_constraintRows;
+        W(0, nu, nu, nc) = ~m_constraintRows;
+    }
+    m_W.factor(W);
+    m_factoredStep = h;
+}
+
+// (I - gamma h A)^-1 F for a stage right-hand side F = (F_q, F_u, F_z), A the frozen Jacobian
+// [0, N; -M^-1 K N^+, -M^-1 D] of (q, u) (z explicit). Eliminating k_q = F_q + gamma h N k_u:
+// (M + gamma h D + gamma^2 h^2 K) k_u = M F_u - gamma h K N^+ F_q with the constraints G k_u = G F_u,
+// solved for the change delta = k_u - F_u:
+// W delta + G^T mu = -gamma h D F_u - (gamma h)^2 K F_u - gamma h K N^+ F_q, G delta = 0.
+Vector ImplicitDampingIntegrator::solveStage(const Vector& F) const {
+    const State& s0 = m_state;
+    const int nq = s0.getNQ(), nu = s0.getNU();
+    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
+    const double gh = kGamma * m_factoredStep;
+    const Vector F_u = F(nq, nu);
+    Vector w;
+    matter.multiplyByNInv(s0, false, F(0, nq), w);
+    Vector rhs(nu + m_constraintRows.nrow(), 0.0);
+    rhs(0, nu) = -gh * (m_D * F_u + m_K * (gh * F_u + w));
+    Vector x;
+    m_W.solve(rhs, x);
+    Vector k = F;
+    k(nq, nu) += x(0, nu);
+    Vector Nk;
+    matter.multiplyByN(s0, false, k(nq, nu), Nk);
+    k(0, nq) += gh * Nk;
+    return k;
+}
+
+double ImplicitDampingIntegrator::calcErrorNorm(const Vector& error) const {
+    const State& s = m_state;
+    const int nq = s.getNQ(), nu = s.getNU(), nz = s.getNZ();
+    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
+    // q errors as Simbody scales them: N Wu N^+ dq.
+    Vector du, dqw;
+    matter.multiplyByNInv(s, false, error(0, nq), du);
+    const Vector& wu = s.getUWeights();
+    for (int i = 0; i < nu; ++i) du[i] *= wu[i];
+    matter.multiplyByN(s, false, du, dqw);
+    const double qNorm = calcScaledRMS(Vector(nq, 1.0), dqw);
+    const double uNorm = calcScaledRMS(m_uScale, error(nq, nu));
+    const double zNorm = calcScaledRMS(m_zScale, error(nq + nu, nz));
+    return std::max({qNorm, uNorm, zNorm}) / m_accuracy;
+}
+
+// One ROS2 step from m_state to time t1 into `out`; false if its error norm exceeds 1 (then `out`
+// is not finished) unless `anyError`.
+bool ImplicitDampingIntegrator::attemptStep(double t1, State& out, double& errorNorm, bool anyError) {
+    const State& s0 = m_state;
+    const double h = t1 - s0.getTime();
+    if (h != m_factoredStep) factorize(h);
+    const Vector& y0 = s0.getY();
+    const Vector k1 = solveStage(s0.getYDot());
+    out = s0;
+    out.updTime() = t1;
+    out.updY() = y0 + h * k1;
+    m_system.realize(out, Stage::Time);
+    m_system.prescribeQ(out);
+    m_system.realize(out, Stage::Position);
+    m_system.prescribeU(out);
+    realize(out);
+    const Vector k2 = solveStage(out.getYDot() - 2 * k1);
+    // The stiff filter of the error estimate (Shampine; Hairer and Wanner, Solving ODEs II,
+    // IV.8): the estimate through (I - gamma h A)^-1. On a damped mode in its quasi-steady state
+    // (the velocity lagging its slow target by a / lambda) the embedded first-order solution
+    // keeps 1 - 1/gamma = 41 % of that lag whatever h is, while the L-stable solution does not:
+    // unfiltered, the estimate would cap the step at the lag, not at the error. Modes with
+    // gamma h |lambda| << 1 are left as they are.
+    const Vector error = solveStage((0.5 * h) * (k1 + k2));
+    errorNorm = calcErrorNorm(error);
+    if (errorNorm > 1 && !anyError) return false;
+    out.updY() = y0 + (1.5 * h) * k1 + (0.5 * h) * k2;
+    finishState(out);
+    return true;
+}
+
+Vector ImplicitDampingIntegrator::calcWitnesses(const State& s) const { return s.getEventTriggers(); }
+
+// The triggers whose sign changed from `before` to `after` in a direction they watch.
+std::vector<int> ImplicitDampingIntegrator::findTriggered(const Vector& before, const Vector& after) const {
+    std::vector<int> triggered;
+    for (int i = 0; i < before.size(); ++i) {
+        const SimTK::Event::Trigger seen = SimTK::Event::classifyTransition(
+                SimTK::sign(before[i]), SimTK::sign(after[i]));
+        if (SimTK::Event::maskTransition(seen, m_triggerInfo[i].calcTransitionMask()) !=
+            SimTK::Event::NoEventTrigger)
+            triggered.push_back(i);
+    }
+    return triggered;
+}
+
+// `end` is the accepted step of size h from m_state. If triggers changed sign over it, the
+// earliest such time is bracketed by re-taking the step shorter (regula falsi on the triggered
+// witnesses, kept kBracketBuffer inside the bracket), `end` becomes the state at the bracket's
+// upper end and the System's handlers run on it.
+void ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
+    Vector wHigh = calcWitnesses(end);
+    std::vector<int> triggered = findTriggered(m_witnesses, wHigh);
+    if (triggered.empty()) return;
+    const double t0 = m_state.getTime();
+    double tLow = t0, tHigh = t0 + h;
+    Vector wLow = m_witnesses;
+    double window = SimTK::Infinity;
+    for (int i : triggered)
+        window = std::min(window, m_accuracy * m_system.getDefaultTimeScale() *
+                                          m_triggerInfo[i].getRequiredLocalizationTimeWindow());
+    State trial;
+    while (tHigh - tLow > window) {
+        const double width = tHigh - tLow;
+        double estimate = tHigh;
+        for (int i : triggered)
+            estimate = std::min(estimate, tLow + width * wLow[i] / (wLow[i] - wHigh[i]));
+        estimate = std::clamp(estimate, tLow + kBracketBuffer * width, tHigh - kBracketBuffer * width);
+        double errorNorm = 0;
+        attemptStep(estimate, trial, errorNorm, true);  // shorter than the accepted step
+        const Vector w = calcWitnesses(trial);
+        const std::vector<int> now = findTriggered(m_witnesses, w);
+        if (now.empty()) {
+            tLow = estimate;
+            wLow = w;
+        } else {
+            tHigh = estimate;
+            wHigh = w;
+            triggered = now;
+            end = trial;
+        }
+    }
+    SimTK::Array_<SimTK::EventId> ids;
+    for (int i : triggered) ids.push_back(m_triggerInfo[i].getEventId());
+    SimTK::HandleEventsResults results;
+    m_system.handleEvents(end, SimTK::Event::Cause::Triggered, ids,
+                          SimTK::HandleEventsOptions(m_accuracy / 10), results);
+    if (results.getExitStatus() == SimTK::HandleEventsResults::Failed)
+        throw std::runtime_error("implicit_damping: an event handler failed at t = " +
+                                 std::to_string(end.getTime()) + ": " + results.getMessage());
+    realize(end);
+}
+
+void ImplicitDampingIntegrator::stepTo(double time_s) {
+    State next;
+    while (m_state.getTime() < time_s) {
+        const double remaining = time_s - m_state.getTime();
+        double h = std::min(m_hNext, m_maxStep > 0 ? m_maxStep : SimTK::Infinity);
+        const bool clipped = h >= remaining;
+        if (clipped) h = remaining;
+        double errorNorm = 0;
+        while (!attemptStep(clipped && h == remaining ? time_s : m_state.getTime() + h, next,
+                            errorNorm)) {
+            ++m_rejected;
+            h *= std::max(kMinShrink, kSafety / std::sqrt(errorNorm));
+            if (h < kMinStep_s)
+                throw std::runtime_error("implicit_damping: step size below 1e-12 s at t = " +
+                                         std::to_string(m_state.getTime()) + " s");
+        }
+        const bool landed = h == remaining;
+        const double grown = h * std::min(kMaxGrowth, kSafety / std::sqrt(std::max(errorNorm, 1e-10)));
+        // A step cut short to land on the output time says nothing against the longer step.
+        m_hNext = landed && clipped ? std::max(m_hNext, grown) : grown;
+        ++m_steps;
+        localizeAndHandleEvents(h, next);
+        m_state = std::move(next);
+        prepareStepStart();
+    }
+}
+
+}  // namespace atb::sim

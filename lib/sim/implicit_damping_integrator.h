@@ -1,0 +1,91 @@
+#pragma once
+// An integrator implicit in the stiff forces: ROS2, the two-stage Rosenbrock W-method of Verwer,
+// Spee, Blom and Hundsdorfer (1999), applied to y = (q, u, z) with the frozen Jacobian
+// A = [0, N; -M^-1 K N^+, -M^-1 D] in the (q, u) block, D = -df/du and K = -df/dq the force
+// elements report (sim/force_jacobian.h). Why (docs/integrator.md): ATB's regularised laws (seat
+// friction reaching full strength at 2 in/s, the contact rate factor, the joint-stop
+// dissipation factor, the muscles' f_DE and f_v slope) act as dampers with time constants down
+// to 0.2 ms (the pelvis on the seat), which cap an explicit Runge-Kutta's step; with them
+// implicit, their springs' coupling must be implicit too, or the quasi-static damped modes
+// carry large error constants. The muscle states z stay explicit (not stiff).
+//
+// One step of size h from y0, gamma = 1 + 1/sqrt(2), (I - gamma h A) solved through
+// W = [M + gamma h D + (gamma h)^2 K, G^T; G, 0] (G the constraint matrix and unit rows fixing
+// prescribed or locked mobilities), factored once per step:
+//   (I - gamma h A) k1 = F(y0)
+//   (I - gamma h A) k2 = F(y0 + h k1) - 2 k1
+//   y1 = y0 + 3/2 h k1 + 1/2 h k2,    error estimate 1/2 h (k1 + k2) (y0 + h k1 is first order)
+// y1 is second order for ANY A (W-method), so the Jacobian's quality (tangent by differences,
+// geometric terms left out, frozen over the step) decides the stability, never the accuracy.
+// q advances through N(q) u. y1 is projected onto the constraints (Simbody's projectQ/U). The
+// error estimate is filtered through (I - gamma h A)^-1 (stiff filter, attemptStep); then the
+// error norm is
+// Simbody's: the RMS norm of q (scaled through N Wu N^+), u and z errors, each with relative
+// scaling min(w, 1/|y|), the largest of the three compared with `accuracy`, as for RK-Merson.
+//
+// Steps end exactly at each stepTo() time (outputs are states, never interpolated). The
+// auto-update discrete variables are swapped in at every step start, as Simbody's integrators do.
+// Triggered events: the witnesses' signs at both ends of each accepted step are compared with
+// their trigger masks; a transition is localized by regula falsi on re-taken steps from the step
+// start until the bracket is narrower than accuracy x the System's time scale x the witness's
+// localization window (Simbody's rule), and System::handleEvents runs at the bracket's end.
+
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "sim/force_jacobian.h"
+
+namespace atb::sim {
+
+class ImplicitDampingIntegrator {
+public:
+    // @param max_step_s  0 for no limit
+    ImplicitDampingIntegrator(const SimTK::MultibodySystem& system,
+                              std::vector<const ForceJacobianSource*> sources, double accuracy,
+                              double max_step_s);
+
+    // Projects the State onto the constraints and realizes it to Stage::Acceleration.
+    void initialize(const SimTK::State& s);
+    // Advances to exactly `time_s`, handling the events on the way. Throws std::runtime_error if
+    // the step size falls below the minimum.
+    void stepTo(double time_s);
+    const SimTK::State& getState() const { return m_state; }
+
+    long getNumStepsTaken() const { return m_steps; }
+    long getNumRealizations() const { return m_realizations; }
+    long getNumStepsRejected() const { return m_rejected; }
+
+private:
+
+    void prepareStepStart();
+    void finishState(SimTK::State& s);
+    void factorize(double h);
+    SimTK::Vector solveStage(const SimTK::Vector& F) const;
+    bool attemptStep(double t1, SimTK::State& out, double& errorNorm, bool anyError = false);
+    double calcErrorNorm(const SimTK::Vector& error) const;
+    void realize(SimTK::State& s);
+    SimTK::Vector calcWitnesses(const SimTK::State& s) const;
+    std::vector<int> findTriggered(const SimTK::Vector& before, const SimTK::Vector& after) const;
+    void localizeAndHandleEvents(double h, SimTK::State& end);
+
+    const SimTK::MultibodySystem& m_system;
+    std::vector<const ForceJacobianSource*> m_sources;
+    double m_accuracy;
+    double m_maxStep;
+    double m_hNext;
+
+    SimTK::State m_state;  // the current state, realized to Stage::Acceleration
+    // Step-start data, kept across retries of the same step.
+    SimTK::Matrix m_M, m_D, m_K, m_constraintRows;
+    SimTK::Vector m_uScale, m_zScale, m_witnesses;
+    SimTK::Array_<SimTK::EventTriggerInfo> m_triggerInfo;
+    double m_factoredStep = -1;
+    SimTK::FactorLU m_W;
+
+    long m_steps = 0;
+    long m_realizations = 0;
+    long m_rejected = 0;
+};
+
+}  // namespace atb::sim

@@ -1,0 +1,33 @@
+#pragma once
+// What the output loop of sim/simulation.cpp needs from an integrator: start from a State, advance
+// to an output time exactly (events handled on the way), and the State there, realized to
+// Stage::Acceleration. Two implementations: Simbody's own integrators under a TimeStepper
+// (rk_merson, rk3, rk_feldberg, cpodes) and the implicit-damping integrator
+// (sim/implicit_damping_integrator.h).
+
+#include <memory>
+#include <vector>
+
+#include "simbody_headers.h"
+
+#include "model/experiment.h"
+#include "sim/force_jacobian.h"
+
+namespace atb::sim {
+
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+    virtual void initialize(const SimTK::State& s) = 0;
+    virtual void stepTo(double time_s) = 0;
+    virtual const SimTK::State& getState() const = 0;
+    virtual long getNumStepsTaken() const = 0;
+    virtual long getNumRealizations() const = 0;
+};
+
+// `sources` are the force elements that report a velocity Jacobian (used by implicit_damping).
+std::unique_ptr<Stepper> makeStepper(const SimTK::MultibodySystem& system,
+                                     const SimulationSettings& settings,
+                                     std::vector<const ForceJacobianSource*> sources);
+
+}  // namespace atb::sim

@@ -1,0 +1,243 @@
+// The implicit-damping integrator (sim/implicit_damping_integrator.h) on rigs with hand values:
+// a stiff damped slider that RK-Merson must creep through, its convergence order, its energy, a
+// closed loop, an event time and outputs that do not depend on the internal steps.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "sim/implicit_damping_integrator.h"
+#include "sim/force_jacobian.h"
+
+namespace atb::sim {
+namespace {
+
+using SimTK::Vec3;
+
+// F = -k x - c v along the slider's x axis, reporting its damping c as a point block.
+class SpringDamper : public SimTK::Force::Custom::Implementation, public ForceJacobianSource {
+public:
+    SpringDamper(SimTK::MobilizedBody body, double k, double c) : m_body(body), m_k(k), m_c(c) {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
+        const double x = m_body.getOneQ(s, 0), v = m_body.getOneU(s, 0);
+        m_body.applyForceToBodyPoint(s, Vec3(0), Vec3(-m_k * x - m_c * v, 0, 0), bodyForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
+        const double x = m_body.getOneQ(s, 0);
+        return 0.5 * m_k * x * x;
+    }
+    bool dependsOnlyOnPositions() const override { return false; }
+    void addForceJacobian(const SimTK::State& s, ForceJacobian& jacobian) const override {
+        SimTK::Mat33 C(0), S(0);
+        C(0, 0) = m_c;
+        S(0, 0) = m_k;
+        jacobian.addPointBlock(m_body, m_body.getMatterSubsystem().getGround(),
+                               m_body.getBodyOriginLocation(s), C, S);
+    }
+
+private:
+    SimTK::MobilizedBody m_body;
+    double m_k, m_c;
+};
+
+// A 1 kg slider from x0 = 1 at rest.
+struct SliderRig {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    SimTK::MobilizedBody::Slider slider;
+    const SpringDamper* element = nullptr;
+
+    SliderRig(double k, double c)
+        : slider(matter.Ground(), SimTK::Transform(),
+                 SimTK::Body::Rigid(SimTK::MassProperties(1.0, Vec3(0), SimTK::UnitInertia(1))),
+                 SimTK::Transform()) {
+        auto* e = new SpringDamper(slider, k, c);
+        SimTK::Force::Custom(forces, e);
+        element = e;
+    }
+    SimTK::State makeState() {
+        SimTK::State s = system.realizeTopology();
+        slider.setOneQ(s, 0, 1.0);
+        return s;
+    }
+    double getX(const SimTK::State& s) const { return slider.getOneQ(s, 0); }
+};
+
+// The overdamped x(t) = (r2 e^{r1 t} - r1 e^{r2 t}) / (r2 - r1) from x = 1 at rest, m = 1.
+double calcOverdampedX(double k, double c, double t) {
+    const double root = std::sqrt(c * c / 4 - k);
+    const double r1 = -c / 2 + root, r2 = -c / 2 - root;
+    return (r2 * std::exp(r1 * t) - r1 * std::exp(r2 * t)) / (r2 - r1);
+}
+
+constexpr double kStiffK = 1e4;  // N/m
+constexpr double kStiffC = 1e4;  // N s/m: the fast mode's time constant m/c is 0.1 ms
+
+TEST(ImplicitDampingIntegrator, TakesAStiffDamperInStepsFarAboveTwoMOverC) {
+    SliderRig rig(kStiffK, kStiffC);
+    ImplicitDampingIntegrator integ(rig.system, {rig.element}, 1e-4, 0);
+    integ.initialize(rig.makeState());
+    integ.stepTo(1.0);
+    EXPECT_NEAR(rig.getX(integ.getState()), calcOverdampedX(kStiffK, kStiffC, 1.0), 1e-4);
+    const double meanStep = 1.0 / static_cast<double>(integ.getNumStepsTaken());
+    EXPECT_GT(meanStep, 10 * 2 / kStiffC);  // h c / m >> 2
+
+    SimTK::State s = rig.makeState();
+    SimTK::RungeKuttaMersonIntegrator rk(rig.system);
+    rk.setAccuracy(1e-4);
+    SimTK::TimeStepper stepper(rig.system, rk);
+    stepper.initialize(s);
+    stepper.stepTo(1.0);
+    // RK-Merson creeps: its steps stay below its stability limit (about 3.5 m / c).
+    EXPECT_GT(rk.getNumStepsTaken(), static_cast<int>(1.0 / (4 / kStiffC)));
+    EXPECT_GT(rk.getNumStepsTaken(), 5 * integ.getNumStepsTaken());
+}
+
+// With an accuracy no step can miss, the step is the maximum step: a ladder h, h/2, h/4.
+TEST(ImplicitDampingIntegrator, ConvergesAtLeastAtFirstOrderOnAStepLadder) {
+    std::vector<double> errors;
+    for (double h : {0.01, 0.005, 0.0025}) {
+        SliderRig rig(kStiffK, kStiffC);
+        ImplicitDampingIntegrator integ(rig.system, {rig.element}, 1e6, h);
+        integ.initialize(rig.makeState());
+        integ.stepTo(0.5);
+        EXPECT_NEAR(integ.getNumStepsTaken(), std::lround(0.5 / h), 1);
+        errors.push_back(std::abs(rig.getX(integ.getState()) - calcOverdampedX(kStiffK, kStiffC, 0.5)));
+    }
+    for (std::size_t i = 0; i + 1 < errors.size(); ++i) EXPECT_GT(errors[i] / errors[i + 1], 1.9);
+}
+
+TEST(ImplicitDampingIntegrator, EnergyNeverGrowsWithDampingOn) {
+    SliderRig rig(1e4, 1e3);  // underdamped in the spring, stiff in the damper
+    ImplicitDampingIntegrator integ(rig.system, {rig.element}, 1e-4, 0);
+    integ.initialize(rig.makeState());
+    double previous = rig.system.calcEnergy(integ.getState());
+    for (int k = 1; k <= 200; ++k) {
+        integ.stepTo(k * 1e-3);
+        const double energy = rig.system.calcEnergy(integ.getState());
+        ASSERT_LE(energy, previous * (1 + 1e-12)) << "t = " << k * 1e-3;
+        previous = energy;
+    }
+    EXPECT_LT(previous, 0.05 * 0.5 * 1e4);  // the slow mode e^{-10 t}: about 2 % left at 0.2 s
+}
+
+// A double pendulum whose tip is held to Ground by a ball constraint (a closed loop), with a
+// damped pin: its position error stays below the constraint tolerance over 2 s.
+class PinDamper : public SimTK::Force::Custom::Implementation, public ForceJacobianSource {
+public:
+    PinDamper(SimTK::MobilizedBody body, double c) : m_body(body), m_c(c) {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<Vec3>&,
+                   SimTK::Vector& mobilityForces) const override {
+        m_body.applyOneMobilityForce(s, 0, -m_c * m_body.getOneU(s, 0), mobilityForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    bool dependsOnlyOnPositions() const override { return false; }
+    void addForceJacobian(const SimTK::State& s, ForceJacobian& jacobian) const override {
+        // The pin's relative angular velocity is along its z axis.
+        const Vec3 z_G = m_body.getBodyRotation(s).z();
+        jacobian.addAngularBlock(m_body, m_body.getParentMobilizedBody(), m_c * (z_G * ~z_G),
+                                 SimTK::Mat33(0));
+    }
+
+private:
+    SimTK::MobilizedBody m_body;
+    double m_c;
+};
+
+TEST(ImplicitDampingIntegrator, KeepsAClosedLoopClosed) {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    SimTK::Force::UniformGravity(forces, matter, Vec3(0, -9.81, 0));
+    const SimTK::Body::Rigid link(
+            SimTK::MassProperties(1.0, Vec3(0, -0.5, 0), SimTK::UnitInertia(0.35, 0.1, 0.35)));
+    SimTK::MobilizedBody::Pin upper(matter.Ground(), SimTK::Transform(), link, SimTK::Transform());
+    SimTK::MobilizedBody::Pin lower(upper, SimTK::Transform(Vec3(0, -1, 0)), link, SimTK::Transform());
+    SimTK::MobilizedBody::Pin third(lower, SimTK::Transform(Vec3(0, -1, 0)), link, SimTK::Transform());
+    SimTK::Constraint::Ball(matter.Ground(), Vec3(1.5, -1.2, 0), third, Vec3(0, -1, 0));
+    auto* damper = new PinDamper(lower, 2e3);  // c / I = 2e4 1/s: stiff
+    SimTK::Force::Custom(forces, damper);
+    SimTK::State s = system.realizeTopology();
+    upper.setOneQ(s, 0, -0.3);
+    lower.setOneQ(s, 0, 0.9);
+    third.setOneQ(s, 0, 0.6);
+    system.realizeModel(s);
+    system.realize(s, SimTK::Stage::Position);
+    SimTK::Assembler(system).setAccuracy(1e-12).assemble(s);
+    const double accuracy = 1e-4;
+    ImplicitDampingIntegrator integ(system, {damper}, accuracy, 0);
+    integ.initialize(s);
+    for (int k = 1; k <= 200; ++k) {
+        integ.stepTo(k * 0.01);
+        ASSERT_LT(integ.getState().getQErr().normInf(), accuracy) << "t = " << k * 0.01;
+    }
+    EXPECT_GT(integ.getNumStepsTaken(), 0);
+}
+
+// Fires once when the slider, pushed by a constant force from rest, passes x*.
+class PassEvent : public SimTK::TriggeredEventHandler {
+public:
+    PassEvent(SimTK::MobilizedBody body, double x) : SimTK::TriggeredEventHandler(SimTK::Stage::Position),
+        m_body(body), m_x(x) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(true);
+        getTriggerInfo().setTriggerOnFallingSignTransition(false);
+    }
+    SimTK::Real getValue(const SimTK::State& s) const override { return m_body.getOneQ(s, 0) - m_x; }
+    void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+        times.push_back(s.getTime());
+        terminate = false;
+    }
+    mutable std::vector<double> times;
+
+private:
+    SimTK::MobilizedBody m_body;
+    double m_x;
+};
+
+TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindow) {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    SimTK::MobilizedBody::Slider slider(matter.Ground(), SimTK::Transform(),
+        SimTK::Body::Rigid(SimTK::MassProperties(2.0, Vec3(0), SimTK::UnitInertia(1))), SimTK::Transform());
+    SimTK::Force::ConstantForce(forces, slider, Vec3(0), Vec3(8, 0, 0));  // a = 4 m/s^2
+    auto* event = new PassEvent(slider, 0.5);
+    system.addEventHandler(event);
+    const double accuracy = 1e-4;
+    ImplicitDampingIntegrator integ(system, {}, accuracy, 0);
+    integ.initialize(system.realizeTopology());
+    for (int k = 1; k <= 10; ++k) integ.stepTo(k * 0.1);
+    ASSERT_EQ(event->times.size(), 1u);
+    // x = a t^2 / 2 = 0.5 at t* = 0.5 s; the window is accuracy x 0.1 s x 0.1, and the motion is
+    // a quadratic that the second-order steps integrate exactly.
+    const double window = accuracy * system.getDefaultTimeScale() * 0.1;
+    EXPECT_LE(event->times[0] - 0.5, window + 1e-12);
+    EXPECT_GE(event->times[0] - 0.5, -1e-12);
+}
+
+// The state at each output time does not depend on how the steps reached it, to the accuracy:
+// every 1 ms against every 10 ms, and the time is the output time exactly.
+TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheInternalSteps) {
+    SliderRig fine(1e4, 50), coarse(1e4, 50);
+    ImplicitDampingIntegrator a(fine.system, {fine.element}, 1e-5, 0);
+    ImplicitDampingIntegrator b(coarse.system, {coarse.element}, 1e-5, 0);
+    a.initialize(fine.makeState());
+    b.initialize(coarse.makeState());
+    for (int k = 1; k <= 10; ++k) {
+        for (int j = 1; j <= 10; ++j) {
+            a.stepTo((10 * (k - 1) + j) * 1e-3);
+            EXPECT_EQ(a.getState().getTime(), (10 * (k - 1) + j) * 1e-3);
+        }
+        b.stepTo(k * 1e-2);
+        EXPECT_EQ(b.getState().getTime(), k * 1e-2);
+        EXPECT_NEAR(fine.getX(a.getState()), coarse.getX(b.getState()), 1e-4) << "t = " << k * 1e-2;
+    }
+    EXPECT_NE(a.getNumStepsTaken(), b.getNumStepsTaken());
+}
+
+}  // namespace
+}  // namespace atb::sim
