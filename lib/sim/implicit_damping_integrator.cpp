@@ -25,6 +25,8 @@ constexpr double kMinShrink = 0.1;
 constexpr double kMinStep_s = 1e-12;
 // The bracket of a localized event keeps this fraction clear of its ends (Simbody's buffer).
 constexpr double kBracketBuffer = 0.1;
+// Steps between fresh Jacobians (prepareStepStart).
+constexpr int kJacobianSteps = 5;
 
 // Simbody's relative scaling of u and z: min(w_i, 1/|y_i|).
 Vector calcRelativeScaling(const Vector& y, const Vector& w) {
@@ -95,23 +97,30 @@ void ImplicitDampingIntegrator::finishState(State& s) {
 void ImplicitDampingIntegrator::initialize(const State& s) {
     m_state = s;
     finishState(m_state);
-    prepareStepStart();
+    prepareStepStart(true);
 }
 
-void ImplicitDampingIntegrator::prepareStepStart() {
+// M, the constraint rows and the force Jacobians cost several realizations to form, so they
+// are kept for kJacobianSteps steps (a W-method stays second order with any A; only the
+// stability margin of the modes they describe changes slowly with the configuration) and
+// formed afresh after an event (which may lock a joint or change the forces' laws).
+void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian) {
     const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
     const State& s = m_state;
-    matter.calcM(s, m_M);
-    m_constraintRows = calcConstraintRows(matter, s);
-    ForceJacobian jacobian(matter, s);
-    for (const ForceJacobianSource* source : m_sources) source->addForceJacobian(s, jacobian);
-    m_D = jacobian.getD();
-    m_K = jacobian.getK();
+    if (refreshJacobian || ++m_jacobianAge >= kJacobianSteps) {
+        matter.calcM(s, m_M);
+        m_constraintRows = calcConstraintRows(matter, s);
+        ForceJacobian jacobian(matter, s);
+        for (const ForceJacobianSource* source : m_sources) source->addForceJacobian(s, jacobian);
+        m_D = jacobian.getD();
+        m_K = jacobian.getK();
+        m_jacobianAge = 0;
+        m_factoredStep = -1;
+    }
     m_uScale = calcRelativeScaling(s.getU(), s.getUWeights());
     m_zScale = calcRelativeScaling(s.getZ(), s.getZWeights());
     m_witnesses = s.getEventTriggers();
     m_system.calcEventTriggerInfo(s, m_triggerInfo);
-    m_factoredStep = -1;
 }
 
 void ImplicitDampingIntegrator::factorize(double h) {
@@ -218,10 +227,10 @@ std::vector<int> ImplicitDampingIntegrator::findTriggered(const Vector& before, 
 // earliest such time is bracketed by re-taking the step shorter (regula falsi on the triggered
 // witnesses, kept kBracketBuffer inside the bracket), `end` becomes the state at the bracket's
 // upper end and the System's handlers run on it.
-void ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
+bool ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
     Vector wHigh = calcWitnesses(end);
     std::vector<int> triggered = findTriggered(m_witnesses, wHigh);
-    if (triggered.empty()) return;
+    if (triggered.empty()) return false;
     const double t0 = m_state.getTime();
     double tLow = t0, tHigh = t0 + h;
     Vector wLow = m_witnesses;
@@ -259,6 +268,7 @@ void ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
         throw std::runtime_error("implicit_damping: an event handler failed at t = " +
                                  std::to_string(end.getTime()) + ": " + results.getMessage());
     realize(end);
+    return true;
 }
 
 void ImplicitDampingIntegrator::stepTo(double time_s) {
@@ -282,9 +292,9 @@ void ImplicitDampingIntegrator::stepTo(double time_s) {
         // A step cut short to land on the output time says nothing against the longer step.
         m_hNext = landed && clipped ? std::max(m_hNext, grown) : grown;
         ++m_steps;
-        localizeAndHandleEvents(h, next);
+        const bool handled = localizeAndHandleEvents(h, next);
         m_state = std::move(next);
-        prepareStepStart();
+        prepareStepStart(handled);
     }
 }
 

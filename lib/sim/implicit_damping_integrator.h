@@ -58,7 +58,7 @@ public:
 
 private:
 
-    void prepareStepStart();
+    void prepareStepStart(bool refreshJacobian);
     void finishState(SimTK::State& s);
     void factorize(double h);
     SimTK::Vector solveStage(const SimTK::Vector& F) const;
@@ -67,7 +67,7 @@ private:
     void realize(SimTK::State& s);
     SimTK::Vector calcWitnesses(const SimTK::State& s) const;
     std::vector<int> findTriggered(const SimTK::Vector& before, const SimTK::Vector& after) const;
-    void localizeAndHandleEvents(double h, SimTK::State& end);
+    bool localizeAndHandleEvents(double h, SimTK::State& end);
 
     const SimTK::MultibodySystem& m_system;
     std::vector<const ForceJacobianSource*> m_sources;
@@ -81,6 +81,7 @@ private:
     SimTK::Vector m_uScale, m_zScale, m_witnesses;
     SimTK::Array_<SimTK::EventTriggerInfo> m_triggerInfo;
     double m_factoredStep = -1;
+    int m_jacobianAge = 0;
     SimTK::FactorLU m_W;
 
     long m_steps = 0;
