@@ -15,10 +15,60 @@ using SimTK::Vector;
 
 namespace {
 
-// ROS2's gamma = 1 + 1/sqrt(2): L-stable, and the same W for both stages (one factorization).
-const double kGamma = 1 + 1 / std::sqrt(2.0);
-// Step-size controller for an error of order h^2: h_new = h min(kMaxGrowth, max(kMinShrink,
-// kSafety / sqrt(error))).
+// ROS34PW2 (Rang and Angermann, BIT 45 (2005) 761): 4 stages, third order for any A (a
+// W-method), L-stable, with an embedded second-order solution; one W for all stages. Its
+// published alpha, Gamma, b and b_hat, turned into the form without products by A (Hairer and
+// Wanner, Solving ODEs II, IV.7): with u_i = h sum_j Gamma_ij k_j,
+//   (I - gamma h A) u_i = gamma h [F(y0 + sum_j a_ij u_j) + sum_j c_ij u_j / h],
+//   a = alpha Gamma^-1, c = -(Gamma^-1 below its diagonal), y1 = y0 + sum_j m_j u_j, m = b Gamma^-1.
+struct RosenbrockTableau {
+    static constexpr int kStages = 4;
+    double gamma = 0;
+    double a[kStages][kStages] = {}, c[kStages][kStages] = {};
+    double m[kStages] = {}, error[kStages] = {};  // y1's weights, y1 - y_hat's weights
+    double time[kStages] = {};                    // the stages' time offsets / h
+};
+
+RosenbrockTableau makeRos34pw2() {
+    constexpr int s = RosenbrockTableau::kStages;
+    const double g = 4.3586652150845900e-01;
+    const double alpha[s][s] = {{0, 0, 0, 0},
+                                {8.7173304301691801e-01, 0, 0, 0},
+                                {8.4457060015369423e-01, -1.1299064236484185e-01, 0, 0},
+                                {0, 0, 1, 0}};
+    const double Gamma[s][s] = {{g, 0, 0, 0},
+                                {-8.7173304301691801e-01, g, 0, 0},
+                                {-9.0338057013044082e-01, 5.4180672388095326e-02, g, 0},
+                                {2.4212380706095346e-01, -1.2232505839045147e+00, 5.4526025533510214e-01, g}};
+    const double b[s] = {2.4212380706095346e-01, -1.2232505839045147e+00, 1.5452602553351020e+00,
+                         4.3586652150845900e-01};
+    const double bHat[s] = {3.7810903145819369e-01, -9.6042292212423178e-02, 5.0000000000000000e-01,
+                            2.1793326075422950e-01};
+    double inverse[s][s] = {};  // Gamma^-1 by forward substitution (lower triangular)
+    for (int j = 0; j < s; ++j)
+        for (int i = j; i < s; ++i) {
+            double sum = i == j ? 1.0 : 0.0;
+            for (int k = j; k < i; ++k) sum -= Gamma[i][k] * inverse[k][j];
+            inverse[i][j] = sum / Gamma[i][i];
+        }
+    RosenbrockTableau t;
+    t.gamma = g;
+    for (int i = 0; i < s; ++i) {
+        for (int j = 0; j < s; ++j) {
+            for (int k = 0; k < s; ++k) t.a[i][j] += alpha[i][k] * inverse[k][j];
+            if (j < i) t.c[i][j] = -inverse[i][j];
+            t.m[j] += b[i] * inverse[i][j];
+            t.error[j] += (b[i] - bHat[i]) * inverse[i][j];
+            t.time[i] += alpha[i][j];
+        }
+    }
+    return t;
+}
+
+const RosenbrockTableau kMethod = makeRos34pw2();
+const double kGamma = kMethod.gamma;
+// Step-size controller for an error estimate of order h^3: h_new = h min(kMaxGrowth,
+// max(kMinShrink, kSafety error^(-1/3))).
 constexpr double kSafety = 0.9;
 constexpr double kMaxGrowth = 5;
 constexpr double kMinShrink = 0.1;
@@ -181,29 +231,45 @@ double ImplicitDampingIntegrator::calcErrorNorm(const Vector& error) const {
 // is not finished) unless `anyError`.
 bool ImplicitDampingIntegrator::attemptStep(double t1, State& out, double& errorNorm, bool anyError) {
     const State& s0 = m_state;
-    const double h = t1 - s0.getTime();
+    const double t0 = s0.getTime();
+    const double h = t1 - t0;
     if (h != m_factoredStep) factorize(h);
     const Vector& y0 = s0.getY();
-    const Vector k1 = solveStage(s0.getYDot());
+    Vector u[RosenbrockTableau::kStages];
     out = s0;
-    out.updTime() = t1;
-    out.updY() = y0 + h * k1;
-    m_system.realize(out, Stage::Time);
-    m_system.prescribeQ(out);
-    m_system.realize(out, Stage::Position);
-    m_system.prescribeU(out);
-    realize(out);
-    const Vector k2 = solveStage(out.getYDot() - 2 * k1);
+    for (int i = 0; i < RosenbrockTableau::kStages; ++i) {
+        Vector rhs;
+        if (i == 0) {
+            rhs = s0.getYDot();
+        } else {
+            Vector y = y0;
+            for (int j = 0; j < i; ++j) y += kMethod.a[i][j] * u[j];
+            out.updTime() = kMethod.time[i] == 1 ? t1 : t0 + kMethod.time[i] * h;
+            out.updY() = y;
+            m_system.realize(out, Stage::Time);
+            m_system.prescribeQ(out);
+            m_system.realize(out, Stage::Position);
+            m_system.prescribeU(out);
+            realize(out);
+            rhs = out.getYDot();
+        }
+        for (int j = 0; j < i; ++j) rhs += (kMethod.c[i][j] / h) * u[j];
+        u[i] = (kGamma * h) * solveStage(rhs);
+    }
     // The stiff filter of the error estimate (Shampine; Hairer and Wanner, Solving ODEs II,
     // IV.8): the estimate through (I - gamma h A)^-1. On a damped mode in its quasi-steady state
-    // (the velocity lagging its slow target by a / lambda) the embedded first-order solution
-    // keeps 1 - 1/gamma = 41 % of that lag whatever h is, while the L-stable solution does not:
-    // unfiltered, the estimate would cap the step at the lag, not at the error. Modes with
-    // gamma h |lambda| << 1 are left as they are.
-    const Vector error = solveStage((0.5 * h) * (k1 + k2));
-    errorNorm = calcErrorNorm(error);
+    // (the velocity lagging its slow target by a / lambda) an embedded solution that is not
+    // L-stable keeps part of that lag whatever h is: unfiltered, the estimate would cap the step
+    // at the lag, not at the error. Modes with gamma h |lambda| << 1 are left as they are.
+    Vector error(y0.size(), 0.0), y1 = y0;
+    for (int j = 0; j < RosenbrockTableau::kStages; ++j) {
+        error += kMethod.error[j] * u[j];
+        y1 += kMethod.m[j] * u[j];
+    }
+    errorNorm = calcErrorNorm(solveStage(error));
     if (errorNorm > 1 && !anyError) return false;
-    out.updY() = y0 + (1.5 * h) * k1 + (0.5 * h) * k2;
+    out.updTime() = t1;
+    out.updY() = y1;
     finishState(out);
     return true;
 }
@@ -282,13 +348,13 @@ void ImplicitDampingIntegrator::stepTo(double time_s) {
         while (!attemptStep(clipped && h == remaining ? time_s : m_state.getTime() + h, next,
                             errorNorm)) {
             ++m_rejected;
-            h *= std::max(kMinShrink, kSafety / std::sqrt(errorNorm));
+            h *= std::max(kMinShrink, kSafety * std::cbrt(1 / errorNorm));
             if (h < kMinStep_s)
                 throw std::runtime_error("implicit_damping: step size below 1e-12 s at t = " +
                                          std::to_string(m_state.getTime()) + " s");
         }
         const bool landed = h == remaining;
-        const double grown = h * std::min(kMaxGrowth, kSafety / std::sqrt(std::max(errorNorm, 1e-10)));
+        const double grown = h * std::min(kMaxGrowth, kSafety * std::cbrt(1 / std::max(errorNorm, 1e-10)));
         // A step cut short to land on the output time says nothing against the longer step.
         m_hNext = landed && clipped ? std::max(m_hNext, grown) : grown;
         ++m_steps;

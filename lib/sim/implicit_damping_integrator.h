@@ -1,6 +1,6 @@
 #pragma once
-// An integrator implicit in the stiff forces: ROS2, the two-stage Rosenbrock W-method of Verwer,
-// Spee, Blom and Hundsdorfer (1999), applied to y = (q, u, z) with the frozen Jacobian
+// An integrator implicit in the stiff forces: ROS34PW2, the four-stage Rosenbrock W-method of
+// Rang and Angermann (2005), applied to y = (q, u, z) with the frozen Jacobian
 // A = [0, N; -M^-1 K N^+, -M^-1 D] in the (q, u) block, D = -df/du and K = -df/dq the force
 // elements report (sim/force_jacobian.h). Why (docs/integrator.md): ATB's regularised laws (seat
 // friction reaching full strength at 2 in/s, the contact rate factor, the joint-stop
@@ -9,14 +9,13 @@
 // implicit, their springs' coupling must be implicit too, or the quasi-static damped modes
 // carry large error constants. The muscle states z stay explicit (not stiff).
 //
-// One step of size h from y0, gamma = 1 + 1/sqrt(2), (I - gamma h A) solved through
+// Each stage solves (I - gamma h A) x = r through one dense KKT matrix
 // W = [M + gamma h D + (gamma h)^2 K, G^T; G, 0] (G the constraint matrix and unit rows fixing
-// prescribed or locked mobilities), factored once per step:
-//   (I - gamma h A) k1 = F(y0)
-//   (I - gamma h A) k2 = F(y0 + h k1) - 2 k1
-//   y1 = y0 + 3/2 h k1 + 1/2 h k2,    error estimate 1/2 h (k1 + k2) (y0 + h k1 is first order)
-// y1 is second order for ANY A (W-method), so the Jacobian's quality (tangent by differences,
-// geometric terms left out, frozen over the step) decides the stability, never the accuracy.
+// prescribed or locked mobilities), factored once per step size. The method is third order for
+// ANY A (W-method), with an embedded second-order solution for the error estimate, and L-stable,
+// so the Jacobian's quality (tangent by differences, geometric terms left out, frozen over
+// several steps) decides the stability, never the accuracy. (A second-order ROS2 was tried
+// first: at the same accuracy it needed 6.8 times RK-Merson's steps on the 2 g study.)
 // q advances through N(q) u. y1 is projected onto the constraints (Simbody's projectQ/U). The
 // error estimate is filtered through (I - gamma h A)^-1 (stiff filter, attemptStep); then the
 // error norm is
