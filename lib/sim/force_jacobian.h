@@ -40,6 +40,9 @@ public:
 
     SimTK::Matrix getD() const { return toMatrix(m_D); }
     SimTK::Matrix getK() const { return toMatrix(m_K); }
+    // The same, row-major nu x nu.
+    const std::vector<double>& getRowMajorD() const { return m_D; }
+    const std::vector<double>& getRowMajorK() const { return m_K; }
 
 private:
     SimTK::Vector calcGeneralizedForce(const SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;

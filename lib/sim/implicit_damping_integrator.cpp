@@ -162,8 +162,8 @@ void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian) {
         m_constraintRows = calcConstraintRows(matter, s);
         ForceJacobian jacobian(matter, s);
         for (const ForceJacobianSource* source : m_sources) source->addForceJacobian(s, jacobian);
-        m_D = jacobian.getD();
-        m_K = jacobian.getK();
+        m_D = jacobian.getRowMajorD();
+        m_K = jacobian.getRowMajorK();
         m_jacobianAge = 0;
         m_factoredStep = -1;
     }
@@ -177,7 +177,12 @@ void ImplicitDampingIntegrator::factorize(double h) {
     const int nu = m_M.nrow();
     const int nc = m_constraintRows.nrow();
     Matrix W(nu + nc, nu + nc, 0.0);
-    W(0, 0, nu, nu) = m_M + (kGamma * h) * m_D + (kGamma * h) * (kGamma * h) * m_K;
+    const double gh = kGamma * h;
+    for (int i = 0; i < nu; ++i)
+        for (int l = 0; l < nu; ++l) {
+            const std::size_t at = static_cast<std::size_t>(i * nu + l);
+            W(i, l) = m_M(i, l) + gh * m_D[at] + gh * gh * m_K[at];
+        }
     if (nc > 0) {
         W(nu, 0, nc, nu) = m_constraintRows;
         W(0, nu, nu, nc) = ~m_constraintRows;
@@ -200,7 +205,14 @@ Vector ImplicitDampingIntegrator::solveStage(const Vector& F) const {
     Vector w;
     matter.multiplyByNInv(s0, false, F(0, nq), w);
     Vector rhs(nu + m_constraintRows.nrow(), 0.0);
-    rhs(0, nu) = -gh * (m_D * F_u + m_K * (gh * F_u + w));
+    for (int i = 0; i < nu; ++i) {  // -gh (D F_u + K (gh F_u + w)), on the row-major blocks
+        double sum = 0;
+        for (int l = 0; l < nu; ++l) {
+            const std::size_t at = static_cast<std::size_t>(i * nu + l);
+            sum += m_D[at] * F_u[l] + m_K[at] * (gh * F_u[l] + w[l]);
+        }
+        rhs[i] = -gh * sum;
+    }
     Vector x;
     m_W.solve(rhs, x);
     Vector k = F;

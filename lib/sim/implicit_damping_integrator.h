@@ -76,7 +76,8 @@ private:
 
     SimTK::State m_state;  // the current state, realized to Stage::Acceleration
     // Step-start data, kept across retries of the same step.
-    SimTK::Matrix m_M, m_D, m_K, m_constraintRows;
+    SimTK::Matrix m_M, m_constraintRows;
+    std::vector<double> m_D, m_K;  // row-major nu x nu (sim/force_jacobian.h)
     SimTK::Vector m_uScale, m_zScale, m_witnesses;
     SimTK::Array_<SimTK::EventTriggerInfo> m_triggerInfo;
     double m_factoredStep = -1;
