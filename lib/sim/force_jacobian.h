@@ -10,7 +10,7 @@
 // differences of the element's own law: ATB defines most of its laws by tables with no analytic
 // slope). Then F = -C v - S x with v_i = g_i . u, so D = sum G^T C G and K = sum G^T S G.
 // Geometric terms (the rows' own change with q) are left out: the integrator is a W-method,
-// second order for any D and K, so the Jacobian's quality only decides the stability, never the
+// third order for any D and K, so the Jacobian's quality only decides the stability, never the
 // accuracy. The laws are dissipative and their springs stiffen with the deflection, so C and S
 // are close to positive semi-definite; negative parts only weaken the implicit treatment.
 

@@ -151,7 +151,7 @@ void ImplicitDampingIntegrator::initialize(const State& s) {
 }
 
 // M, the constraint rows and the force Jacobians cost several realizations to form, so they
-// are kept for kJacobianSteps steps (a W-method stays second order with any A; only the
+// are kept for kJacobianSteps steps (a W-method keeps its order with any A; only the
 // stability margin of the modes they describe changes slowly with the configuration) and
 // formed afresh after an event (which may lock a joint or change the forces' laws).
 void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian) {
@@ -359,7 +359,6 @@ void ImplicitDampingIntegrator::stepTo(double time_s) {
         double errorNorm = 0;
         while (!attemptStep(clipped && h == remaining ? time_s : m_state.getTime() + h, next,
                             errorNorm)) {
-            ++m_rejected;
             h *= std::max(kMinShrink, kSafety * std::cbrt(1 / errorNorm));
             if (h < kMinStep_s)
                 throw std::runtime_error("implicit_damping: step size below 1e-12 s at t = " +

@@ -53,7 +53,6 @@ public:
 
     long getNumStepsTaken() const { return m_steps; }
     long getNumRealizations() const { return m_realizations; }
-    long getNumStepsRejected() const { return m_rejected; }
 
 private:
 
@@ -86,7 +85,6 @@ private:
 
     long m_steps = 0;
     long m_realizations = 0;
-    long m_rejected = 0;
 };
 
 }  // namespace atb::sim
