@@ -17,7 +17,9 @@ file(GLOB ATB_FUZZ_LIB_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/lib/io/*.cpp
   ${PROJECT_SOURCE_DIR}/lib/deck/*.cpp
   ${PROJECT_SOURCE_DIR}/lib/model/*.cpp)
-list(APPEND ATB_FUZZ_LIB_SOURCES ${PROJECT_SOURCE_DIR}/lib/body/posture.cpp)
+# The output-size limits the experiment loader checks (sim/run_budget.h).
+list(APPEND ATB_FUZZ_LIB_SOURCES ${PROJECT_SOURCE_DIR}/lib/body/posture.cpp
+  ${PROJECT_SOURCE_DIR}/lib/sim/run_budget.cpp)
 add_library(atbinput_fuzz STATIC ${ATB_FUZZ_LIB_SOURCES})
 target_include_directories(atbinput_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(atbinput_fuzz PUBLIC SimTKsimbody yaml-cpp)

@@ -1,0 +1,380 @@
+#include "sim/implicit_damping_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace atb::sim {
+
+using SimTK::Matrix;
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Vector;
+
+namespace {
+
+// ROS34PW2 (Rang and Angermann, BIT 45 (2005) 761): 4 stages, third order for any A (a
+// W-method), L-stable, with an embedded second-order solution; one W for all stages. Its
+// published alpha, Gamma, b and b_hat, turned into the form without products by A (Hairer and
+// Wanner, Solving ODEs II, IV.7): with u_i = h sum_j Gamma_ij k_j,
+//   (I - gamma h A) u_i = gamma h [F(y0 + sum_j a_ij u_j) + sum_j c_ij u_j / h],
+//   a = alpha Gamma^-1, c = -(Gamma^-1 below its diagonal), y1 = y0 + sum_j m_j u_j, m = b Gamma^-1.
+struct RosenbrockTableau {
+    static constexpr int kStages = 4;
+    double gamma = 0;
+    double a[kStages][kStages] = {}, c[kStages][kStages] = {};
+    double m[kStages] = {}, error[kStages] = {};  // y1's weights, y1 - y_hat's weights
+    double time[kStages] = {};                    // the stages' time offsets / h
+};
+
+RosenbrockTableau makeRos34pw2() {
+    constexpr int s = RosenbrockTableau::kStages;
+    const double g = 4.3586652150845900e-01;
+    const double alpha[s][s] = {{0, 0, 0, 0},
+                                {8.7173304301691801e-01, 0, 0, 0},
+                                {8.4457060015369423e-01, -1.1299064236484185e-01, 0, 0},
+                                {0, 0, 1, 0}};
+    const double Gamma[s][s] = {{g, 0, 0, 0},
+                                {-8.7173304301691801e-01, g, 0, 0},
+                                {-9.0338057013044082e-01, 5.4180672388095326e-02, g, 0},
+                                {2.4212380706095346e-01, -1.2232505839045147e+00, 5.4526025533510214e-01, g}};
+    const double b[s] = {2.4212380706095346e-01, -1.2232505839045147e+00, 1.5452602553351020e+00,
+                         4.3586652150845900e-01};
+    const double bHat[s] = {3.7810903145819369e-01, -9.6042292212423178e-02, 5.0000000000000000e-01,
+                            2.1793326075422950e-01};
+    double inverse[s][s] = {};  // Gamma^-1 by forward substitution (lower triangular)
+    for (int j = 0; j < s; ++j)
+        for (int i = j; i < s; ++i) {
+            double sum = i == j ? 1.0 : 0.0;
+            for (int k = j; k < i; ++k) sum -= Gamma[i][k] * inverse[k][j];
+            inverse[i][j] = sum / Gamma[i][i];
+        }
+    RosenbrockTableau t;
+    t.gamma = g;
+    for (int i = 0; i < s; ++i) {
+        for (int j = 0; j < s; ++j) {
+            for (int k = 0; k < s; ++k) t.a[i][j] += alpha[i][k] * inverse[k][j];
+            if (j < i) t.c[i][j] = -inverse[i][j];
+            t.m[j] += b[i] * inverse[i][j];
+            t.error[j] += (b[i] - bHat[i]) * inverse[i][j];
+            t.time[i] += alpha[i][j];
+        }
+    }
+    return t;
+}
+
+const RosenbrockTableau kMethod = makeRos34pw2();
+const double kGamma = kMethod.gamma;
+// Step-size controller for an error estimate of order h^3: h_new = h min(kMaxGrowth,
+// max(kMinShrink, kSafety error^(-1/3))).
+constexpr double kSafety = 0.9;
+constexpr double kMaxGrowth = 5;
+constexpr double kMinShrink = 0.1;
+constexpr double kMinStep_s = 1e-12;
+// The bracket of a localized event keeps this fraction clear of its ends (Simbody's buffer).
+constexpr double kBracketBuffer = 0.1;
+// Steps between fresh Jacobians (prepareStepStart).
+constexpr int kJacobianSteps = 5;
+
+// Simbody's relative scaling of u and z: min(w_i, 1/|y_i|).
+Vector calcRelativeScaling(const Vector& y, const Vector& w) {
+    Vector scale(y.size());
+    for (int i = 0; i < y.size(); ++i) {
+        const double yi = std::abs(y[i]);
+        scale[i] = yi * w[i] > 1 ? 1 / yi : w[i];
+    }
+    return scale;
+}
+
+double calcScaledRMS(const Vector& scale, const Vector& error) {
+    if (error.size() == 0) return 0;
+    double sum = 0;
+    for (int i = 0; i < error.size(); ++i) sum += (scale[i] * error[i]) * (scale[i] * error[i]);
+    return std::sqrt(sum / error.size());
+}
+
+// The rows of the velocity constraints: Simbody's G, then one unit row for every mobility whose
+// motion is prescribed (locked joints, MobilizedBody::lock).
+Matrix calcConstraintRows(const SimTK::SimbodyMatterSubsystem& matter, const State& s) {
+    Matrix G;
+    matter.calcG(s, G);
+    std::vector<int> fixed;
+    for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+        const SimTK::MobilizedBody& mb = matter.getMobilizedBody(b);
+        if (mb.getUMotionMethod(s) == SimTK::Motion::Free) continue;
+        for (int k = 0; k < mb.getNumU(s); ++k) fixed.push_back(mb.getFirstUIndex(s) + k);
+    }
+    Matrix rows(G.nrow() + static_cast<int>(fixed.size()), s.getNU(), 0.0);
+    if (G.nrow() > 0) rows(0, 0, G.nrow(), s.getNU()) = G;
+    for (std::size_t i = 0; i < fixed.size(); ++i) rows(G.nrow() + static_cast<int>(i), fixed[i]) = 1;
+    return rows;
+}
+
+}  // namespace
+
+ImplicitDampingIntegrator::ImplicitDampingIntegrator(const SimTK::MultibodySystem& system,
+                                                     std::vector<const ForceJacobianSource*> sources,
+                                                     double accuracy, double max_step_s)
+    : m_system(system), m_sources(std::move(sources)), m_accuracy(accuracy), m_maxStep(max_step_s),
+      m_hNext(system.getDefaultTimeScale() / 10) {  // Simbody's first trial step
+    if (!(accuracy > 0)) throw std::invalid_argument("implicit_damping: accuracy must be > 0");
+}
+
+void ImplicitDampingIntegrator::realize(State& s) {
+    if (s.getSystemStage() < Stage::Acceleration) ++m_realizations;
+    m_system.realize(s, Stage::Acceleration);
+}
+
+// Prescribed motion, projection onto the constraints to accuracy / 10 (Simbody's default
+// constraint tolerance), the auto-update discrete variables of the new step start swapped in
+// (their updates are computed from the configuration at Stage::Position), then realized.
+void ImplicitDampingIntegrator::finishState(State& s) {
+    const double tolerance = m_accuracy / 10;
+    m_system.realize(s, Stage::Time);
+    m_system.prescribeQ(s);
+    m_system.realize(s, Stage::Position);
+    m_system.projectQ(s, tolerance);
+    m_system.prescribeU(s);
+    m_system.realize(s, Stage::Velocity);
+    m_system.projectU(s, tolerance);
+    m_system.realize(s, Stage::Velocity);
+    s.autoUpdateDiscreteVariables();
+    realize(s);
+}
+
+void ImplicitDampingIntegrator::initialize(const State& s) {
+    m_state = s;
+    finishState(m_state);
+    prepareStepStart(true);
+}
+
+// M, the constraint rows and the force Jacobians cost several realizations to form, so they
+// are kept for kJacobianSteps steps (a W-method keeps its order with any A; only the
+// stability margin of the modes they describe changes slowly with the configuration) and
+// formed afresh after an event (which may lock a joint or change the forces' laws).
+void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian) {
+    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
+    const State& s = m_state;
+    if (refreshJacobian || ++m_jacobianAge >= kJacobianSteps) {
+        matter.calcM(s, m_M);
+        m_constraintRows = calcConstraintRows(matter, s);
+        ForceJacobian jacobian(matter, s);
+        for (const ForceJacobianSource* source : m_sources) source->addForceJacobian(s, jacobian);
+        m_D = jacobian.getRowMajorD();
+        m_K = jacobian.getRowMajorK();
+        m_jacobianAge = 0;
+        m_factoredStep = -1;
+    }
+    m_uScale = calcRelativeScaling(s.getU(), s.getUWeights());
+    m_zScale = calcRelativeScaling(s.getZ(), s.getZWeights());
+    m_witnesses = s.getEventTriggers();
+    m_system.calcEventTriggerInfo(s, m_triggerInfo);
+}
+
+void ImplicitDampingIntegrator::factorize(double h) {
+    const int nu = m_M.nrow();
+    const int nc = m_constraintRows.nrow();
+    Matrix W(nu + nc, nu + nc, 0.0);
+    const double gh = kGamma * h;
+    for (int i = 0; i < nu; ++i)
+        for (int l = 0; l < nu; ++l) {
+            const std::size_t at = static_cast<std::size_t>(i * nu + l);
+            W(i, l) = m_M(i, l) + gh * m_D[at] + gh * gh * m_K[at];
+        }
+    if (nc > 0) {
+        W(nu, 0, nc, nu) = m_constraintRows;
+        W(0, nu, nu, nc) = ~m_constraintRows;
+    }
+    m_W.factor(W);
+    m_factoredStep = h;
+}
+
+// (I - gamma h A)^-1 F for a stage right-hand side F = (F_q, F_u, F_z), A the frozen Jacobian
+// [0, N; -M^-1 K N^+, -M^-1 D] of (q, u) (z explicit). Eliminating k_q = F_q + gamma h N k_u:
+// (M + gamma h D + gamma^2 h^2 K) k_u = M F_u - gamma h K N^+ F_q with the constraints G k_u = G F_u,
+// solved for the change delta = k_u - F_u:
+// W delta + G^T mu = -gamma h D F_u - (gamma h)^2 K F_u - gamma h K N^+ F_q, G delta = 0.
+Vector ImplicitDampingIntegrator::solveStage(const Vector& F) const {
+    const State& s0 = m_state;
+    const int nq = s0.getNQ(), nu = s0.getNU();
+    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
+    const double gh = kGamma * m_factoredStep;
+    const Vector F_u = F(nq, nu);
+    Vector w;
+    matter.multiplyByNInv(s0, false, F(0, nq), w);
+    Vector rhs(nu + m_constraintRows.nrow(), 0.0);
+    for (int i = 0; i < nu; ++i) {  // -gh (D F_u + K (gh F_u + w)), on the row-major blocks
+        double sum = 0;
+        for (int l = 0; l < nu; ++l) {
+            const std::size_t at = static_cast<std::size_t>(i * nu + l);
+            sum += m_D[at] * F_u[l] + m_K[at] * (gh * F_u[l] + w[l]);
+        }
+        rhs[i] = -gh * sum;
+    }
+    Vector x;
+    m_W.solve(rhs, x);
+    Vector k = F;
+    k(nq, nu) += x(0, nu);
+    Vector Nk;
+    matter.multiplyByN(s0, false, k(nq, nu), Nk);
+    k(0, nq) += gh * Nk;
+    return k;
+}
+
+double ImplicitDampingIntegrator::calcErrorNorm(const Vector& error) const {
+    const State& s = m_state;
+    const int nq = s.getNQ(), nu = s.getNU(), nz = s.getNZ();
+    const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
+    // q errors as Simbody scales them: N Wu N^+ dq.
+    Vector du, dqw;
+    matter.multiplyByNInv(s, false, error(0, nq), du);
+    const Vector& wu = s.getUWeights();
+    for (int i = 0; i < nu; ++i) du[i] *= wu[i];
+    matter.multiplyByN(s, false, du, dqw);
+    const double qNorm = calcScaledRMS(Vector(nq, 1.0), dqw);
+    const double uNorm = calcScaledRMS(m_uScale, error(nq, nu));
+    const double zNorm = calcScaledRMS(m_zScale, error(nq + nu, nz));
+    return std::max({qNorm, uNorm, zNorm}) / m_accuracy;
+}
+
+// One ROS2 step from m_state to time t1 into `out`; false if its error norm exceeds 1 (then `out`
+// is not finished) unless `anyError`.
+bool ImplicitDampingIntegrator::attemptStep(double t1, State& out, double& errorNorm, bool anyError) {
+    const State& s0 = m_state;
+    const double t0 = s0.getTime();
+    const double h = t1 - t0;
+    if (h != m_factoredStep) factorize(h);
+    const Vector& y0 = s0.getY();
+    Vector u[RosenbrockTableau::kStages];
+    out = s0;
+    for (int i = 0; i < RosenbrockTableau::kStages; ++i) {
+        Vector rhs;
+        if (i == 0) {
+            rhs = s0.getYDot();
+        } else {
+            Vector y = y0;
+            for (int j = 0; j < i; ++j) y += kMethod.a[i][j] * u[j];
+            out.updTime() = kMethod.time[i] == 1 ? t1 : t0 + kMethod.time[i] * h;
+            out.updY() = y;
+            m_system.realize(out, Stage::Time);
+            m_system.prescribeQ(out);
+            m_system.realize(out, Stage::Position);
+            m_system.prescribeU(out);
+            realize(out);
+            rhs = out.getYDot();
+        }
+        for (int j = 0; j < i; ++j) rhs += (kMethod.c[i][j] / h) * u[j];
+        u[i] = (kGamma * h) * solveStage(rhs);
+    }
+    // The stiff filter of the error estimate (Shampine; Hairer and Wanner, Solving ODEs II,
+    // IV.8): the estimate through (I - gamma h A)^-1. On a damped mode in its quasi-steady state
+    // (the velocity lagging its slow target by a / lambda) an embedded solution that is not
+    // L-stable keeps part of that lag whatever h is: unfiltered, the estimate would cap the step
+    // at the lag, not at the error. Modes with gamma h |lambda| << 1 are left as they are.
+    Vector error(y0.size(), 0.0), y1 = y0;
+    for (int j = 0; j < RosenbrockTableau::kStages; ++j) {
+        error += kMethod.error[j] * u[j];
+        y1 += kMethod.m[j] * u[j];
+    }
+    errorNorm = calcErrorNorm(solveStage(error));
+    if (errorNorm > 1 && !anyError) return false;
+    out.updTime() = t1;
+    out.updY() = y1;
+    finishState(out);
+    return true;
+}
+
+Vector ImplicitDampingIntegrator::calcWitnesses(const State& s) const { return s.getEventTriggers(); }
+
+// The triggers whose sign changed from `before` to `after` in a direction they watch.
+std::vector<int> ImplicitDampingIntegrator::findTriggered(const Vector& before, const Vector& after) const {
+    std::vector<int> triggered;
+    for (int i = 0; i < before.size(); ++i) {
+        const SimTK::Event::Trigger seen = SimTK::Event::classifyTransition(
+                SimTK::sign(before[i]), SimTK::sign(after[i]));
+        if (SimTK::Event::maskTransition(seen, m_triggerInfo[i].calcTransitionMask()) !=
+            SimTK::Event::NoEventTrigger)
+            triggered.push_back(i);
+    }
+    return triggered;
+}
+
+// `end` is the accepted step of size h from m_state. If triggers changed sign over it, the
+// earliest such time is bracketed by re-taking the step shorter (regula falsi on the triggered
+// witnesses, kept kBracketBuffer inside the bracket), `end` becomes the state at the bracket's
+// upper end and the System's handlers run on it.
+bool ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
+    Vector wHigh = calcWitnesses(end);
+    std::vector<int> triggered = findTriggered(m_witnesses, wHigh);
+    if (triggered.empty()) return false;
+    const double t0 = m_state.getTime();
+    double tLow = t0, tHigh = t0 + h;
+    Vector wLow = m_witnesses;
+    double window = SimTK::Infinity;
+    for (int i : triggered)
+        window = std::min(window, m_accuracy * m_system.getDefaultTimeScale() *
+                                          m_triggerInfo[i].getRequiredLocalizationTimeWindow());
+    State trial;
+    while (tHigh - tLow > window) {
+        const double width = tHigh - tLow;
+        double estimate = tHigh;
+        for (int i : triggered)
+            estimate = std::min(estimate, tLow + width * wLow[i] / (wLow[i] - wHigh[i]));
+        estimate = std::clamp(estimate, tLow + kBracketBuffer * width, tHigh - kBracketBuffer * width);
+        double errorNorm = 0;
+        attemptStep(estimate, trial, errorNorm, true);  // shorter than the accepted step
+        const Vector w = calcWitnesses(trial);
+        const std::vector<int> now = findTriggered(m_witnesses, w);
+        if (now.empty()) {
+            tLow = estimate;
+            wLow = w;
+        } else {
+            tHigh = estimate;
+            wHigh = w;
+            triggered = now;
+            end = trial;
+        }
+    }
+    SimTK::Array_<SimTK::EventId> ids;
+    for (int i : triggered) ids.push_back(m_triggerInfo[i].getEventId());
+    SimTK::HandleEventsResults results;
+    m_system.handleEvents(end, SimTK::Event::Cause::Triggered, ids,
+                          SimTK::HandleEventsOptions(m_accuracy / 10), results);
+    if (results.getExitStatus() == SimTK::HandleEventsResults::Failed)
+        throw std::runtime_error("implicit_damping: an event handler failed at t = " +
+                                 std::to_string(end.getTime()) + ": " + results.getMessage());
+    realize(end);
+    return true;
+}
+
+void ImplicitDampingIntegrator::stepTo(double time_s,
+                                       const std::function<void(long, double)>& afterStep) {
+    State next;
+    while (m_state.getTime() < time_s) {
+        const double remaining = time_s - m_state.getTime();
+        double h = std::min(m_hNext, m_maxStep > 0 ? m_maxStep : SimTK::Infinity);
+        const bool clipped = h >= remaining;
+        if (clipped) h = remaining;
+        double errorNorm = 0;
+        while (!attemptStep(clipped && h == remaining ? time_s : m_state.getTime() + h, next,
+                            errorNorm)) {
+            h *= std::max(kMinShrink, kSafety * std::cbrt(1 / errorNorm));
+            if (h < kMinStep_s)
+                throw std::runtime_error("implicit_damping: step size below 1e-12 s at t = " +
+                                         std::to_string(m_state.getTime()) + " s");
+        }
+        const bool landed = h == remaining;
+        const double grown = h * std::min(kMaxGrowth, kSafety * std::cbrt(1 / std::max(errorNorm, 1e-10)));
+        // A step cut short to land on the output time says nothing against the longer step.
+        m_hNext = landed && clipped ? std::max(m_hNext, grown) : grown;
+        ++m_steps;
+        const bool handled = localizeAndHandleEvents(h, next);
+        m_state = std::move(next);
+        prepareStepStart(handled);
+        if (afterStep) afterStep(m_steps, m_state.getTime());
+    }
+}
+
+}  // namespace atb::sim

@@ -1,0 +1,92 @@
+#include "sim/stepper.h"
+
+#include "sim/implicit_damping_integrator.h"
+
+namespace atb::sim {
+
+namespace {
+
+// Simbody's integrators under its TimeStepper (which handles the events).
+class SimbodyStepper : public Stepper {
+public:
+    SimbodyStepper(const SimTK::MultibodySystem& system, const SimulationSettings& settings)
+        : m_integrator(makeIntegrator(system, settings)), m_stepper(system, *m_integrator) {
+        m_stepper.setReportAllSignificantStates(true);
+        m_integrator->setInternalStepLimit(RunBudget::kStepsPerCheck);
+    }
+
+    void initialize(const SimTK::State& s) override {
+        m_stepper.initialize(s);
+        m_initialized = true;
+    }
+    // TimeStepper::stepTo(t) in pieces: it returns after every RunBudget::kStepsPerCheck steps
+    // and every event (setReportAllSignificantStates), without changing the integration, so that
+    // the budget is checked while a stalled integration creeps towards t.
+    void stepTo(double time_s, RunBudget& budget) override {
+        for (;;) {
+            const SimTK::Integrator::SuccessfulStepStatus status = m_stepper.stepTo(time_s);
+            budget.checkProgress(m_integrator->getNumStepsTaken(), m_integrator->getTime());
+            if (status == SimTK::Integrator::EndOfSimulation) return;
+            if (status == SimTK::Integrator::ReachedReportTime && m_integrator->getTime() >= time_s) return;
+        }
+    }
+    const SimTK::State& getState() const override { return m_integrator->getState(); }
+    // An uninitialised Simbody integrator aborts on these queries.
+    long getNumStepsTaken() const override {
+        return m_initialized ? m_integrator->getNumStepsTaken() : 0;
+    }
+    long getNumRealizations() const override {
+        return m_initialized ? m_integrator->getNumRealizations() : 0;
+    }
+
+private:
+    static std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::MultibodySystem& system,
+                                                             const SimulationSettings& settings) {
+        std::unique_ptr<SimTK::Integrator> integ;
+        switch (settings.integrator) {
+            case IntegratorKind::RungeKutta3: integ.reset(new SimTK::RungeKutta3Integrator(system)); break;
+            case IntegratorKind::RungeKuttaFeldberg: integ.reset(new SimTK::RungeKuttaFeldbergIntegrator(system)); break;
+            case IntegratorKind::CPodes: integ.reset(new SimTK::CPodesIntegrator(system)); break;
+            default: integ.reset(new SimTK::RungeKuttaMersonIntegrator(system)); break;
+        }
+        integ->setAccuracy(settings.accuracy);
+        if (settings.max_step_s > 0) integ->setMaximumStepSize(settings.max_step_s);
+        return integ;
+    }
+
+    std::unique_ptr<SimTK::Integrator> m_integrator;
+    SimTK::TimeStepper m_stepper;
+    bool m_initialized = false;
+};
+
+class ImplicitDampingStepper : public Stepper {
+public:
+    ImplicitDampingStepper(const SimTK::MultibodySystem& system, const SimulationSettings& settings,
+                           std::vector<const ForceJacobianSource*> sources)
+        : m_integrator(system, std::move(sources), settings.accuracy, settings.max_step_s) {}
+    void initialize(const SimTK::State& s) override { m_integrator.initialize(s); }
+    void stepTo(double time_s, RunBudget& budget) override {
+        m_integrator.stepTo(time_s, [&budget](long steps, double t) {
+            if (steps % RunBudget::kStepsPerCheck == 0) budget.checkProgress(steps, t);
+        });
+        budget.checkProgress(m_integrator.getNumStepsTaken(), m_integrator.getState().getTime());
+    }
+    const SimTK::State& getState() const override { return m_integrator.getState(); }
+    long getNumStepsTaken() const override { return m_integrator.getNumStepsTaken(); }
+    long getNumRealizations() const override { return m_integrator.getNumRealizations(); }
+
+private:
+    ImplicitDampingIntegrator m_integrator;
+};
+
+}  // namespace
+
+std::unique_ptr<Stepper> makeStepper(const SimTK::MultibodySystem& system,
+                                     const SimulationSettings& settings,
+                                     std::vector<const ForceJacobianSource*> sources) {
+    if (settings.integrator == IntegratorKind::ImplicitDamping)
+        return std::make_unique<ImplicitDampingStepper>(system, settings, std::move(sources));
+    return std::make_unique<SimbodyStepper>(system, settings);
+}
+
+}  // namespace atb::sim
