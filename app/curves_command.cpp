@@ -1,11 +1,12 @@
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "io/csv_writer.h"
 #include "io/output_location.h"
+#include "io/replaceable_file.h"
 #include "muscle/curve_tables.h"
 
 namespace atb::app {
@@ -25,15 +26,20 @@ int curvesCommand(const std::vector<std::string>& args) {
     const std::optional<std::string> dir = cli.get("-o");
     if (!dir || !cli.positionals().empty()) throw UsageError("expected -o DIR and nothing else");
     io::prepareOutputDirectory(*dir);
-    for (const muscle::CurveTable& table : muscle::makeCharacteristicCurves()) {
-        const std::string path = (std::filesystem::path(*dir) / table.file_name).string();
-        std::ofstream out(path);
-        out << "# " << table.title << '\n';
-        io::writeCsv(out, table.columns, table.rows);
-        if (!out) {
-            std::fprintf(stderr, "atb curves: cannot write %s\n", path.c_str());
-            return 1;
-        }
+    const std::vector<muscle::CurveTable> tables = muscle::makeCharacteristicCurves();
+    // An earlier atb curves' table (the same title line) is replaced; any other file is not, and
+    // then none is written.
+    const auto getPath = [&](const muscle::CurveTable& table) {
+        return (std::filesystem::path(*dir) / table.file_name).string();
+    };
+    for (const muscle::CurveTable& table : tables)
+        io::checkReplaceableFile(getPath(table), "# " + table.title + "\n");
+    for (const muscle::CurveTable& table : tables) {
+        const std::string path = getPath(table);
+        std::ostringstream csv;
+        csv << "# " << table.title << '\n';
+        io::writeCsv(csv, table.columns, table.rows);
+        io::writeReplaceableFile(path, csv.str(), "# " + table.title + "\n");
         std::printf("%s  (%s)\n", path.c_str(), table.title.c_str());
     }
     if (!cli.has("--no-plots")) writePlotsAfter(*dir, "curves");

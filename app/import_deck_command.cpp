@@ -1,12 +1,12 @@
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "deck/deck_converter.h"
 #include "deck/deck_reader.h"
 #include "deck/deck_yaml_writer.h"
+#include "io/replaceable_file.h"
 #include "io/folder_name.h"
 #include "io/output_location.h"
 #include "io/quantity.h"
@@ -29,11 +29,6 @@ const char* kHelp =
         "\n"
         "  -o DIR             folder for the YAML file (created if missing)\n";
 
-void writeFile(const std::filesystem::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw InputError(path.string() + ": cannot write the file");
-}
 
 void printSummary(const deck::DeckConversion& c, const std::string& path) {
     const Experiment& e = c.experiment;
@@ -79,7 +74,8 @@ int importDeckCommand(const std::vector<std::string>& args) {
     io::checkFolderName(conversion.experiment.name, "the experiment name from the deck's file name");
     const std::filesystem::path out = std::filesystem::path(outDir) /
                                       (conversion.experiment.name + ".yaml");
-    writeFile(out, deck::writeDeckExperimentYaml(conversion));
+    io::writeReplaceableFile(out.string(), deck::writeDeckExperimentYaml(conversion),
+                             deck::kDeckExperimentSignature);
     printSummary(conversion, out.string());
     return 0;
 }

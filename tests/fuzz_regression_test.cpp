@@ -69,6 +69,15 @@ TEST(FuzzRegression, VehicleTableThatOverflowsIsRefusedAtC3) {
     EXPECT_NE(message.find("the table in SI (t_i in s, A_i G in m/s^2) overflows"), std::string::npos) << message;
 }
 
+// Principal moments 100, 0.001, 0.001 on B.2.a: import-deck wrote a YAML that the experiment
+// loader refuses (triangle inequality), and `atb run DECK.lin` gave it to Simbody.
+TEST(FuzzRegression, ImpossibleInertiaIsRefusedAtB2) {
+    const std::string deck = editDeck(" \"LO\"", " \"LO\"  98.0665  100 0.001 0.001  0.2 0.15 0.3  0.0 0.0 0.0  1  Card B.2.a");
+    const std::string message = getConversionError(deck);
+    EXPECT_NE(message.find("fuzzed.lin:13: card B.2.a (segment 1 LO), field PHI"), std::string::npos) << message;
+    EXPECT_NE(message.find("triangle inequality"), std::string::npos) << message;
+}
+
 TEST(FuzzRegression, GravityConstantOf1e308IsRefusedAtA3) {
     const std::string deck = editDeck(" \"M.\" \"N.\" \"SEC.\"", " \"M.\" \"N.\" \"SEC.\"   0.0  0.0  1.0E308  1.0E308   Card A.3");
     EXPECT_NE(getConversionError(deck).find("card A.3, field G"), std::string::npos);

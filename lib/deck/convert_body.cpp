@@ -2,6 +2,7 @@
 
 #include "deck/atb_angles.h"
 #include "deck/conversion_steps.h"
+#include "io/physical_limits.h"
 
 namespace atb::deck {
 
@@ -25,6 +26,12 @@ void checkPositive(const CardSource& s, const std::string& field, const Vector3&
             failAtField(s, s.first_line, field + "(" + std::to_string(i + 1) + ")", why);
 }
 
+// The loader's limits on what a body can be (io/physical_limits.h), so that the YAML the deck
+// converts to loads back.
+void checkPhysical(const CardSource& s, const std::string& field, const std::optional<std::string>& problem) {
+    if (problem) failAtField(s, s.first_line, field, *problem);
+}
+
 Segment convertSegment(const ConversionContext& c, const SegmentCard& card, int number) {
     const CardSource& s = card.source;
     if (!(card.weight > 0))
@@ -44,6 +51,9 @@ Segment convertSegment(const ConversionContext& c, const SegmentCard& card, int 
     seg.principal_axes_ypr_rad = toRadians(card.principal_ypr);  // B.2.b: fixed order z, y, x
     seg.contact_ellipsoid.semi_axes_m = scale(card.semi_axes, c.units.length());
     seg.contact_ellipsoid.p_S_center_m = scale(card.centre, c.units.length());
+    checkPhysical(s, "WEIGHT", io::findMassProblem(seg.mass_kg, io::kMinMass_kg));
+    checkPhysical(s, "PHI", io::findPrincipalInertiaProblem(seg.principal_inertia_kgm2));
+    checkPhysical(s, "SEMIAX", io::findBodyLengthProblem(seg.contact_ellipsoid.semi_axes_m));
     c.note(NoteKind::Exact, "B.2 segments",
            "mass = WEIGHT/G, principal moments PHI along the B.2.b principal axes, contact "
            "ellipsoid",

@@ -12,6 +12,10 @@ namespace atb::deck {
 
 std::string writeDeckExperimentYaml(const DeckConversion& conversion);
 
+// The first bytes of every such document: atb import-deck replaces an existing file only if it
+// begins with them.
+inline const std::string kDeckExperimentSignature = "# Converted by atb import-deck from";
+
 // The header alone: one "#" line per note, wrapped at 100 columns.
 std::string formatConversionHeader(const DeckConversion& conversion);
 
