@@ -78,6 +78,22 @@ TEST(FuzzRegression, ImpossibleInertiaIsRefusedAtB2) {
     EXPECT_NE(message.find("triangle inequality"), std::string::npos) << message;
 }
 
+// Two segments of one name, and a joint centre 4400 km from its segment: import-deck wrote YAML
+// that the experiment loader refuses (found by the deck target after the merge of the limits).
+TEST(FuzzRegression, DuplicateSegmentNameIsRefusedAtB2) {
+    const std::string deck = editDeck(" \"UP\"", " \"LO\"  49.03325  0.2 0.2 0.1  0.1 0.1 0.2  0.01 0.0 0.02  0  Card B.2.a");
+    const std::string message = getConversionError(deck);
+    EXPECT_NE(message.find("card B.2.a (segment 2 LO), field NAME: duplicate segment name 'LO'"), std::string::npos)
+            << message;
+}
+
+TEST(FuzzRegression, JointCentreFarOffItsSegmentIsRefusedAtB3) {
+    const std::string deck = editDeck(" \"K\"", " \"K\"    1    1   0.0 0.0 -4419600   0.0 0.0 0.25   0  0.0  0.0  Card B.3.a");
+    const std::string message = getConversionError(deck);
+    EXPECT_NE(message.find("field PROX_LOC"), std::string::npos) << message;
+    EXPECT_NE(message.find("beyond the 10 m"), std::string::npos) << message;
+}
+
 TEST(FuzzRegression, GravityConstantOf1e308IsRefusedAtA3) {
     const std::string deck = editDeck(" \"M.\" \"N.\" \"SEC.\"", " \"M.\" \"N.\" \"SEC.\"   0.0  0.0  1.0E308  1.0E308   Card A.3");
     EXPECT_NE(getConversionError(deck).find("card A.3, field G"), std::string::npos);

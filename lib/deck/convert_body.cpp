@@ -193,6 +193,8 @@ Joint convertJoint(const ConversionContext& c, std::size_t index) {
     j.type = card.type == 1 ? JointType::Pin : JointType::Ball;
     j.p_P_J_m = scale(card.proximal_location, c.units.length());
     j.p_D_J_m = scale(card.distal_location, c.units.length());
+    checkPhysical(card.source, "PROX_LOC", io::findBodyLengthProblem(j.p_P_J_m));
+    checkPhysical(card.source, "DSTL_LOC", io::findBodyLengthProblem(j.p_D_J_m));
     j.ypr_P_J_rad = convertJointAxes(card, card.ypr1, 0, "IDYPR(1..3)");
     j.ypr_D_J_rad = convertJointAxes(card, card.ypr2, 3, "IDYPR(4..6)");
     c.note(NoteKind::Exact, "B.3 joints",
@@ -221,6 +223,11 @@ void convertBody(const ConversionContext& c) {
     e.body.description = b.body_title;
     e.body.source_file = c.deck.file;
     for (std::size_t i = 0; i < b.segments.size(); ++i) {
+        for (std::size_t k = 0; k < i; ++k)
+            if (b.segments[k].name == b.segments[i].name)
+                failAtField(b.segments[i].source, b.segments[i].source.first_line, "NAME",
+                            "duplicate segment name '" + b.segments[i].name + "' (also segment " +
+                                    std::to_string(k + 1) + ")");
         e.body.segments.push_back(convertSegment(c, b.segments[i], static_cast<int>(i) + 1));
         e.selection.segments.push_back(b.segments[i].name);
         c.out.provenance.segments.push_back(b.segments[i].source);

@@ -3,6 +3,10 @@
 #include <cctype>
 
 #include "deck/conversion_steps.h"
+#include "deck/deck_yaml_writer.h"
+#include "io/experiment_loader.h"
+#include "io/yaml_node.h"
+#include "model/input_error.h"
 
 namespace atb::deck {
 
@@ -42,6 +46,23 @@ std::string makeExperimentName(const std::string& deck_path) {
     return stem.empty() ? "deck" : stem;
 }
 
+namespace {
+
+// The converted experiment must load as the YAML that import-deck writes for it (every limit the
+// experiment loader applies), so that no deck converts to a file `atb run` refuses: the card
+// checks name the card and field; this names the deck and the converted field for whatever they
+// do not cover.
+void checkConvertedExperimentLoads(const DeckConversion& conversion, const std::string& deck_file) {
+    const std::string yaml = writeDeckExperimentYaml(conversion);
+    try {
+        io::loadExperiment(io::YamlNode::parse(yaml, conversion.experiment.name + ".yaml"));
+    } catch (const InputError& e) {
+        throw InputError(deck_file + ": the experiment converted from this deck is not valid: " + e.what());
+    }
+}
+
+}  // namespace
+
 DeckConversion convertDeck(const Deck& deck, const std::string& name,
                            const ConversionOptions& options) {
     DeckConversion out;
@@ -53,6 +74,7 @@ DeckConversion convertDeck(const Deck& deck, const std::string& name,
     convertEnvironment(c);
     convertMusculature(c);
     convertOutputs(c);
+    checkConvertedExperimentLoads(out, deck.file);
     return out;
 }
 
