@@ -33,7 +33,7 @@ target_compile_options(atbcore PRIVATE -Wall -Wextra)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/replay/three_assets.cpp PROPERTIES
   COMPILE_DEFINITIONS ATB_REPLAY_THREE_DIR="${PROJECT_SOURCE_DIR}/replay/node_modules/three")
 # Debian's libSimTK* was built without NDEBUG, and StateImpl's layout depends on it: code that
-# includes Simbody headers with -DNDEBUG crashes inside realizeTopology (shared/notes, section 0).
+# includes Simbody headers with -DNDEBUG crashes inside realizeTopology (docs/simbody-notes.md, section 0).
 # -UNDEBUG comes after CMake's -DNDEBUG on the command line and so wins, for every target that
 # links atbcore. tests/build_flags_test.cpp fails if this regresses.
 target_compile_options(atbcore PUBLIC -UNDEBUG)

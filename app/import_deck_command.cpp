@@ -20,7 +20,7 @@ const char* kHelp =
         "usage: atb import-deck DECK.lin [-o DIR] [--report-at TIMES]\n"
         "\n"
         "Reads an ATB V.3 input deck in the list-directed .lin form "
-        "(shared/spec/atb-deck-format.md,\n"
+        "(the ATB V.3 input deck format,\n"
         "with Freivalds's F.8 muscle cards) and writes DIR/<deck name>.yaml (default DIR: .), an\n"
         "experiment that 'atb run' accepts. Its header lists what was converted exactly, what was\n"
         "approximated and how, and what the project cannot express yet; each item carries the "

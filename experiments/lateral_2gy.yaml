@@ -8,7 +8,7 @@
 # whose response lags the control by up to 40 ms.
 #
 # Sources of each setting (no setting is tuned):
-# - seat planes, lap belt and their functions: the 1995 sled deck shared/data/atb-decks/human.lin
+# - seat planes, lap belt and their functions: the 1995 sled deck experiments/atb_decks/human.lin
 #   (D.2 planes 1, 2, 4 in vehicle inches; F.8 lap belt; E functions 20, 21, 22, 29, 14), whose pan
 #   and back have the ACES II angles of the ejection deck; the seat cushion and stiff-surface
 #   force-deflection tables are the ejection deck's functions 1 and 13 (data notes section 6);

@@ -1,7 +1,7 @@
 #pragma once
 // The one way into Simbody's headers. Debian's libSimTK* was built without NDEBUG, and
 // SimTKcommon's StateImpl changes its layout with it: code compiled with NDEBUG against that
-// library crashes in realizeTopology (shared/notes/simbody-3.7-notes.md, section 0). The
+// library crashes in realizeTopology (docs/simbody-notes.md, section 0). The
 // build removes NDEBUG (CMakeLists.txt); this check makes a regression a compile error.
 #ifdef NDEBUG
 #error "Simbody headers must not be compiled with NDEBUG against Debian's libsimbody (see CMakeLists.txt)"

@@ -1,10 +1,10 @@
 # Neck musculature, right side: Freivalds (1988), "Incorporation of active elements into
 # the Articulated Total Body model", Appendix E, Table 9 (origins, insertions, FSCALE);
 # anatomy, actions and cross-sectional areas from Appendix A, Table 4.
-# Transcribed from shared/data/freivalds-musculature.csv, which was typed from an OCR'd copy of the
+# Transcribed from Freivalds's Tables 6-10, typed from an OCR'd copy of the
 # report; every number here is the published one. The points were measured by hand from anatomy
 # photographs for a body that may not be the GEBOD 50th-percentile male of bodies/. Suspect values
-# (shared/spec/musculature-notes.md, and a few found while transcribing) are flagged in `note:`; where
+# (from reading the tables against the report's text and anatomy, and while transcribing) are flagged in `note:`; where
 # there is a concrete fix, a named entry under `corrections:` gives it. The published values are the
 # default; an experiment may choose a correction by name.
 #

@@ -1,4 +1,4 @@
-// The NDEBUG pitfall (shared/notes/simbody-3.7-notes.md section 0): code that includes Simbody's
+// The NDEBUG pitfall (docs/simbody-notes.md section 0): code that includes Simbody's
 // headers with NDEBUG against Debian's libSimTK* (built without it) crashes in realizeTopology.
 // CMakeLists.txt removes NDEBUG for every target linking atbcore, lib/simbody_headers.h refuses
 // to compile with it, and these tests fail if that handling regresses.

@@ -1,6 +1,6 @@
 // The combined force (lib/muscle/force_terms.h) and the report's closed-form evaluation
 // (lib/muscle/closed_form.h), against hand calculations and the closed-form spot value of
-// shared/spec/muscle-model.md section 7.
+// docs/muscle-model.md section 7.
 
 #include <gtest/gtest.h>
 

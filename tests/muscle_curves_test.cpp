@@ -1,5 +1,5 @@
 // The element laws of lib/muscle/curves.h against the report's equations and the spot values of
-// shared/spec/muscle-model.md section 7, and the curve tables built from them.
+// docs/muscle-model.md section 7, and the curve tables built from them.
 
 #include <gtest/gtest.h>
 

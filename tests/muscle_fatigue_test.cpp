@@ -1,5 +1,5 @@
 // Endurance (eq. 55) and the decay past it (eq. 56) of lib/muscle/fatigue.h, against the spot
-// values of shared/spec/muscle-model.md section 7.
+// values of docs/muscle-model.md section 7.
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Motor units (lib/muscle/motor_units.h): the F.8.C input rules, the recruitment ramp and the
-// contraction time of eqs. 49-50 with its limits, against shared/spec/muscle-model.md section 3
+// contraction time of eqs. 49-50 with its limits, against docs/muscle-model.md section 3
 // and the spot values of section 7.
 
 #include <gtest/gtest.h>

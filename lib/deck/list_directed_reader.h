@@ -1,5 +1,5 @@
 #pragma once
-// Fortran list-directed input as ATB reads a `.lin` deck (shared/spec/atb-deck-format.md
+// Fortran list-directed input as ATB reads a `.lin` deck (the ATB V.3 input deck format
 // section 0): each READ begins on a new line, takes as many values as it needs, separated by
 // blanks or commas, goes on to the following lines if a line has too few, and drops the rest of
 // its last line (where the decks keep their "Card X.y" tags). Strings are quoted ('...' or

@@ -1,6 +1,6 @@
 #pragma once
 // A value of a force element that changes once per step, kept in the Simbody State as one
-// auto-update discrete variable (shared/notes/simbody-3.7-notes.md section 1). Forces read the
+// auto-update discrete variable (docs/simbody-notes.md section 1). Forces read the
 // value of the step start; the element's realizePosition computes the update from the current
 // configuration, and the integrator swaps it in at the start of every step. Used for the F.9
 // unloading memories (env/unloading_memory.h) and the belt material per span (env/belt_force.h).

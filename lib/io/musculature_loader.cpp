@@ -11,7 +11,7 @@ namespace atb::io {
 
 namespace {
 
-// A published alternative for one muscle (shared/spec/musculature-notes.md), chosen by name.
+// A published alternative for one muscle (named in the muscle files' `corrections:`), chosen by name.
 struct Correction {
     std::string name;
     std::optional<PathPoint> origin;

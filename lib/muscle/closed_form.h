@@ -1,6 +1,6 @@
 #pragma once
 // The report's closed-form muscle model: every quantity as a function of time for a constant
-// motor-unit command (shared/spec/muscle-model.md section 4, last column). This is what
+// motor-unit command (docs/muscle-model.md section 4, last column). This is what
 // `atb muscle-eval` prints and what the state form reduces to when m does not change.
 
 #include "model/muscle_variant.h"

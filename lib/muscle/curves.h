@@ -2,7 +2,7 @@
 // The element laws of the Freivalds/Hatze muscle model as pure functions of one variable.
 // Source: Freivalds, "Incorporation of active elements into the Articulated Total Body model",
 // sections III-IV (equation numbers below are the report's), with the decisions of
-// shared/spec/muscle-model.md section 2. All forces are normalised by FSCALE (= FMAX).
+// docs/muscle-model.md section 2. All forces are normalised by FSCALE (= FMAX).
 
 namespace atb::muscle {
 

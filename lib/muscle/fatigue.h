@@ -1,6 +1,6 @@
 #pragma once
 // Fatigue: how long a force can be held (eq. 55, fitted to Rohmert 1960) and how strength decays
-// afterwards (eq. 56, Petrofsky 1982), with the decisions of shared/spec/muscle-model.md
+// afterwards (eq. 56, Petrofsky 1982), with the decisions of docs/muscle-model.md
 // section 5. Forces are normalised by FSCALE.
 
 namespace atb::muscle {

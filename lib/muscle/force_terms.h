@@ -1,6 +1,6 @@
 #pragma once
 // The normalised muscle force from its elements (eqs. 1, 10, 31, 32) for either variant of
-// shared/spec/muscle-model.md sections 2 and 6.
+// docs/muscle-model.md sections 2 and 6.
 
 #include "model/muscle_variant.h"
 

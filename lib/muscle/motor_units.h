@@ -1,7 +1,7 @@
 #pragma once
 // Motor units: the F.8.C card's input rules, orderly recruitment and the contraction time that
 // sets the activation rate and the maximum strain rate (report section IV.A-B, eqs. 38-51, and
-// shared/spec/muscle-model.md section 3).
+// docs/muscle-model.md section 3).
 
 #include <string>
 #include <vector>

@@ -3,7 +3,7 @@
 // points fixed on bodies, pulling them together with F = FSCALE f, where the normalised force f
 // comes from the pure laws in this folder. Recruitment, activation, fatigue, a filtered force
 // for the reflex and the muscle's work are Z variables in the State; the clasp-knife latch is a
-// discrete variable set by an event (shared/spec/muscle-model.md section 4).
+// discrete variable set by an event (docs/muscle-model.md section 4).
 
 #include <array>
 #include <limits>

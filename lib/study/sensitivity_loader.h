@@ -1,5 +1,5 @@
 #pragma once
-// A study's `sensitivity:` section (report VII.B, shared/spec/validation-studies.md B).
+// A study's `sensitivity:` section (report VII.B).
 
 #include "io/yaml_node.h"
 #include "study/base_experiment.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The sensitivity study's comparison (shared/spec/validation-studies.md B), from the files a
+// The sensitivity study's comparison (report VII.B), from the files a
 // run left in DIR/<study>/ (summary.csv and curves/), so it is the same after a resume:
 //   force_vs_angle_<muscle>.csv  every case's force on the common angle grid
 //   deviation.csv                per muscle and case, average and maximum percentage deviation

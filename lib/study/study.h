@@ -65,7 +65,7 @@ struct SensitivityCase {
 };
 
 // Report VII.B: cases displacing origins and/or insertions, compared with a control by each
-// muscle's force against a joint angle (shared/spec/validation-studies.md B).
+// muscle's force against a joint angle (report VII.B).
 struct Sensitivity {
     std::string joint;
     std::vector<std::string> muscles;
