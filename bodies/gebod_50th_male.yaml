@@ -5,7 +5,8 @@
 # file app/Atb.Core.Tests/fixtures/gebod-50m.ain (commit 01de3b698da7f1b0590691bf2a5136227374386c)
 # of the GitHub repository bcn-services/bcns-client-technology-associates-atb; card formats, units and
 # field meanings (B.2 segments, B.3 joints, B.4 springs, B.5 damping) from the ATB V.3 Fortran source
-# in the same repository. Transcribed from the GEBOD 50th-percentile male data and the ATB conventions.
+# in the same repository. Transcribed from the GEBOD 50th-percentile male data and the ATB
+# conventions.
 #
 # Frames (ATB): each segment frame has its origin at the segment's centre of mass, x forward, y to the
 # body's right, z down when standing - except the feet (RF, LF), whose z axis lies along the foot

@@ -1,4 +1,4 @@
-# Maximum isometric elbow flexion at 90 degrees (report section V.A; spec validation-studies.md A).
+# Maximum isometric elbow flexion at 90 degrees (report section V.A; README, "The elbow studies").
 # The right upper arm hangs vertically, fixed to Ground; the elbow is locked at 90 deg of flexion,
 # so the flexors' torque about the pin is what they can hold. The muscles start at rest and
 # recruit 100 % of their motor units in RECTIM = 0.1 s; the plateau after about 0.2 s is their
@@ -7,7 +7,7 @@
 # The report's comparison: biceps 458 N + brachialis 690 N = 1148 N from cross-sections of
 # 4.58 and 6.9 cm^2, against 1305 N = 195.8 N held at the wrist (Wilkie 1950) / lever ratio 0.15.
 # Table 6's FSCALE values are smaller (biceps 78.1 lbf = 347 N, brachialis 101.86 lbf = 453 N):
-# the tables are the data, the text is the argument (musculature-notes.md item 5). With the
+# the tables are the data, the text is the argument (docs/musculature-notes.md item 5). With the
 # insertion 3.5 cm from the elbow, Wilkie's force corresponds to 195.8 N x 0.035 m / 0.15 =
 # 45.7 N m of flexion torque.
 name: elbow_isometric

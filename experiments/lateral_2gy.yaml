@@ -1,4 +1,4 @@
-# Whole body, 2 g lateral (report VII.A, Figs. 14-16; spec validation-studies.md C).
+# Whole body, 2 g lateral (report VII.A, Figs. 14-16; README, "The whole body under 2 g lateral").
 # The full GEBOD 50th-percentile male sits in an aircrew seat (pan 6 deg nose-up, back 13 deg
 # from vertical), lap belt only, feet fixed on the floor, hands free. The vehicle accelerates
 # towards +y (the body's right) with a 10 ms ramp to 2 g, so the body's inertial load is towards
@@ -15,11 +15,11 @@
 # - posture: the ejection deck's G.3 segment pitch angles (bodies/seated_aircrew_posture.yaml); the
 #   body is then moved to rest on the seat pan and back (posture.seat_on) from human.lin's pelvis
 #   position;
-# - muscles: FTYP1 50 %, FMU 100 %, RECTIM 0.1 s, DEL 0 (validation-studies.md C: a project
+# - muscles: FTYP1 50 %, FMU 100 %, RECTIM 0.1 s, DEL 0 (a project
 #   choice until identified by fitting), recruited from rest at t = 0, no reciprocal inhibition,
 #   the clasp-knife reflex at the report's 50 FMAX/s; the attachment points as published, as the
 #   report ran them (levator scapulae inserting on CT, so spanning the waist). The anatomical
-#   corrections of musculature-notes.md items 2 and 3 are one option away:
+#   corrections of docs/musculature-notes.md items 2 and 3 are one option away:
 #     --set 'musculature[0].corrections={levator_scapulae_r: insertion_on_neck}'
 #     --set 'musculature[1].corrections={interspinales_a_r: origin_x_sign}'
 #

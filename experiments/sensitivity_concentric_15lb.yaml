@@ -1,5 +1,5 @@
-# Origin/insertion sensitivity of the concentric elbow study (report VII.B; spec
-# validation-studies.md B), the cases of sensitivity_eccentric_60lb.yaml on
+# Origin/insertion sensitivity of the concentric elbow study (report VII.B;
+# README, "Origin/insertion sensitivity"), the cases of sensitivity_eccentric_60lb.yaml on
 # elbow_concentric_15lb.yaml: the flexors lift 15 lb from 90 deg of flexion. The report found
 # deviations from the control of about 5 % on average and up to 10 %, the brachioradialis most
 # affected (case 2 especially), cases 3 and 4 only slightly (the offsets partly cancelling).

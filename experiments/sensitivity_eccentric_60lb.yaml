@@ -1,5 +1,5 @@
-# Origin/insertion sensitivity of the eccentric elbow study (report VII.B; spec
-# validation-studies.md B): each case moves every flexor's origin and/or insertion along the line
+# Origin/insertion sensitivity of the eccentric elbow study (report VII.B;
+# README, "Origin/insertion sensitivity"): each case moves every flexor's origin and/or insertion along the line
 # from the elbow centre (joint RE) through the point, away from the elbow, by a fraction of the
 # point's distance from it; case 5 is the control. The report found each muscle's force against
 # the included elbow angle within about 3 % of the control on average, 9 % at most.

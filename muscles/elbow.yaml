@@ -55,7 +55,7 @@ muscles:
     note: >-
       FSCALE: Table 6 gives 35.7 + 42.4 = 78.1 lbf for the two heads (Table 1 area 3.55 cm^2),
       whereas section V.A's arithmetic uses 458 N (4.58 cm^2, 103 lbf). The table is the data, the
-      text is the argument (musculature-notes.md item 5).
+      text is the argument (docs/musculature-notes.md item 5).
     corrections:
       - name: insertion_from_report_elbow
         reason: &insertion_from_report_elbow >-
@@ -78,7 +78,7 @@ muscles:
     note: >-
       FSCALE: Table 6 gives 35.7 + 42.4 = 78.1 lbf for the two heads (Table 1 area 3.55 cm^2),
       whereas section V.A's arithmetic uses 458 N (4.58 cm^2, 103 lbf). The table is the data, the
-      text is the argument (musculature-notes.md item 5).
+      text is the argument (docs/musculature-notes.md item 5).
     corrections:
       - name: insertion_from_report_elbow
         reason: *insertion_from_report_elbow
@@ -92,9 +92,9 @@ muscles:
     note: >-
       Origin z = -2.68 in is 2.5 in below the GEBOD shoulder centre (25 % down the humerus), but the
       brachialis arises from the lower (distal) half of the anterior humerus (Table 1;
-      musculature-notes.md item 4); correction origin_distal_half moves it. FSCALE: Table 6 gives
+      docs/musculature-notes.md item 4); correction origin_distal_half moves it. FSCALE: Table 6 gives
       101.86 lbf (Table 1 area 4.63 cm^2), whereas section V.A's arithmetic uses 690 N (6.9 cm^2,
-      155 lbf); the table is the data, the text is the argument (musculature-notes.md item 5). Also:
+      155 lbf); the table is the data, the text is the argument (docs/musculature-notes.md item 5). Also:
       the insertion (z = -7.15) is 0.07 in proximal of the GEBOD elbow centre (z = -7.08 in RLA) and
       0.90 in anterior of it, although the coronoid process lies distal to the joint; not corrected.
     corrections:
@@ -103,7 +103,7 @@ muscles:
         insertion: {segment: RLA, point: [0.39, 0.0, -6.29]}
       - name: origin_distal_half
         reason: >-
-          musculature-notes.md item 4 and Table 1 (origin: lower anterior surface of humerus). Basis
+          docs/musculature-notes.md item 4 and Table 1 (origin: lower anterior surface of humerus). Basis
           for the new z: in the Holzbaur, Murray & Delp (2005) upper-extremity model (OpenSim
           arm26), the brachialis origin BRA-P1 is 0.1739 m below the glenohumeral centre and the
           elbow 0.2904 m below it, i.e. 59.9 % down the humerus; at the same fraction of the GEBOD

@@ -58,14 +58,14 @@ muscles:
     origin: {segment: LT, point: [-1.46, 0.0, -2.23]}
     insertion: {segment: RUL, point: [-1.97, 5.88, -8.21]}
     note: >-
-      Insertion y = 5.88 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 5.88 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane. Even corrected, the
       point lies just outside the thigh ellipsoid near its upper end (normalised ellipsoid radius
       2.07 published, 1.13 corrected).
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 5.88 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 5.88 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 5.88 - 4.10 = 1.78 in. x and z kept as
@@ -78,14 +78,14 @@ muscles:
     origin: {segment: LT, point: [0.0, 0.0, -1.44]}
     insertion: {segment: RUL, point: [-1.18, 5.88, -8.21]}
     note: >-
-      Insertion y = 5.88 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 5.88 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane. Even corrected, the
       point lies just outside the thigh ellipsoid near its upper end (normalised ellipsoid radius
       2.02 published, 1.03 corrected).
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 5.88 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 5.88 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 5.88 - 4.10 = 1.78 in. x and z kept as
@@ -98,12 +98,12 @@ muscles:
     origin: {segment: LT, point: [-1.57, 0.0, -2.23]}
     insertion: {segment: RUL, point: [-1.97, 5.49, -5.26]}
     note: >-
-      Insertion y = 5.49 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 5.49 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane.
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 5.49 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 5.49 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 5.49 - 4.10 = 1.39 in. x and z kept as
@@ -116,12 +116,12 @@ muscles:
     origin: {segment: LT, point: [0.0, 1.95, 3.68]}
     insertion: {segment: RUL, point: [-1.18, 3.49, -8.88]}
     note: >-
-      Insertion y = 3.49 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 3.49 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane.
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 3.49 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 3.49 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 3.49 - 4.10 = -0.61 in. x and z kept as
@@ -134,12 +134,12 @@ muscles:
     origin: {segment: LT, point: [0.0, 0.76, 3.28]}
     insertion: {segment: RUL, point: [-1.18, 4.7, -1.32]}
     note: >-
-      Insertion y = 4.7 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 4.7 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane.
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 4.7 - 4.10 = 0.60 in. x and z kept as
@@ -152,12 +152,12 @@ muscles:
     origin: {segment: LT, point: [0.0, 1.55, 3.68]}
     insertion: {segment: RUL, point: [-1.18, 4.7, -3.09]}
     note: >-
-      Insertion y = 4.7 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 4.7 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane.
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 4.7 - 4.10 = 0.60 in. x and z kept as
@@ -171,12 +171,12 @@ muscles:
     origin: {segment: LT, point: [0.0, 3.13, 3.68]}
     insertion: {segment: RUL, point: [-1.18, 4.7, -6.44]}
     note: >-
-      Insertion y = 4.7 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 4.7 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane.
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 4.7 - 4.10 = 0.60 in. x and z kept as
@@ -190,12 +190,12 @@ muscles:
     origin: {segment: LT, point: [0.0, 1.55, 3.68]}
     insertion: {segment: RUL, point: [-1.18, 4.7, -8.8]}
     note: >-
-      Insertion y = 4.7 in lies outside the GEBOD thigh (musculature-notes.md item 1); correction
+      Insertion y = 4.7 in lies outside the GEBOD thigh (docs/musculature-notes.md item 1); correction
       insertion_y_from_midline reads it as measured from the mid-sagittal plane.
     corrections:
       - name: insertion_y_from_midline
         reason: >-
-          musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
+          docs/musculature-notes.md item 1: y = 4.7 in lies beyond the GEBOD thigh ellipsoid, which
           reaches only y = 3.05 in (data notes section 7); the value fits a y measured from the
           body's mid-sagittal plane, and the RUL centre of mass is 4.10 in from it in the GEBOD
           standing reference (data notes section 3): y = 4.7 - 4.10 = 0.60 in. x and z kept as
@@ -230,7 +230,7 @@ muscles:
       Origin y = -3.15 in is 3.15 in to the left of the mid-sagittal plane, on the other side of the
       body, and x = 0 is not posterior, whereas the right gluteus maximus arises from the right
       posterior iliac crest and sacrum (Table 3). Possibly a lost sign; found while transcribing,
-      not in musculature-notes.md; not corrected.
+      not in docs/musculature-notes.md; not corrected.
   - muscle: gluteus_maximus
     section: b
     table_row: 11
@@ -240,7 +240,7 @@ muscles:
     insertion: {segment: RUL, point: [-1.18, 1.38, -4.47]}
     note: >-
       Origin (0, 0, 0) is the LT centre of mass itself, inside the pelvis rather than on the sacrum
-      (found while transcribing, not in musculature-notes.md; not corrected).
+      (found while transcribing, not in docs/musculature-notes.md; not corrected).
   - muscle: semimembranosus
     table_row: 12
     group: hip_extensors    # also flexion of leg
@@ -291,7 +291,7 @@ muscles:
     note: >-
       Origin z = 3.41 in is 1.9 in below the GEBOD hip centre (z = 1.52 in LT) and y = -0.39 in is
       slightly left of the midline, whereas the iliacus arises from the iliac fossa above the hip
-      (Table 3). Found while transcribing, not in musculature-notes.md; not corrected.
+      (Table 3). Found while transcribing, not in docs/musculature-notes.md; not corrected.
   - muscle: iliopsoas
     section: b    # psoas, from the centre torso
     table_row: 16
@@ -309,7 +309,7 @@ muscles:
       In the GEBOD foot frame (z along the foot, forward; x up) the insertion (0, 0, -1.5) lies 1.26
       in forward of and 1.37 in below the ankle centre (1.37, -0.33, -2.76), so the muscle would
       dorsiflex the foot; the calcaneus lies behind the ankle. The report's foot frame may have been
-      oriented differently. Found while transcribing, not in musculature-notes.md; not corrected.
+      oriented differently. Found while transcribing, not in docs/musculature-notes.md; not corrected.
   - muscle: popliteus
     table_row: 18
     group: knee_flexors    # also rotation of leg

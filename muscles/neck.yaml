@@ -124,13 +124,13 @@ muscles:
       Table 9 puts the insertion on segment 2 (CT): the muscle then runs 7.8 in down from the upper
       back to the centre torso (9.3 in long in the GEBOD standing reference), whereas Table 4 says
       it inserts on the transverse processes of C1-C3, i.e. segment 4 (N), where the same point
-      gives a muscle running 8.7 in up the neck (9.8 in long) (musculature-notes.md item 2). With
+      gives a muscle running 8.7 in up the neck (9.8 in long) (docs/musculature-notes.md item 2). With
       390.5 lbf it is the strongest neck muscle, so the choice matters for the lateral study; see
       correction insertion_on_neck.
     corrections:
       - name: insertion_on_neck
         reason: >-
-          musculature-notes.md item 2: Table 4 gives the insertion as the transverse processes of
+          docs/musculature-notes.md item 2: Table 4 gives the insertion as the transverse processes of
           C1-C3, which belong to segment 4 (N), not segment 2 (CT); on CT the published point makes
           a vertical muscle from the upper back down to the centre torso. Point kept as published.
         insertion: {segment: N, point: [-0.31, 0.45, -1.85]}

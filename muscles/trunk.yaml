@@ -86,7 +86,7 @@ muscles:
     note: >-
       FSCALE 12.75 lbf differs from section b's 13.75 lbf; the Table 5 area 1.25 cm^2 gives 27.5
       lbf, i.e. 13.75 lbf per section, so 12.75 may be an OCR or typing error (found while
-      transcribing, not in musculature-notes.md; not corrected).
+      transcribing, not in docs/musculature-notes.md; not corrected).
   - muscle: multifidus
     section: b    # upper torso to neck
     table_row: 6
@@ -103,11 +103,11 @@ muscles:
     insertion: {segment: UT, point: [-0.75, 0.0, 4.23]}
     note: >-
       Origin x = +1.0 in (anterior) where every other posterior trunk muscle has x = -1.0 in:
-      possibly a lost minus sign (musculature-notes.md item 3); see correction origin_x_sign.
+      possibly a lost minus sign (docs/musculature-notes.md item 3); see correction origin_x_sign.
     corrections:
       - name: origin_x_sign
         reason: >-
-          musculature-notes.md item 3: interspinales connect spinous processes (Table 5), which are
+          docs/musculature-notes.md item 3: interspinales connect spinous processes (Table 5), which are
           posterior; every other posterior trunk origin on CT has x = -1.0 in, so +1.0 is probably a
           minus sign lost in the OCR. y and z kept as published. The corrected point also lies
           inside the CT ellipsoid (normalised radius 1.06 published, 0.90 corrected).

@@ -13,8 +13,8 @@ namespace atb::deck {
 namespace {
 
 constexpr int kDefaultReportInterval_ms = 100;
-// The times the report reads its whole-body 2 g lateral study at (Fig. 16, validation-studies.md
-// C): added to the default grid so a deck's run compares with the report's numbers directly.
+// The times the report reads its whole-body 2 g lateral study at (Fig. 16): added to the default
+// grid so a deck's run compares with the report's numbers directly.
 constexpr double kReportReadingTimes_s[] = {0.096, 0.192, 0.256};
 constexpr double kTimeRoundoff_s = 1e-9;
 // The default grid of a run up to 100 s; a longer run names its times (--report-at).
