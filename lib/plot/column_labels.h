@@ -22,9 +22,4 @@ std::string formatAxisLabel(const ColumnLabel& label);
 // "x": what several columns of one object have in common differs only here.
 std::string describeLeaf(const std::string& column);
 
-// The unit of a value read from a name: its suffix (_deg, _N, _Nm, _s, _ms, _mm, _m, _g, _J,
-// _kg, _per_s, _m_per_s, _m_per_s2, _rad_per_s, _percent; percent_ as a prefix), or the unit of a
-// known leaf (force, x, vx, ax, wx, alx, fx, mx, energy...).
-std::string findUnit(const std::string& column);
-
 }  // namespace atb::plot

@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 
+#include "io/column_units.h"
 #include "plot/column_labels.h"
 
 namespace atb::plot {
@@ -94,7 +95,7 @@ std::vector<std::string> findObjects(const ResultTable& t, const std::string& pr
 }
 
 std::string makeUnitLabel(const std::string& quantity, const std::string& column) {
-    return formatAxisLabel({quantity, findUnit(column)});
+    return formatAxisLabel({quantity, io::findColumnUnit(column)});
 }
 
 // --- metrics -----------------------------------------------------------------------------------

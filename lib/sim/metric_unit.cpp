@@ -3,23 +3,23 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plot/column_labels.h"
+#include "io/column_units.h"
 
 namespace atb::sim {
 
 namespace {
 
-std::string findColumnUnit(const std::string& column, const std::vector<SumOutput>& sums) {
+std::string findQuantityUnit(const std::string& column, const std::vector<SumOutput>& sums) {
     for (const SumOutput& s : sums)
-        if (s.name == column && !s.columns.empty()) return findColumnUnit(s.columns.front(), {});
-    const std::string unit = plot::findUnit(column);
+        if (s.name == column && !s.columns.empty()) return findQuantityUnit(s.columns.front(), {});
+    const std::string unit = io::findColumnUnit(column);
     return unit.empty() ? "1" : unit;
 }
 
 }  // namespace
 
 std::string findMetricUnit(const MetricSpec& metric, const std::vector<SumOutput>& sums) {
-    const std::string unit = findColumnUnit(metric.quantity, sums);
+    const std::string unit = findQuantityUnit(metric.quantity, sums);
     const double scale = std::abs(metric.scale);
     if (scale == 1) return unit;
     if (scale == 1000 && (unit == "m" || unit == "s")) return "m" + unit;
