@@ -401,13 +401,22 @@ void expectFieldsEqual(const std::vector<NumberField<T>>& fields, const T& a, co
     for (const NumberField<T>& k : fields) expectClose(k.get(a), k.get(b), k.key);
 }
 
+template <class V>
+void expectPlaneValuesEqual(const Plane& a, const Plane& b, V Plane::*m, const std::string& key) {
+    EXPECT_EQ(a.*m, b.*m) << key;
+}
+
+void expectPlaneValuesEqual(const Plane& a, const Plane& b,
+                            const std::vector<PlaneCorner>& (*getCorners)(), const std::string&) {
+    for (const PlaneCorner& c : getCorners()) expectClose(a.*c.member, b.*c.member, c.name);
+}
+
+void expectPlaneValuesEqual(const Plane&, const Plane&, std::monostate, const std::string&) {}
+
 void expectPlanesEqual(const Plane& a, const Plane& b) {
     SCOPED_TRACE("plane " + a.name);
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.segment, b.segment);
-    for (const PlaneCorner& c : getPlaneCorners()) expectClose(a.*c.member, b.*c.member, c.name);
-    EXPECT_EQ(a.bounded, b.bounded);
-    EXPECT_EQ(a.edge_rule, b.edge_rule);
+    for (const PlaneField& f : getPlaneFields())
+        std::visit([&](auto m) { expectPlaneValuesEqual(a, b, m, f.key); }, f.member);
 }
 
 void expectContactLawsEqual(const ContactLaw& a, const ContactLaw& b) {
@@ -450,8 +459,10 @@ void expectBeltsEqual(const Belt& a, const Belt& b) {
 void expectPulsesEqual(const std::optional<VehiclePulse>& a, const std::optional<VehiclePulse>& b) {
     ASSERT_EQ(a.has_value(), b.has_value()) << "pulse";
     if (!a) return;
-    expectClose(a->direction_G, b->direction_G, "pulse.direction_G");
-    expectFunctionsEqual(a->acceleration, b->acceleration, "pulse.acceleration");
+    SCOPED_TRACE("pulse");
+    for (const DirectionField<VehiclePulse>& k : getPulseDirectionFields())
+        expectClose((*a).*k.member, (*b).*k.member, k.key);
+    expectFieldsEqual(getPulseFunctionFields(), *a, *b);
 }
 
 void expectEnvironmentsEqual(const Environment& a, const Environment& b) {

@@ -158,20 +158,46 @@ PlaneEdgeRule parseEdgeRule(const YamlNode& node, bool bounded) {
     return parseEnum(node, getPlaneEdgeRuleNames(), "edge rule");
 }
 
-Plane parsePlane(const YamlNode& node, const Body& body) {
-    node.checkKeys({"name", "segment", "points", "unit", "bounded", "edge_rule"});
-    Plane p;
-    p.name = node.at("name").asString();
-    if (auto s = node.find("segment")) p.segment = parseSegment(*s, body, true);
-    const std::optional<double> unit = parseLengthUnit(node);
-    const std::vector<YamlNode> points = node.at("points").elements();
-    const std::vector<PlaneCorner>& corners = getPlaneCorners();
-    if (points.size() != corners.size())
-        node.at("points").fail("expected three points [P1, P2, P3]");
+// The corners of `points` in the plane's `unit:`.
+void parseCorners(const YamlNode& plane, const YamlNode& points,
+                  const std::vector<PlaneCorner>& corners, Plane& p) {
+    const std::optional<double> unit = parseLengthUnit(plane);
+    const std::vector<YamlNode> elements = points.elements();
+    if (elements.size() != corners.size()) points.fail("expected three points [P1, P2, P3]");
     for (std::size_t i = 0; i < corners.size(); ++i)
-        p.*corners[i].member = parsePoint(points[i], unit);
-    if (auto b = node.find("bounded")) p.bounded = b->asBool();
-    if (auto r = node.find("edge_rule")) p.edge_rule = parseEdgeRule(*r, p.bounded);
+        p.*corners[i].member = parsePoint(elements[i], unit);
+}
+
+void parsePlaneField(const YamlNode& plane, const YamlNode& node, const PlaneField& f,
+                     const Body& body, Plane& p) {
+    using K = PlaneField::Kind;
+    switch (f.kind) {
+        case K::Name:
+            p.*std::get<std::string Plane::*>(f.member) = node.asString();
+            break;
+        case K::Segment:
+            p.*std::get<std::string Plane::*>(f.member) = parseSegment(node, body, true);
+            break;
+        case K::Corners:
+            parseCorners(plane, node, std::get<const std::vector<PlaneCorner>& (*)()>(f.member)(),
+                         p);
+            break;
+        case K::CornerUnit:  // read with the corners
+            break;
+        case K::Flag:
+            p.*std::get<bool Plane::*>(f.member) = node.asBool();
+            break;
+        case K::EdgeRule:
+            p.*std::get<PlaneEdgeRule Plane::*>(f.member) = parseEdgeRule(node, p.bounded);
+            break;
+    }
+}
+
+Plane parsePlane(const YamlNode& node, const Body& body) {
+    node.checkKeys(getFieldKeys(getPlaneFields()));
+    Plane p;
+    for (const PlaneField& f : getPlaneFields())
+        if (auto n = findFieldNode(node, f.key, f.required)) parsePlaneField(node, *n, f, body, p);
     return p;
 }
 
@@ -232,11 +258,17 @@ void parseNumberFields(const YamlNode& node, const std::vector<NumberField<T>>& 
 template <class T, class Resolve>
 void parseFunctionFields(const YamlNode& node, const std::vector<FunctionField<T>>& fields,
                          T& owner, Resolve resolve) {
-    for (const FunctionField<T>& k : fields) {
-        const std::optional<YamlNode> n =
-            k.required ? std::optional<YamlNode>(node.at(k.key)) : node.find(k.key);
-        if (n) k.set(owner, resolve(*n, k));
-    }
+    for (const FunctionField<T>& k : fields)
+        if (auto n = findFieldNode(node, k.key, k.required)) k.set(owner, resolve(*n, k));
+}
+
+// Each function field by the name of a function of its argument and value dimensions.
+template <class T>
+void resolveFunctionFields(const YamlNode& node, const std::vector<FunctionField<T>>& fields,
+                           T& owner, const FunctionTable& f) {
+    parseFunctionFields(node, fields, owner, [&f](const YamlNode& n, const auto& k) {
+        return resolveFunction(n, f, k.x, k.y);
+    });
 }
 
 // The keys of the given field lists, after `keys`.
@@ -256,9 +288,7 @@ std::vector<std::string> withContactLawKeys(std::vector<std::string> keys) {
 void parseContactLaw(const YamlNode& node, const FunctionTable& f, ContactLaw& c) {
     if (node.has("damping") != node.has("rate_factor"))
         node.fail("damping C(d) and rate_factor h(ddot) go together (F = F(d) + C(d) h(ddot))");
-    parseFunctionFields(
-        node, getContactLawFunctionFields(), c,
-        [&f](const YamlNode& n, const auto& k) { return resolveFunction(n, f, k.x, k.y); });
+    resolveFunctionFields(node, getContactLawFunctionFields(), c, f);
     if (auto u = node.find("unloading")) c.unloading = parseUnloading(*u, f, Dimension::Length);
     parseNumberFields(node, getContactLawNumberFields(), c);
 }
@@ -355,9 +385,7 @@ Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
                                  getBeltNumberFields()));
     Belt b;
     b.name = node.at("name").asString();
-    parseFunctionFields(node, getBeltFunctionFields(), b, [&f](const YamlNode& n, const auto& k) {
-        return resolveFunction(n, f, k.x, k.y);
-    });
+    resolveFunctionFields(node, getBeltFunctionFields(), b, f);
     if (auto u = node.find("unloading"))
         b.unloading = parseUnloading(*u, f, Dimension::Dimensionless);
     parseNumberFields(node, getBeltNumberFields(), b);
@@ -379,15 +407,19 @@ Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
     return b;
 }
 
-VehiclePulse parsePulse(const YamlNode& node, const FunctionTable& f) {
-    node.checkKeys({"direction", "acceleration"});
-    VehiclePulse p;
-    const Vector3 d = node.at("direction").asVector3();
+Vector3 parseDirection(const YamlNode& node) {
+    const Vector3 d = node.asVector3();
     const double norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (!(norm > 0)) node.at("direction").fail("the direction must not be zero");
-    p.direction_G = {d[0] / norm, d[1] / norm, d[2] / norm};
-    p.acceleration =
-        resolveFunction(node.at("acceleration"), f, Dimension::Time, Dimension::Acceleration);
+    if (!(norm > 0)) node.fail("the direction must not be zero");
+    return {d[0] / norm, d[1] / norm, d[2] / norm};
+}
+
+VehiclePulse parsePulse(const YamlNode& node, const FunctionTable& f) {
+    node.checkKeys(withFieldKeys({}, getPulseDirectionFields(), getPulseFunctionFields()));
+    VehiclePulse p;
+    for (const DirectionField<VehiclePulse>& k : getPulseDirectionFields())
+        p.*k.member = parseDirection(node.at(k.key));
+    resolveFunctionFields(node, getPulseFunctionFields(), p, f);
     return p;
 }
 

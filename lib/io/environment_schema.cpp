@@ -20,6 +20,19 @@ const std::vector<PlaneCorner>& getPlaneCorners() {
     return corners;
 }
 
+const std::vector<PlaneField>& getPlaneFields() {
+    using K = PlaneField::Kind;
+    static const std::vector<PlaneField> fields{
+        {"name", K::Name, true, &Plane::name},
+        {"segment", K::Segment, false, &Plane::segment},
+        {"points", K::Corners, true, &getPlaneCorners},
+        {"unit", K::CornerUnit, false, std::monostate{}},
+        {"bounded", K::Flag, false, &Plane::bounded},
+        {"edge_rule", K::EdgeRule, false, &Plane::edge_rule},
+    };
+    return fields;
+}
+
 const std::vector<FunctionField<ContactLaw>>& getContactLawFunctionFields() {
     using C = ContactLaw;
     using F = NamedFunction;
@@ -101,6 +114,22 @@ const std::vector<FunctionField<BeltPoint>>& getBeltPointFunctionFields() {
 const std::vector<FlagField<BeltPoint>>& getBeltPointFlagFields() {
     static const std::vector<FlagField<BeltPoint>> fields{
         {"on_ellipsoid", &BeltPoint::on_ellipsoid}, {"leaves_path", &BeltPoint::leaves_path}};
+    return fields;
+}
+
+const std::vector<DirectionField<VehiclePulse>>& getPulseDirectionFields() {
+    static const std::vector<DirectionField<VehiclePulse>> fields{
+        {"direction", &VehiclePulse::direction_G}};
+    return fields;
+}
+
+const std::vector<FunctionField<VehiclePulse>>& getPulseFunctionFields() {
+    using P = VehiclePulse;
+    static const std::vector<FunctionField<P>> fields{
+        {"acceleration", Dimension::Time, Dimension::Acceleration, true,
+         [](const P& p) { return &p.acceleration; },
+         [](P& p, const NamedFunction& f) { p.acceleration = f; }},
+    };
     return fields;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// The fields of the environment's contact laws, unloading blocks, belts and belt points, one entry
-// each: the key, how it is read (its unit rule, docs/units.md, and its bounds, or the argument and
-// value of the function it names) and where it lives. The environment loader, the resolved writer
-// and the tests' comparisons go through these lists, so a field is added here once; the checks
-// across fields (damping with rate_factor, an end point that cannot slip, ...) stay in the loader.
+// The fields of the environment's planes, contact laws, unloading blocks, belts, belt points and
+// vehicle pulse, one entry each: the key, how it is read (its unit rule, docs/units.md, and its
+// bounds, or the argument and value of the function it names) and where it lives. The environment
+// loader, the resolved writer and the tests' comparisons go through these lists, so a field is
+// added here once; the checks across fields (damping with rate_factor, an end point that cannot
+// slip, ...) stay in the loader.
 
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "io/field_keys.h"
@@ -61,7 +63,34 @@ struct PlaneCorner {
     Vector3 Plane::*member;
 };
 
+// A plane's fields in the order they are written; every value of Corners and CornerUnit is read
+// and written with the corners (getPlaneCorners), the others are members.
+struct PlaneField {
+    enum class Kind {
+        Name,
+        Segment,     // the segment that carries the plane, or the vehicle
+        Corners,     // P1, P2, P3 in the plane's unit, or each coordinate with its unit
+        CornerUnit,  // the length unit of the corners
+        Flag,
+        EdgeRule,  // a bounded plane's edge rule (model/enum_names.h)
+    };
+    std::string key;
+    Kind kind;
+    bool required;
+    std::variant<std::monostate, std::string Plane::*, bool Plane::*, PlaneEdgeRule Plane::*,
+                 const std::vector<PlaneCorner>& (*)()>
+        member;
+};
+
+// A direction: a vector that must not be zero, kept as its unit vector.
+template <class T>
+struct DirectionField {
+    std::string key;
+    Vector3 T::*member;
+};
+
 const std::vector<PlaneCorner>& getPlaneCorners();
+const std::vector<PlaneField>& getPlaneFields();
 const std::vector<FunctionField<ContactLaw>>& getContactLawFunctionFields();
 const std::vector<NumberField<ContactLaw>>& getContactLawNumberFields();
 const std::vector<UnloadingField>& getUnloadingFields();
@@ -69,5 +98,7 @@ const std::vector<FunctionField<Belt>>& getBeltFunctionFields();
 const std::vector<NumberField<Belt>>& getBeltNumberFields();
 const std::vector<FunctionField<BeltPoint>>& getBeltPointFunctionFields();
 const std::vector<FlagField<BeltPoint>>& getBeltPointFlagFields();
+const std::vector<DirectionField<VehiclePulse>>& getPulseDirectionFields();
+const std::vector<FunctionField<VehiclePulse>>& getPulseFunctionFields();
 
 }  // namespace atb::io

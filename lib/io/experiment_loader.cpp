@@ -103,11 +103,8 @@ T parseOutput(const YamlNode& node, const std::vector<OutputField<T>>& fields,
               const Experiment& e) {
     node.checkKeys(getFieldKeys(fields));
     T out;
-    for (const OutputField<T>& f : fields) {
-        const std::optional<YamlNode> n =
-            f.required ? std::optional<YamlNode>(node.at(f.key)) : node.find(f.key);
-        if (n) parseOutputField(*n, f, e, out);
-    }
+    for (const OutputField<T>& f : fields)
+        if (auto n = findFieldNode(node, f.key, f.required)) parseOutputField(*n, f, e, out);
     return out;
 }
 

@@ -363,7 +363,7 @@ std::vector<FunctionUse> collectFunctions(const Environment& env) {
         addFields(getBeltFunctionFields(), b, &b.unloading);
         for (const BeltPoint& p : b.points) addFields(getBeltPointFunctionFields(), p, nullptr);
     }
-    if (env.pulse) add(env.pulse->acceleration, Dimension::Time, Dimension::Acceleration);
+    if (env.pulse) addFields(getPulseFunctionFields(), *env.pulse, nullptr);
     return uses;
 }
 
@@ -406,20 +406,41 @@ void writeFunction(YAML::Emitter& out, const FunctionUse& use) {
     out << YAML::EndMap;
 }
 
+void writePlaneField(YAML::Emitter& out, const PlaneField& f, const Plane& p) {
+    using K = PlaneField::Kind;
+    switch (f.kind) {
+        case K::Name:
+        case K::Segment:
+            writeField(out, f.key, p.*std::get<std::string Plane::*>(f.member));
+            break;
+        case K::Corners:
+            out << YAML::Key << f.key << YAML::Value << YAML::BeginSeq;
+            for (const PlaneCorner& c :
+                 std::get<const std::vector<PlaneCorner>& (*)()>(f.member)()) {
+                out << YAML::BeginSeq;
+                for (double x : p.*c.member) out << formatNumber(x);
+                out << YAML::EndSeq;
+            }
+            out << YAML::EndSeq;
+            break;
+        case K::CornerUnit:
+            writeField(out, f.key, getSIUnitName(Dimension::Length));
+            break;
+        case K::Flag:
+            writeField(out, f.key, p.*std::get<bool Plane::*>(f.member));
+            break;
+        case K::EdgeRule:
+            if (p.bounded)
+                writeField(out, f.key,
+                           getEnumName(getPlaneEdgeRuleNames(),
+                                       p.*std::get<PlaneEdgeRule Plane::*>(f.member)));
+            break;
+    }
+}
+
 void writePlane(YAML::Emitter& out, const Plane& p) {
     out << YAML::Flow << YAML::BeginMap;
-    writeField(out, "name", p.name);
-    writeField(out, "segment", p.segment);
-    out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
-    for (const PlaneCorner& c : getPlaneCorners()) {
-        out << YAML::BeginSeq;
-        for (double x : p.*c.member) out << formatNumber(x);
-        out << YAML::EndSeq;
-    }
-    out << YAML::EndSeq;
-    writeField(out, "unit", getSIUnitName(Dimension::Length));
-    writeField(out, "bounded", p.bounded);
-    if (p.bounded) writeField(out, "edge_rule", getEnumName(getPlaneEdgeRuleNames(), p.edge_rule));
+    for (const PlaneField& f : getPlaneFields()) writePlaneField(out, f, p);
     out << YAML::EndMap;
 }
 
@@ -520,8 +541,9 @@ void writeEnvironment(YAML::Emitter& out, const Environment& env) {
     out << YAML::EndSeq;
     if (env.pulse) {
         out << YAML::Key << "pulse" << YAML::Value << YAML::Flow << YAML::BeginMap;
-        writeVector(out, "direction", env.pulse->direction_G);
-        writeField(out, "acceleration", env.pulse->acceleration.name);
+        for (const DirectionField<VehiclePulse>& k : getPulseDirectionFields())
+            writeVector(out, k.key, (*env.pulse).*k.member);
+        writeFunctionFields(out, getPulseFunctionFields(), *env.pulse);
         out << YAML::EndMap;
     }
     writeStrings(out, "fixed_segments", env.fixed_segments);

@@ -1,8 +1,11 @@
 #pragma once
-// The keys of a field list (the *_schema.h lists), in order, for checkKeys.
+// The keys of a field list (the *_schema.h lists), in order, for checkKeys, and a field's node.
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "io/yaml_node.h"
 
 namespace atb::io {
 
@@ -11,6 +14,12 @@ std::vector<std::string> getFieldKeys(const std::vector<Field>& fields) {
     std::vector<std::string> keys;
     for (const Field& f : fields) keys.push_back(f.key);
     return keys;
+}
+
+// The field `key` of `node`, if given; a required field must be (else the error names it).
+inline std::optional<YamlNode> findFieldNode(const YamlNode& node, const std::string& key,
+                                             bool required) {
+    return required ? std::optional<YamlNode>(node.at(key)) : node.find(key);
 }
 
 }  // namespace atb::io

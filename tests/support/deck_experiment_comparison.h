@@ -226,16 +226,31 @@ private:
         expectFields(io::getContactLawNumberFields(), x, y, f);
     }
 
+    template <class V>
+    void expectPlaneValues(const Plane& a, const Plane& b, V Plane::*m,
+                           const std::string& f) const {
+        EXPECT_EQ(a.*m, b.*m) << f;
+    }
+
+    void expectPlaneValues(const Plane& a, const Plane& b,
+                           const std::vector<io::PlaneCorner>& (*getCorners)(),
+                           const std::string& f) const {
+        for (const io::PlaneCorner& c : getCorners())
+            expectVectors(a.*c.member, b.*c.member, f + "." + c.name);
+    }
+
+    void expectPlaneValues(const Plane&, const Plane&, std::monostate, const std::string&) const {}
+
     void expectEnvironments(const Environment& a, const Environment& b) const {
         ASSERT_EQ(a.planes.size(), b.planes.size());
         for (std::size_t i = 0; i < a.planes.size(); ++i) {
             const std::string f = "plane " + a.planes[i].name;
-            EXPECT_EQ(a.planes[i].name, b.planes[i].name);
-            EXPECT_EQ(a.planes[i].segment, b.planes[i].segment) << f;
-            EXPECT_EQ(a.planes[i].bounded, b.planes[i].bounded) << f;
-            EXPECT_EQ(a.planes[i].edge_rule, b.planes[i].edge_rule) << f;
-            for (const io::PlaneCorner& c : io::getPlaneCorners())
-                expectVectors(a.planes[i].*c.member, b.planes[i].*c.member, f + "." + c.name);
+            for (const io::PlaneField& k : io::getPlaneFields())
+                std::visit(
+                    [&](auto m) {
+                        expectPlaneValues(a.planes[i], b.planes[i], m, f + "." + k.key);
+                    },
+                    k.member);
         }
         ASSERT_EQ(a.contacts.size(), b.contacts.size());
         for (std::size_t i = 0; i < a.contacts.size(); ++i)
@@ -260,8 +275,9 @@ private:
         }
         ASSERT_EQ(a.pulse.has_value(), b.pulse.has_value());
         if (a.pulse) {
-            expectVectors(a.pulse->direction_G, b.pulse->direction_G, "pulse.direction");
-            expectFunctions(a.pulse->acceleration, b.pulse->acceleration, "pulse.acceleration");
+            for (const io::DirectionField<VehiclePulse>& k : io::getPulseDirectionFields())
+                expectVectors((*a.pulse).*k.member, (*b.pulse).*k.member, "pulse." + k.key);
+            expectFields(io::getPulseFunctionFields(), *a.pulse, *b.pulse, "pulse");
         }
         EXPECT_EQ(a.fixed_segments, b.fixed_segments);
     }
