@@ -10,15 +10,18 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 
 #include "io/experiment_loader.h"
 #include "io/experiment_writer.h"
+#include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/output_schema.h"
+#include "io/posture_schema.h"
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
 #include "io/yaml_node.h"
@@ -287,21 +290,40 @@ void expectSelectionsEqual(const BodySelection& a, const BodySelection& b) {
     EXPECT_EQ(a.locked_joints, b.locked_joints);
 }
 
+// Numbers and vectors to round-off, the rest exactly.
+template <class V>
+void expectValuesEqual(const V& a, const V& b, const std::string& key) {
+    EXPECT_EQ(a, b) << key;
+}
+
+void expectValuesEqual(double a, double b, const std::string& key) { expectClose(a, b, key); }
+
+void expectValuesEqual(const Vector3& a, const Vector3& b, const std::string& key) {
+    expectClose(a, b, key);
+}
+
+void expectValuesEqual(const std::map<std::string, SegmentOrientation>& a,
+                       const std::map<std::string, SegmentOrientation>& b, const std::string& key) {
+    ASSERT_EQ(a.size(), b.size()) << key;
+    for (const auto& [name, o] : a) {
+        ASSERT_EQ(b.count(name), 1u) << key << " " << name;
+        for (const OrientationField& f : getOrientationFields())
+            expectClose(o.*f.member, b.at(name).*f.member, key + "." + name + "." + f.key);
+    }
+}
+
+void expectValuesEqual(const std::optional<Seating>& a, const std::optional<Seating>& b,
+                       const std::string& key) {
+    ASSERT_EQ(a.has_value(), b.has_value()) << key;
+    if (!a) return;
+    for (const SeatingField& f : getSeatingFields())
+        std::visit([&](auto m) { expectValuesEqual((*a).*m, (*b).*m, key + "." + f.key); },
+                   f.member);
+}
+
 void expectPosturesEqual(const Posture& a, const Posture& b) {
-    expectClose(a.p_G_base_m, b.p_G_base_m, "posture.p_G_base_m");
-    expectClose(a.v_G_base_m_per_s, b.v_G_base_m_per_s, "posture.v_G_base_m_per_s");
-    EXPECT_EQ(a.positioned_segment, b.positioned_segment);
-    ASSERT_EQ(a.segments.size(), b.segments.size());
-    for (const auto& [name, o] : a.segments) {
-        ASSERT_EQ(b.segments.count(name), 1u) << "posture segment " << name;
-        expectClose(o.ypr_rad, b.segments.at(name).ypr_rad, "posture." + name);
-        expectClose(o.w_S_rad_per_s, b.segments.at(name).w_S_rad_per_s, "posture." + name + ".w");
-    }
-    ASSERT_EQ(a.seating.has_value(), b.seating.has_value()) << "posture.seating";
-    if (a.seating) {
-        EXPECT_EQ(a.seating->planes, b.seating->planes);
-        expectClose(a.seating->clearance_m, b.seating->clearance_m, "posture.seating.clearance_m");
-    }
+    for (const PostureField& f : getPostureFields())
+        std::visit([&](auto m) { expectValuesEqual(a.*m, b.*m, "posture." + f.key); }, f.member);
 }
 
 void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
@@ -342,10 +364,9 @@ void expectLoadingsEqual(const Loading& a, const Loading& b) {
     for (std::size_t i = 0; i < a.added_masses.size(); ++i) {
         const AddedMass& x = a.added_masses[i];
         const AddedMass& y = b.added_masses[i];
-        EXPECT_EQ(x.name, y.name);
-        EXPECT_EQ(x.segment, y.segment);
-        expectClose(x.p_S_m, y.p_S_m, "added mass " + x.name + " point");
-        expectClose(x.mass_kg, y.mass_kg, "added mass " + x.name + " mass");
+        for (const AddedMassField& f : getAddedMassFields())
+            std::visit([&](auto m) { expectValuesEqual(x.*m, y.*m, "added mass " + f.key); },
+                       f.member);
     }
 }
 
@@ -480,15 +501,6 @@ void expectEnvironmentsEqual(const Environment& a, const Environment& b) {
     EXPECT_EQ(a.fixed_segments, b.fixed_segments);
 }
 
-void expectOutputValuesEqual(const Vector3& a, const Vector3& b, const std::string& key) {
-    expectClose(a, b, key);
-}
-
-template <class V>
-void expectOutputValuesEqual(const V& a, const V& b, const std::string& key) {
-    EXPECT_EQ(a, b) << key;
-}
-
 template <class T>
 void expectOutputsEqual(const std::vector<T>& a, const std::vector<T>& b,
                         const std::vector<OutputField<T>>& fields, const std::string& what) {
@@ -496,7 +508,7 @@ void expectOutputsEqual(const std::vector<T>& a, const std::vector<T>& b,
     for (std::size_t i = 0; i < a.size(); ++i) {
         SCOPED_TRACE(what + "[" + std::to_string(i) + "]");
         for (const OutputField<T>& f : fields)
-            std::visit([&](auto m) { expectOutputValuesEqual(a[i].*m, b[i].*m, f.key); }, f.member);
+            std::visit([&](auto m) { expectValuesEqual(a[i].*m, b[i].*m, f.key); }, f.member);
     }
 }
 

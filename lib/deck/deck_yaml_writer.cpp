@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "io/experiment_writer.h"
+#include "io/posture_schema.h"
 
 namespace atb::deck {
 
@@ -50,9 +51,9 @@ Annotations makeAnnotations(const DeckConversion& c, const YAML::Node& root) {
     annotateList(a, "body.inline.segments", p.segments);
     for (std::size_t j = 0; j < p.joints.size(); ++j)
         a[getIndexPath("body.inline.joints", j)] = joinSources(p.joints[j]);
-    a["posture.base_position"] = p.base_position.describe();
+    a["posture." + io::getPostureKey(&Posture::p_G_base_m)] = p.base_position.describe();
     for (const auto& [segment, source] : p.posture)
-        a["posture.segments." + segment] = source.describe();
+        a["posture." + io::getPostureKey(&Posture::segments) + "." + segment] = source.describe();
     a["loading.gravity"] = p.gravity.describe();
     a["simulation"] = p.simulation.describe();
     for (const auto& [name, source] : p.functions)

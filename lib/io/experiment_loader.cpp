@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "io/added_mass_schema.h"
 #include "io/body_loader.h"
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
@@ -16,6 +17,7 @@
 #include "io/musculature_loader.h"
 #include "io/output_schema.h"
 #include "io/physical_limits.h"
+#include "io/posture_schema.h"
 #include "io/quantity.h"
 #include "io/reference_loader.h"
 #include "io/simulation_schema.h"
@@ -234,54 +236,83 @@ void checkSimulatedTree(const YamlNode& node, const Body& body, const BodySelect
 }
 
 Seating parseSeating(const YamlNode& node) {
-    node.checkKeys({"planes", "clearance"});
+    node.checkKeys(getFieldKeys(getSeatingFields()));
     Seating s;
-    s.planes = node.at("planes").asStringList();
-    if (s.planes.empty() || s.planes.size() > 2) node.at("planes").fail("name one or two planes");
-    if (auto c = node.find("clearance")) s.clearance_m = parseQuantity(*c, Dimension::Length);
+    for (const SeatingField& f : getSeatingFields()) {
+        const std::optional<YamlNode> n = findFieldNode(node, f.key, f.required);
+        if (!n) continue;
+        if (f.kind == SeatingField::Kind::Length) {
+            s.*std::get<double Seating::*>(f.member) = parseQuantity(*n, Dimension::Length);
+            continue;
+        }
+        std::vector<std::string>& planes =
+            s.*std::get<std::vector<std::string> Seating::*>(f.member);
+        planes = n->asStringList();
+        if (planes.empty() || planes.size() > 2) n->fail("name one or two planes");
+    }
     return s;
 }
 
-const std::vector<std::string> kPostureKeys{"base_position", "positioned_segment", "segments",
-                                            "seat_on", "base_velocity"};
-
-// Reads the posture keys present in `node` over `p`; a segment listed replaces that segment's
-// entry, the other segments keep theirs.
-void readPostureKeys(const YamlNode& node, const Body& body, Posture& p) {
-    if (auto s = node.find("positioned_segment")) p.positioned_segment = parseSegmentName(*s, body);
-    if (auto seat = node.find("seat_on")) p.seating = parseSeating(*seat);
-    if (auto pos = node.find("base_position"))
-        p.p_G_base_m = parseVector3Quantity(*pos, Dimension::Length);
-    if (auto v = node.find("base_velocity"))
-        p.v_G_base_m_per_s = parseVector3Quantity(*v, Dimension::Velocity);
-    if (auto segments = node.find("segments")) {
-        for (const auto& [name, angles] : segments->entries()) {
-            if (!body.findSegment(name))
-                angles.fail("unknown segment '" + name + "'" +
-                            didYouMean(name, getSegmentNames(body)));
-            angles.checkKeys({"yaw", "pitch", "roll", "angular_velocity"});
-            SegmentOrientation o;
-            const char* keys[] = {"yaw", "pitch", "roll"};
-            for (int i = 0; i < 3; ++i)
-                if (auto a = angles.find(keys[i]))
-                    o.ypr_rad[i] = parseQuantity(*a, Dimension::Angle);
-            if (auto w = angles.find("angular_velocity"))
-                o.w_S_rad_per_s = parseVector3Quantity(*w, Dimension::AngularVelocity);
-            p.segments[name] = o;
-        }
+SegmentOrientation parseOrientation(const YamlNode& node) {
+    node.checkKeys(getFieldKeys(getOrientationFields()));
+    SegmentOrientation o;
+    for (const OrientationField& f : getOrientationFields()) {
+        const std::optional<YamlNode> n = node.find(f.key);
+        if (!n) continue;
+        if (f.component == OrientationField::kWhole)
+            o.*f.member = parseVector3Quantity(*n, f.dimension);
+        else
+            (o.*f.member)[f.component] = parseQuantity(*n, f.dimension);
     }
+    return o;
+}
+
+// A segment listed replaces that segment's entry, the other segments keep theirs.
+void readOrientations(const YamlNode& node, const Body& body,
+                      std::map<std::string, SegmentOrientation>& segments) {
+    for (const auto& [name, angles] : node.entries()) {
+        if (!body.findSegment(name))
+            angles.fail("unknown segment '" + name + "'" + didYouMean(name, getSegmentNames(body)));
+        segments[name] = parseOrientation(angles);
+    }
+}
+
+void readPostureField(const YamlNode& node, const PostureField& f, const Body& body, Posture& p) {
+    using K = PostureField::Kind;
+    switch (f.kind) {
+        case K::Vector:
+            p.*std::get<Vector3 Posture::*>(f.member) = parseVector3Quantity(node, f.dimension);
+            break;
+        case K::Segment:
+            p.*std::get<std::string Posture::*>(f.member) = parseSegmentName(node, body);
+            break;
+        case K::Orientations:
+            readOrientations(
+                node, body,
+                p.*std::get<std::map<std::string, SegmentOrientation> Posture::*>(f.member));
+            break;
+        case K::Seating:
+            p.*std::get<std::optional<Seating> Posture::*>(f.member) = parseSeating(node);
+            break;
+    }
+}
+
+// Reads the posture keys present in `node` over `p`.
+void readPostureKeys(const YamlNode& node, const Body& body, Posture& p) {
+    for (const PostureField& f : getPostureFields())
+        if (auto n = node.find(f.key)) readPostureField(*n, f, body, p);
 }
 
 // The experiment's posture, optionally from a posture file (`file:`, relative to the
 // experiment) whose keys the experiment's own keys then replace.
 Posture parsePosture(const YamlNode& node, const Body& body) {
-    std::vector<std::string> keys = kPostureKeys;
+    std::vector<std::string> keys = getFieldKeys(getPostureFields());
     keys.push_back("file");
     node.checkKeys(keys);
     Posture p;
     if (auto f = node.find("file")) {
         const YamlNode file = loadReferencedFile(*f);
-        std::vector<std::string> fileKeys = kPostureKeys;
+        std::vector<std::string> fileKeys = getFieldKeys(getPostureFields());
         fileKeys.push_back("units");  // a posture file declares its own units (docs/units.md)
         file.checkKeys(fileKeys);
         if (auto units = file.find("units")) DeclaredUnits::parse(*units);
@@ -349,6 +380,40 @@ std::vector<std::string> parseVoluntaryGroups(const YamlNode& node, const Muscul
     return out;
 }
 
+void parseAddedMassField(const YamlNode& node, const AddedMassField& f, const Body& body,
+                         AddedMass& a) {
+    using K = AddedMassField::Kind;
+    switch (f.kind) {
+        case K::Name:
+            a.*std::get<std::string AddedMass::*>(f.member) = node.asString();
+            break;
+        case K::Segment:
+            a.*std::get<std::string AddedMass::*>(f.member) = parseSegmentName(node, body);
+            break;
+        case K::Point: {
+            const Vector3 p_S_m = parseVector3Quantity(node, Dimension::Length);
+            failOnProblem(node, findBodyLengthProblem(p_S_m));
+            a.*std::get<Vector3 AddedMass::*>(f.member) = p_S_m;
+            break;
+        }
+        case K::Mass: {
+            const double mass_kg = parseQuantity(node, Dimension::Mass);
+            if (!(mass_kg > 0)) node.fail("must be > 0");
+            failOnProblem(node, findMassProblem(mass_kg, 0));
+            a.*std::get<double AddedMass::*>(f.member) = mass_kg;
+            break;
+        }
+    }
+}
+
+AddedMass parseAddedMass(const YamlNode& node, const Body& body) {
+    node.checkKeys(getFieldKeys(getAddedMassFields()));
+    AddedMass a;
+    for (const AddedMassField& f : getAddedMassFields())
+        parseAddedMassField(node.at(f.key), f, body, a);
+    return a;
+}
+
 Loading parseLoading(const YamlNode& node, const Body& body) {
     node.checkKeys({"gravity", "added_masses"});
     Loading l;
@@ -356,20 +421,9 @@ Loading parseLoading(const YamlNode& node, const Body& body) {
         l.gravity_G_m_per_s2 = parseVector3Quantity(*g, Dimension::Acceleration);
         failOnProblem(*g, findGravityProblem(l.gravity_G_m_per_s2));
     }
-    if (auto masses = node.find("added_masses")) {
-        for (const YamlNode& m : masses->elements()) {
-            m.checkKeys({"name", "segment", "point", "mass"});
-            AddedMass a;
-            a.name = m.at("name").asString();
-            a.segment = parseSegmentName(m.at("segment"), body);
-            a.p_S_m = parseVector3Quantity(m.at("point"), Dimension::Length);
-            a.mass_kg = parseQuantity(m.at("mass"), Dimension::Mass);
-            if (!(a.mass_kg > 0)) m.at("mass").fail("must be > 0");
-            failOnProblem(m.at("mass"), findMassProblem(a.mass_kg, 0));
-            failOnProblem(m.at("point"), findBodyLengthProblem(a.p_S_m));
-            l.added_masses.push_back(a);
-        }
-    }
+    if (auto masses = node.find("added_masses"))
+        for (const YamlNode& m : masses->elements())
+            l.added_masses.push_back(parseAddedMass(m, body));
     return l;
 }
 

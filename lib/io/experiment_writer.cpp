@@ -9,10 +9,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/output_schema.h"
+#include "io/posture_schema.h"
 #include "io/quantity.h"
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
@@ -182,29 +184,59 @@ void writeBody(YAML::Emitter& out, const Body& body, const BodySelection& sel) {
     out << YAML::EndMap;
 }
 
-void writePosture(YAML::Emitter& out, const Posture& p) {
-    out << YAML::Key << "posture" << YAML::Value << YAML::BeginMap;
-    writeQuantities(out, "base_position", p.p_G_base_m, Dimension::Length);
-    if (!p.positioned_segment.empty()) writeField(out, "positioned_segment", p.positioned_segment);
-    out << YAML::Key << "segments" << YAML::Value << YAML::BeginMap;
-    for (const auto& [name, o] : p.segments) {
-        out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap;
-        writeQuantity(out, "yaw", o.ypr_rad[0], Dimension::Angle);
-        writeQuantity(out, "pitch", o.ypr_rad[1], Dimension::Angle);
-        writeQuantity(out, "roll", o.ypr_rad[2], Dimension::Angle);
-        if (o.w_S_rad_per_s != Vector3{})
-            writeQuantities(out, "angular_velocity", o.w_S_rad_per_s, Dimension::AngularVelocity);
-        out << YAML::EndMap;
+void writeOrientation(YAML::Emitter& out, const SegmentOrientation& o) {
+    out << YAML::Flow << YAML::BeginMap;
+    for (const OrientationField& f : getOrientationFields()) {
+        const Vector3& v = o.*f.member;
+        if (f.component != OrientationField::kWhole)
+            writeQuantity(out, f.key, v[f.component], f.dimension);
+        else if (v != Vector3{})
+            writeQuantities(out, f.key, v, f.dimension);
     }
     out << YAML::EndMap;
-    if (p.v_G_base_m_per_s != Vector3{})
-        writeQuantities(out, "base_velocity", p.v_G_base_m_per_s, Dimension::Velocity);
-    if (p.seating) {
-        out << YAML::Key << "seat_on" << YAML::Value << YAML::Flow << YAML::BeginMap;
-        writeStrings(out, "planes", p.seating->planes);
-        writeQuantity(out, "clearance", p.seating->clearance_m, Dimension::Length);
-        out << YAML::EndMap;
+}
+
+void writeSeating(YAML::Emitter& out, const std::string& key, const Seating& s) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const SeatingField& f : getSeatingFields()) {
+        if (f.kind == SeatingField::Kind::Length)
+            writeQuantity(out, f.key, s.*std::get<double Seating::*>(f.member), Dimension::Length);
+        else
+            writeStrings(out, f.key, s.*std::get<std::vector<std::string> Seating::*>(f.member));
     }
+    out << YAML::EndMap;
+}
+
+void writePostureField(YAML::Emitter& out, const PostureField& f, const Posture& p) {
+    using K = PostureField::Kind;
+    switch (f.kind) {
+        case K::Vector: {
+            const Vector3& v = p.*std::get<Vector3 Posture::*>(f.member);
+            if (!f.omit_zero || v != Vector3{}) writeQuantities(out, f.key, v, f.dimension);
+            break;
+        }
+        case K::Segment:
+            writeOptionalText(out, f.key, p.*std::get<std::string Posture::*>(f.member));
+            break;
+        case K::Orientations:
+            out << YAML::Key << f.key << YAML::Value << YAML::BeginMap;
+            for (const auto& [name, o] :
+                 p.*std::get<std::map<std::string, SegmentOrientation> Posture::*>(f.member)) {
+                out << YAML::Key << name << YAML::Value;
+                writeOrientation(out, o);
+            }
+            out << YAML::EndMap;
+            break;
+        case K::Seating:
+            if (const auto& s = p.*std::get<std::optional<Seating> Posture::*>(f.member))
+                writeSeating(out, f.key, *s);
+            break;
+    }
+}
+
+void writePosture(YAML::Emitter& out, const Posture& p) {
+    out << YAML::Key << "posture" << YAML::Value << YAML::BeginMap;
+    for (const PostureField& f : getPostureFields()) writePostureField(out, f, p);
     out << YAML::EndMap;
 }
 
@@ -309,11 +341,17 @@ void writeMusculature(YAML::Emitter& out, const Musculature& m) {
 }
 
 void writeAddedMass(YAML::Emitter& out, const AddedMass& a) {
+    using K = AddedMassField::Kind;
     out << YAML::Flow << YAML::BeginMap;
-    writeField(out, "name", a.name);
-    writeField(out, "segment", a.segment);
-    writeQuantities(out, "point", a.p_S_m, Dimension::Length);
-    writeQuantity(out, "mass", a.mass_kg, Dimension::Mass);
+    for (const AddedMassField& f : getAddedMassFields()) {
+        if (f.kind == K::Point)
+            writeQuantities(out, f.key, a.*std::get<Vector3 AddedMass::*>(f.member),
+                            Dimension::Length);
+        else if (f.kind == K::Mass)
+            writeQuantity(out, f.key, a.*std::get<double AddedMass::*>(f.member), Dimension::Mass);
+        else
+            writeField(out, f.key, a.*std::get<std::string AddedMass::*>(f.member));
+    }
     out << YAML::EndMap;
 }
 

@@ -7,13 +7,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 
+#include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/output_schema.h"
+#include "io/posture_schema.h"
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
 #include "model/experiment.h"
@@ -35,7 +38,15 @@ public:
         expectPostures(a.posture, b.posture);
         expectMusculatures(a.musculature, b.musculature);
         expectVectors(a.loading.gravity_G_m_per_s2, b.loading.gravity_G_m_per_s2, "gravity");
-        EXPECT_EQ(a.loading.added_masses.size(), b.loading.added_masses.size());
+        ASSERT_EQ(a.loading.added_masses.size(), b.loading.added_masses.size());
+        for (std::size_t i = 0; i < a.loading.added_masses.size(); ++i)
+            for (const io::AddedMassField& f : io::getAddedMassFields())
+                std::visit(
+                    [&](auto m) {
+                        expectValues(a.loading.added_masses[i].*m, b.loading.added_masses[i].*m,
+                                     "added mass " + std::to_string(i) + "." + f.key);
+                    },
+                    f.member);
         expectSimulations(a.simulation, b.simulation);
         expectEnvironments(a.environment, b.environment);
         expectOutputs(a, b);
@@ -51,6 +62,18 @@ private:
     void expectVectors(const Vector3& a, const Vector3& b, const std::string& field) const {
         for (int i = 0; i < 3; ++i)
             expectNumbers(a[i], b[i], field + "[" + std::to_string(i) + "]");
+    }
+
+    // Numbers and vectors to round-off, the rest exactly.
+    template <class V>
+    void expectValues(const V& a, const V& b, const std::string& f) const {
+        EXPECT_EQ(a, b) << f;
+    }
+
+    void expectValues(double a, double b, const std::string& f) const { expectNumbers(a, b, f); }
+
+    void expectValues(const Vector3& a, const Vector3& b, const std::string& f) const {
+        expectVectors(a, b, f);
     }
 
     void expectOptional(const std::optional<double>& a, const std::optional<double>& b,
@@ -121,14 +144,28 @@ private:
         for (std::size_t i = 0; i < a.joints.size(); ++i) expectJoints(a.joints[i], b.joints[i]);
     }
 
-    void expectPostures(const Posture& a, const Posture& b) const {
-        expectVectors(a.p_G_base_m, b.p_G_base_m, "posture.base_position");
-        ASSERT_EQ(a.segments.size(), b.segments.size());
-        for (const auto& [name, o] : a.segments) {
-            ASSERT_EQ(b.segments.count(name), 1u) << "posture segment " << name;
-            expectVectors(o.ypr_rad, b.segments.at(name).ypr_rad, "posture." + name);
+    void expectValues(const std::map<std::string, SegmentOrientation>& a,
+                      const std::map<std::string, SegmentOrientation>& b,
+                      const std::string& f) const {
+        ASSERT_EQ(a.size(), b.size()) << f;
+        for (const auto& [name, o] : a) {
+            ASSERT_EQ(b.count(name), 1u) << f << " " << name;
+            for (const io::OrientationField& k : io::getOrientationFields())
+                expectVectors(o.*k.member, b.at(name).*k.member, f + "." + name + "." + k.key);
         }
-        EXPECT_EQ(a.seating.has_value(), b.seating.has_value());
+    }
+
+    void expectValues(const std::optional<Seating>& a, const std::optional<Seating>& b,
+                      const std::string& f) const {
+        ASSERT_EQ(a.has_value(), b.has_value()) << f;
+        if (!a) return;
+        for (const io::SeatingField& k : io::getSeatingFields())
+            std::visit([&](auto m) { expectValues((*a).*m, (*b).*m, f + "." + k.key); }, k.member);
+    }
+
+    void expectPostures(const Posture& a, const Posture& b) const {
+        for (const io::PostureField& k : io::getPostureFields())
+            std::visit([&](auto m) { expectValues(a.*m, b.*m, "posture." + k.key); }, k.member);
     }
 
     template <class Point>  // PathPoint or BeltPoint
@@ -282,15 +319,6 @@ private:
         EXPECT_EQ(a.fixed_segments, b.fixed_segments);
     }
 
-    void expectOutputValues(const Vector3& a, const Vector3& b, const std::string& f) const {
-        expectVectors(a, b, f);
-    }
-
-    template <class V>
-    void expectOutputValues(const V& a, const V& b, const std::string& f) const {
-        EXPECT_EQ(a, b) << f;
-    }
-
     template <class T>
     void expectOutputList(const std::vector<T>& a, const std::vector<T>& b,
                           const std::vector<io::OutputField<T>>& fields,
@@ -299,7 +327,7 @@ private:
         for (std::size_t i = 0; i < a.size(); ++i) {
             for (const io::OutputField<T>& f : fields) {
                 const std::string field = what + " " + std::to_string(i) + "." + f.key;
-                std::visit([&](auto m) { expectOutputValues(a[i].*m, b[i].*m, field); }, f.member);
+                std::visit([&](auto m) { expectValues(a[i].*m, b[i].*m, field); }, f.member);
             }
         }
     }
