@@ -7,6 +7,7 @@
 #include "atb_test_paths.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -501,6 +502,17 @@ void expectEnvironmentsEqual(const Environment& a, const Environment& b) {
     EXPECT_EQ(a.fixed_segments, b.fixed_segments);
 }
 
+template <class T, class V>
+void expectOutputMembersEqual(const T& a, const T& b, V T::*m, const std::string& key) {
+    expectValuesEqual(a.*m, b.*m, key);
+}
+
+template <class T>
+void expectOutputMembersEqual(const T& a, const T& b, const std::array<std::string T::*, 2>& pair,
+                              const std::string& key) {
+    for (std::string T::*m : pair) EXPECT_EQ(a.*m, b.*m) << key;
+}
+
 template <class T>
 void expectOutputsEqual(const std::vector<T>& a, const std::vector<T>& b,
                         const std::vector<OutputField<T>>& fields, const std::string& what) {
@@ -508,20 +520,8 @@ void expectOutputsEqual(const std::vector<T>& a, const std::vector<T>& b,
     for (std::size_t i = 0; i < a.size(); ++i) {
         SCOPED_TRACE(what + "[" + std::to_string(i) + "]");
         for (const OutputField<T>& f : fields)
-            std::visit([&](auto m) { expectValuesEqual(a[i].*m, b[i].*m, f.key); }, f.member);
-    }
-}
-
-void expectSegmentAnglesEqual(const std::vector<SegmentAngleOutput>& a,
-                              const std::vector<SegmentAngleOutput>& b) {
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        SCOPED_TRACE("segment angle " + a[i].name);
-        EXPECT_EQ(a[i].name, b[i].name);
-        EXPECT_EQ(a[i].segment_a, b[i].segment_a);
-        EXPECT_EQ(a[i].segment_b, b[i].segment_b);
-        EXPECT_EQ(a[i].axis, b[i].axis);
-        EXPECT_EQ(a[i].included, b[i].included);
+            std::visit([&](const auto& m) { expectOutputMembersEqual(a[i], b[i], m, f.key); },
+                       f.member);
     }
 }
 
@@ -556,15 +556,12 @@ void expectExperimentsEqual(const Experiment& a, const Experiment& b) {
     expectOutputsEqual(a.point_outputs, b.point_outputs, getPointOutputFields(), "points");
     expectOutputsEqual(a.accelerometers, b.accelerometers, getAccelerometerFields(),
                        "accelerometers");
-    expectSegmentAnglesEqual(a.segment_angles, b.segment_angles);
+    expectOutputsEqual(a.segment_angles, b.segment_angles, getSegmentAngleFields(),
+                       "segment_angles");
     expectOutputsEqual(a.angular_outputs, b.angular_outputs, getAngularOutputFields(), "angular");
     expectOutputsEqual(a.joint_loads, b.joint_loads, getJointLoadOutputFields(), "joint_loads");
     EXPECT_EQ(a.muscle_moment_joints, b.muscle_moment_joints);
-    ASSERT_EQ(a.sums.size(), b.sums.size());
-    for (std::size_t i = 0; i < a.sums.size(); ++i) {
-        EXPECT_EQ(a.sums[i].name, b.sums[i].name);
-        EXPECT_EQ(a.sums[i].columns, b.sums[i].columns);
-    }
+    expectOutputsEqual(a.sums, b.sums, getSumFields(), "sums");
     ASSERT_EQ(a.metrics.size(), b.metrics.size());
     for (std::size_t i = 0; i < a.metrics.size(); ++i)
         expectMetricsEqual(a.metrics[i], b.metrics[i]);

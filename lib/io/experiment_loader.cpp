@@ -72,30 +72,54 @@ std::string parseReference(const YamlNode& node, const Body& body) {
     return node.asString() == kVehicleReference ? kVehicleReference : parseSegmentName(node, body);
 }
 
+// Two segments [A, B] of the body.
+void parseSegmentPair(const YamlNode& node, const Body& body, std::string& a, std::string& b) {
+    const std::vector<YamlNode> segments = node.elements();
+    if (segments.size() != 2) node.fail("expected two segments [A, B]");
+    a = parseSegmentName(segments[0], body);
+    b = parseSegmentName(segments[1], body);
+}
+
+std::vector<std::string> parseColumns(const YamlNode& node) {
+    std::vector<std::string> columns = node.asStringList();
+    if (columns.empty()) node.fail("expected at least one column");
+    return columns;
+}
+
 template <class T>
 void parseOutputField(const YamlNode& node, const OutputField<T>& f, const Experiment& e, T& out) {
     using Kind = typename OutputField<T>::Kind;
-    if (f.kind == Kind::Point) {
-        out.*std::get<Vector3 T::*>(f.member) = parseVector3Quantity(node, Dimension::Length);
-        return;
-    }
-    if (f.kind == Kind::Flag) {
-        out.*std::get<bool T::*>(f.member) = node.asBool();
-        return;
-    }
-    std::string& text = out.*std::get<std::string T::*>(f.member);
+    const auto text = [&]() -> std::string& { return out.*std::get<std::string T::*>(f.member); };
     switch (f.kind) {
+        case Kind::Name:
+            text() = node.asString();
+            break;
         case Kind::SimulatedSegment:
-            text = parseSimulatedSegment(node, e.body, e.selection);
+            text() = parseSimulatedSegment(node, e.body, e.selection);
             break;
         case Kind::SimulatedJoint:
-            text = parseSimulatedJoint(node, e.body, e.selection, "an output joint").name;
+            text() = parseSimulatedJoint(node, e.body, e.selection, "an output joint").name;
             break;
         case Kind::Reference:
-            text = parseReference(node, e.body);
+            text() = parseReference(node, e.body);
             break;
-        default:
-            text = node.asString();
+        case Kind::Point:
+            out.*std::get<Vector3 T::*>(f.member) = parseVector3Quantity(node, Dimension::Length);
+            break;
+        case Kind::Flag:
+            out.*std::get<bool T::*>(f.member) = node.asBool();
+            break;
+        case Kind::SegmentPair: {
+            const auto& pair = std::get<std::array<std::string T::*, 2>>(f.member);
+            parseSegmentPair(node, e.body, out.*pair[0], out.*pair[1]);
+            break;
+        }
+        case Kind::Axis:
+            out.*std::get<int T::*>(f.member) = parseEnum(node, getAxisNames(), "axis");
+            break;
+        case Kind::Columns:
+            out.*std::get<std::vector<std::string> T::*>(f.member) = parseColumns(node);
+            break;
     }
 }
 
@@ -491,41 +515,6 @@ SimulationSettings parseSimulation(const YamlNode& node) {
     return s;
 }
 
-int parseAxis(const YamlNode& node) {
-    const std::string a = node.asString();
-    if (a == "x") return 0;
-    if (a == "y") return 1;
-    if (a == "z") return 2;
-    node.fail("unknown axis" + describeUnknownName(a, {"x", "y", "z"}));
-}
-
-std::vector<SumOutput> parseSums(const YamlNode& node) {
-    std::vector<SumOutput> out;
-    for (const YamlNode& s : node.elements()) {
-        s.checkKeys({"name", "columns"});
-        out.push_back({s.at("name").asString(), s.at("columns").asStringList()});
-        if (out.back().columns.empty()) s.at("columns").fail("expected at least one column");
-    }
-    return out;
-}
-
-std::vector<SegmentAngleOutput> parseSegmentAngles(const YamlNode& node, const Body& body) {
-    std::vector<SegmentAngleOutput> out;
-    for (const YamlNode& a : node.elements()) {
-        a.checkKeys({"name", "segments", "axis", "included"});
-        SegmentAngleOutput o;
-        o.name = a.at("name").asString();
-        const std::vector<YamlNode> segs = a.at("segments").elements();
-        if (segs.size() != 2) a.at("segments").fail("expected two segments [A, B]");
-        o.segment_a = parseSegmentName(segs[0], body);
-        o.segment_b = parseSegmentName(segs[1], body);
-        if (auto axis = a.find("axis")) o.axis = parseAxis(*axis);
-        if (auto inc = a.find("included")) o.included = inc->asBool();
-        out.push_back(o);
-    }
-    return out;
-}
-
 MetricSpec parseMetric(const YamlNode& node) {
     node.checkKeys({"name", "quantity", "at", "peak", "when", "relative_to_initial", "scale",
                     "reference", "reference_note"});
@@ -612,12 +601,16 @@ Experiment loadExperiment(const YamlNode& root) {
             for (const YamlNode& a : accelerometers->elements())
                 e.accelerometers.push_back(parseAccelerometer(a, e));
         if (auto segs = o->find("segments")) e.segment_outputs = parseSegmentOutputs(*segs, e);
-        if (auto a = o->find("segment_angles")) e.segment_angles = parseSegmentAngles(*a, e.body);
+        if (auto angles = o->find("segment_angles"))
+            for (const YamlNode& a : angles->elements())
+                e.segment_angles.push_back(parseOutput(a, getSegmentAngleFields(), e));
         if (auto a = o->find("angular")) e.angular_outputs = parseAngularOutputs(*a, e);
         if (auto loads = o->find("joint_loads")) e.joint_loads = parseJointLoadOutputs(*loads, e);
         if (auto m = o->find("muscle_moments"))
             e.muscle_moment_joints = parseMuscleMomentJoints(*m, e);
-        if (auto s = o->find("sums")) e.sums = parseSums(*s);
+        if (auto sums = o->find("sums"))
+            for (const YamlNode& s : sums->elements())
+                e.sums.push_back(parseOutput(s, getSumFields(), e));
     }
     if (auto metrics = root.find("metrics"))
         for (const YamlNode& m : metrics->elements()) e.metrics.push_back(parseMetric(m));

@@ -615,47 +615,53 @@ void writeOutputValue(YAML::Emitter& out, const std::string& key, const Vector3&
     writeQuantities(out, key, p, Dimension::Length);
 }
 
-// The list `key` of outputs, each with every field of its list.
+void writeOutputValue(YAML::Emitter& out, const std::string& key, int axis) {
+    writeField(out, key, getEnumName(getAxisNames(), axis));
+}
+
+void writeOutputValue(YAML::Emitter& out, const std::string& key,
+                      const std::vector<std::string>& columns) {
+    writeStrings(out, key, columns);
+}
+
+template <class T, class V>
+void writeOutputMember(YAML::Emitter& out, const std::string& key, const T& o, V T::*member) {
+    writeOutputValue(out, key, o.*member);
+}
+
+template <class T>
+void writeOutputMember(YAML::Emitter& out, const std::string& key, const T& o,
+                       const std::array<std::string T::*, 2>& pair) {
+    writeStrings(out, key, {o.*pair[0], o.*pair[1]});
+}
+
+// The list `key` of outputs, each a map (flow or block) with every field of its list.
 template <class T>
 void writeOutputList(YAML::Emitter& out, const std::string& key, const std::vector<T>& outputs,
-                     const std::vector<OutputField<T>>& fields) {
+                     const std::vector<OutputField<T>>& fields,
+                     YAML::EMITTER_MANIP style = YAML::Flow) {
     out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
     for (const T& o : outputs) {
-        out << YAML::Flow << YAML::BeginMap;
+        out << style << YAML::BeginMap;
         for (const OutputField<T>& f : fields)
-            std::visit([&](auto member) { writeOutputValue(out, f.key, o.*member); }, f.member);
+            std::visit([&](const auto& member) { writeOutputMember(out, f.key, o, member); },
+                       f.member);
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;
 }
 
 void writeOutputs(YAML::Emitter& out, const Experiment& e) {
-    static const char* const kAxes[] = {"x", "y", "z"};
     out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
     writeStrings(out, "segments", e.segment_outputs);
     writeOutputList(out, "points", e.point_outputs, getPointOutputFields());
     writeOutputList(out, "accelerometers", e.accelerometers, getAccelerometerFields());
-    out << YAML::Key << "segment_angles" << YAML::Value << YAML::BeginSeq;
-    for (const SegmentAngleOutput& a : e.segment_angles) {
-        out << YAML::Flow << YAML::BeginMap;
-        writeField(out, "name", a.name);
-        writeStrings(out, "segments", {a.segment_a, a.segment_b});
-        writeField(out, "axis", kAxes[a.axis]);
-        writeField(out, "included", a.included);
-        out << YAML::EndMap;
-    }
-    out << YAML::EndSeq;
+    writeOutputList(out, "segment_angles", e.segment_angles, getSegmentAngleFields());
     writeOutputList(out, "angular", e.angular_outputs, getAngularOutputFields());
     writeOutputList(out, "joint_loads", e.joint_loads, getJointLoadOutputFields());
     writeStrings(out, "muscle_moments", e.muscle_moment_joints);
-    out << YAML::Key << "sums" << YAML::Value << YAML::BeginSeq;
-    for (const SumOutput& sum : e.sums) {
-        out << YAML::BeginMap;
-        writeField(out, "name", sum.name);
-        writeStrings(out, "columns", sum.columns);
-        out << YAML::EndMap;
-    }
-    out << YAML::EndSeq << YAML::EndMap;
+    writeOutputList(out, "sums", e.sums, getSumFields(), YAML::Block);
+    out << YAML::EndMap;
 }
 
 void writeCondition(YAML::Emitter& out, const MetricSpec& m) {

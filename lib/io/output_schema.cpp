@@ -27,6 +27,19 @@ const std::vector<OutputField<AccelerometerOutput>>& getAccelerometerFields() {
     return fields;
 }
 
+const std::vector<OutputField<SegmentAngleOutput>>& getSegmentAngleFields() {
+    using A = SegmentAngleOutput;
+    using K = OutputField<A>::Kind;
+    static const std::vector<OutputField<A>> fields{
+        {"name", K::Name, true, &A::name},
+        {"segments", K::SegmentPair, true,
+         std::array<std::string A::*, 2>{&A::segment_a, &A::segment_b}},
+        {"axis", K::Axis, false, &A::axis},
+        {"included", K::Flag, false, &A::included},
+    };
+    return fields;
+}
+
 const std::vector<OutputField<AngularOutput>>& getAngularOutputFields() {
     using A = AngularOutput;
     using K = OutputField<A>::Kind;
@@ -43,6 +56,16 @@ const std::vector<OutputField<JointLoadOutput>>& getJointLoadOutputFields() {
     static const std::vector<OutputField<J>> fields{
         {"joint", K::SimulatedJoint, true, &J::joint},
         {"axes", K::Reference, false, &J::axes},
+    };
+    return fields;
+}
+
+const std::vector<OutputField<SumOutput>>& getSumFields() {
+    using S = SumOutput;
+    using K = OutputField<S>::Kind;
+    static const std::vector<OutputField<S>> fields{
+        {"name", K::Name, true, &S::name},
+        {"columns", K::Columns, true, &S::columns},
     };
     return fields;
 }

@@ -29,6 +29,22 @@ const EnumNames<PlaneEdgeRule>& getPlaneEdgeRuleNames() {
     return names;
 }
 
+const EnumNames<int>& getAxisNames() {
+    static const EnumNames<int> names{{0, "x"}, {1, "y"}, {2, "z"}};
+    return names;
+}
+
+const EnumNames<MetricKind>& getMetricPeakNames() {
+    static const EnumNames<MetricKind> names{{MetricKind::Max, "max"}, {MetricKind::Min, "min"}};
+    return names;
+}
+
+const EnumNames<CrossingDirection>& getCrossingDirectionNames() {
+    static const EnumNames<CrossingDirection> names{{CrossingDirection::RisesAbove, "rises_above"},
+                                                    {CrossingDirection::FallsBelow, "falls_below"}};
+    return names;
+}
+
 const EnumNames<JointType>& getJointTypeNames() {
     static const EnumNames<JointType> names{{JointType::Ball, "ball"}, {JointType::Pin, "pin"}};
     return names;

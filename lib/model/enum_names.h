@@ -20,6 +20,9 @@ const EnumNames<BaseJoint>& getBaseJointNames();
 const EnumNames<IntegratorKind>& getIntegratorNames();
 const EnumNames<MuscleVariant>& getMuscleVariantNames();
 const EnumNames<PlaneEdgeRule>& getPlaneEdgeRuleNames();
+const EnumNames<int>& getAxisNames();               // a segment angle's axis: 0 x, 1 y, 2 z
+const EnumNames<MetricKind>& getMetricPeakNames();  // the kinds a metric's `peak:` names
+const EnumNames<CrossingDirection>& getCrossingDirectionNames();
 const EnumNames<JointType>& getJointTypeNames();
 const EnumNames<JointTorqueFunction::Kind>& getJointFunctionKindNames();
 

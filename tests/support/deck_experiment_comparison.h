@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -319,6 +320,17 @@ private:
         EXPECT_EQ(a.fixed_segments, b.fixed_segments);
     }
 
+    template <class T, class V>
+    void expectMembers(const T& a, const T& b, V T::*m, const std::string& f) const {
+        expectValues(a.*m, b.*m, f);
+    }
+
+    template <class T>
+    void expectMembers(const T& a, const T& b, const std::array<std::string T::*, 2>& pair,
+                       const std::string& f) const {
+        for (std::string T::*m : pair) EXPECT_EQ(a.*m, b.*m) << f;
+    }
+
     template <class T>
     void expectOutputList(const std::vector<T>& a, const std::vector<T>& b,
                           const std::vector<io::OutputField<T>>& fields,
@@ -327,7 +339,7 @@ private:
         for (std::size_t i = 0; i < a.size(); ++i) {
             for (const io::OutputField<T>& f : fields) {
                 const std::string field = what + " " + std::to_string(i) + "." + f.key;
-                std::visit([&](auto m) { expectValues(a[i].*m, b[i].*m, field); }, f.member);
+                std::visit([&](const auto& m) { expectMembers(a[i], b[i], m, field); }, f.member);
             }
         }
     }
@@ -337,11 +349,13 @@ private:
         expectOutputList(a.point_outputs, b.point_outputs, io::getPointOutputFields(), "point");
         expectOutputList(a.accelerometers, b.accelerometers, io::getAccelerometerFields(),
                          "accelerometer");
-        EXPECT_EQ(a.segment_angles.size(), b.segment_angles.size());
+        expectOutputList(a.segment_angles, b.segment_angles, io::getSegmentAngleFields(),
+                         "segment angle");
         expectOutputList(a.angular_outputs, b.angular_outputs, io::getAngularOutputFields(),
                          "angular");
         expectOutputList(a.joint_loads, b.joint_loads, io::getJointLoadOutputFields(),
                          "joint load");
+        expectOutputList(a.sums, b.sums, io::getSumFields(), "sum");
         ASSERT_EQ(a.metrics.size(), b.metrics.size());
         for (std::size_t i = 0; i < a.metrics.size(); ++i)
             expectMetrics(a.metrics[i], b.metrics[i]);
