@@ -297,6 +297,8 @@ const BadEdit kBadEdits[] = {
      "outputs.muscle_moments[1]", "'RE'", "joint listed twice"},
     {"MetricWithAtAndPeak", "    at: 0.5 s\n", "    at: 0.5 s\n    peak: max\n", "- name: torque",
      "metrics[0]", "name: torque", "exactly one of 'at', 'peak' or 'when'"},
+    {"UnknownMetricPeak", "    at: 0.5 s\n", "    peak: maxx\n", "peak: maxx", "metrics[0].peak",
+     "'maxx'", "unknown peak (did you mean 'max'?); known: max, min"},
     {"DuplicateMuscleId", "    corrections: {brachialis_r: insertion_from_report_elbow}\n",
      "  - {file: elbow.yaml, side: right, include: [brachialis_r]}\n", "include: [brachialis_r]}",
      "musculature[1]", "'{file: elbow.yaml", "duplicate muscle id 'brachialis_r'"},

@@ -20,6 +20,7 @@
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
+#include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
@@ -303,6 +304,11 @@ void expectValuesEqual(const Vector3& a, const Vector3& b, const std::string& ke
     expectClose(a, b, key);
 }
 
+void expectValuesEqual(const std::optional<double>& a, const std::optional<double>& b,
+                       const std::string& key) {
+    expectClose(a, b, key);
+}
+
 void expectValuesEqual(const std::map<std::string, SegmentOrientation>& a,
                        const std::map<std::string, SegmentOrientation>& b, const std::string& key) {
     ASSERT_EQ(a.size(), b.size()) << key;
@@ -525,20 +531,25 @@ void expectOutputsEqual(const std::vector<T>& a, const std::vector<T>& b,
     }
 }
 
-// source_location points into the file a metric was read from, so it differs by design.
+template <class V>
+void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b, V MetricSpec::*m,
+                              const std::string& key) {
+    expectValuesEqual(a.*m, b.*m, key);
+}
+
+// The condition (`when:`).
+void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b, std::monostate,
+                              const std::string& key) {
+    EXPECT_EQ(a.condition_quantity, b.condition_quantity) << key;
+    EXPECT_EQ(a.direction, b.direction) << key;
+    expectClose(a.threshold, b.threshold, key + ".threshold");
+}
+
+// source_location (where the metric was read, a field of no list) differs by design.
 void expectMetricsEqual(const MetricSpec& a, const MetricSpec& b) {
     SCOPED_TRACE("metric " + a.name);
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.quantity, b.quantity);
-    EXPECT_EQ(a.kind, b.kind);
-    expectClose(a.time_s, b.time_s, "time_s");
-    EXPECT_EQ(a.condition_quantity, b.condition_quantity);
-    EXPECT_EQ(a.direction, b.direction);
-    expectClose(a.threshold, b.threshold, "threshold");
-    EXPECT_EQ(a.relative_to_initial, b.relative_to_initial);
-    expectClose(a.scale, b.scale, "scale");
-    expectClose(a.reference, b.reference, "reference");
-    EXPECT_EQ(a.reference_note, b.reference_note);
+    for (const MetricField& f : getMetricFields())
+        std::visit([&](auto m) { expectMetricMembersEqual(a, b, m, f.key); }, f.member);
 }
 
 void expectExperimentsEqual(const Experiment& a, const Experiment& b) {

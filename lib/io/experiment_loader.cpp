@@ -14,6 +14,7 @@
 #include "io/input_error.h"
 #include "io/input_file.h"
 #include "io/input_kind.h"
+#include "io/metric_schema.h"
 #include "io/musculature_loader.h"
 #include "io/output_schema.h"
 #include "io/physical_limits.h"
@@ -515,41 +516,81 @@ SimulationSettings parseSimulation(const YamlNode& node) {
     return s;
 }
 
-MetricSpec parseMetric(const YamlNode& node) {
-    node.checkKeys({"name", "quantity", "at", "peak", "when", "relative_to_initial", "scale",
-                    "reference", "reference_note"});
-    MetricSpec m;
-    m.name = node.at("name").asString();
-    m.quantity = node.at("quantity").asString();
-    m.source_location = node.at("quantity").location();
-    const int kinds = node.has("at") + node.has("peak") + node.has("when");
-    if (kinds != 1) node.fail("a metric needs exactly one of 'at', 'peak' or 'when'");
-    if (auto at = node.find("at")) {
-        m.kind = MetricKind::AtTime;
-        m.time_s = parseQuantity(*at, Dimension::Time);
-    } else if (auto peak = node.find("peak")) {
-        const std::string p = peak->asString();
-        if (p == "max")
-            m.kind = MetricKind::Max;
-        else if (p == "min")
-            m.kind = MetricKind::Min;
-        else
-            peak->fail("expected max or min");
-    } else {
-        const YamlNode when = node.at("when");
-        when.checkKeys({"quantity", "rises_above", "falls_below"});
-        m.kind = MetricKind::AtCondition;
-        m.condition_quantity = when.at("quantity").asString();
-        if (when.has("rises_above") == when.has("falls_below"))
-            when.fail("give exactly one of rises_above or falls_below");
-        m.direction =
-            when.has("rises_above") ? CrossingDirection::RisesAbove : CrossingDirection::FallsBelow;
-        m.threshold = when.at(when.has("rises_above") ? "rises_above" : "falls_below").asDouble();
+// "'a', 'b' or 'c'" (quoted) or "a or b".
+std::string formatAlternatives(const std::vector<std::string>& words, bool quoted) {
+    std::string text;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (i > 0) text += i + 1 == words.size() ? " or " : ", ";
+        text += quoted ? "'" + words[i] + "'" : words[i];
     }
-    if (auto r = node.find("relative_to_initial")) m.relative_to_initial = r->asBool();
-    if (auto sc = node.find("scale")) m.scale = sc->asDouble();
-    if (auto r = node.find("reference")) m.reference = r->asDouble();
-    if (auto n = node.find("reference_note")) m.reference_note = n->asString();
+    return text;
+}
+
+// The condition's quantity and its threshold under the name of its crossing direction.
+void parseCondition(const YamlNode& node, MetricSpec& m) {
+    std::vector<std::string> keys{kConditionQuantityKey};
+    const std::vector<std::string> crossings = getNames(getCrossingDirectionNames());
+    keys.insert(keys.end(), crossings.begin(), crossings.end());
+    node.checkKeys(keys);
+    m.condition_quantity = node.at(kConditionQuantityKey).asString();
+    const auto given = std::count_if(crossings.begin(), crossings.end(),
+                                     [&node](const std::string& c) { return node.has(c); });
+    if (given != 1) node.fail("give exactly one of " + formatAlternatives(crossings, false));
+    for (const auto& [direction, key] : getCrossingDirectionNames())
+        if (auto threshold = node.find(key)) {
+            m.direction = direction;
+            m.threshold = threshold->asDouble();
+        }
+}
+
+void parseMetricField(const YamlNode& node, const MetricField& f, MetricSpec& m) {
+    using K = MetricField::Kind;
+    using M = MetricSpec;
+    switch (f.kind) {
+        case K::Quantity:
+            m.source_location = node.location();
+            [[fallthrough]];
+        case K::Name:
+        case K::Text:
+            m.*std::get<std::string M::*>(f.member) = node.asString();
+            break;
+        case K::AtTime:
+            m.kind = MetricKind::AtTime;
+            m.*std::get<double M::*>(f.member) = parseQuantity(node, Dimension::Time);
+            break;
+        case K::Peak:
+            m.*std::get<MetricKind M::*>(f.member) = parseEnum(node, getMetricPeakNames(), "peak");
+            break;
+        case K::Condition:
+            m.kind = MetricKind::AtCondition;
+            parseCondition(node, m);
+            break;
+        case K::Flag:
+            m.*std::get<bool M::*>(f.member) = node.asBool();
+            break;
+        case K::Number:
+            m.*std::get<double M::*>(f.member) = node.asDouble();
+            break;
+        case K::OptionalNumber:
+            m.*std::get<std::optional<double> M::*>(f.member) = node.asDouble();
+            break;
+    }
+}
+
+MetricSpec parseMetric(const YamlNode& node) {
+    node.checkKeys(getFieldKeys(getMetricFields()));
+    std::vector<std::string> measures;
+    int given = 0;
+    for (const MetricField& f : getMetricFields())
+        if (isMetricMeasure(f)) {
+            measures.push_back(f.key);
+            given += node.has(f.key);
+        }
+    if (given != 1)
+        node.fail("a metric needs exactly one of " + formatAlternatives(measures, true));
+    MetricSpec m;
+    for (const MetricField& f : getMetricFields())
+        if (auto n = findFieldNode(node, f.key, f.required)) parseMetricField(*n, f, m);
     return m;
 }
 

@@ -12,6 +12,7 @@
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
+#include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
@@ -664,36 +665,52 @@ void writeOutputs(YAML::Emitter& out, const Experiment& e) {
     out << YAML::EndMap;
 }
 
-void writeCondition(YAML::Emitter& out, const MetricSpec& m) {
-    out << YAML::Key << "when" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    writeField(out, "quantity", m.condition_quantity);
-    const bool rises = m.direction == CrossingDirection::RisesAbove;
-    writeNumber(out, rises ? "rises_above" : "falls_below", m.threshold);
+void writeCondition(YAML::Emitter& out, const std::string& key, const MetricSpec& m) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+    writeField(out, kConditionQuantityKey, m.condition_quantity);
+    writeNumber(out, getEnumName(getCrossingDirectionNames(), m.direction), m.threshold);
     out << YAML::EndMap;
+}
+
+// The measure of the metric's kind only.
+void writeMetricField(YAML::Emitter& out, const MetricField& f, const MetricSpec& m) {
+    using K = MetricField::Kind;
+    using M = MetricSpec;
+    if (isMetricMeasure(f) && !isMetricMeasureOf(f, m.kind)) return;
+    switch (f.kind) {
+        case K::Name:
+        case K::Quantity:
+            writeField(out, f.key, m.*std::get<std::string M::*>(f.member));
+            break;
+        case K::AtTime:
+            writeQuantity(out, f.key, m.*std::get<double M::*>(f.member), Dimension::Time);
+            break;
+        case K::Peak:
+            writeField(out, f.key,
+                       getEnumName(getMetricPeakNames(), m.*std::get<MetricKind M::*>(f.member)));
+            break;
+        case K::Condition:
+            writeCondition(out, f.key, m);
+            break;
+        case K::Flag:
+            writeField(out, f.key, m.*std::get<bool M::*>(f.member));
+            break;
+        case K::Number:
+            writeNumber(out, f.key, m.*std::get<double M::*>(f.member));
+            break;
+        case K::OptionalNumber:
+            if (const std::optional<double>& x = m.*std::get<std::optional<double> M::*>(f.member))
+                writeNumber(out, f.key, *x);
+            break;
+        case K::Text:
+            writeOptionalText(out, f.key, m.*std::get<std::string M::*>(f.member));
+            break;
+    }
 }
 
 void writeMetric(YAML::Emitter& out, const MetricSpec& m) {
     out << YAML::BeginMap;
-    writeField(out, "name", m.name);
-    writeField(out, "quantity", m.quantity);
-    switch (m.kind) {
-        case MetricKind::AtTime:
-            writeQuantity(out, "at", m.time_s, Dimension::Time);
-            break;
-        case MetricKind::Max:
-            writeField(out, "peak", "max");
-            break;
-        case MetricKind::Min:
-            writeField(out, "peak", "min");
-            break;
-        case MetricKind::AtCondition:
-            writeCondition(out, m);
-            break;
-    }
-    writeField(out, "relative_to_initial", m.relative_to_initial);
-    writeNumber(out, "scale", m.scale);
-    if (m.reference) writeNumber(out, "reference", *m.reference);
-    writeOptionalText(out, "reference_note", m.reference_note);
+    for (const MetricField& f : getMetricFields()) writeMetricField(out, f, m);
     out << YAML::EndMap;
 }
 

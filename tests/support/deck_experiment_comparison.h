@@ -15,6 +15,7 @@
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
+#include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
@@ -75,6 +76,11 @@ private:
 
     void expectValues(const Vector3& a, const Vector3& b, const std::string& f) const {
         expectVectors(a, b, f);
+    }
+
+    void expectValues(const std::optional<double>& a, const std::optional<double>& b,
+                      const std::string& f) const {
+        expectOptional(a, b, f);
     }
 
     void expectOptional(const std::optional<double>& a, const std::optional<double>& b,
@@ -361,15 +367,26 @@ private:
             expectMetrics(a.metrics[i], b.metrics[i]);
     }
 
-    // source_location points into the file a metric was read from, so it differs by design.
+    template <class V>
+    void expectMetricMembers(const MetricSpec& a, const MetricSpec& b, V MetricSpec::*m,
+                             const std::string& f) const {
+        expectValues(a.*m, b.*m, f);
+    }
+
+    // The condition (`when:`).
+    void expectMetricMembers(const MetricSpec& a, const MetricSpec& b, std::monostate,
+                             const std::string& f) const {
+        EXPECT_EQ(a.condition_quantity, b.condition_quantity) << f;
+        EXPECT_EQ(a.direction, b.direction) << f;
+        expectNumbers(a.threshold, b.threshold, f + ".threshold");
+    }
+
+    // source_location (where the metric was read, a field of no list) differs by design.
     void expectMetrics(const MetricSpec& a, const MetricSpec& b) const {
-        const std::string field = "metric " + a.name;
-        EXPECT_EQ(a.name, b.name);
-        EXPECT_EQ(a.quantity, b.quantity) << field;
-        EXPECT_EQ(a.kind, b.kind) << field;
-        expectNumbers(a.time_s, b.time_s, field + ".time_s");
-        EXPECT_EQ(a.relative_to_initial, b.relative_to_initial) << field;
-        expectNumbers(a.scale, b.scale, field + ".scale");
+        for (const io::MetricField& k : io::getMetricFields())
+            std::visit(
+                [&](auto m) { expectMetricMembers(a, b, m, "metric " + a.name + "." + k.key); },
+                k.member);
     }
 
     double m_relative;
