@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "io/metric_schema.h"
+#include "model/enum_names.h"
 #include "model/input_error.h"
 
 namespace atb::plot {
@@ -45,14 +47,18 @@ MetricMark readMetric(const YAML::Node& m) {
     mark.quantity = m["quantity"].as<std::string>();
     if (m["at"]) mark.at_s = readSeconds(m["at"]);
     if (m["peak"])
-        mark.kind = m["peak"].as<std::string>() == "min" ? MetricMark::Kind::PeakMin
-                                                         : MetricMark::Kind::PeakMax;
+        mark.kind =
+            m["peak"].as<std::string>() == getEnumName(getMetricPeakNames(), MetricKind::Min)
+                ? MetricMark::Kind::PeakMin
+                : MetricMark::Kind::PeakMax;
     if (const YAML::Node when = m["when"]) {
         mark.kind = MetricMark::Kind::When;
-        mark.condition_quantity = when["quantity"].as<std::string>();
-        mark.rises_above = static_cast<bool>(when["rises_above"]);
-        mark.threshold =
-            (mark.rises_above ? when["rises_above"] : when["falls_below"]).as<double>();
+        mark.condition_quantity = when[io::kConditionQuantityKey].as<std::string>();
+        for (const auto& [direction, key] : getCrossingDirectionNames())
+            if (when[key]) {
+                mark.rises_above = direction == CrossingDirection::RisesAbove;
+                mark.threshold = when[key].as<double>();
+            }
     }
     if (m["relative_to_initial"]) mark.relative_to_initial = m["relative_to_initial"].as<bool>();
     if (m["scale"]) mark.scale = m["scale"].as<double>();
