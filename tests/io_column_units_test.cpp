@@ -3,28 +3,31 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "io/column_units.h"
 
 namespace atb::io {
 namespace {
 
-TEST(ColumnUnits, KnownLeavesCarryTheirUnit) {
-    EXPECT_EQ(findColumnUnit("muscle.brachialis_r.force"), "N");
-    EXPECT_EQ(findColumnUnit("joint_load.RE.UT.mx"), "N m");
-    EXPECT_EQ(findColumnUnit("angular.RUA.UT.alx"), "rad/s^2");
-    EXPECT_EQ(findColumnUnit("point.wrist.z"), "m");
-    EXPECT_EQ(findColumnUnit("time"), "s");
-}
-
-// The leaf, not an earlier part, says the unit: "x_m.strain" has none.
-TEST(ColumnUnits, SuffixesOfTheLastPartCarryTheirUnit) {
-    EXPECT_EQ(findColumnUnit("segment.UT.roll_deg"), "deg");
-    EXPECT_EQ(findColumnUnit("accel.head.resultant_g"), "g");
-    EXPECT_EQ(findColumnUnit("peak_velocity_m_per_s"), "m/s");
-    EXPECT_EQ(findColumnUnit("drop_mm"), "mm");
-    EXPECT_EQ(findColumnUnit("percent_mvc"), "%");
-    EXPECT_EQ(findColumnUnit("x_m.strain"), "");
-    EXPECT_EQ(findColumnUnit("muscle.biceps_r.recruitment"), "");
+// Known leaves carry their unit, suffixes of the last part theirs; an earlier part says nothing
+// ("x_m.strain" has no unit).
+TEST(ColumnUnits, TheLeafOrItsSuffixCarriesTheUnit) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"muscle.brachialis_r.force", "N"},
+        {"joint_load.RE.UT.mx", "N m"},
+        {"angular.RUA.UT.alx", "rad/s^2"},
+        {"point.wrist.z", "m"},
+        {"time", "s"},
+        {"segment.UT.roll_deg", "deg"},
+        {"accel.head.resultant_g", "g"},
+        {"peak_velocity_m_per_s", "m/s"},
+        {"drop_mm", "mm"},
+        {"percent_mvc", "%"},
+        {"x_m.strain", ""},
+        {"muscle.biceps_r.recruitment", ""},
+    };
+    for (const auto& [column, unit] : cases) EXPECT_EQ(findColumnUnit(column), unit) << column;
 }
 
 TEST(ColumnUnits, StrippingRemovesWhatTheUnitWasReadFrom) {
