@@ -92,11 +92,12 @@ Experiment loadShortDeck(const std::string& name, double duration_s) {
 // clip the belt's pull along the belt to D4 times its normal part between the once-per-step
 // slips (ATB's HBELT, docs/validation-human-lin.md), so, like human.lin's, its forces depend on
 // the step sequence: at 1e-5 the pelvis azimuth differs by 0.86 deg, the waist's by 0.38 deg and
-// the contact forces by up to 6.6 % of their peaks (LUL-LLA, 29 N; the seat forces 1.5-3.9 %).
+// the contact forces by up to 6.6 % of their peaks (LUL-LLA, 29 N; the seat forces 1.5-3.9 %);
+// with the steps crossing the outputs (interpolated outputs) LUL-LLA differs by 7.2 %.
 TEST(ImplicitDampingAccuracy, Lat2gDeckAt1e5AgreesWithRkMersonAt1e6WithinItsStepDependence) {
     Experiment e = loadShortDeck("lat2g.lin", 0.05);
     e.simulation.accuracy = 1e-5;
-    expectAgreement(e, 0.07, 1.0);
+    expectAgreement(e, 0.075, 1.0);
 }
 
 // human.lin cannot meet 1 % on its forces with any integrator: its F.9 unloading memories and

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "sim/implicit_damping_integrator.h"
@@ -226,9 +227,10 @@ TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindow) {
     EXPECT_GE(event->times[0] - 0.5, -1e-12);
 }
 
-// The state at each output time does not depend on how the steps reached it, to the accuracy:
-// every 1 ms against every 10 ms, and the time is the output time exactly.
-TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheInternalSteps) {
+// The state at each output time does not depend on the output times: every 1 ms against every
+// 10 ms, the steps are the same (they cross the output times), the states at the common times
+// identical, and the time is the output time exactly.
+TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheOutputTimes) {
     SliderRig fine(1e4, 50), coarse(1e4, 50);
     ImplicitDampingIntegrator a(fine.system, {fine.element}, 1e-5, 0);
     ImplicitDampingIntegrator b(coarse.system, {coarse.element}, 1e-5, 0);
@@ -241,9 +243,28 @@ TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheInternalSteps) {
         }
         b.stepTo(k * 1e-2);
         EXPECT_EQ(b.getState().getTime(), k * 1e-2);
-        EXPECT_NEAR(fine.getX(a.getState()), coarse.getX(b.getState()), 1e-4) << "t = " << k * 1e-2;
+        EXPECT_EQ(fine.getX(a.getState()), coarse.getX(b.getState())) << "t = " << k * 1e-2;
     }
-    EXPECT_NE(a.getNumStepsTaken(), b.getNumStepsTaken());
+    EXPECT_EQ(a.getNumStepsTaken(), b.getNumStepsTaken());
+}
+
+// Steps of some 10 ms cross the 1 ms outputs (fewer steps than outputs), and every output, an
+// interpolated state, is the analytic overdamped x(t) to the accuracy.
+TEST(ImplicitDampingIntegrator, InterpolatesTheOutputsThatStepsCross) {
+    SliderRig rig(kStiffK, kStiffC);
+    const double accuracy = 1e-4;
+    ImplicitDampingIntegrator integ(rig.system, {rig.element}, accuracy, 0);
+    integ.setFinalTime(0.5);
+    integ.initialize(rig.makeState());
+    for (int k = 1; k <= 500; ++k) {
+        const double t = k * 1e-3;
+        integ.stepTo(t);
+        ASSERT_EQ(integ.getState().getTime(), t);
+        ASSERT_NEAR(rig.getX(integ.getState()), calcOverdampedX(kStiffK, kStiffC, t), accuracy)
+            << "t = " << t;
+    }
+    EXPECT_LT(integ.getNumStepsTaken(), 100);
+    EXPECT_THROW(integ.stepTo(0.2), std::invalid_argument);  // before the last step's start
 }
 
 }  // namespace

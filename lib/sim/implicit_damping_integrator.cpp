@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "sim/hermite_interpolant.h"
+
 namespace atb::sim {
 
 using SimTK::Matrix;
@@ -69,8 +71,11 @@ RosenbrockTableau makeRos34pw2() {
 
 const RosenbrockTableau kMethod = makeRos34pw2();
 const double kGamma = kMethod.gamma;
-// Step-size controller for an error estimate of order h^3: h_new = h min(kMaxGrowth,
-// max(kMinShrink, kSafety error^(-1/3))).
+// Step-size controller for an error estimate of order h^3: after a rejection h_new = h
+// max(kMinShrink, kSafety error^(-1/3)); after an accepted step Gustafsson's predictive
+// controller (Hairer and Wanner, Solving ODEs II, IV.8, (8.21)) where it asks for less, h_new =
+// kSafety h (h / h_prev) (error_prev / error^2)^(1/3), then at most kMaxGrowth times h, and not
+// above h right after a rejection.
 constexpr double kSafety = 0.9;
 constexpr double kMaxGrowth = 5;
 constexpr double kMinShrink = 0.1;
@@ -166,10 +171,9 @@ void ImplicitDampingIntegrator::realize(State& s) {
     m_system.realize(s, Stage::Acceleration);
 }
 
-// Prescribed motion, projection onto the constraints to accuracy / 10 (Simbody's default
-// constraint tolerance), the auto-update discrete variables of the new step start swapped in
-// (their updates are computed from the configuration at Stage::Position), then realized.
-void ImplicitDampingIntegrator::finishState(State& s) {
+// Prescribed motion and projection onto the constraints to accuracy / 10 (Simbody's default
+// constraint tolerance), realized to Stage::Velocity.
+void ImplicitDampingIntegrator::projectState(State& s) {
     const double tolerance = m_accuracy / 10;
     m_system.realize(s, Stage::Time);
     m_system.prescribeQ(s);
@@ -179,6 +183,12 @@ void ImplicitDampingIntegrator::finishState(State& s) {
     m_system.realize(s, Stage::Velocity);
     m_system.projectU(s, tolerance);
     m_system.realize(s, Stage::Velocity);
+}
+
+// A step's end: projected, the auto-update discrete variables of the new step start swapped in
+// (their updates are computed from the configuration at Stage::Position), then realized.
+void ImplicitDampingIntegrator::finishState(State& s) {
+    projectState(s);
     s.autoUpdateDiscreteVariables();
     realize(s);
 }
@@ -187,7 +197,11 @@ void ImplicitDampingIntegrator::initialize(const State& s) {
     m_state = s;
     finishState(m_state);
     m_autoUpdateVariables = findAutoUpdateVariables(m_state);
-    m_trialMatchesStart = m_bracketMatchesStart = false;
+    m_events = 0;
+    m_previousStep = 0;
+    m_trial.events = m_bracket.events = m_output.events = -1;
+    m_current = &m_state;
+    m_last.t0 = m_last.t1 = m_state.getTime();
     prepareStepStart(true);
 }
 
@@ -288,34 +302,48 @@ double ImplicitDampingIntegrator::calcErrorNorm(const Vector& error) const {
     return std::max({qNorm, uNorm, zNorm}) / m_accuracy;
 }
 
-// `out` as m_state for a trial step: a kept State (m_trial, the previous step start, or
-// m_bracket, an earlier trial) needs only the auto-update discrete variables of the start, its t
-// and y being set by the step; any other State, or a kept one after an event or initialize(),
-// is a full copy (about a realization's cost).
-void ImplicitDampingIntegrator::startTrial(State& out) {
-    bool* matches = &out == &m_trial     ? &m_trialMatchesStart
-                    : &out == &m_bracket ? &m_bracketMatchesStart
-                                         : nullptr;
-    if (!matches || !*matches) {
-        out = m_state;
-        if (matches) *matches = true;
+// `out` as the step start `start` (made after `startEvents` events) before its t and y are set:
+// made from a start after the same number of events, it needs only the start's auto-update
+// discrete variables; otherwise (or first) it is a full copy (about a realization's cost).
+void ImplicitDampingIntegrator::copyStart(const State& start, long startEvents,
+                                          KeptState& out) const {
+    if (out.events != startEvents) {
+        out.state = start;
+        out.events = startEvents;
         return;
     }
     for (const SimTK::DiscreteVarKey& k : m_autoUpdateVariables)
-        out.updDiscreteVariable(k.first, k.second) = m_state.getDiscreteVariable(k.first, k.second);
+        out.state.updDiscreteVariable(k.first, k.second) =
+            start.getDiscreteVariable(k.first, k.second);
 }
 
-// One ROS34PW2 step from m_state to time t1 into `out`; false if its error norm exceeds 1 (then
-// `out` is not finished) unless `anyError`.
-bool ImplicitDampingIntegrator::attemptStep(double t1, State& out, double& errorNorm,
-                                            bool anyError) {
+// The last step's state at time t (its start `start`, made after `startEvents` events) into
+// `out`: the Hermite interpolant of its ends, projected and realized with the start's discrete
+// variables (as the step's stages were), like Simbody's interpolated states.
+void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents, double t,
+                                            KeptState& out) {
+    copyStart(start, startEvents, out);
+    State& s = out.state;
+    s.updTime() = t;
+    Vector& y = s.updY();
+    const HermiteStep step{m_last.t0,     m_last.t1,     &m_last.y0[0],   &m_last.f0[0],
+                           &m_last.y1[0], &m_last.f1[0], m_last.y0.size()};
+    calcHermiteInterpolation(step, t, &y[0]);
+    projectState(s);
+    realize(s);
+}
+
+// One ROS34PW2 step from m_state to time t1 into `kept`; false if its error norm exceeds 1
+// (then `kept` is not finished).
+bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& errorNorm) {
     const State& s0 = m_state;
     const double t0 = s0.getTime();
     const double h = t1 - t0;
     if (h != m_factoredStep) factorize(h);
     const Vector& y0 = s0.getY();
     Vector u[RosenbrockTableau::kStages];
-    startTrial(out);
+    copyStart(s0, m_events, kept);
+    State& out = kept.state;
     for (int i = 0; i < RosenbrockTableau::kStages; ++i) {
         Vector rhs;
         if (i == 0) {
@@ -347,7 +375,7 @@ bool ImplicitDampingIntegrator::attemptStep(double t1, State& out, double& error
         addScaled(y1, kMethod.m[j], u[j]);
     }
     errorNorm = calcErrorNorm(solveStage(error));
-    if (errorNorm > 1 && !anyError) return false;
+    if (errorNorm > 1) return false;
     out.updTime() = t1;
     out.updY() = y1;
     finishState(out);
@@ -372,22 +400,23 @@ std::vector<int> ImplicitDampingIntegrator::findTriggered(const Vector& before,
     return triggered;
 }
 
-// `end` is the accepted step of size h from m_state. If triggers changed sign over it, the
-// earliest such time is bracketed by re-taking the step shorter (regula falsi on the triggered
-// witnesses, kept kBracketBuffer inside the bracket), `end` becomes the state at the bracket's
-// upper end and the System's handlers run on it.
-bool ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
+// `kept` is the accepted step from m_state (m_last). If triggers changed sign over it, the
+// earliest such time is bracketed on the step's interpolated states (regula falsi on the
+// triggered witnesses, kept kBracketBuffer inside the bracket; one realization each, where a
+// re-taken step costs four), the step is cut back to the bracket's upper end, whose
+// interpolated state becomes the step's end, and the System's handlers run on it.
+bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
+    State& end = kept.state;
     Vector wHigh = calcWitnesses(end);
     std::vector<int> triggered = findTriggered(m_witnesses, wHigh);
     if (triggered.empty()) return false;
-    const double t0 = m_state.getTime();
-    double tLow = t0, tHigh = t0 + h;
+    double tLow = m_state.getTime(), tHigh = end.getTime();
     Vector wLow = m_witnesses;
     double window = SimTK::Infinity;
     for (int i : triggered)
         window = std::min(window, m_accuracy * m_system.getDefaultTimeScale() *
                                       m_triggerInfo[i].getRequiredLocalizationTimeWindow());
-    State& trial = m_bracket;
+    bool cutBack = false;
     while (tHigh - tLow > window) {
         const double width = tHigh - tLow;
         double estimate = tHigh;
@@ -395,9 +424,8 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
             estimate = std::min(estimate, tLow + width * wLow[i] / (wLow[i] - wHigh[i]));
         estimate =
             std::clamp(estimate, tLow + kBracketBuffer * width, tHigh - kBracketBuffer * width);
-        double errorNorm = 0;
-        attemptStep(estimate, trial, errorNorm, true);  // shorter than the accepted step
-        const Vector w = calcWitnesses(trial);
+        interpolate(m_state, m_events, estimate, m_bracket);
+        const Vector w = calcWitnesses(m_bracket.state);
         const std::vector<int> now = findTriggered(m_witnesses, w);
         if (now.empty()) {
             tLow = estimate;
@@ -406,8 +434,13 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
             tHigh = estimate;
             wHigh = w;
             triggered = now;
-            std::swap(end, trial);  // both kept States stay trials of the same start
+            std::swap(end, m_bracket.state);  // both made from m_state after m_events events
+            cutBack = true;
         }
+    }
+    if (cutBack) {  // the new step start's auto-update discrete variables, as finishState
+        end.autoUpdateDiscreteVariables();
+        realize(end);
     }
     SimTK::Array_<SimTK::EventId> ids;
     for (int i : triggered) ids.push_back(m_triggerInfo[i].getEventId());
@@ -423,32 +456,60 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(double h, State& end) {
 
 void ImplicitDampingIntegrator::stepTo(double time_s,
                                        const std::function<void(long, double)>& afterStep) {
-    while (m_state.getTime() < time_s) {
-        const double remaining = time_s - m_state.getTime();
-        double h = std::min(m_hNext, m_maxStep > 0 ? m_maxStep : SimTK::Infinity);
-        const bool clipped = h >= remaining;
-        if (clipped) h = remaining;
-        double errorNorm = 0;
-        while (!attemptStep(clipped && h == remaining ? time_s : m_state.getTime() + h, m_trial,
-                            errorNorm)) {
-            h *= std::max(kMinShrink, kSafety * std::cbrt(1 / errorNorm));
-            if (h < kMinStep_s)
-                throw std::runtime_error("implicit_damping: step size below 1e-12 s at t = " +
-                                         std::to_string(m_state.getTime()) + " s");
-        }
-        const bool landed = h == remaining;
-        const double grown =
-            h * std::min(kMaxGrowth, kSafety * std::cbrt(1 / std::max(errorNorm, 1e-10)));
-        // A step cut short to land on the output time says nothing against the longer step.
-        m_hNext = landed && clipped ? std::max(m_hNext, grown) : grown;
-        ++m_steps;
-        const bool handled = localizeAndHandleEvents(h, m_trial);
-        std::swap(m_state, m_trial);  // the old start becomes the next trial State
-        m_trialMatchesStart = !handled;
-        if (handled) m_bracketMatchesStart = false;
-        prepareStepStart(handled);
-        if (afterStep) afterStep(m_steps, m_state.getTime());
+    if (time_s < m_last.t0)
+        throw std::invalid_argument("implicit_damping: stepTo(" + std::to_string(time_s) +
+                                    ") before the last step's start " + std::to_string(m_last.t0));
+    while (m_state.getTime() < time_s) takeStep(afterStep);
+    if (m_state.getTime() == time_s) {
+        m_current = &m_state;
+        return;
     }
+    interpolate(m_trial.state, m_trial.events, time_s, m_output);  // m_trial: the step's start
+    m_current = &m_output.state;
+}
+
+void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>& afterStep) {
+    const double t0 = m_state.getTime();
+    const double remaining = m_finalTime - t0;
+    double h = std::min(m_hNext, m_maxStep > 0 ? m_maxStep : SimTK::Infinity);
+    const bool clipped = h >= remaining;
+    if (clipped) h = remaining;
+    double errorNorm = 0;
+    bool rejected = false;
+    while (!attemptStep(clipped && h == remaining ? m_finalTime : t0 + h, m_trial, errorNorm)) {
+        rejected = true;
+        h *= std::max(kMinShrink, kSafety * std::cbrt(1 / errorNorm));
+        if (h < kMinStep_s)
+            throw std::runtime_error(
+                "implicit_damping: step size below 1e-12 s at t = " + std::to_string(t0) + " s");
+    }
+    const double error = std::max(errorNorm, 1e-10);
+    double factor = kSafety * std::cbrt(1 / error);
+    if (m_previousStep > 0)
+        factor = std::min(
+            factor, kSafety * (h / m_previousStep) * std::cbrt(m_previousError / (error * error)));
+    factor = std::clamp(factor, kMinShrink, rejected ? 1.0 : kMaxGrowth);
+    m_previousStep = h;
+    m_previousError = std::max(error, 1e-2);
+    // A step cut short to land on the final time says nothing against the longer step.
+    m_hNext = clipped && h == remaining ? std::max(m_hNext, h * factor) : h * factor;
+    ++m_steps;
+    const State& end = m_trial.state;
+    m_last.t0 = t0;
+    m_last.t1 = end.getTime();
+    m_last.y0 = m_state.getY();
+    m_last.f0 = m_state.getYDot();
+    m_last.y1 = end.getY();
+    m_last.f1 = end.getYDot();
+    const bool handled = localizeAndHandleEvents(m_trial);
+    std::swap(m_state, m_trial.state);  // the old start becomes the next trial State
+    m_trial.events = m_events;
+    if (handled) {
+        ++m_events;
+        m_previousStep = 0;  // the predictive controller's history ends at a handled event
+    }
+    prepareStepStart(handled);
+    if (afterStep) afterStep(m_steps, m_state.getTime());
 }
 
 }  // namespace atb::sim

@@ -22,12 +22,18 @@
 // Simbody's: the RMS norm of q (scaled through N Wu N^+), u and z errors, each with relative
 // scaling min(w, 1/|y|), the largest of the three compared with `accuracy`, as for RK-Merson.
 //
-// Steps end exactly at each stepTo() time (outputs are states, never interpolated). The
-// auto-update discrete variables are swapped in at every step start, as Simbody's integrators do.
-// Triggered events: the witnesses' signs at both ends of each accepted step are compared with
-// their trigger masks; a transition is localized by regula falsi on re-taken steps from the step
-// start until the bracket is narrower than accuracy x the System's time scale x the witness's
-// localization window (Simbody's rule), and System::handleEvents runs at the bracket's end.
+// Steps cross the stepTo() times as Simbody's integrators' steps do: a state inside the last
+// step is its cubic Hermite interpolant (sim/hermite_interpolant.h) from the step's ends and
+// their derivatives, projected onto the constraints and realized, with the step start's discrete
+// variables; steps end only at the final time (setFinalTime), at events and at the maximum step.
+// So the internal steps, and the states at every output time, do not depend on the output
+// times. The auto-update discrete variables are swapped in at every step start, as Simbody's
+// integrators do. Triggered events: the witnesses' signs at both ends of each accepted step are
+// compared with their trigger masks; a transition is localized by regula falsi on the step's
+// interpolated states until the bracket is narrower than accuracy x the System's time scale x
+// the witness's localization window (Simbody's rule); the step is cut back to the bracket's
+// upper end (its interpolated state, as Simbody backs a step up) and System::handleEvents runs
+// there.
 
 #include <functional>
 #include <vector>
@@ -48,40 +54,67 @@ public:
 
     // Projects the State onto the constraints and realizes it to Stage::Acceleration.
     void initialize(const SimTK::State& s);
-    // Advances to exactly `time_s`, handling the events on the way, calling afterStep(steps taken,
-    // time), if given, after every step (it may throw to end the run). Throws std::runtime_error if
-    // the step size falls below the minimum.
+    // No step ends past this time (by default none is set).
+    void setFinalTime(double time_s) { m_finalTime = time_s; }
+    // Advances to `time_s` (not before the time of the last stepTo), handling the events on the
+    // way, calling afterStep(steps taken, time), if given, after every step (it may throw to end
+    // the run); getState() is then the state at exactly `time_s`, interpolated if a step crossed
+    // it. Throws std::runtime_error if the step size falls below the minimum.
     void stepTo(double time_s, const std::function<void(long, double)>& afterStep = {});
-    const SimTK::State& getState() const { return m_state; }
+    const SimTK::State& getState() const { return *m_current; }
 
     long getNumStepsTaken() const { return m_steps; }
     long getNumRealizations() const { return m_realizations; }
 
 private:
+    // A State kept between steps, with the number of events handled before the step start it
+    // was last made from (copyStart).
+    struct KeptState {
+        SimTK::State state;
+        long events = -1;
+    };
+    // The last accepted step, for its interpolated states: its ends and their derivatives.
+    struct StepEnds {
+        double t0 = 0, t1 = 0;
+        SimTK::Vector y0, f0, y1, f1;
+    };
+
+    void takeStep(const std::function<void(long, double)>& afterStep);
     void prepareStepStart(bool refreshJacobian);
-    void startTrial(SimTK::State& out);
+    void copyStart(const SimTK::State& start, long startEvents, KeptState& out) const;
+    void interpolate(const SimTK::State& start, long startEvents, double t, KeptState& out);
+    void projectState(SimTK::State& s);
     void finishState(SimTK::State& s);
     void factorize(double h);
     SimTK::Vector solveStage(const SimTK::Vector& F) const;
-    bool attemptStep(double t1, SimTK::State& out, double& errorNorm, bool anyError = false);
+    bool attemptStep(double t1, KeptState& kept, double& errorNorm);
     double calcErrorNorm(const SimTK::Vector& error) const;
     void realize(SimTK::State& s);
     SimTK::Vector calcWitnesses(const SimTK::State& s) const;
     std::vector<int> findTriggered(const SimTK::Vector& before, const SimTK::Vector& after) const;
-    bool localizeAndHandleEvents(double h, SimTK::State& end);
+    bool localizeAndHandleEvents(KeptState& kept);
 
     const SimTK::MultibodySystem& m_system;
     std::vector<const ForceJacobianSource*> m_sources;
     double m_accuracy;
     double m_maxStep;
     double m_hNext;
+    double m_finalTime = SimTK::Infinity;
+    // The last accepted step and its error norm (at least 1e-2), for the predictive controller;
+    // m_previousStep 0 when there is none.
+    double m_previousStep = 0, m_previousError = 1;
 
-    SimTK::State m_state;  // the current state, realized to Stage::Acceleration
-    // The trial of the next step: the previous step start, which differs from m_state only in
-    // t, y and the auto-update discrete variables unless an event was handled.
-    SimTK::State m_trial;
-    SimTK::State m_bracket;  // the trials of an event's localization
-    bool m_trialMatchesStart = false, m_bracketMatchesStart = false;
+    SimTK::State m_state;  // the current step start, realized to Stage::Acceleration
+    long m_events = 0;     // events handled so far
+    // The trial of the next step (after a step, the previous step start): kept States made from
+    // a step start with no event between differ from it only in t, y and the auto-update
+    // discrete variables, so they are refreshed with those, not copied (a copy costs about a
+    // realization).
+    KeptState m_trial;
+    KeptState m_bracket;  // the interpolated states of an event's localization
+    KeptState m_output;   // the interpolated state at a stepTo() time crossed by a step
+    const SimTK::State* m_current = &m_state;
+    StepEnds m_last;
     std::vector<SimTK::DiscreteVarKey> m_autoUpdateVariables;
     // Step-start data, kept across retries of the same step.
     SimTK::Matrix m_M, m_constraintRows;

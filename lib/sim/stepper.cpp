@@ -72,7 +72,9 @@ class ImplicitDampingStepper : public Stepper {
 public:
     ImplicitDampingStepper(const SimTK::MultibodySystem& system, const SimulationSettings& settings,
                            std::vector<const ForceJacobianSource*> sources)
-        : m_integrator(system, std::move(sources), settings.accuracy, settings.max_step_s) {}
+        : m_integrator(system, std::move(sources), settings.accuracy, settings.max_step_s) {
+        m_integrator.setFinalTime(settings.duration_s);  // the steps cross the other outputs
+    }
     void initialize(const SimTK::State& s) override { m_integrator.initialize(s); }
     void stepTo(double time_s, RunBudget& budget) override {
         m_integrator.stepTo(time_s, [&budget](long steps, double t) {
