@@ -136,10 +136,13 @@ std::vector<SimTK::DiscreteVarKey> findAutoUpdateVariables(const State& s) {
 }
 
 // The rows of the velocity constraints: Simbody's G, then one unit row for every mobility whose
-// motion is prescribed (locked joints, MobilizedBody::lock).
+// motion is prescribed (locked joints, MobilizedBody::lock). G from its transpose, formed with one
+// multiplyByGTranspose per constraint row (3 on the 2 g body) where calcG takes one multiplyByG
+// per mobility (31): equal for non-working constraints (all of the project's: welds, balls).
 Matrix calcConstraintRows(const SimTK::SimbodyMatterSubsystem& matter, const State& s) {
-    Matrix G;
-    matter.calcG(s, G);
+    Matrix Gt;
+    matter.calcGTranspose(s, Gt);
+    const Matrix G = ~Gt;
     std::vector<int> fixed;
     for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
         const SimTK::MobilizedBody& mb = matter.getMobilizedBody(b);
