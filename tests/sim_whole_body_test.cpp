@@ -156,7 +156,10 @@ TEST(WholeBody, ConservesEnergyWithElasticSegmentContacts) {
 // Verify the study's joint tree rooted at the welded right foot (joints up the right leg reversed,
 // the left foot welded by a constraint) moves exactly like a free pelvis with both feet welded.
 TEST(WholeBody, FootRootedTreeEqualsFreePelvisWithWeldedFeet) {
-    const std::vector<std::string> shortRun{"simulation.duration=0.1 s",
+    // The two trees take different steps, which cross the outputs: at accuracy 1e-4 both are
+    // 3e-3 N off a 1e-8 reference on the 1 N trapezius force at 1 ms and differ by 2e-4 N, the
+    // comparison's size; at 1e-5 both are 2e-4 N off and agree well within it.
+    const std::vector<std::string> shortRun{"simulation.duration=0.1 s", "simulation.accuracy=1e-5",
                                             "outputs.segments=[LT, UT, H]"};
     const Experiment footRooted = io::loadExperimentPlan(kLateral, shortRun).main;
     std::vector<std::string> freePelvis = shortRun;

@@ -337,8 +337,9 @@ void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents
 }
 
 // One ROS34PW2 step from m_state to time t1 into `kept`; false if its error norm exceeds 1
-// (then `kept` is not finished).
-bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& errorNorm) {
+// (then `kept` is not finished) unless `anyError`.
+bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& errorNorm,
+                                            bool anyError) {
     const State& s0 = m_state;
     const double t0 = s0.getTime();
     const double h = t1 - t0;
@@ -378,11 +379,24 @@ bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& 
         addScaled(y1, kMethod.m[j], u[j]);
     }
     errorNorm = calcErrorNorm(solveStage(error));
-    if (errorNorm > 1) return false;
+    if (errorNorm > 1 && !anyError) return false;
     out.updTime() = t1;
     out.updY() = y1;
     finishState(out);
     return true;
+}
+
+// The accepted step cut back to end at t1 < its end (an event's bracket), into `kept`, and the
+// dense output's end with it. Re-taken, not interpolated: an event often marks a kink or jump of
+// the forces (a latch, a command's step) that the longer step integrated across, so the
+// interpolant is off by the step's error there, not by its own O(h^4). A shorter step than an
+// accepted one is kept whatever its error estimate.
+void ImplicitDampingIntegrator::retakeStep(double t1, KeptState& kept) {
+    double errorNorm = 0;
+    attemptStep(t1, kept, errorNorm, true);
+    m_last.t1 = t1;
+    m_last.y1 = kept.state.getY();
+    m_last.f1 = kept.state.getYDot();
 }
 
 Vector ImplicitDampingIntegrator::calcWitnesses(const State& s) const {
@@ -406,8 +420,8 @@ std::vector<int> ImplicitDampingIntegrator::findTriggered(const Vector& before,
 // `kept` is the accepted step from m_state (m_last). If triggers changed sign over it, the
 // earliest such time is bracketed on the step's interpolated states (regula falsi on the
 // triggered witnesses, kept kBracketBuffer inside the bracket; one realization each, where a
-// re-taken step costs four), the step is cut back to the bracket's upper end, whose
-// interpolated state becomes the step's end, and the System's handlers run on it.
+// re-taken step costs four), the step is re-taken once to the bracket's upper end and the
+// System's handlers run on its end.
 bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
     State& end = kept.state;
     Vector wHigh = calcWitnesses(end);
@@ -419,7 +433,6 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
     for (int i : triggered)
         window = std::min(window, m_accuracy * m_system.getDefaultTimeScale() *
                                       m_triggerInfo[i].getRequiredLocalizationTimeWindow());
-    bool cutBack = false;
     while (tHigh - tLow > window) {
         const double width = tHigh - tLow;
         double estimate = tHigh;
@@ -437,14 +450,9 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
             tHigh = estimate;
             wHigh = w;
             triggered = now;
-            std::swap(end, m_bracket.state);  // both made from m_state after m_events events
-            cutBack = true;
         }
     }
-    if (cutBack) {  // the new step start's auto-update discrete variables, as finishState
-        end.autoUpdateDiscreteVariables();
-        realize(end);
-    }
+    if (tHigh < end.getTime()) retakeStep(tHigh, kept);
     SimTK::Array_<SimTK::EventId> ids;
     for (int i : triggered) ids.push_back(m_triggerInfo[i].getEventId());
     SimTK::HandleEventsResults results;
@@ -471,15 +479,27 @@ void ImplicitDampingIntegrator::stepTo(double time_s,
     m_current = &m_output.state;
 }
 
+void ImplicitDampingIntegrator::setStopTimes(std::vector<double> times_s) {
+    std::sort(times_s.begin(), times_s.end());
+    m_stopTimes = std::move(times_s);
+}
+
+// The first stop time after t, or the final time.
+double ImplicitDampingIntegrator::calcNextStop(double t) const {
+    const auto next = std::upper_bound(m_stopTimes.begin(), m_stopTimes.end(), t);
+    return next == m_stopTimes.end() ? m_finalTime : std::min(*next, m_finalTime);
+}
+
 void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>& afterStep) {
     const double t0 = m_state.getTime();
-    const double remaining = m_finalTime - t0;
+    const double stop = calcNextStop(t0);
+    const double remaining = stop - t0;
     double h = std::min(m_hNext, m_maxStep > 0 ? m_maxStep : SimTK::Infinity);
     const bool clipped = h >= remaining;
     if (clipped) h = remaining;
     double errorNorm = 0;
     bool rejected = false;
-    while (!attemptStep(clipped && h == remaining ? m_finalTime : t0 + h, m_trial, errorNorm)) {
+    while (!attemptStep(clipped && h == remaining ? stop : t0 + h, m_trial, errorNorm)) {
         rejected = true;
         h *= std::max(kMinShrink, kSafety * std::cbrt(1 / errorNorm));
         if (h < kMinStep_s)
@@ -494,7 +514,7 @@ void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>
     factor = std::clamp(factor, kMinShrink, rejected ? 1.0 : kMaxGrowth);
     m_previousStep = h;
     m_previousError = std::max(error, 1e-2);
-    // A step cut short to land on the final time says nothing against the longer step.
+    // A step cut short to land on a stop time says nothing against the longer step.
     m_hNext = clipped && h == remaining ? std::max(m_hNext, h * factor) : h * factor;
     ++m_steps;
     const State& end = m_trial.state;

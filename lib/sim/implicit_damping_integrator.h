@@ -25,15 +25,16 @@
 // Steps cross the stepTo() times as Simbody's integrators' steps do: a state inside the last
 // step is its cubic Hermite interpolant (sim/hermite_interpolant.h) from the step's ends and
 // their derivatives, projected onto the constraints and realized, with the step start's discrete
-// variables; steps end only at the final time (setFinalTime), at events and at the maximum step.
+// variables; steps end only at the final time (setFinalTime), at the stop times (setStopTimes),
+// at events and at the maximum step.
 // So the internal steps, and the states at every output time, do not depend on the output
 // times. The auto-update discrete variables are swapped in at every step start, as Simbody's
 // integrators do. Triggered events: the witnesses' signs at both ends of each accepted step are
 // compared with their trigger masks; a transition is localized by regula falsi on the step's
 // interpolated states until the bracket is narrower than accuracy x the System's time scale x
-// the witness's localization window (Simbody's rule); the step is cut back to the bracket's
-// upper end (its interpolated state, as Simbody backs a step up) and System::handleEvents runs
-// there.
+// the witness's localization window (Simbody's rule); the step is then re-taken once to the
+// bracket's upper end (an event often marks a kink of the forces, which the interpolant of the
+// longer step smears) and System::handleEvents runs there.
 
 #include <functional>
 #include <vector>
@@ -56,6 +57,9 @@ public:
     void initialize(const SimTK::State& s);
     // No step ends past this time (by default none is set).
     void setFinalTime(double time_s) { m_finalTime = time_s; }
+    // Steps end at each of these times (corners of the forcing in time, sim/forcing_stop_times.h)
+    // instead of crossing them. Sorted on the way in.
+    void setStopTimes(std::vector<double> times_s);
     // Advances to `time_s` (not before the time of the last stepTo), handling the events on the
     // way, calling afterStep(steps taken, time), if given, after every step (it may throw to end
     // the run); getState() is then the state at exactly `time_s`, interpolated if a step crossed
@@ -80,6 +84,7 @@ private:
     };
 
     void takeStep(const std::function<void(long, double)>& afterStep);
+    double calcNextStop(double t) const;
     void prepareStepStart(bool refreshJacobian);
     void copyStart(const SimTK::State& start, long startEvents, KeptState& out) const;
     void interpolate(const SimTK::State& start, long startEvents, double t, KeptState& out);
@@ -87,7 +92,8 @@ private:
     void finishState(SimTK::State& s);
     void factorize(double h);
     SimTK::Vector solveStage(const SimTK::Vector& F) const;
-    bool attemptStep(double t1, KeptState& kept, double& errorNorm);
+    bool attemptStep(double t1, KeptState& kept, double& errorNorm, bool anyError = false);
+    void retakeStep(double t1, KeptState& kept);
     double calcErrorNorm(const SimTK::Vector& error) const;
     void realize(SimTK::State& s);
     SimTK::Vector calcWitnesses(const SimTK::State& s) const;
@@ -100,6 +106,7 @@ private:
     double m_maxStep;
     double m_hNext;
     double m_finalTime = SimTK::Infinity;
+    std::vector<double> m_stopTimes;  // increasing
     // The last accepted step and its error norm (at least 1e-2), for the predictive controller;
     // m_previousStep 0 when there is none.
     double m_previousStep = 0, m_previousError = 1;

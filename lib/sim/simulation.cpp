@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "sim/forcing_stop_times.h"
 #include "sim/output_sampler.h"
 #include "sim/pose_sampler.h"
 #include "sim/run_budget.h"
@@ -24,7 +25,8 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     result.series.columns = sampler.getColumns();
     result.poses.columns = poses.getColumns();
     const std::unique_ptr<Stepper> stepper =
-        makeStepper(model.getSystem(), e.simulation, model.getForceJacobianSources());
+        makeStepper(model.getSystem(), e.simulation, model.getForceJacobianSources(),
+                    calcForcingStopTimes(e.environment, e.simulation.duration_s));
     RunBudget budget(e.simulation.limits, e.simulation.duration_s);
     try {
         stepper->initialize(model.makeInitialState());

@@ -71,9 +71,11 @@ private:
 class ImplicitDampingStepper : public Stepper {
 public:
     ImplicitDampingStepper(const SimTK::MultibodySystem& system, const SimulationSettings& settings,
-                           std::vector<const ForceJacobianSource*> sources)
+                           std::vector<const ForceJacobianSource*> sources,
+                           std::vector<double> stop_times_s)
         : m_integrator(system, std::move(sources), settings.accuracy, settings.max_step_s) {
         m_integrator.setFinalTime(settings.duration_s);  // the steps cross the other outputs
+        m_integrator.setStopTimes(std::move(stop_times_s));
     }
     void initialize(const SimTK::State& s) override { m_integrator.initialize(s); }
     void stepTo(double time_s, RunBudget& budget) override {
@@ -94,9 +96,11 @@ private:
 
 std::unique_ptr<Stepper> makeStepper(const SimTK::MultibodySystem& system,
                                      const SimulationSettings& settings,
-                                     std::vector<const ForceJacobianSource*> sources) {
+                                     std::vector<const ForceJacobianSource*> sources,
+                                     std::vector<double> stop_times_s) {
     if (settings.integrator == IntegratorKind::ImplicitDamping)
-        return std::make_unique<ImplicitDampingStepper>(system, settings, std::move(sources));
+        return std::make_unique<ImplicitDampingStepper>(system, settings, std::move(sources),
+                                                        std::move(stop_times_s));
     return std::make_unique<SimbodyStepper>(system, settings);
 }
 

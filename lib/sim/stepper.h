@@ -27,9 +27,11 @@ public:
     virtual long getNumRealizations() const = 0;
 };
 
-// `sources` are the force elements that report a velocity Jacobian (used by implicit_damping).
+// `sources` are the force elements that report a velocity Jacobian and `stop_times_s` the times
+// its steps must end at (sim/forcing_stop_times.h), both used by implicit_damping.
 std::unique_ptr<Stepper> makeStepper(const SimTK::MultibodySystem& system,
                                      const SimulationSettings& settings,
-                                     std::vector<const ForceJacobianSource*> sources);
+                                     std::vector<const ForceJacobianSource*> sources,
+                                     std::vector<double> stop_times_s = {});
 
 }  // namespace atb::sim
