@@ -22,6 +22,7 @@
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
 #include "io/yaml_node.h"
+#include "support/label_comparison.h"
 
 namespace atb::io {
 namespace {
@@ -219,11 +220,9 @@ void expectClose(const std::optional<double>& expected, const std::optional<doub
 
 void expectSegmentsEqual(const Segment& a, const Segment& b) {
     SCOPED_TRACE("segment " + a.name);
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.number, b.number);
-    EXPECT_EQ(a.description, b.description);
-    EXPECT_EQ(a.mirror, b.mirror);
-    expectClose(a.mass_kg, b.mass_kg, "mass_kg");
+    testing::expectLabelsEqual(getSegmentLabelFields(), a, b, "segment");
+    const SegmentMassField& mass = getSegmentMassField();
+    expectClose(a.*mass.member, b.*mass.member, mass.key);
     for (const SegmentVectorField& f : getSegmentVectorFields())
         expectClose(f.get(a), f.get(b), f.key);
 }
@@ -253,17 +252,14 @@ void expectJointFunctionsEqual(const std::optional<JointTorqueFunction>& a,
 
 void expectJointsEqual(const Joint& a, const Joint& b) {
     SCOPED_TRACE("joint " + a.name);
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.number, b.number);
-    EXPECT_EQ(a.proximal, b.proximal);
-    EXPECT_EQ(a.distal, b.distal);
+    testing::expectLabelsEqual(getJointLabelFields(), a, b, "joint");
     EXPECT_EQ(a.type, b.type);
     for (const JointVectorField& f : getJointVectorFields())
         expectClose(a.*f.member, b.*f.member, f.key);
-    expectJointNumbersEqual(getJointSpringFields(), a.flexure, b.flexure, "flexure");
-    expectJointNumbersEqual(getJointSpringFields(), a.torsion, b.torsion, "torsion");
-    expectJointFunctionsEqual(a.flexure_function, b.flexure_function, "flexure_function");
-    expectJointFunctionsEqual(a.torsion_function, b.torsion_function, "torsion_function");
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        expectJointNumbersEqual(getJointSpringFields(), a.*f.spring, b.*f.spring, f.key);
+        expectJointFunctionsEqual(a.*f.function, b.*f.function, f.function_key);
+    }
     expectJointNumbersEqual(getJointDampingFields(), a.damping, b.damping, "damping");
     ASSERT_EQ(a.lock.has_value(), b.lock.has_value());
     if (a.lock) expectJointNumbersEqual(getJointLockFields(), *a.lock, *b.lock, "lock");

@@ -26,12 +26,14 @@ Vector3 parsePositiveVector3(const YamlNode& node, double factor) {
     return scale(v, factor);
 }
 
-// The weight in the file's force unit (mass = weight / g0, as ATB cards give it), or the mass
-// with its unit ("75.3 kg"), which the resolved writer uses so that the mass reads back exactly.
+// The mass with its unit ("75.3 kg", as the resolved writer gives it so that it reads back
+// exactly) or the weight in the file's force unit.
 double parseSegmentMass(const YamlNode& node, const UnitSystem& u) {
-    if (node.has("weight") == node.has("mass")) node.fail("give exactly one of weight or mass");
-    const std::optional<YamlNode> mass = node.find("mass");
-    const YamlNode field = mass ? *mass : node.at("weight");
+    const SegmentMassField& f = getSegmentMassField();
+    if (node.has(f.weight_key) == node.has(f.key))
+        node.fail("give exactly one of " + f.weight_key + " or " + f.key);
+    const std::optional<YamlNode> mass = node.find(f.key);
+    const YamlNode field = mass ? *mass : node.at(f.weight_key);
     const double kg =
         mass ? parseQuantity(*mass, Dimension::Mass) : field.asDoubleIn(1e-9, 1e9) * u.mass();
     failOnProblem(field, findMassProblem(kg, kMinMass_kg));
@@ -54,18 +56,21 @@ void parseSegmentVector(const YamlNode& v, const SegmentVectorField& f, const Un
     failOnProblem(v, findSegmentVectorProblem(f, x));
 }
 
-Segment parseSegment(const YamlNode& node, const UnitSystem& u) {
-    std::vector<std::string> keys{"name",   "number", "description",      "mirror",
-                                  "weight", "mass",   "contact_ellipsoid"};
+std::vector<std::string> getSegmentKeys() {
+    const SegmentMassField& mass = getSegmentMassField();
+    std::vector<std::string> keys = getFieldKeys(getSegmentLabelFields());
+    for (const std::string& k : {mass.weight_key, mass.key, getSegmentEllipsoidKey()})
+        keys.push_back(k);
     for (const std::string& k : getSegmentVectorKeys(false)) keys.push_back(k);
-    node.checkKeys(keys);
+    return keys;
+}
+
+Segment parseSegment(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys(getSegmentKeys());
     Segment s;
-    s.name = node.at("name").asString();
-    s.number = node.at("number").asInt();
-    if (auto d = node.find("description")) s.description = d->asString();
-    if (auto m = node.find("mirror")) s.mirror = m->asString();
-    s.mass_kg = parseSegmentMass(node, u);
-    const YamlNode ellipsoid = node.at("contact_ellipsoid");
+    parseLabels(node, getSegmentLabelFields(), s);
+    s.*getSegmentMassField().member = parseSegmentMass(node, u);
+    const YamlNode ellipsoid = node.at(getSegmentEllipsoidKey());
     ellipsoid.checkKeys(getSegmentVectorKeys(true));
     for (const SegmentVectorField& f : getSegmentVectorFields()) {
         const YamlNode& parent = f.in_ellipsoid ? ellipsoid : node;
@@ -126,17 +131,16 @@ JointTorqueFunction parseJointFunction(const YamlNode& node, const UnitSystem& u
     return f;
 }
 
-// A joint's `flexure` or `torsion`: the spring `key`, or instead an E.7 function
-// `key_function`, which replaces the spring (left at zero, as ATB sets it).
-void parseSpringOrFunction(const YamlNode& node, const std::string& key, const UnitSystem& u,
-                           JointSpring& spring, std::optional<JointTorqueFunction>& function) {
-    if (auto f = node.find(key + "_function")) {
-        if (auto s = node.find(key))
-            s->fail("give either " + key + " or " + key +
-                    "_function: the function replaces the spring");
-        function = parseJointFunction(*f, u);
+// A restoring torque: its spring, or instead its E.7 function, which replaces the spring.
+void parseJointTorque(const YamlNode& node, const JointTorqueField& f, const UnitSystem& u,
+                      Joint& j) {
+    if (auto function = node.find(f.function_key)) {
+        if (auto s = node.find(f.key))
+            s->fail("give either " + f.key + " or " + f.function_key +
+                    ": the function replaces the spring");
+        j.*f.function = parseJointFunction(*function, u);
     } else {
-        spring = parseJointNumbers(node.at(key), getJointSpringFields(), u);
+        j.*f.spring = parseJointNumbers(node.at(f.key), getJointSpringFields(), u);
     }
 }
 
@@ -144,29 +148,35 @@ JointType parseJointType(const YamlNode& node) {
     return parseEnum(node, getJointTypeNames(), "joint type");
 }
 
-Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
-    std::vector<std::string> keys{
-        "name",    "number",  "description",      "proximal",         "distal",  "type",
-        "flexure", "torsion", "flexure_function", "torsion_function", "damping", "lock"};
+std::vector<std::string> getJointKeys() {
+    std::vector<std::string> keys = getFieldKeys(getJointLabelFields());
+    keys.push_back("type");
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        keys.push_back(f.key);
+        keys.push_back(f.function_key);
+    }
+    for (const char* k : {"damping", "lock"}) keys.push_back(k);
     for (const JointVectorField& f : getJointVectorFields()) keys.push_back(f.key);
-    node.checkKeys(keys);
+    return keys;
+}
+
+Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys(getJointKeys());
     Joint j;
-    j.name = node.at("name").asString();
-    j.number = node.at("number").asInt();
-    j.proximal = node.at("proximal").asString();
-    j.distal = node.at("distal").asString();
+    parseLabels(node, getJointLabelFields(), j);
     j.type = parseJointType(node.at("type"));
     for (const JointVectorField& f : getJointVectorFields()) {
         const YamlNode v = node.at(f.key);
         j.*f.member = scale(v.asVector3(), f.is_length ? u.length_m : u.angle_rad);
         if (f.is_length) failOnProblem(v, findBodyLengthProblem(j.*f.member));
     }
-    parseSpringOrFunction(node, "flexure", u, j.flexure, j.flexure_function);
-    if (j.type == JointType::Ball) {
-        parseSpringOrFunction(node, "torsion", u, j.torsion, j.torsion_function);
-    } else {
-        for (const char* key : {"torsion", "torsion_function"})
-            if (auto t = node.find(key)) t->fail("a pin joint has no torsion spring");
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        if (!f.ball_only || j.type == JointType::Ball) {
+            parseJointTorque(node, f, u, j);
+            continue;
+        }
+        for (const std::string& key : {f.key, f.function_key})
+            if (auto t = node.find(key)) t->fail("a pin joint has no " + f.key + " spring");
     }
     j.damping = parseJointNumbers(node.at("damping"), getJointDampingFields(), u);
     if (auto lock = node.find("lock")) j.lock = parseJointNumbers(*lock, getJointLockFields(), u);

@@ -96,16 +96,28 @@ std::string getHeader(const Experiment& e) {
     return header;
 }
 
+// The labels of `fields` that are written at the record's end (`last`) or before the rest.
+template <class T>
+void writeLabels(YAML::Emitter& out, const std::vector<LabelField<T>>& fields, const T& value,
+                 bool last) {
+    for (const LabelField<T>& f : fields) {
+        if (f.last != last) continue;
+        if (auto text = std::get_if<std::string T::*>(&f.member)) {
+            if (f.required || !(value.**text).empty()) writeField(out, f.key, value.**text);
+        } else if (auto number = std::get_if<int T::*>(&f.member)) {
+            writeField(out, f.key, value.**number);
+        }
+    }
+}
+
 void writeSegment(YAML::Emitter& out, const Segment& s) {
     out << YAML::BeginMap;
-    writeField(out, "name", s.name);
-    writeField(out, "number", s.number);
-    writeOptionalText(out, "description", s.description);
-    writeOptionalText(out, "mirror", s.mirror);
-    writeQuantity(out, "mass", s.mass_kg, Dimension::Mass);
+    writeLabels(out, getSegmentLabelFields(), s, false);
+    const SegmentMassField& mass = getSegmentMassField();
+    writeQuantity(out, mass.key, s.*mass.member, Dimension::Mass);
     for (const SegmentVectorField& f : getSegmentVectorFields())
         if (!f.in_ellipsoid) writeVector(out, f.key, f.get(s));
-    out << YAML::Key << "contact_ellipsoid" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << getSegmentEllipsoidKey() << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const SegmentVectorField& f : getSegmentVectorFields())
         if (f.in_ellipsoid) writeVector(out, f.key, f.get(s));
     out << YAML::EndMap << YAML::EndMap;
@@ -133,26 +145,18 @@ void writeJointFunction(YAML::Emitter& out, const std::string& key, const JointT
     out << YAML::EndSeq << YAML::EndMap;
 }
 
-// The spring `key`, or the E.7 function `key_function` that replaces it.
-void writeSpringOrFunction(YAML::Emitter& out, const std::string& key, const JointSpring& s,
-                           const std::optional<JointTorqueFunction>& f) {
-    if (f)
-        writeJointFunction(out, key + "_function", *f);
-    else
-        writeJointNumbers(out, key, getJointSpringFields(), s);
-}
-
 void writeJoint(YAML::Emitter& out, const Joint& j) {
     out << YAML::BeginMap;
-    writeField(out, "name", j.name);
-    writeField(out, "number", j.number);
-    writeField(out, "proximal", j.proximal);
-    writeField(out, "distal", j.distal);
+    writeLabels(out, getJointLabelFields(), j, false);
     writeField(out, "type", getEnumName(getJointTypeNames(), j.type));
     for (const JointVectorField& f : getJointVectorFields()) writeVector(out, f.key, j.*f.member);
-    writeSpringOrFunction(out, "flexure", j.flexure, j.flexure_function);
-    if (j.type == JointType::Ball)
-        writeSpringOrFunction(out, "torsion", j.torsion, j.torsion_function);
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        if (f.ball_only && j.type != JointType::Ball) continue;
+        if (j.*f.function)
+            writeJointFunction(out, f.function_key, *(j.*f.function));
+        else
+            writeJointNumbers(out, f.key, getJointSpringFields(), j.*f.spring);
+    }
     writeJointNumbers(out, "damping", getJointDampingFields(), j.damping);
     if (j.lock) writeJointNumbers(out, "lock", getJointLockFields(), *j.lock);
     out << YAML::EndMap;

@@ -19,12 +19,31 @@ const char* const kLockBound = "must be > 0 (a joint that never locks has no loc
 
 }  // namespace
 
+const std::vector<LabelField<Joint>>& getJointLabelFields() {
+    static const std::vector<LabelField<Joint>> fields{
+        {"name", true, &Joint::name},
+        {"number", true, &Joint::number},
+        {"description", false, std::monostate{}},
+        {"proximal", true, &Joint::proximal},
+        {"distal", true, &Joint::distal},
+    };
+    return fields;
+}
+
 const std::vector<JointVectorField>& getJointVectorFields() {
     static const std::vector<JointVectorField> fields{
         {"location_in_proximal", true, &Joint::p_P_J_m},
         {"location_in_distal", true, &Joint::p_D_J_m},
         {"axes_ypr_in_proximal", false, &Joint::ypr_P_J_rad},
         {"axes_ypr_in_distal", false, &Joint::ypr_D_J_rad},
+    };
+    return fields;
+}
+
+const std::vector<JointTorqueField>& getJointTorqueFields() {
+    static const std::vector<JointTorqueField> fields{
+        {"flexure", "flexure_function", false, &Joint::flexure, &Joint::flexure_function},
+        {"torsion", "torsion_function", true, &Joint::torsion, &Joint::torsion_function},
     };
     return fields;
 }

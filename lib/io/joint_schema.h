@@ -1,14 +1,19 @@
 #pragma once
-// The joint's location and axes in its two segments and the numbers of its springs (flexure,
-// torsion), damping and lock (ATB B.5, E.2-E.4), one entry each: the key, the factor from the body
-// file's units to SI (or whether it is a length or angles), the bounds and where the value lives.
-// The body loader, the resolved writer and the tests' comparisons go through these lists, so a
-// field is added here once; a joint's names, type and E.7 functions stay in the loader.
+// A joint's fields (ATB B.3-B.5, E.2-E.4, E.7): its names, number and segments; its location and
+// axes in its two segments; its flexure and torsion, each a spring or an E.7 function; the numbers
+// of its springs, damping and lock, one entry each: the key, the factor from the body file's units
+// to SI (or whether it is a length or angles), the bounds and where the value lives. The body
+// loader, the resolved writer and the tests' comparisons go through these lists, so a field is
+// added here once. The type (an enum, model/enum_names.h), the damping and lock blocks around
+// their lists, the rows of an E.7 function and the checks across joints (names unique, a tree of
+// segments) stay in the loader.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "io/field_keys.h"
+#include "io/label_field.h"
 #include "io/quantity.h"
 #include "model/body.h"
 
@@ -35,7 +40,22 @@ struct JointVectorField {
     Vector3 Joint::*member;
 };
 
+// A restoring torque of the joint (B.4): the spring `key`, or instead the E.7 function
+// `function_key`, which replaces the spring (left at zero, as ATB sets it). A pin has none of the
+// ball_only ones (its torsion).
+struct JointTorqueField {
+    std::string key;
+    std::string function_key;
+    bool ball_only;
+    JointSpring Joint::*spring;
+    std::optional<JointTorqueFunction> Joint::*function;
+};
+
+// The name, number and segments; `description` is accepted and not kept.
+const std::vector<LabelField<Joint>>& getJointLabelFields();
 const std::vector<JointVectorField>& getJointVectorFields();
+const std::vector<JointTorqueField>& getJointTorqueFields();
+
 const std::vector<JointNumberField<JointSpring>>& getJointSpringFields();
 const std::vector<JointNumberField<JointDamping>>& getJointDampingFields();
 const std::vector<JointNumberField<JointLock>>& getJointLockFields();

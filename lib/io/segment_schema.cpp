@@ -4,6 +4,21 @@
 
 namespace atb::io {
 
+const std::vector<LabelField<Segment>>& getSegmentLabelFields() {
+    static const std::vector<LabelField<Segment>> fields{
+        {"name", true, &Segment::name},
+        {"number", true, &Segment::number},
+        {"description", false, &Segment::description},
+        {"mirror", false, &Segment::mirror},
+    };
+    return fields;
+}
+
+const SegmentMassField& getSegmentMassField() {
+    static const SegmentMassField field{"mass", "weight", &Segment::mass_kg};
+    return field;
+}
+
 const std::vector<SegmentVectorField>& getSegmentVectorFields() {
     using K = SegmentVectorField::Kind;
     using S = Segment;
@@ -22,6 +37,11 @@ const std::vector<SegmentVectorField>& getSegmentVectorFields() {
          [](S& s) -> Vector3& { return s.contact_ellipsoid.p_S_center_m; }},
     };
     return fields;
+}
+
+const std::string& getSegmentEllipsoidKey() {
+    static const std::string key = "contact_ellipsoid";
+    return key;
 }
 
 double getSegmentVectorFactor(SegmentVectorField::Kind k, const UnitSystem& u) {

@@ -1,14 +1,16 @@
 #pragma once
-// The vectors of a body segment (ATB B.2): its principal inertia and axes and its contact
-// ellipsoid's semi-axes and centre, one entry each: the key, the kind of quantity (its factor from
-// the body file's units and its check) and where it lives. The body loader, the resolved writer
-// and the tests' comparisons go through this list, so a vector is added here once; the segment's
-// names, number and mass stay in the loader.
+// The fields of a body segment (ATB B.2): its names and number, its mass, its principal inertia
+// and axes and its contact ellipsoid's semi-axes and centre, one entry each: the key, the kind of
+// quantity (its factor from the body file's units and its check) and where it lives. The body
+// loader, the resolved writer and the tests' comparisons go through these lists, so a field is
+// added here once; the checks across segments (names unique, mirrors that exist) stay in the
+// loader.
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "io/label_field.h"
 #include "io/quantity.h"
 #include "model/body.h"
 
@@ -29,7 +31,19 @@ struct SegmentVectorField {
     Vector3& (*upd)(Segment&);
 };
 
+// The mass: `key` with its unit, or instead `weight_key` in the file's force unit (mass = weight /
+// g0, as ATB's cards give it). The resolved writer writes the mass, which reads back exactly.
+struct SegmentMassField {
+    std::string key;
+    std::string weight_key;
+    double Segment::*member;
+};
+
+const std::vector<LabelField<Segment>>& getSegmentLabelFields();
+const SegmentMassField& getSegmentMassField();
 const std::vector<SegmentVectorField>& getSegmentVectorFields();
+// The block that holds the in_ellipsoid vectors.
+const std::string& getSegmentEllipsoidKey();
 
 // The factor from a body file's units to SI for a vector of kind k.
 double getSegmentVectorFactor(SegmentVectorField::Kind k, const UnitSystem& u);

@@ -17,6 +17,7 @@
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
 #include "model/experiment.h"
+#include "support/label_comparison.h"
 
 namespace atb::testing {
 
@@ -85,27 +86,24 @@ private:
 
     void expectSegments(const Segment& a, const Segment& b) const {
         const std::string f = "segment " + a.name;
-        EXPECT_EQ(a.name, b.name);
-        EXPECT_EQ(a.number, b.number) << f;
-        EXPECT_EQ(a.mirror, b.mirror) << f;
-        expectNumbers(a.mass_kg, b.mass_kg, f + ".mass");
+        expectLabelsEqual(io::getSegmentLabelFields(), a, b, f);
+        const io::SegmentMassField& mass = io::getSegmentMassField();
+        expectNumbers(a.*mass.member, b.*mass.member, f + "." + mass.key);
         for (const io::SegmentVectorField& v : io::getSegmentVectorFields())
             expectVectors(v.get(a), v.get(b), f + "." + v.key);
     }
 
     void expectJoints(const Joint& a, const Joint& b) const {
         const std::string f = "joint " + a.name;
-        EXPECT_EQ(a.name, b.name);
-        EXPECT_EQ(a.number, b.number) << f;
-        EXPECT_EQ(a.proximal, b.proximal) << f;
-        EXPECT_EQ(a.distal, b.distal) << f;
+        expectLabelsEqual(io::getJointLabelFields(), a, b, f);
         EXPECT_EQ(a.type, b.type) << f;
         for (const io::JointVectorField& v : io::getJointVectorFields())
             expectVectors(a.*v.member, b.*v.member, f + "." + v.key);
-        expectJointNumbers(io::getJointSpringFields(), a.flexure, b.flexure, f + ".flexure");
-        expectJointNumbers(io::getJointSpringFields(), a.torsion, b.torsion, f + ".torsion");
-        expectJointFunctions(a.flexure_function, b.flexure_function, f + ".flexure_function");
-        expectJointFunctions(a.torsion_function, b.torsion_function, f + ".torsion_function");
+        for (const io::JointTorqueField& t : io::getJointTorqueFields()) {
+            expectJointNumbers(io::getJointSpringFields(), a.*t.spring, b.*t.spring,
+                               f + "." + t.key);
+            expectJointFunctions(a.*t.function, b.*t.function, f + "." + t.function_key);
+        }
         expectJointNumbers(io::getJointDampingFields(), a.damping, b.damping, f + ".damping");
         ASSERT_EQ(a.lock.has_value(), b.lock.has_value()) << f + ".lock";
         if (a.lock) expectJointNumbers(io::getJointLockFields(), *a.lock, *b.lock, f + ".lock");

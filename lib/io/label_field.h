@@ -1,0 +1,40 @@
+#pragma once
+// A name or number of a record (a segment's name, number and mirror, a joint's segments, a
+// muscle's section and note), one entry each in the record's list: the key, whether it is
+// required and where it lives. The body and musculature loaders, the resolved writer and the
+// tests' comparisons go through these lists, so a label is added to its record's list once.
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "io/yaml_node.h"
+
+namespace atb::io {
+
+template <class T>
+struct LabelField {
+    std::string key;
+    bool required;  // else empty unless given, and written only when not empty
+    // Nothing (std::monostate): the key is accepted as a comment for the reader, and not kept.
+    std::variant<std::monostate, std::string T::*, int T::*> member;
+    bool last = false;  // written after the record's other fields (a muscle's note)
+};
+
+// Reads the labels of `fields` that `node` gives into `value`; a required one missing is an error
+// naming it.
+template <class T>
+void parseLabels(const YamlNode& node, const std::vector<LabelField<T>>& fields, T& value) {
+    for (const LabelField<T>& f : fields) {
+        if (std::holds_alternative<std::monostate>(f.member)) continue;
+        const std::optional<YamlNode> n =
+            f.required ? std::optional<YamlNode>(node.at(f.key)) : node.find(f.key);
+        if (!n) continue;
+        if (auto text = std::get_if<std::string T::*>(&f.member))
+            value.** text = n->asString();
+        else
+            value.*std::get<int T::*>(f.member) = n->asInt();
+    }
+}
+
+}  // namespace atb::io
