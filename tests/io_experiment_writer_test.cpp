@@ -18,6 +18,7 @@
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
 #include "io/muscle_parameter_schema.h"
+#include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
@@ -303,10 +304,8 @@ void expectPosturesEqual(const Posture& a, const Posture& b) {
 void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
     SCOPED_TRACE("muscle " + a.id);
     EXPECT_EQ(a.id, b.id);
-    EXPECT_EQ(a.muscle, b.muscle);
-    EXPECT_EQ(a.section, b.section);
+    testing::expectLabelsEqual(getMuscleLabelFields(), a, b, "muscle");
     EXPECT_EQ(a.side, b.side);
-    EXPECT_EQ(a.group, b.group);
     EXPECT_EQ(a.region, b.region);
     expectClose(a.fscale_N, b.fscale_N, "fscale_N");
     ASSERT_EQ(a.path.size(), b.path.size());
@@ -318,7 +317,6 @@ void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
         expectClose(f.get(a), f.get(b), f.key);
     EXPECT_EQ(a.variant, b.variant);
     EXPECT_EQ(a.start_recruited, b.start_recruited);
-    EXPECT_EQ(a.note, b.note);
 }
 
 void expectMusculaturesEqual(const Musculature& a, const Musculature& b) {

@@ -12,6 +12,7 @@
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
 #include "io/muscle_parameter_schema.h"
+#include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/quantity.h"
 #include "io/segment_schema.h"
@@ -232,8 +233,9 @@ std::vector<MuscleRun> splitIntoRuns(const Musculature& m) {
 }
 
 void writePointFields(YAML::Emitter& out, const PathPoint& p) {
-    writeField(out, "segment", p.segment);
-    writeVector(out, "point", p.p_S_m);
+    const PathPointKeys& keys = getPathPointKeys();
+    writeField(out, keys.segment, p.segment);
+    writeVector(out, keys.position, p.p_S_m);
 }
 
 void writePoint(YAML::Emitter& out, const PathPoint& p) {
@@ -255,23 +257,34 @@ void writeMuscleParameters(YAML::Emitter& out, const MuscleSpec& m) {
     }
 }
 
+void writeMusclePath(YAML::Emitter& out, const std::vector<PathPoint>& path) {
+    for (const MusclePathField& f : getMusclePathFields()) {
+        switch (f.place) {
+            case MusclePathField::Place::Origin:
+                out << YAML::Key << f.key << YAML::Value;
+                writePoint(out, path.front());
+                break;
+            case MusclePathField::Place::Via:
+                if (path.size() <= 2) break;
+                out << YAML::Key << f.key << YAML::Value << YAML::BeginSeq;
+                for (std::size_t i = 1; i + 1 < path.size(); ++i) writePoint(out, path[i]);
+                out << YAML::EndSeq;
+                break;
+            case MusclePathField::Place::Insertion:
+                out << YAML::Key << f.key << YAML::Value;
+                writePoint(out, path.back());
+                break;
+        }
+    }
+}
+
 void writeMuscle(YAML::Emitter& out, const MuscleSpec& m) {
     out << YAML::BeginMap;
-    writeField(out, "muscle", m.muscle);
-    writeOptionalText(out, "section", m.section);
-    writeOptionalText(out, "group", m.group);
+    writeLabels(out, getMuscleLabelFields(), m, false);
     writeNumber(out, "fscale", m.fscale_N);
-    out << YAML::Key << "origin" << YAML::Value;
-    writePoint(out, m.path.front());
-    if (m.path.size() > 2) {
-        out << YAML::Key << "via" << YAML::Value << YAML::BeginSeq;
-        for (std::size_t i = 1; i + 1 < m.path.size(); ++i) writePoint(out, m.path[i]);
-        out << YAML::EndSeq;
-    }
-    out << YAML::Key << "insertion" << YAML::Value;
-    writePoint(out, m.path.back());
+    writeMusclePath(out, m.path);
     writeMuscleParameters(out, m);
-    writeOptionalText(out, "note", m.note);
+    writeLabels(out, getMuscleLabelFields(), m, true);
     out << YAML::EndMap;
 }
 

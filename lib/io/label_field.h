@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "io/field_keys.h"
 #include "io/yaml_node.h"
 
 namespace atb::io {

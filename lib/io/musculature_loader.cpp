@@ -1,12 +1,14 @@
 #include "io/musculature_loader.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
 #include "io/input_error.h"
 #include "io/muscle_parameter_schema.h"
+#include "io/muscle_schema.h"
 #include "io/quantity.h"
 
 namespace atb::io {
@@ -17,8 +19,7 @@ namespace {
 // name.
 struct Correction {
     std::string name;
-    std::optional<PathPoint> origin;
-    std::optional<PathPoint> insertion;
+    std::map<MusclePathField::Place, PathPoint> ends;  // the origin or insertion it replaces
     std::optional<double> fscale_N;
 };
 
@@ -37,34 +38,54 @@ double parseInFileUnit(const YamlNode& node, std::optional<double> factor, Dimen
 }
 
 PathPoint parsePoint(const YamlNode& node, const Body& body, double length_unit_m) {
-    node.checkKeys({"segment", "point"});
+    const PathPointKeys& keys = getPathPointKeys();
+    node.checkKeys({keys.segment, keys.position});
     PathPoint p;
-    const YamlNode segment = node.at("segment");
+    const YamlNode segment = node.at(keys.segment);
     p.segment = segment.asString();
     if (p.segment != "ground" && !body.findSegment(p.segment)) {
         std::vector<std::string> names{"ground"};
         for (const Segment& s : body.segments) names.push_back(s.name);
         segment.fail("unknown segment" + didYouMean(p.segment, names));
     }
-    const Vector3 v = node.at("point").asVector3();
+    const Vector3 v = node.at(keys.position).asVector3();
     p.p_S_m = {v[0] * length_unit_m, v[1] * length_unit_m, v[2] * length_unit_m};
     return p;
 }
 
+// The path's points in order: the origin, the via points given and the insertion.
+std::vector<PathPoint> parsePath(const YamlNode& node, const Body& body, double length_unit_m) {
+    std::vector<PathPoint> path;
+    for (const MusclePathField& f : getMusclePathFields()) {
+        if (f.place != MusclePathField::Place::Via)
+            path.push_back(parsePoint(node.at(f.key), body, length_unit_m));
+        else if (auto via = node.find(f.key))
+            for (const YamlNode& p : via->elements())
+                path.push_back(parsePoint(p, body, length_unit_m));
+    }
+    return path;
+}
+
 Correction parseCorrection(const YamlNode& node, const Body& body, const UnitSystem& u) {
-    node.checkKeys({"name", "reason", "origin", "insertion", "fscale"});
+    std::vector<std::string> keys{"name", "reason", "fscale"};
+    for (const MusclePathField& f : getMusclePathFields())
+        if (f.place != MusclePathField::Place::Via) keys.push_back(f.key);
+    node.checkKeys(keys);
     Correction c;
     c.name = node.at("name").asString();
     node.at("reason").asString();
-    if (auto o = node.find("origin")) c.origin = parsePoint(*o, body, u.length_m);
-    if (auto i = node.find("insertion")) c.insertion = parsePoint(*i, body, u.length_m);
+    for (const MusclePathField& f : getMusclePathFields())
+        if (auto p = node.find(f.key); p && f.place != MusclePathField::Place::Via)
+            c.ends[f.place] = parsePoint(*p, body, u.length_m);
     if (auto f = node.find("fscale")) c.fscale_N = f->asDoubleIn(0, 1e9) * u.force_N;
     return c;
 }
 
 std::vector<std::string> getFileMuscleKeys() {
-    std::vector<std::string> keys{"muscle", "section", "table_row", "group", "fscale",
-                                  "origin", "via",     "insertion", "note",  "corrections"};
+    std::vector<std::string> keys = getFieldKeys(getMuscleLabelFields());
+    keys.push_back("fscale");
+    for (const MusclePathField& f : getMusclePathFields()) keys.push_back(f.key);
+    keys.push_back("corrections");
     for (const std::string& k : getMuscleParameterKeys()) keys.push_back(k);
     return keys;
 }
@@ -73,16 +94,9 @@ FileMuscle parseFileMuscle(const YamlNode& node, const Body& body, const UnitSys
                            const MuscleSpec& defaults) {
     node.checkKeys(getFileMuscleKeys());
     FileMuscle m{defaults, {}, node};
-    m.spec.muscle = node.at("muscle").asString();
-    if (auto s = node.find("section")) m.spec.section = s->asString();
-    if (auto g = node.find("group")) m.spec.group = g->asString();
+    parseLabels(node, getMuscleLabelFields(), m.spec);
     m.spec.fscale_N = node.at("fscale").asDoubleIn(0, 1e9) * u.force_N;
-    m.spec.path.push_back(parsePoint(node.at("origin"), body, u.length_m));
-    if (auto via = node.find("via"))
-        for (const YamlNode& p : via->elements())
-            m.spec.path.push_back(parsePoint(p, body, u.length_m));
-    m.spec.path.push_back(parsePoint(node.at("insertion"), body, u.length_m));
-    if (auto n = node.find("note")) m.spec.note = n->asString();
+    m.spec.path = parsePath(node, body, u.length_m);
     parseMuscleParameters(node, m.spec, &u);
     if (auto cs = node.find("corrections"))
         for (const YamlNode& c : cs->elements())
@@ -133,8 +147,9 @@ void applyCorrection(const FileMuscle& m, const std::string& name, const YamlNod
         names.push_back(c.name);
         if (c.name != name) continue;
         const auto side = [&](const PathPoint& p) { return mirrored ? mirrorPoint(p, body) : p; };
-        if (c.origin) spec.path.front() = side(*c.origin);
-        if (c.insertion) spec.path.back() = side(*c.insertion);
+        for (const auto& [place, p] : c.ends)
+            (place == MusclePathField::Place::Origin ? spec.path.front() : spec.path.back()) =
+                side(p);
         if (c.fscale_N) spec.fscale_N = *c.fscale_N;
         spec.note +=
             (spec.note.empty() ? "" : " ") + std::string("[correction '") + name + "' applied]";

@@ -13,6 +13,7 @@
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
 #include "io/muscle_parameter_schema.h"
+#include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
@@ -176,6 +177,7 @@ private:
             const MuscleSpec& n = b.muscles[i];
             const std::string f = "muscle " + m.id;
             EXPECT_EQ(m.id, n.id);
+            expectLabelsEqual(io::getMuscleLabelFields(), m, n, f);
             EXPECT_EQ(m.side, n.side) << f;
             EXPECT_EQ(m.region, n.region) << f;
             expectNumbers(m.fscale_N, n.fscale_N, f + ".fscale");

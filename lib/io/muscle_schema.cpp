@@ -1,0 +1,30 @@
+#include "io/muscle_schema.h"
+
+namespace atb::io {
+
+const PathPointKeys& getPathPointKeys() {
+    static const PathPointKeys keys{"segment", "point"};
+    return keys;
+}
+
+const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields() {
+    using M = MuscleSpec;
+    static const std::vector<LabelField<M>> fields{
+        {"muscle", true, &M::muscle},           {"section", false, &M::section},
+        {"table_row", false, std::monostate{}}, {"group", false, &M::group},
+        {"note", false, &M::note, true},
+    };
+    return fields;
+}
+
+const std::vector<MusclePathField>& getMusclePathFields() {
+    using P = MusclePathField::Place;
+    static const std::vector<MusclePathField> fields{
+        {"origin", P::Origin},
+        {"via", P::Via},
+        {"insertion", P::Insertion},
+    };
+    return fields;
+}
+
+}  // namespace atb::io

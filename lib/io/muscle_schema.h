@@ -1,0 +1,37 @@
+#pragma once
+// The fields of a muscle in a muscle file besides its parameters (muscle_parameter_schema.h): its
+// names and note, and its path of points fixed in segments (origin, via points, insertion), one
+// entry each: the key, whether it is required and where it lives. The musculature loader, the
+// resolved writer and the tests' comparisons go through these lists, so a field is added here
+// once; FSCALE (in the file's force unit), the corrections and the mirroring stay in the loader.
+
+#include <string>
+#include <vector>
+
+#include "io/label_field.h"
+#include "model/musculature.h"
+
+namespace atb::io {
+
+// A part of MuscleSpec::path, listed in path order: its first point, the points between (an
+// optional list) or its last.
+struct MusclePathField {
+    enum class Place { Origin, Via, Insertion };
+    std::string key;
+    Place place;
+};
+
+// The keys of a path point (belt points add theirs): the segment it is fixed in ("ground" for
+// Ground in a muscle file) and its position in that segment, a length.
+struct PathPointKeys {
+    std::string segment;
+    std::string position;
+};
+
+const PathPointKeys& getPathPointKeys();
+
+// The muscle's name, section, group and note; `table_row` is accepted and not kept.
+const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields();
+const std::vector<MusclePathField>& getMusclePathFields();
+
+}  // namespace atb::io
