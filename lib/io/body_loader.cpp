@@ -106,16 +106,19 @@ T parseJointNumbers(const YamlNode& node, const std::vector<JointNumberField<T>>
 // rows: [[g0, ..., g_n], ...]}` of torques at theta_j = j 180 deg / n. Row i is for the azimuth
 // phi_i = -180 deg + i 360 deg / (number of rows).
 JointTorqueFunction parseJointFunction(const YamlNode& node, const UnitSystem& u) {
-    node.checkKeys({"kind", "rows"});
+    const JointFunctionFields& k = getJointFunctionFields();
+    node.checkKeys({k.kind_key, k.rows_key});
     JointTorqueFunction f;
-    f.kind = parseEnum(node.at("kind"), getJointFunctionKindNames(), "joint function kind");
-    const YamlNode rowsNode = node.at("rows");
+    f.kind = parseEnum(node.at(k.kind_key), getJointFunctionKindNames(), "joint function kind");
+    const YamlNode rowsNode = node.at(k.rows_key);
     const std::vector<YamlNode> rows = rowsNode.elements();
     if (rows.empty()) rowsNode.fail("needs at least one row (one azimuth)");
+    const std::string sizes =
+        std::to_string(k.min_row_values) + ".." + std::to_string(k.max_row_values);
     for (const YamlNode& rowNode : rows) {
         const std::vector<YamlNode> values = rowNode.elements();
-        if (values.size() < 2 || values.size() > 50)
-            rowNode.fail("a row has 2..50 values (E.7: |NTHETA| = 2..50)");
+        if (values.size() < k.min_row_values || values.size() > k.max_row_values)
+            rowNode.fail("a row has " + sizes + " values (E.7: |NTHETA| = " + sizes + ")");
         if (values.size() != rows.front().elements().size())
             rowNode.fail("every row must have as many values as the first");
         std::vector<double> row;

@@ -135,9 +135,10 @@ void writeJointNumbers(YAML::Emitter& out, const std::string& key,
 
 // An E.7 joint function in SI: theta0 in rad (polynomial rows), torques in N m.
 void writeJointFunction(YAML::Emitter& out, const std::string& key, const JointTorqueFunction& f) {
+    const JointFunctionFields& k = getJointFunctionFields();
     out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
-    writeField(out, "kind", getEnumName(getJointFunctionKindNames(), f.kind));
-    out << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
+    writeField(out, k.kind_key, getEnumName(getJointFunctionKindNames(), f.kind));
+    out << YAML::Key << k.rows_key << YAML::Value << YAML::BeginSeq;
     for (const std::vector<double>& row : f.rows) {
         out << YAML::Flow << YAML::BeginSeq;
         for (double x : row) out << formatNumber(x);

@@ -48,6 +48,11 @@ const std::vector<JointTorqueField>& getJointTorqueFields() {
     return fields;
 }
 
+const JointFunctionFields& getJointFunctionFields() {
+    static const JointFunctionFields fields{"kind", "rows", 2, 50};
+    return fields;
+}
+
 const std::vector<JointNumberField<JointSpring>>& getJointSpringFields() {
     using S = JointSpring;
     static const std::vector<JointNumberField<S>> fields{

@@ -5,9 +5,10 @@
 // to SI (or whether it is a length or angles), the bounds and where the value lives. The body
 // loader, the resolved writer and the tests' comparisons go through these lists, so a field is
 // added here once. The type (an enum, model/enum_names.h), the damping and lock blocks around
-// their lists, the rows of an E.7 function and the checks across joints (names unique, a tree of
-// segments) stay in the loader.
+// their lists, the units of an E.7 function's rows and the checks across joints (names unique, a
+// tree of segments) stay in the loader.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,10 +52,20 @@ struct JointTorqueField {
     std::optional<JointTorqueFunction> Joint::*function;
 };
 
+// The keys of an E.7 joint function: its kind (an enum, model/enum_names.h) and its rows, one per
+// azimuth, of min_row_values..max_row_values numbers (|NTHETA|) each.
+struct JointFunctionFields {
+    std::string kind_key;
+    std::string rows_key;
+    std::size_t min_row_values;
+    std::size_t max_row_values;
+};
+
 // The name, number and segments; `description` is accepted and not kept.
 const std::vector<LabelField<Joint>>& getJointLabelFields();
 const std::vector<JointVectorField>& getJointVectorFields();
 const std::vector<JointTorqueField>& getJointTorqueFields();
+const JointFunctionFields& getJointFunctionFields();
 
 const std::vector<JointNumberField<JointSpring>>& getJointSpringFields();
 const std::vector<JointNumberField<JointDamping>>& getJointDampingFields();
