@@ -254,7 +254,8 @@ void expectJointFunctionsEqual(const std::optional<JointTorqueFunction>& a,
 void expectJointsEqual(const Joint& a, const Joint& b) {
     SCOPED_TRACE("joint " + a.name);
     testing::expectLabelsEqual(getJointLabelFields(), a, b, "joint");
-    EXPECT_EQ(a.type, b.type);
+    const EnumField<Joint, JointType>& type = getJointTypeField();
+    EXPECT_EQ(a.*type.member, b.*type.member) << type.key;
     for (const JointVectorField& f : getJointVectorFields())
         expectClose(a.*f.member, b.*f.member, f.key);
     for (const JointTorqueField& f : getJointTorqueFields()) {

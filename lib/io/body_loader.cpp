@@ -107,9 +107,9 @@ T parseJointNumbers(const YamlNode& node, const std::vector<JointNumberField<T>>
 // phi_i = -180 deg + i 360 deg / (number of rows).
 JointTorqueFunction parseJointFunction(const YamlNode& node, const UnitSystem& u) {
     const JointFunctionFields& k = getJointFunctionFields();
-    node.checkKeys({k.kind_key, k.rows_key});
+    node.checkKeys({k.kind.key, k.rows_key});
     JointTorqueFunction f;
-    f.kind = parseEnum(node.at(k.kind_key), getJointFunctionKindNames(), "joint function kind");
+    parseEnumField(node, k.kind, f);
     const YamlNode rowsNode = node.at(k.rows_key);
     const std::vector<YamlNode> rows = rowsNode.elements();
     if (rows.empty()) rowsNode.fail("needs at least one row (one azimuth)");
@@ -147,13 +147,9 @@ void parseJointTorque(const YamlNode& node, const JointTorqueField& f, const Uni
     }
 }
 
-JointType parseJointType(const YamlNode& node) {
-    return parseEnum(node, getJointTypeNames(), "joint type");
-}
-
 std::vector<std::string> getJointKeys() {
     std::vector<std::string> keys = getFieldKeys(getJointLabelFields());
-    keys.push_back("type");
+    keys.push_back(getJointTypeField().key);
     for (const JointTorqueField& f : getJointTorqueFields()) {
         keys.push_back(f.key);
         keys.push_back(f.function_key);
@@ -167,7 +163,7 @@ Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
     node.checkKeys(getJointKeys());
     Joint j;
     parseLabels(node, getJointLabelFields(), j);
-    j.type = parseJointType(node.at("type"));
+    parseEnumField(node, getJointTypeField(), j);
     for (const JointVectorField& f : getJointVectorFields()) {
         const YamlNode v = node.at(f.key);
         j.*f.member = scale(v.asVector3(), f.is_length ? u.length_m : u.angle_rad);

@@ -137,7 +137,7 @@ void writeJointNumbers(YAML::Emitter& out, const std::string& key,
 void writeJointFunction(YAML::Emitter& out, const std::string& key, const JointTorqueFunction& f) {
     const JointFunctionFields& k = getJointFunctionFields();
     out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
-    writeField(out, k.kind_key, getEnumName(getJointFunctionKindNames(), f.kind));
+    writeField(out, k.kind.key, getEnumFieldName(k.kind, f));
     out << YAML::Key << k.rows_key << YAML::Value << YAML::BeginSeq;
     for (const std::vector<double>& row : f.rows) {
         out << YAML::Flow << YAML::BeginSeq;
@@ -150,7 +150,7 @@ void writeJointFunction(YAML::Emitter& out, const std::string& key, const JointT
 void writeJoint(YAML::Emitter& out, const Joint& j) {
     out << YAML::BeginMap;
     writeLabels(out, getJointLabelFields(), j, false);
-    writeField(out, "type", getEnumName(getJointTypeNames(), j.type));
+    writeField(out, getJointTypeField().key, getEnumFieldName(getJointTypeField(), j));
     for (const JointVectorField& f : getJointVectorFields()) writeVector(out, f.key, j.*f.member);
     for (const JointTorqueField& f : getJointTorqueFields()) {
         if (f.ball_only && j.type != JointType::Ball) continue;

@@ -30,6 +30,12 @@ const std::vector<LabelField<Joint>>& getJointLabelFields() {
     return fields;
 }
 
+const EnumField<Joint, JointType>& getJointTypeField() {
+    static const EnumField<Joint, JointType> field{"type", getJointTypeNames, "joint type", true,
+                                                   &Joint::type};
+    return field;
+}
+
 const std::vector<JointVectorField>& getJointVectorFields() {
     static const std::vector<JointVectorField> fields{
         {"location_in_proximal", true, &Joint::p_P_J_m},
@@ -49,7 +55,9 @@ const std::vector<JointTorqueField>& getJointTorqueFields() {
 }
 
 const JointFunctionFields& getJointFunctionFields() {
-    static const JointFunctionFields fields{"kind", "rows", 2, 50};
+    using F = JointTorqueFunction;
+    static const JointFunctionFields fields{
+        {"kind", getJointFunctionKindNames, "joint function kind", true, &F::kind}, "rows", 2, 50};
     return fields;
 }
 

@@ -1,18 +1,19 @@
 #pragma once
-// A joint's fields (ATB B.3-B.5, E.2-E.4, E.7): its names, number and segments; its location and
-// axes in its two segments; its flexure and torsion, each a spring or an E.7 function; the numbers
-// of its springs, damping and lock, one entry each: the key, the factor from the body file's units
-// to SI (or whether it is a length or angles), the bounds and where the value lives. The body
-// loader, the resolved writer and the tests' comparisons go through these lists, so a field is
-// added here once. The type (an enum, model/enum_names.h), the damping and lock blocks around
-// their lists, the units of an E.7 function's rows and the checks across joints (names unique, a
-// tree of segments) stay in the loader.
+// A joint's fields (ATB B.3-B.5, E.2-E.4, E.7): its names, number, segments and type; its location
+// and axes in its two segments; its flexure and torsion, each a spring or an E.7 function; the
+// numbers of its springs, damping and lock, one entry each: the key, the factor from the body
+// file's units to SI (or whether it is a length or angles), the bounds and where the value lives.
+// The body loader, the resolved writer and the tests' comparisons go through these lists, so a
+// field is added here once. The damping and lock blocks around their lists, the units of an E.7
+// function's rows and the checks across joints (names unique, a tree of segments) stay in the
+// loader.
 
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "io/enum_field.h"
 #include "io/field_keys.h"
 #include "io/label_field.h"
 #include "io/quantity.h"
@@ -52,10 +53,10 @@ struct JointTorqueField {
     std::optional<JointTorqueFunction> Joint::*function;
 };
 
-// The keys of an E.7 joint function: its kind (an enum, model/enum_names.h) and its rows, one per
-// azimuth, of min_row_values..max_row_values numbers (|NTHETA|) each.
+// The fields of an E.7 joint function: its kind and its rows, one per azimuth, of
+// min_row_values..max_row_values numbers (|NTHETA|) each.
 struct JointFunctionFields {
-    std::string kind_key;
+    EnumField<JointTorqueFunction, JointTorqueFunction::Kind> kind;
     std::string rows_key;
     std::size_t min_row_values;
     std::size_t max_row_values;
@@ -63,6 +64,7 @@ struct JointFunctionFields {
 
 // The name, number and segments; `description` is accepted and not kept.
 const std::vector<LabelField<Joint>>& getJointLabelFields();
+const EnumField<Joint, JointType>& getJointTypeField();
 const std::vector<JointVectorField>& getJointVectorFields();
 const std::vector<JointTorqueField>& getJointTorqueFields();
 const JointFunctionFields& getJointFunctionFields();

@@ -97,7 +97,8 @@ private:
     void expectJoints(const Joint& a, const Joint& b) const {
         const std::string f = "joint " + a.name;
         expectLabelsEqual(io::getJointLabelFields(), a, b, f);
-        EXPECT_EQ(a.type, b.type) << f;
+        const io::EnumField<Joint, JointType>& type = io::getJointTypeField();
+        EXPECT_EQ(a.*type.member, b.*type.member) << f << "." << type.key;
         for (const io::JointVectorField& v : io::getJointVectorFields())
             expectVectors(a.*v.member, b.*v.member, f + "." + v.key);
         for (const io::JointTorqueField& t : io::getJointTorqueFields()) {
