@@ -269,8 +269,7 @@ void expectJointsEqual(const Joint& a, const Joint& b) {
 
 // source_file is where the data was read from, so it differs by design.
 void expectBodiesEqual(const Body& a, const Body& b) {
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.description, b.description);
+    testing::expectLabelsEqual(getBodyLabelFields(), a, b, "body");
     ASSERT_EQ(a.segments.size(), b.segments.size());
     for (std::size_t i = 0; i < a.segments.size(); ++i)
         expectSegmentsEqual(a.segments[i], b.segments[i]);

@@ -243,11 +243,12 @@ void checkTopology(const Body& body, const YamlNode& root) {
 }  // namespace
 
 Body loadBody(const YamlNode& root) {
-    root.checkKeys({"name", "description", "source", "units", "segments", "joints"});
+    std::vector<std::string> keys = getFieldKeys(getBodyLabelFields());
+    for (const char* k : {"units", "segments", "joints"}) keys.push_back(k);
+    root.checkKeys(keys);
     const UnitSystem units = UnitSystem::parse(root.at("units"));
     Body body;
-    body.name = root.at("name").asString();
-    if (auto d = root.find("description")) body.description = d->asString();
+    parseLabels(root, getBodyLabelFields(), body);
     body.source_file = root.file();
     for (const YamlNode& s : root.at("segments").elements())
         body.segments.push_back(parseSegment(s, units));

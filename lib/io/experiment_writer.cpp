@@ -166,8 +166,7 @@ void writeJoint(YAML::Emitter& out, const Joint& j) {
 
 void writeBodyData(YAML::Emitter& out, const Body& body) {
     out << YAML::BeginMap;
-    writeField(out, "name", body.name);
-    writeOptionalText(out, "description", body.description);
+    writeLabels(out, getBodyLabelFields(), body, false);
     writeOptionalText(out, "source", body.source_file);
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time, Dimension::Angle});
     out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;

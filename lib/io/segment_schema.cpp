@@ -4,6 +4,15 @@
 
 namespace atb::io {
 
+const std::vector<LabelField<Body>>& getBodyLabelFields() {
+    static const std::vector<LabelField<Body>> fields{
+        {"name", true, &Body::name},
+        {"description", false, &Body::description},
+        {"source", false, std::monostate{}},
+    };
+    return fields;
+}
+
 const std::vector<LabelField<Segment>>& getSegmentLabelFields() {
     static const std::vector<LabelField<Segment>> fields{
         {"name", true, &Segment::name},

@@ -1,10 +1,10 @@
 #pragma once
-// The fields of a body segment (ATB B.2): its names and number, its mass, its principal inertia
-// and axes and its contact ellipsoid's semi-axes and centre, one entry each: the key, the kind of
-// quantity (its factor from the body file's units and its check) and where it lives. The body
-// loader, the resolved writer and the tests' comparisons go through these lists, so a field is
-// added here once; the checks across segments (names unique, mirrors that exist) stay in the
-// loader.
+// The fields of a body (its name and description) and of its segments (ATB B.2): a segment's
+// names and number, its mass, its principal inertia and axes and its contact ellipsoid's semi-axes
+// and centre, one entry each: the key, the kind of quantity (its factor from the body file's units
+// and its check) and where it lives. The body loader, the resolved writer and the tests'
+// comparisons go through these lists, so a field is added here once; the checks across segments
+// (names unique, mirrors that exist) stay in the loader.
 
 #include <optional>
 #include <string>
@@ -39,6 +39,9 @@ struct SegmentMassField {
     double Segment::*member;
 };
 
+// The body's own name and description; `source` (the file a resolved body came from) is accepted
+// and not kept: a loaded body's source is the file it is read from.
+const std::vector<LabelField<Body>>& getBodyLabelFields();
 const std::vector<LabelField<Segment>>& getSegmentLabelFields();
 const SegmentMassField& getSegmentMassField();
 const std::vector<SegmentVectorField>& getSegmentVectorFields();

@@ -112,8 +112,7 @@ private:
     }
 
     void expectBodies(const Body& a, const Body& b) const {
-        EXPECT_EQ(a.name, b.name);
-        EXPECT_EQ(a.description, b.description);
+        expectLabelsEqual(io::getBodyLabelFields(), a, b, "body");
         ASSERT_EQ(a.segments.size(), b.segments.size());
         for (std::size_t i = 0; i < a.segments.size(); ++i)
             expectSegments(a.segments[i], b.segments[i]);
