@@ -6,6 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "io/experiment_writer.h"
+#include "io/muscle_schema.h"
+#include "io/segment_schema.h"
 
 namespace atb::deck {
 
@@ -36,10 +38,10 @@ void annotateMuscles(Annotations& a, const YAML::Node& root,
     std::size_t next = 0;
     const YAML::Node files = root["musculature"];
     for (std::size_t f = 0; f < files.size(); ++f) {
-        const YAML::Node muscles = files[f]["inline"]["muscles"];
+        const YAML::Node muscles = files[f]["inline"][io::getMuscleListKey()];
         for (std::size_t m = 0; m < muscles.size() && next < sources.size(); ++m)
-            a[getIndexPath(getIndexPath("musculature", f) + ".inline.muscles", m)] =
-                sources[next++].describe();
+            a[getIndexPath(getIndexPath("musculature", f) + ".inline." + io::getMuscleListKey(),
+                           m)] = sources[next++].describe();
     }
 }
 
@@ -47,9 +49,10 @@ Annotations makeAnnotations(const DeckConversion& c, const YAML::Node& root) {
     const DeckProvenance& p = c.provenance;
     const Experiment& e = c.experiment;
     Annotations a;
-    annotateList(a, "body.inline.segments", p.segments);
+    const io::BodyListKeys& body = io::getBodyListKeys();
+    annotateList(a, "body.inline." + body.segments, p.segments);
     for (std::size_t j = 0; j < p.joints.size(); ++j)
-        a[getIndexPath("body.inline.joints", j)] = joinSources(p.joints[j]);
+        a[getIndexPath("body.inline." + body.joints, j)] = joinSources(p.joints[j]);
     a["posture.base_position"] = p.base_position.describe();
     for (const auto& [segment, source] : p.posture)
         a["posture.segments." + segment] = source.describe();

@@ -219,14 +219,15 @@ void checkNoLoop(const Body& body, const std::vector<YamlNode>& joints) {
 // mirror names existing segments.
 void checkTopology(const Body& body, const YamlNode& root) {
     std::set<std::string> names;
-    const std::vector<YamlNode> segments = root.at("segments").elements();
+    const BodyListKeys& lists = getBodyListKeys();
+    const std::vector<YamlNode> segments = root.at(lists.segments).elements();
     for (std::size_t i = 0; i < segments.size(); ++i) {
         if (!names.insert(body.segments[i].name).second)
             segments[i].at("name").fail("duplicate segment name");
         if (auto m = segments[i].find("mirror")) checkSegmentName(body, *m);
     }
     std::set<std::string> distal, jointNames;
-    const std::vector<YamlNode> joints = root.at("joints").elements();
+    const std::vector<YamlNode> joints = root.at(lists.joints).elements();
     for (std::size_t i = 0; i < joints.size(); ++i) {
         const Joint& j = body.joints[i];
         if (!jointNames.insert(j.name).second) joints[i].at("name").fail("duplicate joint name");
@@ -243,16 +244,18 @@ void checkTopology(const Body& body, const YamlNode& root) {
 }  // namespace
 
 Body loadBody(const YamlNode& root) {
+    const BodyListKeys& lists = getBodyListKeys();
     std::vector<std::string> keys = getFieldKeys(getBodyLabelFields());
-    for (const char* k : {"units", "segments", "joints"}) keys.push_back(k);
+    for (const std::string& k : {std::string("units"), lists.segments, lists.joints})
+        keys.push_back(k);
     root.checkKeys(keys);
     const UnitSystem units = UnitSystem::parse(root.at("units"));
     Body body;
     parseLabels(root, getBodyLabelFields(), body);
     body.source_file = root.file();
-    for (const YamlNode& s : root.at("segments").elements())
+    for (const YamlNode& s : root.at(lists.segments).elements())
         body.segments.push_back(parseSegment(s, units));
-    for (const YamlNode& j : root.at("joints").elements())
+    for (const YamlNode& j : root.at(lists.joints).elements())
         body.joints.push_back(parseJoint(j, units));
     checkTopology(body, root);
     return body;

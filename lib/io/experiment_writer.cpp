@@ -169,9 +169,10 @@ void writeBodyData(YAML::Emitter& out, const Body& body) {
     writeLabels(out, getBodyLabelFields(), body, false);
     writeOptionalText(out, "source", body.source_file);
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time, Dimension::Angle});
-    out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+    const BodyListKeys& lists = getBodyListKeys();
+    out << YAML::Key << lists.segments << YAML::Value << YAML::BeginSeq;
     for (const Segment& s : body.segments) writeSegment(out, s);
-    out << YAML::EndSeq << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
+    out << YAML::EndSeq << YAML::Key << lists.joints << YAML::Value << YAML::BeginSeq;
     for (const Joint& j : body.joints) writeJoint(out, j);
     out << YAML::EndSeq << YAML::EndMap;
 }
@@ -311,7 +312,7 @@ void writeMuscleRun(YAML::Emitter& out, const MuscleRun& run,
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time});
     writeField(out, "side", side);
     writeGroups(out, groups);
-    out << YAML::Key << "muscles" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << getMuscleListKey() << YAML::Value << YAML::BeginSeq;
     for (const MuscleSpec* m : run.muscles) writeMuscle(out, *m);
     out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
 }

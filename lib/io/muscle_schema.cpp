@@ -17,6 +17,11 @@ const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields() {
     return fields;
 }
 
+const std::string& getMuscleListKey() {
+    static const std::string key = "muscles";
+    return key;
+}
+
 const std::vector<MusclePathField>& getMusclePathFields() {
     using P = MusclePathField::Place;
     static const std::vector<MusclePathField> fields{

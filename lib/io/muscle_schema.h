@@ -33,5 +33,7 @@ const PathPointKeys& getPathPointKeys();
 // The muscle's name, section, group and note; `table_row` is accepted and not kept.
 const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields();
 const std::vector<MusclePathField>& getMusclePathFields();
+// The key of a muscle file's list of muscles.
+const std::string& getMuscleListKey();
 
 }  // namespace atb::io

@@ -225,12 +225,13 @@ void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSys
 
 Musculature loadMuscleFile(const YamlNode& root, const Body& body,
                            const MuscleFileSelection& selection, const YamlNode& selectionNode) {
-    root.checkKeys({"region", "table", "source", "units", "side", "defaults", "groups", "muscles"});
+    root.checkKeys(
+        {"region", "table", "source", "units", "side", "defaults", "groups", getMuscleListKey()});
     const UnitSystem u = UnitSystem::parse(root.at("units"));
     const Side published = parseSide(root.at("side"));
     const MuscleSpec defaults = parseDefaults(root, u);
     std::vector<FileMuscle> fileMuscles;
-    for (const YamlNode& m : root.at("muscles").elements())
+    for (const YamlNode& m : root.at(getMuscleListKey()).elements())
         fileMuscles.push_back(parseFileMuscle(m, body, u, defaults));
 
     Musculature out;

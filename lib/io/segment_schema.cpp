@@ -23,6 +23,11 @@ const std::vector<LabelField<Segment>>& getSegmentLabelFields() {
     return fields;
 }
 
+const BodyListKeys& getBodyListKeys() {
+    static const BodyListKeys keys{"segments", "joints"};
+    return keys;
+}
+
 const SegmentMassField& getSegmentMassField() {
     static const SegmentMassField field{"mass", "weight", &Segment::mass_kg};
     return field;

@@ -43,6 +43,12 @@ struct SegmentMassField {
 // and not kept: a loaded body's source is the file it is read from.
 const std::vector<LabelField<Body>>& getBodyLabelFields();
 const std::vector<LabelField<Segment>>& getSegmentLabelFields();
+// The keys of the body's lists of segments and of joints.
+struct BodyListKeys {
+    std::string segments;
+    std::string joints;
+};
+const BodyListKeys& getBodyListKeys();
 const SegmentMassField& getSegmentMassField();
 const std::vector<SegmentVectorField>& getSegmentVectorFields();
 // The block that holds the in_ellipsoid vectors.
