@@ -307,7 +307,8 @@ void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
     testing::expectLabelsEqual(getMuscleLabelFields(), a, b, "muscle");
     EXPECT_EQ(a.side, b.side);
     EXPECT_EQ(a.region, b.region);
-    expectClose(a.fscale_N, b.fscale_N, "fscale_N");
+    const MuscleForceField& force = getMuscleForceField();
+    expectClose(a.*force.member, b.*force.member, force.key);
     ASSERT_EQ(a.path.size(), b.path.size());
     for (std::size_t i = 0; i < a.path.size(); ++i) {
         EXPECT_EQ(a.path[i].segment, b.path[i].segment) << "path[" << i << "]";

@@ -282,7 +282,8 @@ void writeMusclePath(YAML::Emitter& out, const std::vector<PathPoint>& path) {
 void writeMuscle(YAML::Emitter& out, const MuscleSpec& m) {
     out << YAML::BeginMap;
     writeLabels(out, getMuscleLabelFields(), m, false);
-    writeNumber(out, "fscale", m.fscale_N);
+    const MuscleForceField& force = getMuscleForceField();
+    writeNumber(out, force.key, m.*force.member);
     writeMusclePath(out, m.path);
     writeMuscleParameters(out, m);
     writeLabels(out, getMuscleLabelFields(), m, true);

@@ -7,6 +7,11 @@ const PathPointKeys& getPathPointKeys() {
     return keys;
 }
 
+const MuscleForceField& getMuscleForceField() {
+    static const MuscleForceField field{"fscale", 0, 1e9, &MuscleSpec::fscale_N};
+    return field;
+}
+
 const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields() {
     using M = MuscleSpec;
     static const std::vector<LabelField<M>> fields{

@@ -1,9 +1,9 @@
 #pragma once
 // The fields of a muscle in a muscle file besides its parameters (muscle_parameter_schema.h): its
-// names and note, and its path of points fixed in segments (origin, via points, insertion), one
-// entry each: the key, whether it is required and where it lives. The musculature loader, the
-// resolved writer and the tests' comparisons go through these lists, so a field is added here
-// once; FSCALE (in the file's force unit), the corrections and the mirroring stay in the loader.
+// names and note, its FSCALE and its path of points fixed in segments (origin, via points,
+// insertion), one entry each: the key, whether it is required (or its bounds) and where it lives.
+// The musculature loader, the resolved writer and the tests' comparisons go through these lists, so
+// a field is added here once; the corrections and the mirroring stay in the loader.
 
 #include <string>
 #include <vector>
@@ -29,6 +29,17 @@ struct PathPointKeys {
 };
 
 const PathPointKeys& getPathPointKeys();
+
+// FSCALE, the maximum isometric force: a plain number in the muscle file's force unit whose value
+// as written lies within [lo, hi] (a correction may replace it).
+struct MuscleForceField {
+    std::string key;
+    double lo;
+    double hi;
+    double MuscleSpec::*member;
+};
+
+const MuscleForceField& getMuscleForceField();
 
 // The muscle's name, section, group and note; `table_row` is accepted and not kept.
 const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields();

@@ -66,8 +66,13 @@ std::vector<PathPoint> parsePath(const YamlNode& node, const Body& body, double 
     return path;
 }
 
+double parseForce(const YamlNode& node, const UnitSystem& u) {
+    const MuscleForceField& f = getMuscleForceField();
+    return node.asDoubleIn(f.lo, f.hi) * u.force_N;
+}
+
 Correction parseCorrection(const YamlNode& node, const Body& body, const UnitSystem& u) {
-    std::vector<std::string> keys{"name", "reason", "fscale"};
+    std::vector<std::string> keys{"name", "reason", getMuscleForceField().key};
     for (const MusclePathField& f : getMusclePathFields())
         if (f.place != MusclePathField::Place::Via) keys.push_back(f.key);
     node.checkKeys(keys);
@@ -77,13 +82,13 @@ Correction parseCorrection(const YamlNode& node, const Body& body, const UnitSys
     for (const MusclePathField& f : getMusclePathFields())
         if (auto p = node.find(f.key); p && f.place != MusclePathField::Place::Via)
             c.ends[f.place] = parsePoint(*p, body, u.length_m);
-    if (auto f = node.find("fscale")) c.fscale_N = f->asDoubleIn(0, 1e9) * u.force_N;
+    if (auto f = node.find(getMuscleForceField().key)) c.fscale_N = parseForce(*f, u);
     return c;
 }
 
 std::vector<std::string> getFileMuscleKeys() {
     std::vector<std::string> keys = getFieldKeys(getMuscleLabelFields());
-    keys.push_back("fscale");
+    keys.push_back(getMuscleForceField().key);
     for (const MusclePathField& f : getMusclePathFields()) keys.push_back(f.key);
     keys.push_back("corrections");
     for (const std::string& k : getMuscleParameterKeys()) keys.push_back(k);
@@ -95,7 +100,8 @@ FileMuscle parseFileMuscle(const YamlNode& node, const Body& body, const UnitSys
     node.checkKeys(getFileMuscleKeys());
     FileMuscle m{defaults, {}, node};
     parseLabels(node, getMuscleLabelFields(), m.spec);
-    m.spec.fscale_N = node.at("fscale").asDoubleIn(0, 1e9) * u.force_N;
+    const MuscleForceField& force = getMuscleForceField();
+    m.spec.*force.member = parseForce(node.at(force.key), u);
     m.spec.path = parsePath(node, body, u.length_m);
     parseMuscleParameters(node, m.spec, &u);
     if (auto cs = node.find("corrections"))
@@ -150,7 +156,7 @@ void applyCorrection(const FileMuscle& m, const std::string& name, const YamlNod
         for (const auto& [place, p] : c.ends)
             (place == MusclePathField::Place::Origin ? spec.path.front() : spec.path.back()) =
                 side(p);
-        if (c.fscale_N) spec.fscale_N = *c.fscale_N;
+        if (c.fscale_N) spec.*getMuscleForceField().member = *c.fscale_N;
         spec.note +=
             (spec.note.empty() ? "" : " ") + std::string("[correction '") + name + "' applied]";
         return;

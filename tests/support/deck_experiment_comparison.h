@@ -180,7 +180,8 @@ private:
             expectLabelsEqual(io::getMuscleLabelFields(), m, n, f);
             EXPECT_EQ(m.side, n.side) << f;
             EXPECT_EQ(m.region, n.region) << f;
-            expectNumbers(m.fscale_N, n.fscale_N, f + ".fscale");
+            const io::MuscleForceField& force = io::getMuscleForceField();
+            expectNumbers(m.*force.member, n.*force.member, f + "." + force.key);
             expectPoints(m.path, n.path, f + ".path");
             for (const io::MuscleNumberField& p : io::getMuscleNumberFields())
                 expectOptional(p.get(m), p.get(n), f + "." + p.key);
