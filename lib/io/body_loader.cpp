@@ -194,6 +194,14 @@ void checkSegmentName(const Body& body, const YamlNode& field) {
         field.fail("unknown segment" + didYouMean(name, getSegmentNames(body)));
 }
 
+// Every label of `fields` that names a segment names one of the body's.
+template <class T>
+void checkSegmentLabels(const Body& body, const YamlNode& node,
+                        const std::vector<LabelField<T>>& fields) {
+    for (const LabelField<T>& f : fields)
+        if (auto n = node.find(f.key); n && f.names_segment) checkSegmentName(body, *n);
+}
+
 // The joints form a tree: going from any joint to the joint whose distal segment is its
 // proximal one ends at a root, instead of coming back (given at most one joint per distal).
 void checkNoLoop(const Body& body, const std::vector<YamlNode>& joints) {
@@ -224,15 +232,14 @@ void checkTopology(const Body& body, const YamlNode& root) {
     for (std::size_t i = 0; i < segments.size(); ++i) {
         if (!names.insert(body.segments[i].name).second)
             segments[i].at("name").fail("duplicate segment name");
-        if (auto m = segments[i].find("mirror")) checkSegmentName(body, *m);
+        checkSegmentLabels(body, segments[i], getSegmentLabelFields());
     }
     std::set<std::string> distal, jointNames;
     const std::vector<YamlNode> joints = root.at(lists.joints).elements();
     for (std::size_t i = 0; i < joints.size(); ++i) {
         const Joint& j = body.joints[i];
         if (!jointNames.insert(j.name).second) joints[i].at("name").fail("duplicate joint name");
-        checkSegmentName(body, joints[i].at("proximal"));
-        checkSegmentName(body, joints[i].at("distal"));
+        checkSegmentLabels(body, joints[i], getJointLabelFields());
         if (!distal.insert(j.distal).second)
             joints[i].at("distal").fail("segment is already the distal segment of another joint");
         if (j.proximal == j.distal)

@@ -24,8 +24,8 @@ const std::vector<LabelField<Joint>>& getJointLabelFields() {
         {"name", true, &Joint::name},
         {"number", true, &Joint::number},
         {"description", false, std::monostate{}},
-        {"proximal", true, &Joint::proximal},
-        {"distal", true, &Joint::distal},
+        {"proximal", true, &Joint::proximal, true},
+        {"distal", true, &Joint::distal, true},
     };
     return fields;
 }

@@ -19,7 +19,8 @@ struct LabelField {
     bool required;  // else empty unless given, and written only when not empty
     // Nothing (std::monostate): the key is accepted as a comment for the reader, and not kept.
     std::variant<std::monostate, std::string T::*, int T::*> member;
-    bool last = false;  // written after the record's other fields (a muscle's note)
+    bool names_segment = false;  // the name of a segment of the body, which the loader checks
+    bool last = false;           // written after the record's other fields (a muscle's note)
 };
 
 // Reads the labels of `fields` that `node` gives into `value`; a required one missing is an error

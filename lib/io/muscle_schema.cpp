@@ -17,7 +17,7 @@ const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields() {
     static const std::vector<LabelField<M>> fields{
         {"muscle", true, &M::muscle},           {"section", false, &M::section},
         {"table_row", false, std::monostate{}}, {"group", false, &M::group},
-        {"note", false, &M::note, true},
+        {"note", false, &M::note, false, true},
     };
     return fields;
 }

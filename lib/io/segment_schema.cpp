@@ -18,7 +18,7 @@ const std::vector<LabelField<Segment>>& getSegmentLabelFields() {
         {"name", true, &Segment::name},
         {"number", true, &Segment::number},
         {"description", false, &Segment::description},
-        {"mirror", false, &Segment::mirror},
+        {"mirror", false, &Segment::mirror, true},
     };
     return fields;
 }
