@@ -325,10 +325,9 @@ void expectMusculaturesEqual(const Musculature& a, const Musculature& b) {
     for (std::size_t i = 0; i < a.muscles.size(); ++i)
         expectMusclesEqual(a.muscles[i], b.muscles[i]);
     ASSERT_EQ(a.groups.size(), b.groups.size());
-    for (std::size_t i = 0; i < a.groups.size(); ++i) {
-        EXPECT_EQ(a.groups[i].name, b.groups[i].name);
-        EXPECT_EQ(a.groups[i].antagonists, b.groups[i].antagonists) << a.groups[i].name;
-    }
+    for (std::size_t i = 0; i < a.groups.size(); ++i)
+        testing::expectLabelsEqual(getMuscleGroupLabelFields(), a.groups[i], b.groups[i],
+                                   "group " + a.groups[i].name);
 }
 
 void expectLoadingsEqual(const Loading& a, const Loading& b) {

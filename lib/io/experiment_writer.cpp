@@ -104,9 +104,11 @@ void writeLabels(YAML::Emitter& out, const std::vector<LabelField<T>>& fields, c
     for (const LabelField<T>& f : fields) {
         if (f.last != last) continue;
         if (auto text = std::get_if<std::string T::*>(&f.member)) {
-            if (f.required || !(value.**text).empty()) writeField(out, f.key, value.**text);
+            if (f.required || !(value.*(*text)).empty()) writeField(out, f.key, value.*(*text));
         } else if (auto number = std::get_if<int T::*>(&f.member)) {
-            writeField(out, f.key, value.**number);
+            writeField(out, f.key, value.*(*number));
+        } else if (auto names = std::get_if<std::vector<std::string> T::*>(&f.member)) {
+            writeStrings(out, f.key, value.*(*names));
         }
     }
 }
@@ -295,8 +297,7 @@ void writeGroups(YAML::Emitter& out, const std::vector<MuscleGroup>& groups) {
     out << YAML::Key << "groups" << YAML::Value << YAML::BeginSeq;
     for (const MuscleGroup& g : groups) {
         out << YAML::Flow << YAML::BeginMap;
-        writeField(out, "name", g.name);
-        writeStrings(out, "antagonists", g.antagonists);
+        writeLabels(out, getMuscleGroupLabelFields(), g, false);
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;

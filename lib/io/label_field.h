@@ -16,9 +16,11 @@ namespace atb::io {
 template <class T>
 struct LabelField {
     std::string key;
-    bool required;  // else empty unless given, and written only when not empty
+    // Else empty unless given; a text is then written only when not empty, a list always (an
+    // empty list says none).
+    bool required;
     // Nothing (std::monostate): the key is accepted as a comment for the reader, and not kept.
-    std::variant<std::monostate, std::string T::*, int T::*> member;
+    std::variant<std::monostate, std::string T::*, int T::*, std::vector<std::string> T::*> member;
     bool names_segment = false;  // the name of a segment of the body, which the loader checks
     bool last = false;           // written after the record's other fields (a muscle's note)
 };
@@ -33,9 +35,11 @@ void parseLabels(const YamlNode& node, const std::vector<LabelField<T>>& fields,
             f.required ? std::optional<YamlNode>(node.at(f.key)) : node.find(f.key);
         if (!n) continue;
         if (auto text = std::get_if<std::string T::*>(&f.member))
-            value.** text = n->asString();
+            value.*(*text) = n->asString();
+        else if (auto number = std::get_if<int T::*>(&f.member))
+            value.*(*number) = n->asInt();
         else
-            value.*std::get<int T::*>(f.member) = n->asInt();
+            value.*std::get<std::vector<std::string> T::*>(f.member) = n->asStringList();
     }
 }
 

@@ -27,6 +27,16 @@ const std::string& getMuscleListKey() {
     return key;
 }
 
+const std::vector<LabelField<MuscleGroup>>& getMuscleGroupLabelFields() {
+    using G = MuscleGroup;
+    static const std::vector<LabelField<G>> fields{
+        {"name", true, &G::name},
+        {"action", false, std::monostate{}},
+        {"antagonists", false, &G::antagonists},
+    };
+    return fields;
+}
+
 const std::vector<MusclePathField>& getMusclePathFields() {
     using P = MusclePathField::Place;
     static const std::vector<MusclePathField> fields{

@@ -44,6 +44,8 @@ const MuscleForceField& getMuscleForceField();
 // The muscle's name, section, group and note; `table_row` is accepted and not kept.
 const std::vector<LabelField<MuscleSpec>>& getMuscleLabelFields();
 const std::vector<MusclePathField>& getMusclePathFields();
+// A functional group's name and antagonists; `action` is accepted and not kept.
+const std::vector<LabelField<MuscleGroup>>& getMuscleGroupLabelFields();
 // The key of a muscle file's list of muscles.
 const std::string& getMuscleListKey();
 

@@ -169,9 +169,9 @@ std::vector<MuscleGroup> parseGroups(const YamlNode& root) {
     const std::optional<YamlNode> node = root.find("groups");
     if (!node) return groups;
     for (const YamlNode& g : node->elements()) {
-        g.checkKeys({"name", "action", "antagonists"});
-        MuscleGroup group{g.at("name").asString(), {}};
-        if (auto a = g.find("antagonists")) group.antagonists = a->asStringList();
+        g.checkKeys(getFieldKeys(getMuscleGroupLabelFields()));
+        MuscleGroup group;
+        parseLabels(g, getMuscleGroupLabelFields(), group);
         groups.push_back(group);
     }
     return groups;

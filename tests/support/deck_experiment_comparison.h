@@ -188,6 +188,10 @@ private:
             EXPECT_EQ(m.variant, n.variant) << f;
             EXPECT_EQ(m.start_recruited, n.start_recruited) << f;
         }
+        ASSERT_EQ(a.groups.size(), b.groups.size());
+        for (std::size_t i = 0; i < a.groups.size(); ++i)
+            expectLabelsEqual(io::getMuscleGroupLabelFields(), a.groups[i], b.groups[i],
+                              "group " + a.groups[i].name);
     }
 
     void expectSimulations(const SimulationSettings& a, const SimulationSettings& b) const {
