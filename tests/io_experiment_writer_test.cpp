@@ -22,11 +22,13 @@
 #include "io/joint_schema.h"
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
+#include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
 #include "io/yaml_node.h"
+#include "support/label_comparison.h"
 
 namespace atb::io {
 namespace {
@@ -224,11 +226,9 @@ void expectClose(const std::optional<double>& expected, const std::optional<doub
 
 void expectSegmentsEqual(const Segment& a, const Segment& b) {
     SCOPED_TRACE("segment " + a.name);
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.number, b.number);
-    EXPECT_EQ(a.description, b.description);
-    EXPECT_EQ(a.mirror, b.mirror);
-    expectClose(a.mass_kg, b.mass_kg, "mass_kg");
+    testing::expectLabelsEqual(getSegmentLabelFields(), a, b, "segment");
+    const SegmentMassField& mass = getSegmentMassField();
+    expectClose(a.*mass.member, b.*mass.member, mass.key);
     for (const SegmentVectorField& f : getSegmentVectorFields())
         expectClose(f.get(a), f.get(b), f.key);
 }
@@ -258,17 +258,15 @@ void expectJointFunctionsEqual(const std::optional<JointTorqueFunction>& a,
 
 void expectJointsEqual(const Joint& a, const Joint& b) {
     SCOPED_TRACE("joint " + a.name);
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.number, b.number);
-    EXPECT_EQ(a.proximal, b.proximal);
-    EXPECT_EQ(a.distal, b.distal);
-    EXPECT_EQ(a.type, b.type);
+    testing::expectLabelsEqual(getJointLabelFields(), a, b, "joint");
+    const EnumField<Joint, JointType>& type = getJointTypeField();
+    EXPECT_EQ(a.*type.member, b.*type.member) << type.key;
     for (const JointVectorField& f : getJointVectorFields())
         expectClose(a.*f.member, b.*f.member, f.key);
-    expectJointNumbersEqual(getJointSpringFields(), a.flexure, b.flexure, "flexure");
-    expectJointNumbersEqual(getJointSpringFields(), a.torsion, b.torsion, "torsion");
-    expectJointFunctionsEqual(a.flexure_function, b.flexure_function, "flexure_function");
-    expectJointFunctionsEqual(a.torsion_function, b.torsion_function, "torsion_function");
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        expectJointNumbersEqual(getJointSpringFields(), a.*f.spring, b.*f.spring, f.key);
+        expectJointFunctionsEqual(a.*f.function, b.*f.function, f.function_key);
+    }
     expectJointNumbersEqual(getJointDampingFields(), a.damping, b.damping, "damping");
     ASSERT_EQ(a.lock.has_value(), b.lock.has_value());
     if (a.lock) expectJointNumbersEqual(getJointLockFields(), *a.lock, *b.lock, "lock");
@@ -276,8 +274,7 @@ void expectJointsEqual(const Joint& a, const Joint& b) {
 
 // source_file is where the data was read from, so it differs by design.
 void expectBodiesEqual(const Body& a, const Body& b) {
-    EXPECT_EQ(a.name, b.name);
-    EXPECT_EQ(a.description, b.description);
+    testing::expectLabelsEqual(getBodyLabelFields(), a, b, "body");
     ASSERT_EQ(a.segments.size(), b.segments.size());
     for (std::size_t i = 0; i < a.segments.size(); ++i)
         expectSegmentsEqual(a.segments[i], b.segments[i]);
@@ -336,12 +333,11 @@ void expectPosturesEqual(const Posture& a, const Posture& b) {
 void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
     SCOPED_TRACE("muscle " + a.id);
     EXPECT_EQ(a.id, b.id);
-    EXPECT_EQ(a.muscle, b.muscle);
-    EXPECT_EQ(a.section, b.section);
+    testing::expectLabelsEqual(getMuscleLabelFields(), a, b, "muscle");
     EXPECT_EQ(a.side, b.side);
-    EXPECT_EQ(a.group, b.group);
     EXPECT_EQ(a.region, b.region);
-    expectClose(a.fscale_N, b.fscale_N, "fscale_N");
+    const MuscleForceField& force = getMuscleForceField();
+    expectClose(a.*force.member, b.*force.member, force.key);
     ASSERT_EQ(a.path.size(), b.path.size());
     for (std::size_t i = 0; i < a.path.size(); ++i) {
         EXPECT_EQ(a.path[i].segment, b.path[i].segment) << "path[" << i << "]";
@@ -351,7 +347,6 @@ void expectMusclesEqual(const MuscleSpec& a, const MuscleSpec& b) {
         expectClose(f.get(a), f.get(b), f.key);
     EXPECT_EQ(a.variant, b.variant);
     EXPECT_EQ(a.start_recruited, b.start_recruited);
-    EXPECT_EQ(a.note, b.note);
 }
 
 void expectMusculaturesEqual(const Musculature& a, const Musculature& b) {
@@ -359,10 +354,9 @@ void expectMusculaturesEqual(const Musculature& a, const Musculature& b) {
     for (std::size_t i = 0; i < a.muscles.size(); ++i)
         expectMusclesEqual(a.muscles[i], b.muscles[i]);
     ASSERT_EQ(a.groups.size(), b.groups.size());
-    for (std::size_t i = 0; i < a.groups.size(); ++i) {
-        EXPECT_EQ(a.groups[i].name, b.groups[i].name);
-        EXPECT_EQ(a.groups[i].antagonists, b.groups[i].antagonists) << a.groups[i].name;
-    }
+    for (std::size_t i = 0; i < a.groups.size(); ++i)
+        testing::expectLabelsEqual(getMuscleGroupLabelFields(), a.groups[i], b.groups[i],
+                                   "group " + a.groups[i].name);
 }
 
 void expectLoadingsEqual(const Loading& a, const Loading& b) {

@@ -26,12 +26,14 @@ Vector3 parsePositiveVector3(const YamlNode& node, double factor) {
     return scale(v, factor);
 }
 
-// The weight in the file's force unit (mass = weight / g0, as ATB cards give it), or the mass
-// with its unit ("75.3 kg"), which the resolved writer uses so that the mass reads back exactly.
+// The mass with its unit ("75.3 kg", as the resolved writer gives it so that it reads back
+// exactly) or the weight in the file's force unit.
 double parseSegmentMass(const YamlNode& node, const UnitSystem& u) {
-    if (node.has("weight") == node.has("mass")) node.fail("give exactly one of weight or mass");
-    const std::optional<YamlNode> mass = node.find("mass");
-    const YamlNode field = mass ? *mass : node.at("weight");
+    const SegmentMassField& f = getSegmentMassField();
+    if (node.has(f.weight_key) == node.has(f.key))
+        node.fail("give exactly one of " + f.weight_key + " or " + f.key);
+    const std::optional<YamlNode> mass = node.find(f.key);
+    const YamlNode field = mass ? *mass : node.at(f.weight_key);
     const double kg =
         mass ? parseQuantity(*mass, Dimension::Mass) : field.asDoubleIn(1e-9, 1e9) * u.mass();
     failOnProblem(field, findMassProblem(kg, kMinMass_kg));
@@ -54,18 +56,21 @@ void parseSegmentVector(const YamlNode& v, const SegmentVectorField& f, const Un
     failOnProblem(v, findSegmentVectorProblem(f, x));
 }
 
-Segment parseSegment(const YamlNode& node, const UnitSystem& u) {
-    std::vector<std::string> keys{"name",   "number", "description",      "mirror",
-                                  "weight", "mass",   "contact_ellipsoid"};
+std::vector<std::string> getSegmentKeys() {
+    const SegmentMassField& mass = getSegmentMassField();
+    std::vector<std::string> keys = getFieldKeys(getSegmentLabelFields());
+    for (const std::string& k : {mass.weight_key, mass.key, getSegmentEllipsoidKey()})
+        keys.push_back(k);
     for (const std::string& k : getSegmentVectorKeys(false)) keys.push_back(k);
-    node.checkKeys(keys);
+    return keys;
+}
+
+Segment parseSegment(const YamlNode& node, const UnitSystem& u) {
+    node.checkKeys(getSegmentKeys());
     Segment s;
-    s.name = node.at("name").asString();
-    s.number = node.at("number").asInt();
-    if (auto d = node.find("description")) s.description = d->asString();
-    if (auto m = node.find("mirror")) s.mirror = m->asString();
-    s.mass_kg = parseSegmentMass(node, u);
-    const YamlNode ellipsoid = node.at("contact_ellipsoid");
+    parseLabels(node, getSegmentLabelFields(), s);
+    s.*getSegmentMassField().member = parseSegmentMass(node, u);
+    const YamlNode ellipsoid = node.at(getSegmentEllipsoidKey());
     ellipsoid.checkKeys(getSegmentVectorKeys(true));
     for (const SegmentVectorField& f : getSegmentVectorFields()) {
         const YamlNode& parent = f.in_ellipsoid ? ellipsoid : node;
@@ -101,16 +106,19 @@ T parseJointNumbers(const YamlNode& node, const std::vector<JointNumberField<T>>
 // rows: [[g0, ..., g_n], ...]}` of torques at theta_j = j 180 deg / n. Row i is for the azimuth
 // phi_i = -180 deg + i 360 deg / (number of rows).
 JointTorqueFunction parseJointFunction(const YamlNode& node, const UnitSystem& u) {
-    node.checkKeys({"kind", "rows"});
+    const JointFunctionFields& k = getJointFunctionFields();
+    node.checkKeys({k.kind.key, k.rows_key});
     JointTorqueFunction f;
-    f.kind = parseEnum(node.at("kind"), getJointFunctionKindNames(), "joint function kind");
-    const YamlNode rowsNode = node.at("rows");
+    parseEnumField(node, k.kind, f);
+    const YamlNode rowsNode = node.at(k.rows_key);
     const std::vector<YamlNode> rows = rowsNode.elements();
     if (rows.empty()) rowsNode.fail("needs at least one row (one azimuth)");
+    const std::string sizes =
+        std::to_string(k.min_row_values) + ".." + std::to_string(k.max_row_values);
     for (const YamlNode& rowNode : rows) {
         const std::vector<YamlNode> values = rowNode.elements();
-        if (values.size() < 2 || values.size() > 50)
-            rowNode.fail("a row has 2..50 values (E.7: |NTHETA| = 2..50)");
+        if (values.size() < k.min_row_values || values.size() > k.max_row_values)
+            rowNode.fail("a row has " + sizes + " values (E.7: |NTHETA| = " + sizes + ")");
         if (values.size() != rows.front().elements().size())
             rowNode.fail("every row must have as many values as the first");
         std::vector<double> row;
@@ -126,47 +134,48 @@ JointTorqueFunction parseJointFunction(const YamlNode& node, const UnitSystem& u
     return f;
 }
 
-// A joint's `flexure` or `torsion`: the spring `key`, or instead an E.7 function
-// `key_function`, which replaces the spring (left at zero, as ATB sets it).
-void parseSpringOrFunction(const YamlNode& node, const std::string& key, const UnitSystem& u,
-                           JointSpring& spring, std::optional<JointTorqueFunction>& function) {
-    if (auto f = node.find(key + "_function")) {
-        if (auto s = node.find(key))
-            s->fail("give either " + key + " or " + key +
-                    "_function: the function replaces the spring");
-        function = parseJointFunction(*f, u);
+// A restoring torque: its spring, or instead its E.7 function, which replaces the spring.
+void parseJointTorque(const YamlNode& node, const JointTorqueField& f, const UnitSystem& u,
+                      Joint& j) {
+    if (auto function = node.find(f.function_key)) {
+        if (auto s = node.find(f.key))
+            s->fail("give either " + f.key + " or " + f.function_key +
+                    ": the function replaces the spring");
+        j.*f.function = parseJointFunction(*function, u);
     } else {
-        spring = parseJointNumbers(node.at(key), getJointSpringFields(), u);
+        j.*f.spring = parseJointNumbers(node.at(f.key), getJointSpringFields(), u);
     }
 }
 
-JointType parseJointType(const YamlNode& node) {
-    return parseEnum(node, getJointTypeNames(), "joint type");
+std::vector<std::string> getJointKeys() {
+    std::vector<std::string> keys = getFieldKeys(getJointLabelFields());
+    keys.push_back(getJointTypeField().key);
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        keys.push_back(f.key);
+        keys.push_back(f.function_key);
+    }
+    for (const char* k : {"damping", "lock"}) keys.push_back(k);
+    for (const JointVectorField& f : getJointVectorFields()) keys.push_back(f.key);
+    return keys;
 }
 
 Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
-    std::vector<std::string> keys{
-        "name",    "number",  "description",      "proximal",         "distal",  "type",
-        "flexure", "torsion", "flexure_function", "torsion_function", "damping", "lock"};
-    for (const JointVectorField& f : getJointVectorFields()) keys.push_back(f.key);
-    node.checkKeys(keys);
+    node.checkKeys(getJointKeys());
     Joint j;
-    j.name = node.at("name").asString();
-    j.number = node.at("number").asInt();
-    j.proximal = node.at("proximal").asString();
-    j.distal = node.at("distal").asString();
-    j.type = parseJointType(node.at("type"));
+    parseLabels(node, getJointLabelFields(), j);
+    parseEnumField(node, getJointTypeField(), j);
     for (const JointVectorField& f : getJointVectorFields()) {
         const YamlNode v = node.at(f.key);
         j.*f.member = scale(v.asVector3(), f.is_length ? u.length_m : u.angle_rad);
         if (f.is_length) failOnProblem(v, findBodyLengthProblem(j.*f.member));
     }
-    parseSpringOrFunction(node, "flexure", u, j.flexure, j.flexure_function);
-    if (j.type == JointType::Ball) {
-        parseSpringOrFunction(node, "torsion", u, j.torsion, j.torsion_function);
-    } else {
-        for (const char* key : {"torsion", "torsion_function"})
-            if (auto t = node.find(key)) t->fail("a pin joint has no torsion spring");
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        if (!f.ball_only || j.type == JointType::Ball) {
+            parseJointTorque(node, f, u, j);
+            continue;
+        }
+        for (const std::string& key : {f.key, f.function_key})
+            if (auto t = node.find(key)) t->fail("a pin joint has no " + f.key + " spring");
     }
     j.damping = parseJointNumbers(node.at("damping"), getJointDampingFields(), u);
     if (auto lock = node.find("lock")) j.lock = parseJointNumbers(*lock, getJointLockFields(), u);
@@ -183,6 +192,14 @@ void checkSegmentName(const Body& body, const YamlNode& field) {
     const std::string name = field.asString();
     if (!body.findSegment(name))
         field.fail("unknown segment" + didYouMean(name, getSegmentNames(body)));
+}
+
+// Every label of `fields` that names a segment names one of the body's.
+template <class T>
+void checkSegmentLabels(const Body& body, const YamlNode& node,
+                        const std::vector<LabelField<T>>& fields) {
+    for (const LabelField<T>& f : fields)
+        if (auto n = node.find(f.key); n && f.names_segment) checkSegmentName(body, *n);
 }
 
 // The joints form a tree: going from any joint to the joint whose distal segment is its
@@ -210,19 +227,19 @@ void checkNoLoop(const Body& body, const std::vector<YamlNode>& joints) {
 // mirror names existing segments.
 void checkTopology(const Body& body, const YamlNode& root) {
     std::set<std::string> names;
-    const std::vector<YamlNode> segments = root.at("segments").elements();
+    const BodyListKeys& lists = getBodyListKeys();
+    const std::vector<YamlNode> segments = root.at(lists.segments).elements();
     for (std::size_t i = 0; i < segments.size(); ++i) {
         if (!names.insert(body.segments[i].name).second)
             segments[i].at("name").fail("duplicate segment name");
-        if (auto m = segments[i].find("mirror")) checkSegmentName(body, *m);
+        checkSegmentLabels(body, segments[i], getSegmentLabelFields());
     }
     std::set<std::string> distal, jointNames;
-    const std::vector<YamlNode> joints = root.at("joints").elements();
+    const std::vector<YamlNode> joints = root.at(lists.joints).elements();
     for (std::size_t i = 0; i < joints.size(); ++i) {
         const Joint& j = body.joints[i];
         if (!jointNames.insert(j.name).second) joints[i].at("name").fail("duplicate joint name");
-        checkSegmentName(body, joints[i].at("proximal"));
-        checkSegmentName(body, joints[i].at("distal"));
+        checkSegmentLabels(body, joints[i], getJointLabelFields());
         if (!distal.insert(j.distal).second)
             joints[i].at("distal").fail("segment is already the distal segment of another joint");
         if (j.proximal == j.distal)
@@ -234,15 +251,18 @@ void checkTopology(const Body& body, const YamlNode& root) {
 }  // namespace
 
 Body loadBody(const YamlNode& root) {
-    root.checkKeys({"name", "description", "source", "units", "segments", "joints"});
+    const BodyListKeys& lists = getBodyListKeys();
+    std::vector<std::string> keys = getFieldKeys(getBodyLabelFields());
+    for (const std::string& k : {std::string("units"), lists.segments, lists.joints})
+        keys.push_back(k);
+    root.checkKeys(keys);
     const UnitSystem units = UnitSystem::parse(root.at("units"));
     Body body;
-    body.name = root.at("name").asString();
-    if (auto d = root.find("description")) body.description = d->asString();
+    parseLabels(root, getBodyLabelFields(), body);
     body.source_file = root.file();
-    for (const YamlNode& s : root.at("segments").elements())
+    for (const YamlNode& s : root.at(lists.segments).elements())
         body.segments.push_back(parseSegment(s, units));
-    for (const YamlNode& j : root.at("joints").elements())
+    for (const YamlNode& j : root.at(lists.joints).elements())
         body.joints.push_back(parseJoint(j, units));
     checkTopology(body, root);
     return body;

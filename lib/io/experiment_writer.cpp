@@ -14,6 +14,7 @@
 #include "io/joint_schema.h"
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
+#include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/quantity.h"
@@ -99,16 +100,30 @@ std::string getHeader(const Experiment& e) {
     return header;
 }
 
+// The labels of `fields` that are written at the record's end (`last`) or before the rest.
+template <class T>
+void writeLabels(YAML::Emitter& out, const std::vector<LabelField<T>>& fields, const T& value,
+                 bool last) {
+    for (const LabelField<T>& f : fields) {
+        if (f.last != last) continue;
+        if (auto text = std::get_if<std::string T::*>(&f.member)) {
+            if (f.required || !(value.*(*text)).empty()) writeField(out, f.key, value.*(*text));
+        } else if (auto number = std::get_if<int T::*>(&f.member)) {
+            writeField(out, f.key, value.*(*number));
+        } else if (auto names = std::get_if<std::vector<std::string> T::*>(&f.member)) {
+            writeStrings(out, f.key, value.*(*names));
+        }
+    }
+}
+
 void writeSegment(YAML::Emitter& out, const Segment& s) {
     out << YAML::BeginMap;
-    writeField(out, "name", s.name);
-    writeField(out, "number", s.number);
-    writeOptionalText(out, "description", s.description);
-    writeOptionalText(out, "mirror", s.mirror);
-    writeQuantity(out, "mass", s.mass_kg, Dimension::Mass);
+    writeLabels(out, getSegmentLabelFields(), s, false);
+    const SegmentMassField& mass = getSegmentMassField();
+    writeQuantity(out, mass.key, s.*mass.member, Dimension::Mass);
     for (const SegmentVectorField& f : getSegmentVectorFields())
         if (!f.in_ellipsoid) writeVector(out, f.key, f.get(s));
-    out << YAML::Key << "contact_ellipsoid" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << getSegmentEllipsoidKey() << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const SegmentVectorField& f : getSegmentVectorFields())
         if (f.in_ellipsoid) writeVector(out, f.key, f.get(s));
     out << YAML::EndMap << YAML::EndMap;
@@ -125,9 +140,10 @@ void writeJointNumbers(YAML::Emitter& out, const std::string& key,
 
 // An E.7 joint function in SI: theta0 in rad (polynomial rows), torques in N m.
 void writeJointFunction(YAML::Emitter& out, const std::string& key, const JointTorqueFunction& f) {
+    const JointFunctionFields& k = getJointFunctionFields();
     out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
-    writeField(out, "kind", getEnumName(getJointFunctionKindNames(), f.kind));
-    out << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
+    writeField(out, k.kind.key, getEnumFieldName(k.kind, f));
+    out << YAML::Key << k.rows_key << YAML::Value << YAML::BeginSeq;
     for (const std::vector<double>& row : f.rows) {
         out << YAML::Flow << YAML::BeginSeq;
         for (double x : row) out << formatNumber(x);
@@ -136,26 +152,18 @@ void writeJointFunction(YAML::Emitter& out, const std::string& key, const JointT
     out << YAML::EndSeq << YAML::EndMap;
 }
 
-// The spring `key`, or the E.7 function `key_function` that replaces it.
-void writeSpringOrFunction(YAML::Emitter& out, const std::string& key, const JointSpring& s,
-                           const std::optional<JointTorqueFunction>& f) {
-    if (f)
-        writeJointFunction(out, key + "_function", *f);
-    else
-        writeJointNumbers(out, key, getJointSpringFields(), s);
-}
-
 void writeJoint(YAML::Emitter& out, const Joint& j) {
     out << YAML::BeginMap;
-    writeField(out, "name", j.name);
-    writeField(out, "number", j.number);
-    writeField(out, "proximal", j.proximal);
-    writeField(out, "distal", j.distal);
-    writeField(out, "type", getEnumName(getJointTypeNames(), j.type));
+    writeLabels(out, getJointLabelFields(), j, false);
+    writeField(out, getJointTypeField().key, getEnumFieldName(getJointTypeField(), j));
     for (const JointVectorField& f : getJointVectorFields()) writeVector(out, f.key, j.*f.member);
-    writeSpringOrFunction(out, "flexure", j.flexure, j.flexure_function);
-    if (j.type == JointType::Ball)
-        writeSpringOrFunction(out, "torsion", j.torsion, j.torsion_function);
+    for (const JointTorqueField& f : getJointTorqueFields()) {
+        if (f.ball_only && j.type != JointType::Ball) continue;
+        if (j.*f.function)
+            writeJointFunction(out, f.function_key, *(j.*f.function));
+        else
+            writeJointNumbers(out, f.key, getJointSpringFields(), j.*f.spring);
+    }
     writeJointNumbers(out, "damping", getJointDampingFields(), j.damping);
     if (j.lock) writeJointNumbers(out, "lock", getJointLockFields(), *j.lock);
     out << YAML::EndMap;
@@ -163,13 +171,13 @@ void writeJoint(YAML::Emitter& out, const Joint& j) {
 
 void writeBodyData(YAML::Emitter& out, const Body& body) {
     out << YAML::BeginMap;
-    writeField(out, "name", body.name);
-    writeOptionalText(out, "description", body.description);
+    writeLabels(out, getBodyLabelFields(), body, false);
     writeOptionalText(out, "source", body.source_file);
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time, Dimension::Angle});
-    out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+    const BodyListKeys& lists = getBodyListKeys();
+    out << YAML::Key << lists.segments << YAML::Value << YAML::BeginSeq;
     for (const Segment& s : body.segments) writeSegment(out, s);
-    out << YAML::EndSeq << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
+    out << YAML::EndSeq << YAML::Key << lists.joints << YAML::Value << YAML::BeginSeq;
     for (const Joint& j : body.joints) writeJoint(out, j);
     out << YAML::EndSeq << YAML::EndMap;
 }
@@ -261,8 +269,9 @@ std::vector<MuscleRun> splitIntoRuns(const Musculature& m) {
 }
 
 void writePointFields(YAML::Emitter& out, const PathPoint& p) {
-    writeField(out, "segment", p.segment);
-    writeVector(out, "point", p.p_S_m);
+    const PathPointKeys& keys = getPathPointKeys();
+    writeField(out, keys.segment, p.segment);
+    writeVector(out, keys.position, p.p_S_m);
 }
 
 void writePoint(YAML::Emitter& out, const PathPoint& p) {
@@ -284,23 +293,35 @@ void writeMuscleParameters(YAML::Emitter& out, const MuscleSpec& m) {
     }
 }
 
+void writeMusclePath(YAML::Emitter& out, const std::vector<PathPoint>& path) {
+    for (const MusclePathField& f : getMusclePathFields()) {
+        switch (f.place) {
+            case MusclePathField::Place::Origin:
+                out << YAML::Key << f.key << YAML::Value;
+                writePoint(out, path.front());
+                break;
+            case MusclePathField::Place::Via:
+                if (path.size() <= 2) break;
+                out << YAML::Key << f.key << YAML::Value << YAML::BeginSeq;
+                for (std::size_t i = 1; i + 1 < path.size(); ++i) writePoint(out, path[i]);
+                out << YAML::EndSeq;
+                break;
+            case MusclePathField::Place::Insertion:
+                out << YAML::Key << f.key << YAML::Value;
+                writePoint(out, path.back());
+                break;
+        }
+    }
+}
+
 void writeMuscle(YAML::Emitter& out, const MuscleSpec& m) {
     out << YAML::BeginMap;
-    writeField(out, "muscle", m.muscle);
-    writeOptionalText(out, "section", m.section);
-    writeOptionalText(out, "group", m.group);
-    writeNumber(out, "fscale", m.fscale_N);
-    out << YAML::Key << "origin" << YAML::Value;
-    writePoint(out, m.path.front());
-    if (m.path.size() > 2) {
-        out << YAML::Key << "via" << YAML::Value << YAML::BeginSeq;
-        for (std::size_t i = 1; i + 1 < m.path.size(); ++i) writePoint(out, m.path[i]);
-        out << YAML::EndSeq;
-    }
-    out << YAML::Key << "insertion" << YAML::Value;
-    writePoint(out, m.path.back());
+    writeLabels(out, getMuscleLabelFields(), m, false);
+    const MuscleForceField& force = getMuscleForceField();
+    writeNumber(out, force.key, m.*force.member);
+    writeMusclePath(out, m.path);
     writeMuscleParameters(out, m);
-    writeOptionalText(out, "note", m.note);
+    writeLabels(out, getMuscleLabelFields(), m, true);
     out << YAML::EndMap;
 }
 
@@ -309,8 +330,7 @@ void writeGroups(YAML::Emitter& out, const std::vector<MuscleGroup>& groups) {
     out << YAML::Key << "groups" << YAML::Value << YAML::BeginSeq;
     for (const MuscleGroup& g : groups) {
         out << YAML::Flow << YAML::BeginMap;
-        writeField(out, "name", g.name);
-        writeStrings(out, "antagonists", g.antagonists);
+        writeLabels(out, getMuscleGroupLabelFields(), g, false);
         out << YAML::EndMap;
     }
     out << YAML::EndSeq;
@@ -327,7 +347,7 @@ void writeMuscleRun(YAML::Emitter& out, const MuscleRun& run,
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time});
     writeField(out, "side", side);
     writeGroups(out, groups);
-    out << YAML::Key << "muscles" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << getMuscleListKey() << YAML::Value << YAML::BeginSeq;
     for (const MuscleSpec* m : run.muscles) writeMuscle(out, *m);
     out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
 }

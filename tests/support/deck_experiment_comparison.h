@@ -17,11 +17,13 @@
 #include "io/joint_schema.h"
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
+#include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
 #include "io/simulation_schema.h"
 #include "model/experiment.h"
+#include "support/label_comparison.h"
 
 namespace atb::testing {
 
@@ -115,35 +117,32 @@ private:
 
     void expectSegments(const Segment& a, const Segment& b) const {
         const std::string f = "segment " + a.name;
-        EXPECT_EQ(a.name, b.name);
-        EXPECT_EQ(a.number, b.number) << f;
-        EXPECT_EQ(a.mirror, b.mirror) << f;
-        expectNumbers(a.mass_kg, b.mass_kg, f + ".mass");
+        expectLabelsEqual(io::getSegmentLabelFields(), a, b, f);
+        const io::SegmentMassField& mass = io::getSegmentMassField();
+        expectNumbers(a.*mass.member, b.*mass.member, f + "." + mass.key);
         for (const io::SegmentVectorField& v : io::getSegmentVectorFields())
             expectVectors(v.get(a), v.get(b), f + "." + v.key);
     }
 
     void expectJoints(const Joint& a, const Joint& b) const {
         const std::string f = "joint " + a.name;
-        EXPECT_EQ(a.name, b.name);
-        EXPECT_EQ(a.number, b.number) << f;
-        EXPECT_EQ(a.proximal, b.proximal) << f;
-        EXPECT_EQ(a.distal, b.distal) << f;
-        EXPECT_EQ(a.type, b.type) << f;
+        expectLabelsEqual(io::getJointLabelFields(), a, b, f);
+        const io::EnumField<Joint, JointType>& type = io::getJointTypeField();
+        EXPECT_EQ(a.*type.member, b.*type.member) << f << "." << type.key;
         for (const io::JointVectorField& v : io::getJointVectorFields())
             expectVectors(a.*v.member, b.*v.member, f + "." + v.key);
-        expectJointNumbers(io::getJointSpringFields(), a.flexure, b.flexure, f + ".flexure");
-        expectJointNumbers(io::getJointSpringFields(), a.torsion, b.torsion, f + ".torsion");
-        expectJointFunctions(a.flexure_function, b.flexure_function, f + ".flexure_function");
-        expectJointFunctions(a.torsion_function, b.torsion_function, f + ".torsion_function");
+        for (const io::JointTorqueField& t : io::getJointTorqueFields()) {
+            expectJointNumbers(io::getJointSpringFields(), a.*t.spring, b.*t.spring,
+                               f + "." + t.key);
+            expectJointFunctions(a.*t.function, b.*t.function, f + "." + t.function_key);
+        }
         expectJointNumbers(io::getJointDampingFields(), a.damping, b.damping, f + ".damping");
         ASSERT_EQ(a.lock.has_value(), b.lock.has_value()) << f + ".lock";
         if (a.lock) expectJointNumbers(io::getJointLockFields(), *a.lock, *b.lock, f + ".lock");
     }
 
     void expectBodies(const Body& a, const Body& b) const {
-        EXPECT_EQ(a.name, b.name);
-        EXPECT_EQ(a.description, b.description);
+        expectLabelsEqual(io::getBodyLabelFields(), a, b, "body");
         ASSERT_EQ(a.segments.size(), b.segments.size());
         for (std::size_t i = 0; i < a.segments.size(); ++i)
             expectSegments(a.segments[i], b.segments[i]);
@@ -222,15 +221,21 @@ private:
             const MuscleSpec& n = b.muscles[i];
             const std::string f = "muscle " + m.id;
             EXPECT_EQ(m.id, n.id);
+            expectLabelsEqual(io::getMuscleLabelFields(), m, n, f);
             EXPECT_EQ(m.side, n.side) << f;
             EXPECT_EQ(m.region, n.region) << f;
-            expectNumbers(m.fscale_N, n.fscale_N, f + ".fscale");
+            const io::MuscleForceField& force = io::getMuscleForceField();
+            expectNumbers(m.*force.member, n.*force.member, f + "." + force.key);
             expectPoints(m.path, n.path, f + ".path");
             for (const io::MuscleNumberField& p : io::getMuscleNumberFields())
                 expectOptional(p.get(m), p.get(n), f + "." + p.key);
             EXPECT_EQ(m.variant, n.variant) << f;
             EXPECT_EQ(m.start_recruited, n.start_recruited) << f;
         }
+        ASSERT_EQ(a.groups.size(), b.groups.size());
+        for (std::size_t i = 0; i < a.groups.size(); ++i)
+            expectLabelsEqual(io::getMuscleGroupLabelFields(), a.groups[i], b.groups[i],
+                              "group " + a.groups[i].name);
     }
 
     void expectSimulations(const SimulationSettings& a, const SimulationSettings& b) const {
