@@ -387,7 +387,7 @@ struct FloorRig {
         ContactPair pair{
             &spec,  makePlaneGeometry(floor), matter.Ground(), Transform(), body, semi_axes,
             Vec3(0)};
-        auto* impl = new PlaneContactForce(forces, {pair});
+        auto* impl = new PlaneContactForce(forces, atb::body::addBodyKinematics(forces), {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         if (gravity) SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
@@ -445,23 +445,24 @@ TEST(PlaneContactForce, RejectsInvalidPairs) {
     const PlaneContact spec = makeLinearContact(kStiffness, 0);
     SimTK::MultibodySystem system;
     const SimTK::GeneralForceSubsystem forces(system);
+    const atb::body::BodyKinematicsCache kinematics(forces);
     ContactPair pair{&spec,           makePlaneGeometry(makeFloor(true)),
                      MobilizedBody(), Transform(),
                      MobilizedBody(), Vec3(0.1, 0.0, 0.1),
                      Vec3(0)};
-    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, kinematics, {pair}), std::invalid_argument);
     pair.semi_axes = Vec3(0.1);
-    EXPECT_NO_THROW(PlaneContactForce(forces, {pair}));
+    EXPECT_NO_THROW(PlaneContactForce(forces, kinematics, {pair}));
     PlaneContact slow = spec;
     slow.friction_velocity_m_per_s = 0;
     pair.spec = &slow;
-    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, kinematics, {pair}), std::invalid_argument);
     PlaneContact beyond = spec;
     beyond.contact_point_fraction = 1.5;
     pair.spec = &beyond;
-    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, kinematics, {pair}), std::invalid_argument);
     pair.spec = nullptr;
-    EXPECT_THROW(PlaneContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(PlaneContactForce(forces, kinematics, {pair}), std::invalid_argument);
 }
 
 // The plane fixed (through X_B_P) in a second free body; both bodies move and spin.
@@ -488,7 +489,7 @@ struct TwoBodyRig {
         ContactPair pair{
             &spec,     makePlaneGeometry(makeFloor(false)), plate, X_B_P, segment, semi_axes,
             p_S_center};
-        auto* impl = new PlaneContactForce(forces, {pair});
+        auto* impl = new PlaneContactForce(forces, atb::body::addBodyKinematics(forces), {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         system.realizeTopology();

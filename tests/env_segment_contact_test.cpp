@@ -74,7 +74,7 @@ struct Rig {
         SegmentContactPair pair{&spec, a_shape, b_shape};
         pair.a.body = a;
         pair.b.body = b;
-        auto* impl = new SegmentContactForce(forces, {pair});
+        auto* impl = new SegmentContactForce(forces, atb::body::addBodyKinematics(forces), {pair});
         contact = impl;
         const SimTK::Force::Custom element(forces, impl);  // the subsystem owns impl
         if (gravity) SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, kGravity);
@@ -157,21 +157,22 @@ TEST(SegmentContactForce, RejectsInvalidPairs) {
     const SegmentContact spec = makeContact(0);
     SimTK::MultibodySystem system;
     const SimTK::GeneralForceSubsystem forces(system);
+    const atb::body::BodyKinematicsCache kinematics(forces);
     SegmentContactPair pair{&spec, makeSphere(0.1), makeSphere(0.1)};
-    EXPECT_NO_THROW(SegmentContactForce(forces, {pair}));
+    EXPECT_NO_THROW(SegmentContactForce(forces, kinematics, {pair}));
     pair.b.semi_axes = Vec3(0.1, 0, 0.1);
-    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, kinematics, {pair}), std::invalid_argument);
     pair.b = makeSphere(0.1);
     SegmentContact slow = spec;
     slow.friction_velocity_m_per_s = 0;
     pair.spec = &slow;
-    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, kinematics, {pair}), std::invalid_argument);
     SegmentContact beyond = spec;
     beyond.contact_point_fraction = -0.1;
     pair.spec = &beyond;
-    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, kinematics, {pair}), std::invalid_argument);
     pair.spec = nullptr;
-    EXPECT_THROW(SegmentContactForce(forces, {pair}), std::invalid_argument);
+    EXPECT_THROW(SegmentContactForce(forces, kinematics, {pair}), std::invalid_argument);
 }
 
 // Two tumbling, overlapping ellipsoids off their bodies' origins, with friction and damping.

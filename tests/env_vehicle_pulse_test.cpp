@@ -85,7 +85,8 @@ TEST(VehiclePulse, FreeBodyMovesAsDoubleIntegralOfMinusAcceleration) {
                              Transform());
     const Vector3 direction{1, 2, -2};
     const VehiclePulse pulse = makePulse(direction, makeRampTable());
-    SimTK::Force::Custom(forces, new VehiclePulseForce(matter, pulse));
+    SimTK::Force::Custom(
+        forces, new VehiclePulseForce(forces, atb::body::addBodyKinematics(forces), pulse));
     State s0 = system.realizeTopology();
     system.realize(s0, SimTK::Stage::Position);
     const Vec3 p_G_com0 = body.findStationLocationInGround(s0, p_B_com);
@@ -121,7 +122,9 @@ struct PendulumChain {
         : upper(matter.Ground(), Transform(), makeLink(1.5), Transform(Vec3(0, 0.2, 0))),
           lower(upper, Transform(Vec3(0, -0.2, 0)), makeLink(1.0), Transform(Vec3(0, 0.2, 0))) {
         SimTK::Force::Gravity(forces, matter, g_G);
-        if (pulse) SimTK::Force::Custom(forces, new VehiclePulseForce(matter, *pulse));
+        if (pulse)
+            SimTK::Force::Custom(forces, new VehiclePulseForce(
+                                             forces, atb::body::addBodyKinematics(forces), *pulse));
         system.realizeTopology();
     }
 

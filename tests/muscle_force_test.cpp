@@ -32,7 +32,8 @@ struct SliderRig {
                  SimTK::Body::Rigid(SimTK::MassProperties(mass_kg, Vec3(0), SimTK::UnitInertia(1))),
                  SimTK::Transform()) {
         config.path = {{matter.Ground(), Vec3(0)}, {slider, Vec3(0)}};
-        const AddedMuscle added = addMuscle(system, forces, config);
+        const AddedMuscle added =
+            addMuscle(system, forces, atb::body::addBodyKinematics(forces), config);
         muscle = &added.force;
         reflex = &added.reflex;
         if (locked) SimTK::Motion::Steady(slider, 0);
@@ -113,7 +114,8 @@ TEST(MuscleForce, ForcesAreEqualAndOpposite) {
                           SimTK::Transform());
     MuscleForceConfig config = makeConfig(500.0, 0.5, true);
     config.path = {{a, Vec3(0.02, 0, 0)}, {b, Vec3(0, 0.03, 0)}, {c, Vec3(0, 0, -0.01)}};
-    const MuscleForceImpl& m = addMuscle(system, forces, config).force;
+    const MuscleForceImpl& m =
+        addMuscle(system, forces, atb::body::addBodyKinematics(forces), config).force;
     system.realizeTopology();
     State s = system.getDefaultState();
     m.initializeState(s);
@@ -148,7 +150,8 @@ TEST(MuscleForce, PowerBalanceOnPendulum) {
                                 SimTK::Transform(Vec3(0, 0.3, 0)));
     MuscleForceConfig config = makeConfig(30.0, 0.25, false);
     config.path = {{matter.Ground(), Vec3(0.2, 0.1, 0)}, {pendulum, Vec3(0)}};
-    const MuscleForceImpl& m = addMuscle(system, forces, config).force;
+    const MuscleForceImpl& m =
+        addMuscle(system, forces, atb::body::addBodyKinematics(forces), config).force;
     system.realizeTopology();
     State s0 = system.getDefaultState();
     pendulum.setOneQ(s0, 0, 0.6);

@@ -96,6 +96,7 @@ SimTK::MassProperties calcSegmentMassProperties(const Segment& segment,
 BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSubsystem& forces,
                     const Experiment& e) {
     BuiltBody built;
+    built.m_kinematics = &addBodyKinematics(forces);
     built.m_ground = matter.Ground();
     built.m_base = e.selection.base;
     built.m_baseJoint = contains(e.environment.fixed_segments, e.selection.base)
@@ -185,7 +186,7 @@ BuiltBody buildBody(SimTK::SimbodyMatterSubsystem& matter, SimTK::GeneralForceSu
         throw InputError(e.source_file + ": the simulated segments are not one tree through " +
                          e.selection.base);
     if (!resisted.empty()) {
-        auto* resistance = new JointResistance(std::move(resisted));
+        auto* resistance = new JointResistance(*built.m_kinematics, std::move(resisted));
         SimTK::Force::Custom(forces, resistance);  // owns it
         built.m_resistance = resistance;
     }

@@ -42,6 +42,8 @@ public:
     const SimulatedJoint* findJoint(const Joint& joint) const;  // nullptr if not simulated
     // The passive joint torques' force element (nullptr if no joint is resisted).
     const JointResistance* getResistance() const { return m_resistance; }
+    // The bodies' pose and velocity snapshot the force elements read (body/body_kinematics.h).
+    const BodyKinematicsCache& getKinematics() const { return *m_kinematics; }
 
     // Sets the generalized coordinates of a default State to the posture. Throws InputError
     // if a joint cannot reach it (e.g. a pin asked to twist), naming the segment and the miss.
@@ -62,6 +64,7 @@ private:
 
     SimTK::MobilizedBody m_ground;
     const JointResistance* m_resistance = nullptr;
+    const BodyKinematicsCache* m_kinematics = nullptr;
     std::map<std::string, SimTK::MobilizedBody> m_mobods;
     std::map<std::string, SimTK::Transform> m_X_GS;
     std::map<std::string, SimTK::Vec3> m_w_GS;  // initial angular velocities, in Ground

@@ -16,17 +16,32 @@ Matrix3 toMatrix3(const Rotation& R) {
     return m;
 }
 
-}  // namespace
-
-JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j) {
-    const Rotation R_GJ1 = j.proximal.getBodyRotation(s) * j.R_P_J1;
-    const Rotation R_GJ2 = j.distal.getBodyRotation(s) * j.R_D_J2;
+// From the proximal and distal bodies' rotations and angular velocities in Ground.
+JointKinematics calcJointKinematics(const Rotation& R_GP, const Rotation& R_GD, const Vec3& w_GP,
+                                    const Vec3& w_GD, const JointFrames& j) {
+    const Rotation R_GJ1 = R_GP * j.R_P_J1;
+    const Rotation R_GJ2 = R_GD * j.R_D_J2;
     JointKinematics k;
     k.R_J1J2 = ~R_GJ1 * R_GJ2;
-    const Vec3 w_G = j.distal.getBodyAngularVelocity(s) - j.proximal.getBodyAngularVelocity(s);
+    const Vec3 w_G = w_GD - w_GP;
     k.w_J1J2_J1 = ~R_GJ1 * w_G;
     k.angles = calcFlexureTorsion(toMatrix3(k.R_J1J2));
     return k;
+}
+
+}  // namespace
+
+JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j) {
+    return calcJointKinematics(j.proximal.getBodyRotation(s), j.distal.getBodyRotation(s),
+                               j.proximal.getBodyAngularVelocity(s),
+                               j.distal.getBodyAngularVelocity(s), j);
+}
+
+JointKinematics calcJointKinematics(const BodyKinematics& kinematics, const JointFrames& j) {
+    return calcJointKinematics(kinematics.getBodyRotation(j.proximal),
+                               kinematics.getBodyRotation(j.distal),
+                               kinematics.getBodyAngularVelocity(j.proximal),
+                               kinematics.getBodyAngularVelocity(j.distal), j);
 }
 
 namespace {
@@ -94,12 +109,13 @@ Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint) {
 void JointResistance::calcForce(const SimTK::State& s,
                                 SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+    const BodyKinematics kinematics = m_kinematics.getKinematics(s);
     for (const JointFrames& j : m_joints) {
-        const JointKinematics k = calcJointKinematics(s, j);
+        const JointKinematics k = calcJointKinematics(kinematics, j);
         const Vec3 torque_G =
-            j.proximal.getBodyRotation(s) * j.R_P_J1 * calcPassiveJointTorque(k, *j.joint);
-        j.distal.applyBodyTorque(s, torque_G, bodyForces);
-        j.proximal.applyBodyTorque(s, -torque_G, bodyForces);
+            kinematics.getBodyRotation(j.proximal) * j.R_P_J1 * calcPassiveJointTorque(k, *j.joint);
+        bodyForces[j.distal.getMobilizedBodyIndex()][0] += torque_G;  // as applyBodyTorque
+        bodyForces[j.proximal.getMobilizedBodyIndex()][0] += -torque_G;
     }
 }
 
@@ -107,9 +123,10 @@ void JointResistance::addForceJacobian(const SimTK::State& s, sim::ForceJacobian
     // Differences well inside the laws' smoothing widths (EFUNCT's X saturates at 0.1 rad/s).
     constexpr double kRateStep_rad_per_s = 1e-4;
     constexpr double kAngleStep_rad = 1e-6;
+    const BodyKinematics kinematics = m_kinematics.getKinematics(s);
     for (const JointFrames& j : m_joints) {
-        const JointKinematics k = calcJointKinematics(s, j);
-        const Rotation R_GJ1 = j.proximal.getBodyRotation(s) * j.R_P_J1;
+        const JointKinematics k = calcJointKinematics(kinematics, j);
+        const Rotation R_GJ1 = kinematics.getBodyRotation(j.proximal) * j.R_P_J1;
         const auto torque_G = [&](const Vec3& w_G) {
             JointKinematics perturbed = k;
             perturbed.w_J1J2_J1 = ~R_GJ1 * w_G;

@@ -9,6 +9,7 @@
 
 #include "simbody_headers.h"
 
+#include "body/body_kinematics.h"
 #include "body/joint_torque_laws.h"
 #include "model/body.h"
 #include "sim/force_jacobian.h"
@@ -32,6 +33,8 @@ struct JointKinematics {
 };
 
 JointKinematics calcJointKinematics(const SimTK::State& s, const JointFrames& j);
+// The same from a realization's body snapshot (bit-identical).
+JointKinematics calcJointKinematics(const BodyKinematics& kinematics, const JointFrames& j);
 
 // The torque on the distal segment by its four sources, each expressed in J1: the linear
 // springs (or E.7 functions) of flexure and torsion, their joint stops, the viscous damping
@@ -54,7 +57,9 @@ SimTK::Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint)
 class JointResistance : public SimTK::Force::Custom::Implementation,
                         public sim::ForceJacobianSource {
 public:
-    explicit JointResistance(std::vector<JointFrames> joints) : m_joints(std::move(joints)) {}
+    // Reads the bodies' kinematics from `kinematics` (it must outlive the force).
+    JointResistance(const BodyKinematicsCache& kinematics, std::vector<JointFrames> joints)
+        : m_kinematics(kinematics), m_joints(std::move(joints)) {}
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
@@ -70,6 +75,7 @@ public:
     void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
 
 private:
+    const BodyKinematicsCache& m_kinematics;
     std::vector<JointFrames> m_joints;
 };
 

@@ -32,10 +32,12 @@ void validatePair(const ContactPair& pair) {
     validateContactLaw(*pair.spec, name);
 }
 
-PairGeometry calcPairGeometry(const State& s, const ContactPair& pair) {
-    const SimTK::Transform X_GP = pair.plane_body.getBodyTransform(s) * pair.X_B_P;
-    const SimTK::Rotation& R_GS = pair.segment_body.getBodyRotation(s);
-    const Vec3 p_G_center = pair.segment_body.findStationLocationInGround(s, pair.p_S_center);
+// From the poses of the plane's body B and of the segment S.
+PairGeometry calcPairGeometry(const SimTK::Transform& X_GB, const SimTK::Transform& X_GS,
+                              const ContactPair& pair) {
+    const SimTK::Transform X_GP = X_GB * pair.X_B_P;
+    const SimTK::Rotation& R_GS = X_GS.R();
+    const Vec3 p_G_center = X_GS * pair.p_S_center;
     PairGeometry g;
     // The ellipsoid axes E are the segment axes S, so R_PE = R_PG R_GS.
     g.penetration =
@@ -44,6 +46,17 @@ PairGeometry calcPairGeometry(const State& s, const ContactPair& pair) {
     g.normal_G = X_GP.R() * pair.plane.normal_P;
     g.p_G_deepest = p_G_center + R_GS * g.penetration.deepest_point_E;
     return g;
+}
+
+// At Stage::Position, before the snapshot of Stage::Velocity exists.
+PairGeometry calcPairGeometry(const State& s, const ContactPair& pair) {
+    return calcPairGeometry(pair.plane_body.getBodyTransform(s),
+                            pair.segment_body.getBodyTransform(s), pair);
+}
+
+PairGeometry calcPairGeometry(const body::BodyKinematics& kinematics, const ContactPair& pair) {
+    return calcPairGeometry(kinematics.getBodyTransform(pair.plane_body),
+                            kinematics.getBodyTransform(pair.segment_body), pair);
 }
 
 // The deflection the F.9 memory sees: d while in contact, otherwise at most 0.
@@ -63,21 +76,23 @@ Vec3 calcPairForce(const PlaneContact& spec, const UnloadingMemory& memory, doub
 }
 
 // The one per-pair evaluation behind calcForce and calcContactStates.
-ContactState calcPairState(const State& s, const ContactPair& pair, const UnloadingMemory& memory) {
+ContactState calcPairState(const body::BodyKinematics& kinematics, const ContactPair& pair,
+                           const UnloadingMemory& memory) {
     const PlaneContact& spec = *pair.spec;
-    const PairGeometry g = calcPairGeometry(s, pair);
+    const PairGeometry g = calcPairGeometry(kinematics, pair);
     ContactState c;
     c.deflection_m = g.penetration.deflection_m;
     // Envelope theorem (header): ddot = -n . (v_S - v_B) at the deepest point.
     const Vec3 v_G_deepest =
-        calcRelativeVelocity(s, pair.segment_body, pair.plane_body, g.p_G_deepest);
+        calcRelativeVelocity(kinematics, pair.segment_body, pair.plane_body, g.p_G_deepest);
     c.deflection_rate_m_per_s = -~g.normal_G * v_G_deepest;
     // F.1: the contact point on the penetration line, from the deepest point (fraction 0) to
     // the plane's surface (fraction 1), which lies d above it along n.
     c.point_G = g.p_G_deepest + spec.contact_point_fraction * c.deflection_m * g.normal_G;
     if (!g.in_contact) return c;
     c.normal_force_N = calcNormalForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s);
-    const Vec3 v_G = calcRelativeVelocity(s, pair.segment_body, pair.plane_body, c.point_G);
+    const Vec3 v_G =
+        calcRelativeVelocity(kinematics, pair.segment_body, pair.plane_body, c.point_G);
     c.force_G =
         calcPairForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s, g.normal_G, v_G);
     return c;
@@ -85,20 +100,23 @@ ContactState calcPairState(const State& s, const ContactPair& pair, const Unload
 
 }  // namespace
 
-Vec3 calcRelativeVelocity(const State& s, const MobilizedBody& a, const MobilizedBody& b,
-                          const Vec3& p_G) {
-    return a.findStationVelocityInGround(s, a.findStationAtGroundPoint(s, p_G)) -
-           b.findStationVelocityInGround(s, b.findStationAtGroundPoint(s, p_G));
+Vec3 calcRelativeVelocity(const body::BodyKinematics& kinematics, const MobilizedBody& a,
+                          const MobilizedBody& b, const Vec3& p_G) {
+    return kinematics.findStationVelocityInGround(a, kinematics.findStationAtGroundPoint(a, p_G)) -
+           kinematics.findStationVelocityInGround(b, kinematics.findStationAtGroundPoint(b, p_G));
 }
 
-void applyForceAtGroundPoint(const State& s, const MobilizedBody& body, const Vec3& p_G,
-                             const Vec3& force_G, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
-    body.applyForceToBodyPoint(s, body.findStationAtGroundPoint(s, p_G), force_G, bodyForces);
+void applyForceAtGroundPoint(const body::BodyKinematics& kinematics, const MobilizedBody& body,
+                             const Vec3& p_G, const Vec3& force_G,
+                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
+    kinematics.applyForceToBodyPoint(body, kinematics.findStationAtGroundPoint(body, p_G), force_G,
+                                     bodyForces);
 }
 
 PlaneContactForce::PlaneContactForce(const SimTK::GeneralForceSubsystem& forces,
+                                     const body::BodyKinematicsCache& kinematics,
                                      std::vector<ContactPair> pairs)
-    : m_pairs(std::move(pairs)), m_memory(forces) {
+    : m_kinematics(kinematics), m_pairs(std::move(pairs)), m_memory(forces) {
     for (const ContactPair& pair : m_pairs) validatePair(pair);
 }
 
@@ -122,26 +140,28 @@ void PlaneContactForce::realizePosition(const State& s) const {
 
 std::vector<ContactState> PlaneContactForce::calcContactStates(const State& s) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    const body::BodyKinematics kinematics = m_kinematics.getKinematics(s);
     std::vector<ContactState> states;
     states.reserve(m_pairs.size());
     for (std::size_t i = 0; i < m_pairs.size(); ++i)
-        states.push_back(calcPairState(s, m_pairs[i], memory[i]));
+        states.push_back(calcPairState(kinematics, m_pairs[i], memory[i]));
     return states;
 }
 
 ContactState PlaneContactForce::calcContactState(const State& s, std::size_t i) const {
-    return calcPairState(s, m_pairs.at(i), m_memory.get(s).at(i));
+    return calcPairState(m_kinematics.getKinematics(s), m_pairs.at(i), m_memory.get(s).at(i));
 }
 
 void PlaneContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                   SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    const body::BodyKinematics kinematics = m_kinematics.getKinematics(s);
     for (std::size_t i = 0; i < m_pairs.size(); ++i) {
         const ContactPair& pair = m_pairs[i];
-        const ContactState c = calcPairState(s, pair, memory[i]);
+        const ContactState c = calcPairState(kinematics, pair, memory[i]);
         if (c.normal_force_N == 0) continue;  // no normal force means no friction either
-        applyForceAtGroundPoint(s, pair.segment_body, c.point_G, c.force_G, bodyForces);
-        applyForceAtGroundPoint(s, pair.plane_body, c.point_G, -c.force_G, bodyForces);
+        applyForceAtGroundPoint(kinematics, pair.segment_body, c.point_G, c.force_G, bodyForces);
+        applyForceAtGroundPoint(kinematics, pair.plane_body, c.point_G, -c.force_G, bodyForces);
     }
 }
 
@@ -151,12 +171,14 @@ void PlaneContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialV
 // the friction's mu(d) F_n by the deflection.
 void PlaneContactForce::addForceJacobian(const State& s, sim::ForceJacobian& jacobian) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
+    const body::BodyKinematics kinematics = m_kinematics.getKinematics(s);
     for (std::size_t i = 0; i < m_pairs.size(); ++i) {
         const ContactPair& pair = m_pairs[i];
-        const ContactState c = calcPairState(s, pair, memory[i]);
+        const ContactState c = calcPairState(kinematics, pair, memory[i]);
         if (c.normal_force_N == 0) continue;
-        const PairGeometry g = calcPairGeometry(s, pair);
-        const Vec3 v0_G = calcRelativeVelocity(s, pair.segment_body, pair.plane_body, c.point_G);
+        const PairGeometry g = calcPairGeometry(kinematics, pair);
+        const Vec3 v0_G =
+            calcRelativeVelocity(kinematics, pair.segment_body, pair.plane_body, c.point_G);
         const auto force_G = [&](const Vec3& v_G) {
             const double ddot = c.deflection_rate_m_per_s - ~g.normal_G * (v_G - v0_G);
             return calcPairForce(*pair.spec, memory[i], c.deflection_m, ddot, g.normal_G, v_G);

@@ -18,6 +18,7 @@
 
 #include "simbody_headers.h"
 
+#include "body/body_kinematics.h"
 #include "env/plane_contact_law.h"
 #include "env/unloading_memory.h"
 #include "model/environment.h"
@@ -47,21 +48,24 @@ struct ContactState {
 };
 
 // Shared by the contact force elements: the velocity of a's material point at the Ground
-// point p_G minus that of b's [m/s] (the State realized to Stage::Velocity), and a force
-// applied to the body's material point at p_G.
-SimTK::Vec3 calcRelativeVelocity(const SimTK::State& s, const SimTK::MobilizedBody& a,
-                                 const SimTK::MobilizedBody& b, const SimTK::Vec3& p_G);
-void applyForceAtGroundPoint(const SimTK::State& s, const SimTK::MobilizedBody& body,
-                             const SimTK::Vec3& p_G, const SimTK::Vec3& force_G,
+// point p_G minus that of b's [m/s], and a force applied to the body's material point at p_G.
+SimTK::Vec3 calcRelativeVelocity(const body::BodyKinematics& kinematics,
+                                 const SimTK::MobilizedBody& a, const SimTK::MobilizedBody& b,
+                                 const SimTK::Vec3& p_G);
+void applyForceAtGroundPoint(const body::BodyKinematics& kinematics,
+                             const SimTK::MobilizedBody& body, const SimTK::Vec3& p_G,
+                             const SimTK::Vec3& force_G,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces);
 
 class PlaneContactForce : public SimTK::Force::Custom::Implementation,
                           public sim::ForceJacobianSource {
 public:
-    // `forces` is the subsystem the element is added to (for its State variables).
+    // `forces` is the subsystem the element is added to (for its State variables); the bodies'
+    // kinematics are read from `kinematics` (it must outlive the force).
     // @throws std::invalid_argument for a pair without a spec, with a semi-axis <= 0, a friction
     // velocity <= 0 or a contact-point fraction outside [0, 1].
-    PlaneContactForce(const SimTK::GeneralForceSubsystem& forces, std::vector<ContactPair> pairs);
+    PlaneContactForce(const SimTK::GeneralForceSubsystem& forces,
+                      const body::BodyKinematicsCache& kinematics, std::vector<ContactPair> pairs);
 
     const std::vector<ContactPair>& getPairs() const { return m_pairs; }
 
@@ -86,6 +90,7 @@ public:
     void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
 
 private:
+    const body::BodyKinematicsCache& m_kinematics;
     std::vector<ContactPair> m_pairs;
     UnloadingMemoryVariable m_memory;
 };

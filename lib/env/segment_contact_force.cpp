@@ -50,7 +50,7 @@ EllipsoidPenetration calcPairPenetration(const SegmentContactPair& pair,
     return p;
 }
 
-ContactState calcPairState(const State& s, const SegmentContactPair& pair,
+ContactState calcPairState(const body::BodyKinematics& kinematics, const SegmentContactPair& pair,
                            const EllipsoidPenetration& p, const UnloadingMemory& memory) {
     const SegmentContact& spec = *pair.spec;
     const Vec3& n = p.normal_G;
@@ -58,7 +58,8 @@ ContactState calcPairState(const State& s, const SegmentContactPair& pair,
     c.deflection_m = p.deflection_m;
     // F.3 with F.1's rho: from A's deepest point (0) back along n to B's (1), d away.
     c.point_G = p.p_G_deepest_a - spec.contact_point_fraction * p.deflection_m * n;
-    const Vec3 v_G = calcRelativeVelocity(s, pair.a.body, pair.b.body, c.point_G);  // A from B
+    const Vec3 v_G =
+        calcRelativeVelocity(kinematics, pair.a.body, pair.b.body, c.point_G);  // A from B
     c.deflection_rate_m_per_s = ~n * v_G;  // envelope theorem (header)
     if (c.deflection_m <= 0) return c;
     c.normal_force_N = calcNormalForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s);
@@ -72,8 +73,9 @@ ContactState calcPairState(const State& s, const SegmentContactPair& pair,
 }  // namespace
 
 SegmentContactForce::SegmentContactForce(const SimTK::GeneralForceSubsystem& forces,
+                                         const body::BodyKinematicsCache& kinematics,
                                          std::vector<SegmentContactPair> pairs)
-    : m_pairs(std::move(pairs)), m_forces(forces), m_memory(forces) {
+    : m_pairs(std::move(pairs)), m_forces(forces), m_kinematics(kinematics), m_memory(forces) {
     for (const SegmentContactPair& pair : m_pairs) validatePair(pair);
 }
 
@@ -123,21 +125,22 @@ ContactState SegmentContactForce::calcContactState(const State& s, std::size_t i
     const SegmentContactPair& pair = m_pairs.at(i);
     const EllipsoidPlacement a = placeEllipsoid(s, pair.a), b = placeEllipsoid(s, pair.b);
     const std::optional<EllipsoidPenetration>& cached = getPenetrations(s).at(i);
-    return calcPairState(s, pair, cached ? *cached : calcPairPenetration(pair, a, b),
-                         m_memory.get(s).at(i));
+    return calcPairState(m_kinematics.getKinematics(s), pair,
+                         cached ? *cached : calcPairPenetration(pair, a, b), m_memory.get(s).at(i));
 }
 
 void SegmentContactForce::calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                     SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
     const Penetrations& penetrations = getPenetrations(s);
+    const body::BodyKinematics kinematics = m_kinematics.getKinematics(s);
     for (std::size_t i = 0; i < m_pairs.size(); ++i) {
         const SegmentContactPair& pair = m_pairs[i];
         if (!penetrations[i] || penetrations[i]->deflection_m <= 0) continue;
-        const ContactState c = calcPairState(s, pair, *penetrations[i], memory[i]);
+        const ContactState c = calcPairState(kinematics, pair, *penetrations[i], memory[i]);
         if (c.normal_force_N == 0) continue;  // no normal force means no friction either
-        applyForceAtGroundPoint(s, pair.a.body, c.point_G, c.force_G, bodyForces);
-        applyForceAtGroundPoint(s, pair.b.body, c.point_G, -c.force_G, bodyForces);
+        applyForceAtGroundPoint(kinematics, pair.a.body, c.point_G, c.force_G, bodyForces);
+        applyForceAtGroundPoint(kinematics, pair.b.body, c.point_G, -c.force_G, bodyForces);
     }
 }
 

@@ -41,9 +41,11 @@ struct SegmentContactPair {
 
 class SegmentContactForce : public SimTK::Force::Custom::Implementation {
 public:
+    // The bodies' kinematics are read from `kinematics` (it must outlive the force).
     // @throws std::invalid_argument for a pair without a spec, with a semi-axis <= 0, a friction
     // velocity <= 0 or a contact-point fraction outside [0, 1].
     SegmentContactForce(const SimTK::GeneralForceSubsystem& forces,
+                        const body::BodyKinematicsCache& kinematics,
                         std::vector<SegmentContactPair> pairs);
 
     const std::vector<SegmentContactPair>& getPairs() const { return m_pairs; }
@@ -79,6 +81,7 @@ private:
 
     std::vector<SegmentContactPair> m_pairs;
     const SimTK::GeneralForceSubsystem& m_forces;
+    const body::BodyKinematicsCache& m_kinematics;
     UnloadingMemoryVariable m_memory;
     mutable SimTK::CacheEntryIndex m_penetrations;  // allocated in realizeTopology()
 };

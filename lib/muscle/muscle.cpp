@@ -5,8 +5,8 @@
 namespace atb::muscle {
 
 AddedMuscle addMuscle(SimTK::MultibodySystem& system, SimTK::GeneralForceSubsystem& forces,
-                      MuscleForceConfig config) {
-    auto* force = new MuscleForceImpl(forces, std::move(config));
+                      const body::BodyKinematicsCache& kinematics, MuscleForceConfig config) {
+    auto* force = new MuscleForceImpl(forces, kinematics, std::move(config));
     SimTK::Force::Custom(forces, force);  // the force element owns the implementation
     system.addEventHandler(new RecruitmentEvent(*force));
     auto* reflex = new ClaspKnifeReflex(*force);

@@ -16,6 +16,6 @@ struct AddedMuscle {
 
 // The system owns what is added; the references stay valid as long as it lives.
 AddedMuscle addMuscle(SimTK::MultibodySystem& system, SimTK::GeneralForceSubsystem& forces,
-                      MuscleForceConfig config);
+                      const body::BodyKinematicsCache& kinematics, MuscleForceConfig config);
 
 }  // namespace atb::muscle

@@ -26,8 +26,9 @@ const T& getKnownValue(const SimTK::AbstractValue& value) {
 }  // namespace
 
 MuscleForceImpl::MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces,
+                                 const body::BodyKinematicsCache& kinematics,
                                  MuscleForceConfig config)
-    : m_forces(forces), m_config(std::move(config)) {}
+    : m_forces(forces), m_kinematics(kinematics), m_config(std::move(config)) {}
 
 void MuscleForceImpl::realizeTopology(State& s) const {
     const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
@@ -39,9 +40,11 @@ void MuscleForceImpl::realizeTopology(State& s) const {
         s.allocateDiscreteVariable(sx, SimTK::Stage::Dynamics, new SimTK::Value<double>(0.0));
     // Valid from Stage::Velocity on (so while the forces are calculated, the State being then at
     // Velocity), and invalidated by Simbody itself when a Z or the latch changes: an event handler
-    // changing only those invalidates Dynamics, which a Velocity entry would not see.
+    // changing only those invalidates Dynamics, which a Velocity entry would not see. Computed by
+    // Stage::Dynamics (calcForce computes it), so from then on Simbody's validity check is a stage
+    // comparison, not the check of every prerequisite's version.
     m_dynamics = s.allocateCacheEntryWithPrerequisites(
-        sx, SimTK::Stage::Velocity, SimTK::Stage::Infinity, false, false, true,
+        sx, SimTK::Stage::Velocity, SimTK::Stage::Dynamics, false, false, true,
         {SimTK::DiscreteVarKey(sx, m_latched)}, {}, new SimTK::Value<MuscleDynamics>());
 }
 
@@ -117,15 +120,16 @@ double MuscleForceImpl::calcPathLength(const State& s) const {
     return length;
 }
 
-// Each station's offset and velocity from one lookup of its body's pose and velocity; a station
-// shared by two segments is computed once.
+// Each station's offset and velocity from its body's pose and velocity in the realization's
+// snapshot; a station shared by two segments is computed once.
 void MuscleForceImpl::calcPathKinematics(const State& s, MuscleDynamics& d) const {
     d.length_m = 0;
     d.lengthening_speed_m_per_s = 0;
     d.segments.resize(m_config.path.size() - 1);
-    const auto station = [&s](const body::PathStation& p, Vec3& r_G, Vec3& v_G) {
-        const SimTK::Transform& X_GB = p.body.getBodyTransform(s);
-        const SimTK::SpatialVec& V_GB = p.body.getBodyVelocity(s);
+    const body::BodyKinematics kinematics = m_kinematics.getKinematics(s);
+    const auto station = [&kinematics](const body::PathStation& p, Vec3& r_G, Vec3& v_G) {
+        const SimTK::Transform& X_GB = kinematics.getBodyTransform(p.body);
+        const SimTK::SpatialVec& V_GB = kinematics.getBodyVelocity(p.body);
         r_G = X_GB.R() * p.p_B;
         v_G = V_GB[1] + V_GB[0] % r_G;
         return X_GB.p() + r_G;
@@ -156,21 +160,20 @@ void MuscleForceImpl::calcDynamics(const State& s, MuscleDynamics& d) const {
     const double t = s.getTime();
     d.command = calcCommand(t);
     d.stimulation = calcStimulation(t);
-    const SimTK::Vector& z = s.getZ(m_forces.getMySubsystemIndex());
-    d.n = std::clamp(z[m_z0 + kRecruitment], kRecruitmentFloor, 1.0);
+    const double* z = s.getZ(m_forces.getMySubsystemIndex()).getContiguousScalarData() + m_z0;
+    d.n = std::clamp(z[kRecruitment], kRecruitmentFloor, 1.0);
     d.t_c_s = calcContractionTime(d.n, m_config.command.n1, m_config.variant);
     d.m_per_s = calcActivationRateConstant(d.t_c_s);
     d.strain_rate_max_per_s = calcMaxStrainRate(d.t_c_s);
-    const double g = std::clamp(z[m_z0 + kActivation], 0.0, 1.0);
+    const double g = std::clamp(z[kActivation], 0.0, 1.0);
     d.terms = calcForceTerms(m_config.variant, d.strain, d.strain_rate_per_s,
                              d.strain_rate_max_per_s, g, d.n);
     d.f_unfatigued = combineForce(d.terms, m_config.variant);
     d.endurance_time_s = calcEnduranceTime(d.f_unfatigued);
-    const double fatigued = applyFatigue(d.f_unfatigued, z[m_z0 + kTimePastEndurance]);
+    const double fatigued = applyFatigue(d.f_unfatigued, z[kTimePastEndurance]);
     d.f = isLatched(s) ? 0.0 : fatigued;
     d.force_N = m_config.fscale_N * d.f;
-    d.force_rate_per_s =
-        (d.f - z[m_z0 + kFilteredForce]) / m_config.state_params.force_filter_time_s;
+    d.force_rate_per_s = (d.f - z[kFilteredForce]) / m_config.state_params.force_filter_time_s;
 }
 
 // Computed once per realization, not once per caller (calcForce, realizeDynamics, the reflex's
@@ -185,6 +188,14 @@ const MuscleDynamics& MuscleForceImpl::getDynamics(const State& s) const {
         s.markCacheValueRealized(sx, m_dynamics);
     }
     return d;
+}
+
+// GeneralForceSubsystem calls every force's calcForce before any force's realizeDynamics in the
+// same realization, so calcForce's getDynamics has checked and computed the entry.
+const MuscleDynamics& MuscleForceImpl::getRealizedDynamics(const State& s) const {
+    return static_cast<SimTK::Value<MuscleDynamics>&>(
+               s.updCacheEntry(m_forces.getMySubsystemIndex(), m_dynamics))
+        .get();
 }
 
 // Each straight segment of the path pulls its two end points towards each other; segments whose
@@ -234,18 +245,22 @@ void MuscleForceImpl::addForceJacobian(const State& s, sim::ForceJacobian& jacob
 }
 
 void MuscleForceImpl::realizeDynamics(const State& s) const {
-    const MuscleDynamics& d = getDynamics(s);
-    SimTK::Vector& zdot = s.updZDot(m_forces.getMySubsystemIndex());
+    const MuscleDynamics& d = getRealizedDynamics(s);
+    const SimTK::SubsystemIndex sx = m_forces.getMySubsystemIndex();
+    // The muscle's slots of the subsystem's contiguous Z and ZDot blocks, through plain pointers:
+    // Vector's element access is an out-of-line call in the Debian build.
+    const double* z = s.getZ(sx).getContiguousScalarData() + m_z0;
+    double* zdot = s.updZDot(sx).updContiguousScalarData() + m_z0;
     // Recruitment rises and falls at 1/RECTIM (100 % in RECTIM, as the listing's FN = TIME/RECTIM).
-    zdot[m_z0 + kRecruitment] = getRecruitmentDirection(s) / m_config.command.rectim_s;
+    zdot[kRecruitment] = getRecruitmentDirection(s) / m_config.command.rectim_s;
     // Normalised Ca++ (eq. 26 divided by C): gdot = m (v - g), m from the current n (eq. 51).
-    zdot[m_z0 + kActivation] = d.m_per_s * (d.stimulation - getActivation(s));
+    zdot[kActivation] = d.m_per_s * (d.stimulation - z[kActivation]);
     // Endurance (eq. 55) is reached when the dose of 1/T_end(f) accumulated above 15 % reaches 1.
-    zdot[m_z0 + kFatigueDose] = std::isfinite(d.endurance_time_s) ? 1.0 / d.endurance_time_s : 0.0;
-    zdot[m_z0 + kTimePastEndurance] = getFatigueDose(s) >= 1.0 ? 1.0 : 0.0;
-    zdot[m_z0 + kFilteredForce] = d.force_rate_per_s;
+    zdot[kFatigueDose] = std::isfinite(d.endurance_time_s) ? 1.0 / d.endurance_time_s : 0.0;
+    zdot[kTimePastEndurance] = z[kFatigueDose] >= 1.0 ? 1.0 : 0.0;
+    zdot[kFilteredForce] = d.force_rate_per_s;
     // The work done by the muscle on the bodies, -F ldot (the listing's ELOSS bookkeeping).
-    zdot[m_z0 + kWork] = -d.force_N * d.lengthening_speed_m_per_s;
+    zdot[kWork] = -d.force_N * d.lengthening_speed_m_per_s;
 }
 
 void MuscleForceImpl::initializeState(State& s) const {

@@ -12,6 +12,7 @@
 
 #include "simbody_headers.h"
 
+#include "body/body_kinematics.h"
 #include "body/path_station.h"
 #include "model/muscle_variant.h"
 #include "muscle/force_terms.h"
@@ -72,7 +73,9 @@ struct MuscleDynamics {
 class MuscleForceImpl : public SimTK::Force::Custom::Implementation,
                         public sim::ForceJacobianSource {
 public:
-    MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces, MuscleForceConfig config);
+    // The bodies' kinematics are read from `kinematics` (it must outlive the force).
+    MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces,
+                    const body::BodyKinematicsCache& kinematics, MuscleForceConfig config);
 
     const MuscleForceConfig& getConfig() const { return m_config; }
 
@@ -139,7 +142,11 @@ private:
     void applyTension(const MuscleDynamics& d, double tension_N,
                       SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
 
+    // The entry calcForce has brought up to date in this realization, without a validity check.
+    const MuscleDynamics& getRealizedDynamics(const SimTK::State& s) const;
+
     const SimTK::GeneralForceSubsystem& m_forces;
+    const body::BodyKinematicsCache& m_kinematics;
     MuscleForceConfig m_config;
 
     // TOPOLOGY CACHE: indices allocated in realizeTopology().

@@ -118,7 +118,7 @@ muscle::MuscleForceConfig ModelSystem::makeMuscleConfig(const MuscleSpec& spec) 
 void ModelSystem::addMuscles() {
     for (const MuscleSpec& spec : m_experiment.musculature.muscles) {
         const muscle::AddedMuscle added =
-            muscle::addMuscle(m_system, m_forces, makeMuscleConfig(spec));
+            muscle::addMuscle(m_system, m_forces, m_body.getKinematics(), makeMuscleConfig(spec));
         m_muscles.push_back(&added.force);
         m_reflexes.push_back(&added.reflex);
     }
@@ -141,7 +141,9 @@ body::PathStation ModelSystem::findStation(const PathPoint& point) const {
 
 void ModelSystem::addEnvironment() {
     const Environment& env = m_experiment.environment;
-    if (env.pulse) SimTK::Force::Custom(m_forces, new env::VehiclePulseForce(m_matter, *env.pulse));
+    if (env.pulse)
+        SimTK::Force::Custom(
+            m_forces, new env::VehiclePulseForce(m_forces, m_body.getKinematics(), *env.pulse));
     addContacts();
     addSegmentContacts();
     addBelts();
@@ -168,7 +170,7 @@ void ModelSystem::addContacts() {
         pair.p_S_center = body::toVec3(segment.contact_ellipsoid.p_S_center_m);
         pairs.push_back(pair);
     }
-    auto* contacts = new env::PlaneContactForce(m_forces, std::move(pairs));
+    auto* contacts = new env::PlaneContactForce(m_forces, m_body.getKinematics(), std::move(pairs));
     SimTK::Force::Custom(m_forces, contacts);
     m_contacts = contacts;
 }
@@ -189,7 +191,8 @@ void ModelSystem::addSegmentContacts() {
             pairs.push_back(
                 {&c, makeContactEllipsoid(c.segment), makeContactEllipsoid(c.other_segment)});
     if (pairs.empty()) return;
-    auto* contacts = new env::SegmentContactForce(m_forces, std::move(pairs));
+    auto* contacts =
+        new env::SegmentContactForce(m_forces, m_body.getKinematics(), std::move(pairs));
     SimTK::Force::Custom(m_forces, contacts);
     m_segment_contacts = contacts;
 }
