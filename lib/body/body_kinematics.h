@@ -3,7 +3,7 @@
 // realization for the force elements that read them many times in one (contacts, joint
 // resistance, muscles, the vehicle pulse). Each MobilizedBody::getBodyTransform or
 // getBodyVelocity goes through Simbody's checked cache access, about 240 instructions in the
-// Debian build (which keeps its debug checks), and the force elements made some 470 such look-ups
+// Debian build (which keeps its debug checks), and the force elements made some 450 such look-ups
 // per realization. The station functions below are Simbody's inline MobilizedBody formulas,
 // operation for operation, so what the elements compute is bit-identical.
 //
