@@ -45,42 +45,6 @@ TEST(BeltPointForce, EachTangentialPartIsClippedToItsCoefficientTimesTheNormalPa
                1e-14);
 }
 
-// The point at the origin with normal +z, its neighbours at (-1, d, -h) and (1, d, -h), equal
-// tensions T: the pull across the belt is f.e1 = -2 T d / L (L the span length) and the normal
-// part -2 T h / L. The linearised stiffness across is k = 2 T (1 - d^2/L^2) / L, so the slide is
-// d / (1 - d^2 / L^2) towards +y (the exact balance is at y = d).
-BeltPointSpans makeOffsetSpans(double d, double h, double T) {
-    return {Vec3(0), Vec3(-1, d, -h), Vec3(1, d, -h), T, T, Vec3(0, 0, 1)};
-}
-
-TEST(BeltAcrossSlide, WithoutFrictionThePointMovesToWhereThePullAcrossVanishes) {
-    const double d = 0.01, h = 0.2, L2 = 1 + d * d + h * h;
-    expectNear(calcAcrossSlide_G(makeOffsetSpans(d, h, 100), 0), Vec3(0, d / (1 - d * d / L2), 0),
-               1e-15);
-}
-
-TEST(BeltAcrossSlide, FrictionHoldsThePointWhileThePullAcrossIsWithinItsLimit) {
-    // |f.e1| / |f.e3| = d / h = 0.05.
-    expectNear(calcAcrossSlide_G(makeOffsetSpans(0.01, 0.2, 100), 0.06), Vec3(0), 0);
-}
-
-TEST(BeltAcrossSlide, FrictionShortensTheSlideByItsShareOfThePull) {
-    // The excess |f1| - mu |f3| = 2 T (d - mu h) / L over the same stiffness.
-    const double d = 0.01, h = 0.2, mu = 0.02, L2 = 1 + d * d + h * h;
-    expectNear(calcAcrossSlide_G(makeOffsetSpans(d, h, 100), mu),
-               Vec3(0, (d - mu * h) / (1 - d * d / L2), 0), 1e-15);
-}
-
-TEST(BeltAcrossSlide, OneMoveIsAtMostATenthOfTheShorterSpan) {
-    const Vec3 move = calcAcrossSlide_G(makeOffsetSpans(0.5, 0.2, 100), 0);
-    EXPECT_NEAR(move.norm(), 0.1 * std::sqrt(1 + 0.25 + 0.04), 1e-15);
-    EXPECT_GT(move[1], 0);
-}
-
-TEST(BeltAcrossSlide, ASlackBeltDoesNotMoveThePoint) {
-    expectNear(calcAcrossSlide_G(makeOffsetSpans(0.01, 0.2, 0), 0), Vec3(0), 0);
-}
-
 TEST(BeltEllipsoidSurface, ProjectionAlongTheRayFromTheCentreAndOutwardNormal) {
     const Vec3 a(2, 2, 2), c(1, 0, 0);
     expectNear(calcProjectionOnEllipsoid(a, c, Vec3(4, 0, 0)), Vec3(3, 0, 0), 1e-15);

@@ -416,78 +416,7 @@ TEST(BeltForce, BounceWithRBelowOneLosesEnergyEachCycle) {
 
 // ---- belt sliding through slip rings (F.8 [U], the project's rule) ---------------------------
 
-// The linear tension law T_k = k (l_k/BB - 1) of stretched spans, k = 1000 N.
-SpanTensionLaw makeLinearTension(const std::vector<double>& lengths) {
-    return [lengths](std::size_t span, double bb) {
-        return 1000 * std::max(0.0, lengths[span] / bb - 1);
-    };
-}
-
 double calcSum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
-
-// Verify a frictionless ring (ratio 1) between spans l = 1, 2 m with BB = 0.9, 2.0 m (the second
-// slack) shares the material B = 2.9 m so the strains are equal: BB_k = B l_k / L = 0.96667,
-// 1.93333 m, both tensions k (3/2.9 - 1) = 34.483 N.
-TEST(BeltSlip, FrictionlessRingEqualisesTensions) {
-    const std::vector<double> l = {1.0, 2.0};
-    const std::vector<double> bb =
-        calcBeltSlip({10, 1e-12}, {{1, 1.0}}, l, makeLinearTension(l), {0.9, 2.0});
-    EXPECT_NEAR(bb[0], 2.9 / 3, 1e-9);
-    EXPECT_NEAR(bb[1], 5.8 / 3, 1e-9);
-    EXPECT_NEAR(calcSum(bb), 2.9, kTight);
-    EXPECT_NEAR(l[0] / bb[0] - 1, 3 / 2.9 - 1, 1e-9);
-}
-
-// Verify a ring with capstan ratio r = 2 stops the slip at T_1 = 2 T_2. By hand, with x = BB_1 and
-// BB_2 = 2.9 - x: 1/x - 1 = 2 (2/(2.9 - x) - 1), i.e. x^2 + 2.1 x - 2.9 = 0,
-// x = (-2.1 + sqrt(16.01))/2 = 0.950625 m.
-TEST(BeltSlip, FrictionStopsAtTheCapstanRatio) {
-    const std::vector<double> l = {1.0, 2.0};
-    const SpanTensionLaw T = makeLinearTension(l);
-    const std::vector<double> bb = calcBeltSlip({10, 1e-12}, {{1, 2.0}}, l, T, {0.9, 2.0});
-    EXPECT_NEAR(bb[0], (-2.1 + std::sqrt(16.01)) / 2, 1e-9);
-    EXPECT_NEAR(calcSum(bb), 2.9, kTight);
-    EXPECT_NEAR(T(0, bb[0]), 2 * T(1, bb[1]), 1e-6);
-}
-
-// Verify friction holds tensions within the ratio: BB = 0.95, 1.95 m give T = 52.6, 25.6 N, a
-// ratio 2.05 below r = 3, so nothing moves; the same spans the other way round slip the other way.
-TEST(BeltSlip, FrictionHoldsWithinTheRatio) {
-    const std::vector<double> l = {1.0, 2.0};
-    const std::vector<double> held =
-        calcBeltSlip({10, 1e-12}, {{1, 3.0}}, l, makeLinearTension(l), {0.95, 1.95});
-    EXPECT_EQ(held[0], 0.95);
-    EXPECT_EQ(held[1], 1.95);
-    const std::vector<double> l_reversed = {2.0, 1.0};
-    const std::vector<double> bb = calcBeltSlip({10, 1e-12}, {{1, 1.0}}, l_reversed,
-                                                makeLinearTension(l_reversed), {2.0, 0.9});
-    EXPECT_NEAR(bb[1], 2.9 / 3, 1e-9);
-}
-
-// Verify a belt whose three intermediate points are all frictionless rings behaves as one span
-// of the total length: every span ends at the strain L/B - 1 of the whole belt, with B conserved.
-TEST(BeltSlip, FreeSlipBeltIsOneSpan) {
-    const std::vector<double> l = {0.3, 0.5, 0.2, 0.4};
-    const std::vector<double> start = {0.31, 0.45, 0.15, 0.41};
-    const std::vector<double> bb =
-        calcBeltSlip({200, 1e-13}, {{1, 1.0}, {2, 1.0}, {3, 1.0}}, l, makeLinearTension(l), start);
-    EXPECT_NEAR(calcSum(bb), calcSum(start), kTight);
-    for (std::size_t k = 0; k < l.size(); ++k)
-        EXPECT_NEAR(l[k] / bb[k] - 1, calcSum(l) / calcSum(start) - 1, 1e-9) << "span " << k;
-}
-
-// Verify MAXITR bounds the passes: one pass over rings 1, 2 leaves ring 1 unbalanced again after
-// ring 2 moved material out of span 1, where more passes converge.
-TEST(BeltSlip, MaxIterationsBoundsThePasses) {
-    const std::vector<double> l = {0.3, 0.5, 0.2};
-    const SpanTensionLaw T = makeLinearTension(l);
-    const std::vector<double> one =
-        calcBeltSlip({1, 1e-13}, {{1, 1.0}, {2, 1.0}}, l, T, {0.3, 0.45, 0.2});
-    EXPECT_GT(std::abs(T(0, one[0]) - T(1, one[1])), 1);
-    const std::vector<double> many =
-        calcBeltSlip({100, 1e-13}, {{1, 1.0}, {2, 1.0}}, l, T, {0.3, 0.45, 0.2});
-    EXPECT_NEAR(T(0, many[0]), T(1, many[1]), 1e-6);
-}
 
 // A 2 kg mass on a vertical slider (Ground y) hanging, under gravity, in a belt from Ground
 // anchors at x = -0.3 and 0.5 m through a slip ring at the mass, pre-stretched by 1 cm, dropped at

@@ -38,26 +38,6 @@ bool isNonNegative(const Function1D& f) {
                        [](const std::pair<double, double>& p) { return p.second >= 0; });
 }
 
-// The transfer d >= 0 into the tight span t from the other span o that brings
-// g(d) = T_t(BB_t + d) - r T_o(BB_o - d), decreasing in d, to zero: bisection between 0 and the
-// transfer that slackens t (T_t = 0 there) or leaves o almost no material.
-double calcTransfer(const SpanTensionLaw& tension, std::size_t t, std::size_t o, double ratio,
-                    const std::vector<double>& lengths, const std::vector<double>& reference,
-                    double tolerance) {
-    const auto g = [&](double d) {
-        return tension(t, reference[t] + d) - ratio * tension(o, reference[o] - d);
-    };
-    double lo = 0;
-    double hi = std::min(lengths[t] - reference[t], (1 - 1e-9) * reference[o]);
-    if (!(hi > 0)) return 0;
-    if (g(hi) >= 0) return hi;
-    for (int i = 0; i < 100 && hi - lo > 1e-3 * tolerance; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (g(mid) > 0 ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-}
-
 // 0, 1, ..., n - 1.
 std::vector<std::size_t> makeAllStations(std::size_t n) {
     std::vector<std::size_t> stations(n);
@@ -75,28 +55,6 @@ UnloadingMemory selectMemory(const std::vector<UnloadingMemory>& memory,
 }
 
 }  // namespace
-
-std::vector<double> calcBeltSlip(const BeltSlipParams& params, const std::vector<SlipRing>& rings,
-                                 const std::vector<double>& span_lengths_m,
-                                 const SpanTensionLaw& tension, std::vector<double> reference_m) {
-    for (int pass = 0; pass < params.max_iterations; ++pass) {
-        double largest = 0;
-        for (const SlipRing& ring : rings) {
-            const std::size_t a = ring.point - 1, b = ring.point;
-            const double T_a = tension(a, reference_m[a]), T_b = tension(b, reference_m[b]);
-            const double r = ring.capstan_ratio;
-            if (T_a <= r * T_b && T_b <= r * T_a) continue;  // held by friction
-            const std::size_t tight = T_a > r * T_b ? a : b, other = tight == a ? b : a;
-            const double d = calcTransfer(tension, tight, other, r, span_lengths_m, reference_m,
-                                          params.tolerance_m);
-            reference_m[tight] += d;
-            reference_m[other] -= d;
-            largest = std::max(largest, d);
-        }
-        if (largest < params.tolerance_m) break;
-    }
-    return reference_m;
-}
 
 std::vector<double> calcBeltReferenceLengths(const std::vector<double>& initial_span_lengths,
                                              double slack_m) {
@@ -201,28 +159,35 @@ void BeltForce::realizeTopology(State& s) const {
     m_points_B.allocate(s, getStationPoints_B(m_stations));
 }
 
-// The capstan ratio exp(mu theta) of each ring on the path, theta = acos(u_in . u_out) the angle
-// the belt turns through there, and the tension law of the spans at the current geometry and F.9
-// memory.
-std::vector<double> BeltForce::calcSlipUpdate(const State& s,
-                                              const std::vector<Span>& spans) const {
+// The points on the path as the slip solve takes them (env/harness_slip_solve.h): a point with
+// friction slides along the belt, over its ellipsoid across it when it has a sliding surface, its
+// normal that of the surface or the given one; the spans' tensions follow the F.9 memory.
+HarnessSlip BeltForce::calcSlipUpdate(const State& s) const {
     const BeltPath& path = m_path.get(s);
-    if (m_rings.empty()) return path.reference_m;
-    std::vector<SlipRing> rings;
-    for (const Ring& ring : m_rings) {
-        const auto on = std::lower_bound(path.stations.begin(), path.stations.end(), ring.point);
-        if (on == path.stations.end() || *on != ring.point) continue;
-        const std::size_t j = static_cast<std::size_t>(on - path.stations.begin());
-        const double cosTheta = std::clamp(SimTK::dot(spans[j - 1].u_G, spans[j].u_G), -1.0, 1.0);
-        rings.push_back({j, std::exp(ring.friction * std::acos(cosTheta))});
+    const std::vector<Vec3> p_G = calcPoints_G(s);
+    std::vector<HarnessSlipPoint> points;
+    for (std::size_t k : path.stations) {
+        HarnessSlipPoint point;
+        point.p_G = p_G[k];
+        const auto ring = std::find_if(m_rings.begin(), m_rings.end(),
+                                       [k](const Ring& r) { return r.point == k; });
+        if (ring != m_rings.end()) {
+            point.mu_along = ring->friction;
+            if (const std::optional<BeltSurface>& e = m_surfaces[k]) {
+                const SimTK::Transform& X_GB = m_stations[k].body.getBodyTransform(s);
+                point.surface = SlipSurface{X_GB.R(), X_GB * e->p_B_center_m, e->semi_axes_m};
+                point.mu_across = e->mu_across;
+            } else if (m_normals_B[k]) {
+                point.n_G = calcNormal_G(s, k);
+            }
+        }
+        points.push_back(point);
     }
-    std::vector<double> lengths;
-    for (const Span& span : spans) lengths.push_back(span.length_m);
     const std::vector<UnloadingMemory>& memory = m_memory.get(s);
-    const SpanTensionLaw tension = [&](std::size_t k, double bb) {
-        return calcUnloadingForce(m_force, m_unloading, memory[k], lengths[k] / bb - 1);
+    const SpanStrainTension tension = [&](std::size_t k, double strain) {
+        return calcUnloadingForce(m_force, m_unloading, memory[k], strain);
     };
-    return calcBeltSlip(m_slip, rings, lengths, tension, path.reference_m);
+    return calcHarnessSlip(m_slip, points, tension, path.reference_m);
 }
 
 std::vector<Vec3> BeltForce::calcPoints_G(const State& s) const {
@@ -241,47 +206,6 @@ Vec3 BeltForce::calcNormal_G(const State& s, std::size_t point) const {
         return body.expressVectorInGroundFrame(
             s, calcEllipsoidNormal(e->semi_axes_m, e->p_B_center_m, m_points_B.get(s)[point]));
     return body.expressVectorInGroundFrame(s, *m_normals_B[point]);
-}
-
-// Passes over the sliding points on the path, at most max_iterations of them and until the
-// largest move is below the tolerance; each pass moves every point whose belt pull across the
-// belt exceeds its friction (calcAcrossSlide_G) from the spans' tensions at the pass's start,
-// and puts it back on its ellipsoid.
-std::vector<Vec3> BeltForce::calcAcrossUpdate(const State& s,
-                                              const std::vector<double>& reference_m) const {
-    std::vector<Vec3> p_B = m_points_B.get(s);
-    if (std::none_of(m_surfaces.begin(), m_surfaces.end(),
-                     [](const std::optional<BeltSurface>& e) { return e.has_value(); }))
-        return p_B;
-    const std::vector<std::size_t>& on = m_path.get(s).stations;
-    const std::vector<UnloadingMemory>& memory = m_memory.get(s);
-    for (int pass = 0; pass < m_slip.max_iterations; ++pass) {
-        std::vector<Vec3> p_G;
-        for (std::size_t k = 0; k < m_stations.size(); ++k)
-            p_G.push_back(m_stations[k].body.getBodyTransform(s) * p_B[k]);
-        std::vector<double> tension;
-        for (std::size_t k = 0; k + 1 < on.size(); ++k)
-            tension.push_back(
-                calcUnloadingForce(m_force, m_unloading, memory[k],
-                                   (p_G[on[k + 1]] - p_G[on[k]]).norm() / reference_m[k] - 1));
-        double largest = 0;
-        for (std::size_t j = 1; j + 1 < on.size(); ++j) {
-            const std::optional<BeltSurface>& e = m_surfaces[on[j]];
-            if (!e) continue;
-            const SimTK::Rotation& R_GB = m_stations[on[j]].body.getBodyRotation(s);
-            const Vec3 n_G =
-                R_GB * calcEllipsoidNormal(e->semi_axes_m, e->p_B_center_m, p_B[on[j]]);
-            const Vec3 move_G = calcAcrossSlide_G(
-                {p_G[on[j]], p_G[on[j - 1]], p_G[on[j + 1]], tension[j - 1], tension[j], n_G},
-                e->mu_across);
-            if (move_G.norm() == 0) continue;
-            p_B[on[j]] = calcProjectionOnEllipsoid(e->semi_axes_m, e->p_B_center_m,
-                                                   p_B[on[j]] + ~R_GB * move_G);
-            largest = std::max(largest, move_G.norm());
-        }
-        if (largest < m_slip.tolerance_m) break;
-    }
-    return p_B;
 }
 
 // The next step's path from the belt points' current positions (env/belt_path.h); unchanged
@@ -307,8 +231,15 @@ void BeltForce::updatePath(const State& s, BeltPath& path,
 
 void BeltForce::realizePosition(const State& s) const {
     const std::vector<Span> spans = calcSpans(s);
-    BeltPath path{m_path.get(s).stations, calcSlipUpdate(s, spans)};
-    m_points_B.setUpdate(s, calcAcrossUpdate(s, path.reference_m));
+    const HarnessSlip slip = calcSlipUpdate(s);
+    BeltPath path{m_path.get(s).stations, slip.reference_m};
+    std::vector<Vec3> p_B = m_points_B.get(s);
+    for (std::size_t j = 0; j < path.stations.size(); ++j)
+        if (m_surfaces[path.stations[j]])
+            p_B[path.stations[j]] =
+                m_stations[path.stations[j]].body.getBodyTransform(s).shiftBaseStationToFrame(
+                    slip.p_G[j]);
+    m_points_B.setUpdate(s, std::move(p_B));
     std::vector<UnloadingMemory> next = m_memory.get(s);
     if (needsUnloadingMemory(m_unloading))
         for (std::size_t k = 0; k < next.size(); ++k)

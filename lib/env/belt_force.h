@@ -6,16 +6,15 @@
 // spike) against its strain, its memory an auto-update discrete variable
 // (env/unloading_memory.h) updated once per step; without an R factor it is elastic.
 //
-// Belt sliding (ATB F.8 "points with friction slide", [U], the project's rule): belt material
-// slides through the slip-ring points (BeltPoint::friction), moving reference length between
-// their two spans once per step (calcBeltSlip); the reference lengths are a step variable
-// (env/step_variable.h) and their sum is conserved.
-//
-// Points sliding across the belt (ATB HPTURB, the project's rule, env/belt_sliding.h): a point
-// given a BeltSurface moves over its ellipsoid once per step while the belt's pull across the
-// belt there exceeds mu_across times its normal part; the points' positions are a step variable.
-// At every slip ring the force the body feels is the belt's net pull with its parts across and
-// along the belt clipped to their friction limits, as ATB's HBELT applies it.
+// Belt sliding (ATB F.8 "points with friction slide", HPTURB with HSETC and FSMSOL): once per
+// step the sliding of every point of the belt is solved at once (env/harness_slip_solve.h):
+// belt material slides through a point with friction (BeltPoint::friction, mu along the belt)
+// while the belt's pull along the belt there exceeds mu times its normal part, and a point given
+// a BeltSurface moves over its ellipsoid while the pull across the belt exceeds mu_across times
+// the normal part, until each is at its limit. The reference lengths and the points' positions
+// are step variables (env/step_variable.h); the reference lengths' sum is conserved. At every
+// slip ring with a normal the force the body feels is the belt's net pull with its parts across
+// and along the belt clipped to their friction limits, as ATB's HBELT applies it.
 //
 // Points leaving the path (ATB F.8, [U], the project's rule, env/belt_path.h): a point given an
 // outward surface normal leaves the path when the belt stops wrapping on it and comes back when
@@ -30,6 +29,7 @@
 
 #include "body/path_station.h"
 #include "env/belt_path.h"
+#include "env/harness_slip_solve.h"
 #include "env/step_variable.h"
 #include "env/unloading_memory.h"
 #include "model/environment.h"
@@ -51,34 +51,6 @@ std::vector<double> calcBeltReferenceLengths(const std::vector<double>& initial_
 // The State must be realized to Stage::Position.
 std::vector<double> calcBeltSpanLengths(const SimTK::State& s,
                                         const std::vector<body::PathStation>& path);
-
-// One slip ring of calcBeltSlip: path point `point` (neither end) between spans point - 1 and
-// point, and the largest tension ratio its friction holds, the capstan ratio exp(mu theta) >= 1
-// for the friction coefficient mu and the angle theta the belt turns through at the point.
-struct SlipRing {
-    std::size_t point = 1;
-    double capstan_ratio = 1;
-};
-
-// The tension in N of span `span` at the current geometry if its reference length were
-// `reference_m`; non-increasing in reference_m and 0 once the span is not stretched.
-using SpanTensionLaw = std::function<double(std::size_t span, double reference_m)>;
-
-// ATB F.8 belt sliding ([U], the project's rule): in passes over the rings, at most
-// max_iterations of them (MAXITR) and until the largest transfer in a pass is below
-// tolerance_m (EPSDEL), each ring whose spans' tensions differ by more than its ratio,
-// T_tight > r T_other, moves the reference length d from the other span into the tight one,
-// solving T_tight(BB_tight + d) = r T_other(BB_other - d) by bisection (capstan law, belt
-// friction's exact Coulomb limit for any wrapped surface). d stops short of slackening the tight
-// span or using up the other. Returns the new reference lengths; their sum is that of
-// `reference_m`.
-struct BeltSlipParams {
-    int max_iterations = 10;
-    double tolerance_m = 1e-6;
-};
-std::vector<double> calcBeltSlip(const BeltSlipParams& params, const std::vector<SlipRing>& rings,
-                                 const std::vector<double>& span_lengths_m,
-                                 const SpanTensionLaw& tension, std::vector<double> reference_m);
 
 // What the belt carries at one instant. span_strain is the signed geometric strain
 // l_k/BB_k - 1 (negative while the span is slack); the tension is F(strain) by the F.9 rule for
@@ -142,9 +114,9 @@ public:
     // The tensions depend on the F.9 memory as well.
     bool dependsOnlyOnPositions() const override { return false; }
     void realizeTopology(SimTK::State& s) const override;
-    // Computes the next step's reference lengths (calcBeltSlip), the points' slides across the
-    // belt (calcAcrossSlide_G), from the span strains the next step's F.9 memories, and then the
-    // next step's path (env/belt_path.h).
+    // Computes the next step's reference lengths and the points' slides across the belt
+    // (calcHarnessSlip), from the span strains the next step's F.9 memories, and then the next
+    // step's path (env/belt_path.h).
     void realizePosition(const SimTK::State& s) const override;
 
 private:
@@ -159,9 +131,7 @@ private:
 
     std::vector<Span> calcSpans(const SimTK::State& s) const;
     std::vector<SimTK::Vec3> calcPoints_G(const SimTK::State& s) const;
-    std::vector<double> calcSlipUpdate(const SimTK::State& s, const std::vector<Span>& spans) const;
-    std::vector<SimTK::Vec3> calcAcrossUpdate(const SimTK::State& s,
-                                              const std::vector<double>& reference_m) const;
+    HarnessSlip calcSlipUpdate(const SimTK::State& s) const;
     SimTK::Vec3 calcNormal_G(const SimTK::State& s, std::size_t point) const;
     std::vector<SimTK::Vec3> calcForces_G(const SimTK::State& s,
                                           const std::vector<Span>& spans) const;
@@ -177,7 +147,7 @@ private:
     Unloading m_unloading;
     UnloadingMemoryVariable m_memory;
     StepVariable<BeltPath> m_path;  // the points on the path and BB_k of the step, m
-    BeltSlipParams m_slip;
+    HarnessSlipParams m_slip;
     std::vector<Ring> m_rings;                            // by belt point
     std::vector<body::PathStation> m_stations;            // every belt point
     std::vector<std::optional<SimTK::Vec3>> m_normals_B;  // of the points the belt may leave

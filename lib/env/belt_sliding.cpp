@@ -25,25 +25,6 @@ Vec3 calcLimitedBeltPointForce(const Vec3& f_G, const BeltPointFrame& frame, dou
     return f1 * frame.e1_G + f2 * frame.e2_G + f3 * frame.e3_G;
 }
 
-Vec3 calcAcrossSlide_G(const BeltPointSpans& p, double mu) {
-    const Vec3 d_prev = p.p_prev_G - p.p_G, d_next = p.p_next_G - p.p_G;
-    const double L_prev = d_prev.norm(), L_next = d_next.norm();
-    if (!(L_prev > 0 && L_next > 0)) return Vec3(0);
-    const Vec3 u_prev = d_prev / L_prev, u_next = d_next / L_next;
-    const std::optional<BeltPointFrame> frame = calcBeltPointFrame(u_prev, u_next, p.n_G);
-    if (!frame) return Vec3(0);
-    const Vec3 f = p.tension_next_N * u_next + p.tension_prev_N * u_prev;
-    const double f1 = SimTK::dot(f, frame->e1_G);
-    const double excess = std::abs(f1) - mu * std::abs(SimTK::dot(f, frame->e3_G));
-    if (!(excess > 0)) return Vec3(0);
-    const double c_prev = SimTK::dot(frame->e1_G, u_prev), c_next = SimTK::dot(frame->e1_G, u_next);
-    const double k = p.tension_prev_N * (1 - c_prev * c_prev) / L_prev +
-                     p.tension_next_N * (1 - c_next * c_next) / L_next;
-    if (!(k > 0)) return Vec3(0);
-    const double move = std::min(excess / k, 0.1 * std::min(L_prev, L_next));
-    return (f1 > 0 ? move : -move) * frame->e1_G;
-}
-
 Vec3 calcProjectionOnEllipsoid(const Vec3& a, const Vec3& c, const Vec3& p) {
     const Vec3 d = p - c;
     double q = 0;

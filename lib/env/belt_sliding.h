@@ -8,10 +8,10 @@
 // across the belt in the surface, e2 = e3 x e1 along it (both normalised). The friction function's
 // D2 limits the part across the belt and its D4 the part along it:
 //     |f . e1| <= D2 |f . e3|,   |f . e2| <= D4 |f . e3|.
-// Where a part exceeds its limit the belt slides: along it, material moves between the spans
-// (env/belt_force.h, calcBeltSlip); across it, the point itself moves over the ellipsoid
-// (calcAcrossSlide_G). The force the body feels is f with both parts clipped to their limits
-// (calcLimitedBeltPointForce), as HBELT applies it.
+// Where a part exceeds its limit the belt slides: along it, material moves between the spans;
+// across it, the point itself moves over the ellipsoid (both solved together for the whole belt,
+// env/harness_slip_solve.h). The force the body feels is f with both parts clipped to their
+// limits (calcLimitedBeltPointForce), as HBELT applies it.
 
 #include <optional>
 
@@ -34,19 +34,6 @@ std::optional<BeltPointFrame> calcBeltPointFrame(const SimTK::Vec3& u_prev_G,
 // f with |f . e1| clipped to mu_across |f . e3| and |f . e2| to mu_along |f . e3|.
 SimTK::Vec3 calcLimitedBeltPointForce(const SimTK::Vec3& f_G, const BeltPointFrame& frame,
                                       double mu_across, double mu_along);
-
-// One belt point and its two neighbours on the path, in Ground.
-struct BeltPointSpans {
-    SimTK::Vec3 p_G, p_prev_G, p_next_G;
-    double tension_prev_N = 0, tension_next_N = 0;
-    SimTK::Vec3 n_G;  // outward unit normal at p
-};
-
-// The move of the point across the belt (along +-e1, in Ground) that brings |f . e1| down to
-// mu |f . e3|, from the linearised lateral stiffness of the two spans at fixed tensions,
-//     k = T_prev (1 - (e1 . u_prev)^2) / L_prev + T_next (1 - (e1 . u_next)^2) / L_next,
-// and at most a tenth of the shorter span (ATB's EPS(1) step limit). Zero while friction holds.
-SimTK::Vec3 calcAcrossSlide_G(const BeltPointSpans& point, double mu);
 
 // The point where the ray from the ellipsoid's centre c through p meets the surface
 // (semi-axes a, all in one frame): where ATB puts a belt point back after it moved.
