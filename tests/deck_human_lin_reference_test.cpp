@@ -99,15 +99,15 @@ struct Headline {
 };
 
 const std::vector<Headline> kHeadlines = {
-    {"accel.H.resultant_g", "H_acc_res_g", 1, -0.076, 24},
-    {"accel.UT.resultant_g", "UT_acc_res_g", 1, -0.044, -10},
-    {"belt.harness1_belt1.first_force", "lap_end1_lb", kLbf_N, 0.336, 2},
-    {"belt.harness1_belt1.last_force", "lap_end2_lb", kLbf_N, 0.358, -2},
-    {"belt.harness1_belt2.first_force", "lshoulder_end1_lb", kLbf_N, 0.112, 6},
-    {"belt.harness1_belt2.last_force", "lshoulder_end2_lb", kLbf_N, -0.135, 6},
-    {"belt.harness1_belt3.first_force", "rshoulder_end1_lb", kLbf_N, 0.110, 6},
-    {"belt.harness1_belt3.last_force", "rshoulder_end2_lb", kLbf_N, -0.144, 6},
-    {"belt.harness1_belt4.first_force", "neg_g_end1_lb", kLbf_N, -0.062, -10},
+    {"accel.H.resultant_g", "H_acc_res_g", 1, -0.082, 20},
+    {"accel.UT.resultant_g", "UT_acc_res_g", 1, 0.006, -8},
+    {"belt.harness1_belt1.first_force", "lap_end1_lb", kLbf_N, 0.380, -2},
+    {"belt.harness1_belt1.last_force", "lap_end2_lb", kLbf_N, 0.347, -2},
+    {"belt.harness1_belt2.first_force", "lshoulder_end1_lb", kLbf_N, -0.027, 2},
+    {"belt.harness1_belt2.last_force", "lshoulder_end2_lb", kLbf_N, -0.130, -20},
+    {"belt.harness1_belt3.first_force", "rshoulder_end1_lb", kLbf_N, -0.030, 2},
+    {"belt.harness1_belt3.last_force", "rshoulder_end2_lb", kLbf_N, -0.149, -14},
+    {"belt.harness1_belt4.first_force", "neg_g_end1_lb", kLbf_N, 0.004, -4},
 };
 
 TEST(HumanLinReference, HeadlinePeaksStayAtTheirDocumentedDifferenceFromAtb) {
@@ -155,8 +155,8 @@ TEST(HumanLinReference, InitialBeltTensionsAreAtbsFirstRow) {
 
 // The ISO/TS 18571 rating over the whole 300 ms (experiments/atb_decks/human_lin_atb_v3.yaml
 // pairs the columns, as `atb compare` reads it): the head and upper-torso resultants and the lap
-// and shoulder belt ends rate at least 0.8 (docs/comparing.md gives 0.82-0.92). The negative-g
-// strap does not: the project's strap takes up to 157 N in the rebound after 250 ms where the
+// and shoulder belt ends rate at least 0.8 (docs/comparing.md gives 0.83-0.98). The negative-g
+// strap does not: the project's strap takes up to 185 N in the rebound after 250 ms where the
 // table stays below 3 lbf (docs/validation-human-lin.md); its rating is held below 0.8 so that a
 // change which brings the rebound nearer the table shows here.
 TEST(HumanLinReference, RatingsAgainstAtbOverTheWholeRun) {
@@ -175,6 +175,12 @@ TEST(HumanLinReference, RatingsAgainstAtbOverTheWholeRun) {
          {"H_acc_res_g", "UT_acc_res_g", "lap_end1_lb", "lap_end2_lb", "lshoulder_end1_lb",
           "lshoulder_end2_lb", "rshoulder_end1_lb", "rshoulder_end2_lb"})
         EXPECT_GE(rating.at(column), 0.8) << column;
+    // Since the slip of every belt point is solved at once (env/harness_slip_solve.h) the
+    // resultants rate above 0.9 and the shoulder straps' anchor ends above 0.95.
+    for (const char* column : {"H_acc_res_g", "UT_acc_res_g"})
+        EXPECT_GE(rating.at(column), 0.9) << column;
+    for (const char* column : {"lshoulder_end1_lb", "rshoulder_end1_lb"})
+        EXPECT_GE(rating.at(column), 0.95) << column;
     EXPECT_LT(rating.at("neg_g_end1_lb"), 0.8);
     EXPECT_LT(rating.at("neg_g_end2_lb"), 0.8);
 }
