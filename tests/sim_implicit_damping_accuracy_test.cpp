@@ -91,23 +91,28 @@ Experiment loadShortDeck(const std::string& name, double duration_s) {
 // lat2g needs a tighter accuracy than its 1e-4 (docs/integrator.md). Its lap belt's slip rings
 // clip the belt's pull along the belt to D4 times its normal part between the once-per-step
 // slips (ATB's HBELT, docs/validation-human-lin.md), so, like human.lin's, its forces depend on
-// the step sequence: at 1e-5 the pelvis azimuth differs by 0.86 deg, the waist's by 0.38 deg and
-// the contact forces by up to 6.6 % of their peaks (LUL-LLA, 29 N; the seat forces 1.5-3.9 %).
+// the step sequence. Since the belt points' slip is solved at once per step as ATB's HSETC does
+// (env/harness_slip_solve.h), with every point at its friction limit after each step instead of
+// one capstan transfer and one move across per pass, that dependence is larger: at 1e-5 the
+// pelvis azimuth differs by 1.68 deg (0.86 deg before), the LUL seat force by 9.6 % of its 140 N
+// peak and the LUL-LLA contact by 15.4 % of its 28 N (6.6 % before). RK-Merson itself converges
+// (1e-5 and 1e-7 against 1e-6: 0.32 and 0.09 deg, 3.3 % and 1.0 %), so it is the step size.
 TEST(ImplicitDampingAccuracy, Lat2gDeckAt1e5AgreesWithRkMersonAt1e6WithinItsStepDependence) {
     Experiment e = loadShortDeck("lat2g.lin", 0.05);
     e.simulation.accuracy = 1e-5;
-    expectAgreement(e, 0.07, 1.0);
+    expectAgreement(e, 0.16, 1.8);
 }
 
 // human.lin cannot meet 1 % on its forces with any integrator: its F.9 unloading memories and
 // belt slip are updated once per step (ATB's rule), so its forces depend on the step sequence
 // (RK-Merson at 1e-4 is itself 6 % off its own 1e-6 run on a belt peak). The pelvis seat-back
-// force differs by 2.1-2.3 % of its 146 N peak at accuracies 1e-5 and 1e-6; at 1e-5 angles and
-// positions agree within the tolerances (at the deck's 1e-4 an angle differs by 0.107 deg).
+// force differs by 2.1-2.3 % of its 146 N peak at accuracies 1e-5 and 1e-6. With the belt
+// points' slip solved at once per step (env/harness_slip_solve.h, as for lat2g above) it differs
+// by 3.1 % of its 153 N peak and the neck's flexure by 0.17 deg at 1e-5 (positions within 1 mm).
 TEST(ImplicitDampingAccuracy, HumanDeckAt1e5AgreesWithRkMersonAt1e6WithinItsStepDependence) {
     Experiment e = loadShortDeck("human.lin", 0.03);
     e.simulation.accuracy = 1e-5;
-    expectAgreement(e, 0.03);
+    expectAgreement(e, 0.035, 0.2);
 }
 
 TEST(ImplicitDampingAccuracy, EccentricElbowAgreesWithRkMersonAt1e6) {
