@@ -484,10 +484,11 @@ TEST(BeltSlip, FrictionlessRingConservesMaterialAndDoesNotGainEnergy) {
     EXPECT_LT(run.energy_growth_J, 1e-6);
 }
 
-// Verify a ring with mu = 0.5 holds unequal tensions up to its capstan limit (the V turns the belt
-// through about 56 degrees at the start, exp(0.5 * 0.97) = 1.62; measured T_max/T_min up to
-// 1.65 with the step lag), slides as far, conserves material and never gains energy (measured:
-// 0.065 J dissipated by the friction, growth below 3e-12 J).
+// Verify a ring with mu = 0.5 holds unequal tensions up to its friction limit (the V turns the
+// belt through about 56 degrees at the start; with the belt's bisector as the ring's normal the
+// limit |T1 - T2| sin a <= mu (T1 + T2) cos a, a = (180 - 56)/2 deg the half-angle between the
+// spans, allows T_max/T_min = (1 + mu cot a)/(1 - mu cot a) = 1.72), slides as far, conserves
+// material and never gains energy.
 TEST(BeltSlip, FrictionRingHoldsUnequalTensionsWithoutGainingEnergy) {
     const SlipRun run = runSlipRig(0.5);
     EXPECT_GT(run.largest_slip_m, 1e-3);

@@ -50,13 +50,14 @@ void noteSliding(const ConversionContext& c, const BeltPointCard& p, bool end) {
         c.note(NoteKind::Approximated, "F.8.d.1 NF5 belt sliding with friction",
                "friction along the belt mu = D4 of NF5 (friction), across it NF5 at 0, D2 for a "
                "constant (lateral_friction), as HBELT limits the two parts of the belt's pull; "
-               "once per step, in up to MAXITR passes until the largest move is below EPSDEL, "
-               "belt material moves between the two spans until their tension ratio is within "
-               "the capstan ratio exp(mu theta), theta the angle the belt turns through there, "
-               "and a point on an ellipsoid slides over it across the belt until the pull across "
-               "is within its limit (HPTURB's Newton solution replaced by these passes); the body "
-               "feels the pull with both parts clipped to their limits; points with NF5 = 0 hold "
-               "the belt fixed (HBELT, HPTURB, HSETC)",
+               "once per step the sliding of all points of the belt is solved at once as HPTURB "
+               "and HSETC do (up to MAXITR damped linearised steps until the largest is below "
+               "EPSDEL): belt material passes through a point while the pull along the belt "
+               "exceeds mu times its normal part, and a point on an ellipsoid slides over it "
+               "while the pull across exceeds its limit; the gradients by difference quotients, "
+               "the step limit relative to the spans; the body feels the pull with both parts "
+               "clipped to their limits; points with NF5 = 0 hold the belt fixed (HBELT, HPTURB, "
+               "HSETC)",
                p.source);
     if (p.npd != 0 && !end)
         c.note(NoteKind::Unsupported, "F.8.d.1 NPD/DIR sliding direction",

@@ -102,12 +102,13 @@ struct SegmentContact : ContactLaw {
 // ellipsoid centre along p_S_m meets the ellipsoid's surface.
 //
 // With `friction` (ATB F.8.d.1 NF5 > 0) the point is a slip ring: belt material slides through it
-// while the tensions of its two spans differ by more than the capstan ratio exp(mu theta), mu the
-// function at 0 and theta the angle the belt turns through at the point (env/belt_force.h).
+// while the belt's net pull there along the belt exceeds mu times its part normal to the surface
+// (the point's normal, else the belt's own bisector there), mu the function at 0; all points of
+// a belt are solved at once (env/harness_slip_solve.h).
 // Without it the belt is fixed to the point. The belt's end points never slip.
 // With `lateral_friction` as well (ATB: D2 of the NF5 function, `friction` being its D4) a point
 // on_ellipsoid slides over the ellipsoid across the belt while the belt's pull across it exceeds
-// that mu times the pull's normal part (env/belt_sliding.h).
+// that mu times the pull's normal part (env/harness_slip_solve.h).
 // A point on_ellipsoid may leave the path (leaves_path) when the belt stops wrapping on it and
 // come back when it wraps again (env/belt_path.h); other points always hold the belt.
 struct BeltPoint : PathPoint {
