@@ -162,6 +162,15 @@ TEST(HarnessSlip, ABeltOfFrictionlessPointsIsOneSpan) {
             << "span " << k;
 }
 
+// Verify a point on its neighbour (a span of zero length) gives finite results, without a move.
+TEST(HarnessSlip, ASpanOfZeroLengthLeavesThePointFinite) {
+    std::vector<HarnessSlipPoint> points = makeSphereBelt(0.3, SimTK::Pi / 3);
+    points[0].p_G = points[1].p_G;
+    const HarnessSlip slip = calcHarnessSlip(kConverge, points, calcLinearTension, {2.9, 2.9});
+    EXPECT_TRUE(slip.p_G[1].isFinite());
+    EXPECT_LE((slip.p_G[1] - points[1].p_G).norm(), 1e-12);
+}
+
 // Verify bad input is refused: an end with friction, a point sliding across without a surface,
 // counts that do not fit.
 TEST(HarnessSlip, RejectsEndsWithFrictionAndMissingSurfaces) {

@@ -184,6 +184,7 @@ std::vector<double> calcSteps(const std::vector<HarnessSlipPoint>& points, const
     // (0 for the others, which it does not move).
     const auto calcDerivatives = [&](std::size_t j, int coordinate) {
         const double h = calcDifferenceStep(x, j, coordinate);
+        if (!(h > 0)) return std::vector<double>(n, 0.0);  // a span of zero length: no gradient
         std::vector<double> d = calcExcesses(points, perturb(x, j, coordinate, h, *pulls[j].frame),
                                              unknowns, sign, tension, j - 1, j + 1);
         for (std::size_t r = 0; r < n; ++r)
