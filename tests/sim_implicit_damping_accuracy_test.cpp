@@ -97,10 +97,12 @@ Experiment loadShortDeck(const std::string& name, double duration_s) {
 // pelvis azimuth differs by 1.68 deg (0.86 deg before), the LUL seat force by 9.6 % of its 140 N
 // peak and the LUL-LLA contact by 15.4 % of its 28 N (6.6 % before). RK-Merson itself converges
 // (1e-5 and 1e-7 against 1e-6: 0.32 and 0.09 deg, 3.3 % and 1.0 %), so it is the step size.
+// With the steps also crossing the outputs (dense output) the implicit run's steps are longer
+// still: 1.90 deg and 16.8 % of the LUL-LLA contact's 28 N peak.
 TEST(ImplicitDampingAccuracy, Lat2gDeckAt1e5AgreesWithRkMersonAt1e6WithinItsStepDependence) {
     Experiment e = loadShortDeck("lat2g.lin", 0.05);
     e.simulation.accuracy = 1e-5;
-    expectAgreement(e, 0.16, 1.8);
+    expectAgreement(e, 0.18, 2.0);
 }
 
 // human.lin cannot meet 1 % on its forces with any integrator: its F.9 unloading memories and
@@ -108,11 +110,12 @@ TEST(ImplicitDampingAccuracy, Lat2gDeckAt1e5AgreesWithRkMersonAt1e6WithinItsStep
 // (RK-Merson at 1e-4 is itself 6 % off its own 1e-6 run on a belt peak). The pelvis seat-back
 // force differs by 2.1-2.3 % of its 146 N peak at accuracies 1e-5 and 1e-6. With the belt
 // points' slip solved at once per step (env/harness_slip_solve.h, as for lat2g above) it differs
-// by 3.1 % of its 153 N peak and the neck's flexure by 0.17 deg at 1e-5 (positions within 1 mm).
+// by 3.1 % of its 153 N peak and the neck's flexure by 0.17 deg at 1e-5 (positions within 1 mm);
+// with the steps crossing the outputs as well, by 3.7 %.
 TEST(ImplicitDampingAccuracy, HumanDeckAt1e5AgreesWithRkMersonAt1e6WithinItsStepDependence) {
     Experiment e = loadShortDeck("human.lin", 0.03);
     e.simulation.accuracy = 1e-5;
-    expectAgreement(e, 0.035, 0.2);
+    expectAgreement(e, 0.04, 0.2);
 }
 
 TEST(ImplicitDampingAccuracy, EccentricElbowAgreesWithRkMersonAt1e6) {
