@@ -267,9 +267,12 @@ void expectJointsEqual(const Joint& a, const Joint& b) {
         expectJointNumbersEqual(getJointSpringFields(), a.*f.spring, b.*f.spring, f.key);
         expectJointFunctionsEqual(a.*f.function, b.*f.function, f.function_key);
     }
-    expectJointNumbersEqual(getJointDampingFields(), a.damping, b.damping, "damping");
-    ASSERT_EQ(a.lock.has_value(), b.lock.has_value());
-    if (a.lock) expectJointNumbersEqual(getJointLockFields(), *a.lock, *b.lock, "lock");
+    const auto& damping = getJointDampingBlock();
+    expectJointNumbersEqual(damping.getFields(), a.*damping.member, b.*damping.member, damping.key);
+    const auto& lock = getJointLockBlock();
+    ASSERT_EQ((a.*lock.member).has_value(), (b.*lock.member).has_value()) << lock.key;
+    if (a.*lock.member)
+        expectJointNumbersEqual(lock.getFields(), *(a.*lock.member), *(b.*lock.member), lock.key);
 }
 
 // source_file is where the data was read from, so it differs by design.

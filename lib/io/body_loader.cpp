@@ -154,7 +154,8 @@ std::vector<std::string> getJointKeys() {
         keys.push_back(f.key);
         keys.push_back(f.function_key);
     }
-    for (const char* k : {"damping", "lock"}) keys.push_back(k);
+    for (const std::string& k : {getJointDampingBlock().key, getJointLockBlock().key})
+        keys.push_back(k);
     for (const JointVectorField& f : getJointVectorFields()) keys.push_back(f.key);
     return keys;
 }
@@ -177,8 +178,10 @@ Joint parseJoint(const YamlNode& node, const UnitSystem& u) {
         for (const std::string& key : {f.key, f.function_key})
             if (auto t = node.find(key)) t->fail("a pin joint has no " + f.key + " spring");
     }
-    j.damping = parseJointNumbers(node.at("damping"), getJointDampingFields(), u);
-    if (auto lock = node.find("lock")) j.lock = parseJointNumbers(*lock, getJointLockFields(), u);
+    const auto& damping = getJointDampingBlock();
+    j.*damping.member = parseJointNumbers(node.at(damping.key), damping.getFields(), u);
+    const auto& lock = getJointLockBlock();
+    if (auto n = node.find(lock.key)) j.*lock.member = parseJointNumbers(*n, lock.getFields(), u);
     return j;
 }
 

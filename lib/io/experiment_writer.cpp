@@ -164,8 +164,10 @@ void writeJoint(YAML::Emitter& out, const Joint& j) {
         else
             writeJointNumbers(out, f.key, getJointSpringFields(), j.*f.spring);
     }
-    writeJointNumbers(out, "damping", getJointDampingFields(), j.damping);
-    if (j.lock) writeJointNumbers(out, "lock", getJointLockFields(), *j.lock);
+    const auto& damping = getJointDampingBlock();
+    writeJointNumbers(out, damping.key, damping.getFields(), j.*damping.member);
+    const auto& lock = getJointLockBlock();
+    if (j.*lock.member) writeJointNumbers(out, lock.key, lock.getFields(), *(j.*lock.member));
     out << YAML::EndMap;
 }
 

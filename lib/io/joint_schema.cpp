@@ -100,4 +100,16 @@ const std::vector<JointNumberField<JointLock>>& getJointLockFields() {
     return fields;
 }
 
+const JointBlockField<JointDamping, JointDamping>& getJointDampingBlock() {
+    static const JointBlockField<JointDamping, JointDamping> block{"damping", &Joint::damping,
+                                                                   getJointDampingFields};
+    return block;
+}
+
+const JointBlockField<JointLock, std::optional<JointLock>>& getJointLockBlock() {
+    static const JointBlockField<JointLock, std::optional<JointLock>> block{"lock", &Joint::lock,
+                                                                            getJointLockFields};
+    return block;
+}
+
 }  // namespace atb::io

@@ -4,9 +4,8 @@
 // numbers of its springs, damping and lock, one entry each: the key, the factor from the body
 // file's units to SI (or whether it is a length or angles), the bounds and where the value lives.
 // The body loader, the resolved writer and the tests' comparisons go through these lists, so a
-// field is added here once. The damping and lock blocks around their lists, the units of an E.7
-// function's rows and the checks across joints (names unique, a tree of segments) stay in the
-// loader.
+// field is added here once. The units of an E.7 function's rows and the checks across joints
+// (names unique, a tree of segments) stay in the loader.
 
 #include <cstddef>
 #include <optional>
@@ -68,6 +67,18 @@ const EnumField<Joint, JointType>& getJointTypeField();
 const std::vector<JointVectorField>& getJointVectorFields();
 const std::vector<JointTorqueField>& getJointTorqueFields();
 const JointFunctionFields& getJointFunctionFields();
+
+// A block of numbers of the joint (each of `getFields`): its damping, required, or its B.5 lock,
+// which a joint that never locks has not (an optional member).
+template <class T, class Member>
+struct JointBlockField {
+    std::string key;
+    Member Joint::*member;
+    const std::vector<JointNumberField<T>>& (*getFields)();
+};
+
+const JointBlockField<JointDamping, JointDamping>& getJointDampingBlock();
+const JointBlockField<JointLock, std::optional<JointLock>>& getJointLockBlock();
 
 const std::vector<JointNumberField<JointSpring>>& getJointSpringFields();
 const std::vector<JointNumberField<JointDamping>>& getJointDampingFields();

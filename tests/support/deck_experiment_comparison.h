@@ -136,9 +136,15 @@ private:
                                f + "." + t.key);
             expectJointFunctions(a.*t.function, b.*t.function, f + "." + t.function_key);
         }
-        expectJointNumbers(io::getJointDampingFields(), a.damping, b.damping, f + ".damping");
-        ASSERT_EQ(a.lock.has_value(), b.lock.has_value()) << f + ".lock";
-        if (a.lock) expectJointNumbers(io::getJointLockFields(), *a.lock, *b.lock, f + ".lock");
+        const auto& damping = io::getJointDampingBlock();
+        expectJointNumbers(damping.getFields(), a.*damping.member, b.*damping.member,
+                           f + "." + damping.key);
+        const auto& lock = io::getJointLockBlock();
+        ASSERT_EQ((a.*lock.member).has_value(), (b.*lock.member).has_value())
+            << f << "." << lock.key;
+        if (a.*lock.member)
+            expectJointNumbers(lock.getFields(), *(a.*lock.member), *(b.*lock.member),
+                               f + "." + lock.key);
     }
 
     void expectBodies(const Body& a, const Body& b) const {
