@@ -67,6 +67,7 @@ TEST(DocsExperimentKeys, EveryFieldOfTheListsIsInTheReference) {
     expectDocumented(text, getFieldKeys(getJointLoadOutputFields()), "outputs.joint_loads");
     expectDocumented(text, getFieldKeys(getSumFields()), "outputs.sums");
     expectDocumented(text, getFieldKeys(getMetricFields()), "metrics");
+    expectDocumented(text, {getConditionFields().quantity_key}, "metrics.when");
 }
 
 }  // namespace

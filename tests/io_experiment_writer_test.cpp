@@ -534,12 +534,12 @@ void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b, V Metric
     expectValuesEqual(a.*m, b.*m, key);
 }
 
-// The condition (`when:`).
-void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b, std::monostate,
-                              const std::string& key) {
-    EXPECT_EQ(a.condition_quantity, b.condition_quantity) << key;
-    EXPECT_EQ(a.direction, b.direction) << key;
-    expectClose(a.threshold, b.threshold, key + ".threshold");
+void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b,
+                              const ConditionFields& (*getFields)(), const std::string& key) {
+    const ConditionFields& f = getFields();
+    EXPECT_EQ(a.*f.quantity, b.*f.quantity) << key << "." << f.quantity_key;
+    EXPECT_EQ(a.*f.direction, b.*f.direction) << key;
+    expectClose(a.*f.threshold, b.*f.threshold, key + ".threshold");
 }
 
 // source_location (where the metric was read, a field of no list) differs by design.

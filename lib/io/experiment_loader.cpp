@@ -527,19 +527,19 @@ std::string formatAlternatives(const std::vector<std::string>& words, bool quote
 }
 
 // The condition's quantity and its threshold under the name of its crossing direction.
-void parseCondition(const YamlNode& node, MetricSpec& m) {
-    std::vector<std::string> keys{kConditionQuantityKey};
+void parseCondition(const YamlNode& node, const ConditionFields& f, MetricSpec& m) {
+    std::vector<std::string> keys{f.quantity_key};
     const std::vector<std::string> crossings = getNames(getCrossingDirectionNames());
     keys.insert(keys.end(), crossings.begin(), crossings.end());
     node.checkKeys(keys);
-    m.condition_quantity = node.at(kConditionQuantityKey).asString();
+    m.*f.quantity = node.at(f.quantity_key).asString();
     const auto given = std::count_if(crossings.begin(), crossings.end(),
                                      [&node](const std::string& c) { return node.has(c); });
     if (given != 1) node.fail("give exactly one of " + formatAlternatives(crossings, false));
     for (const auto& [direction, key] : getCrossingDirectionNames())
         if (auto threshold = node.find(key)) {
-            m.direction = direction;
-            m.threshold = threshold->asDouble();
+            m.*f.direction = direction;
+            m.*f.threshold = threshold->asDouble();
         }
 }
 
@@ -563,7 +563,7 @@ void parseMetricField(const YamlNode& node, const MetricField& f, MetricSpec& m)
             break;
         case K::Condition:
             m.kind = MetricKind::AtCondition;
-            parseCondition(node, m);
+            parseCondition(node, std::get<const ConditionFields& (*)()>(f.member)(), m);
             break;
         case K::Flag:
             m.*std::get<bool M::*>(f.member) = node.asBool();

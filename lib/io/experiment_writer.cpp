@@ -687,10 +687,11 @@ void writeOutputs(YAML::Emitter& out, const Experiment& e) {
     out << YAML::EndMap;
 }
 
-void writeCondition(YAML::Emitter& out, const std::string& key, const MetricSpec& m) {
+void writeCondition(YAML::Emitter& out, const std::string& key, const ConditionFields& f,
+                    const MetricSpec& m) {
     out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
-    writeField(out, kConditionQuantityKey, m.condition_quantity);
-    writeNumber(out, getEnumName(getCrossingDirectionNames(), m.direction), m.threshold);
+    writeField(out, f.quantity_key, m.*f.quantity);
+    writeNumber(out, getEnumName(getCrossingDirectionNames(), m.*f.direction), m.*f.threshold);
     out << YAML::EndMap;
 }
 
@@ -712,7 +713,7 @@ void writeMetricField(YAML::Emitter& out, const MetricField& f, const MetricSpec
                        getEnumName(getMetricPeakNames(), m.*std::get<MetricKind M::*>(f.member)));
             break;
         case K::Condition:
-            writeCondition(out, f.key, m);
+            writeCondition(out, f.key, std::get<const ConditionFields& (*)()>(f.member)(), m);
             break;
         case K::Flag:
             writeField(out, f.key, m.*std::get<bool M::*>(f.member));

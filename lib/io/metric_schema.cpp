@@ -14,12 +14,19 @@ const std::vector<MetricField>& getMetricFields() {
         {"quantity", K::Quantity, true, &M::quantity},
         {"at", K::AtTime, false, &M::time_s},
         {"peak", K::Peak, false, &M::kind},
-        {"when", K::Condition, false, std::monostate{}},
+        {"when", K::Condition, false, &getConditionFields},
         {"relative_to_initial", K::Flag, false, &M::relative_to_initial},
         {"scale", K::Number, false, &M::scale},
         {"reference", K::OptionalNumber, false, &M::reference},
         {"reference_note", K::Text, false, &M::reference_note},
     };
+    return fields;
+}
+
+const ConditionFields& getConditionFields() {
+    using M = MetricSpec;
+    static const ConditionFields fields{"quantity", &M::condition_quantity, &M::direction,
+                                        &M::threshold};
     return fields;
 }
 

@@ -14,6 +14,16 @@
 
 namespace atb::io {
 
+// A condition (`when: {quantity: elbow_angle, rises_above: 1.2}`): the quantity it watches, under
+// quantity_key, and its threshold under the name of its crossing direction
+// (getCrossingDirectionNames, model/enum_names.h).
+struct ConditionFields {
+    std::string quantity_key;
+    std::string MetricSpec::*quantity;
+    CrossingDirection MetricSpec::*direction;
+    double MetricSpec::*threshold;
+};
+
 struct MetricField {
     enum class Kind {
         Name,
@@ -30,16 +40,14 @@ struct MetricField {
     std::string key;
     Kind kind;
     bool required;
-    std::variant<std::monostate, std::string MetricSpec::*, bool MetricSpec::*,
-                 double MetricSpec::*, std::optional<double> MetricSpec::*,
-                 MetricKind MetricSpec::*>
-        member;  // as the kind says; Condition: condition_quantity, direction and threshold
+    std::variant<std::string MetricSpec::*, bool MetricSpec::*, double MetricSpec::*,
+                 std::optional<double> MetricSpec::*, MetricKind MetricSpec::*,
+                 const ConditionFields& (*)()>
+        member;  // as the kind says
 };
 
-// The key of a condition's quantity (`when: {quantity: ..., rises_above: 1.2}`).
-inline const char* const kConditionQuantityKey = "quantity";
-
 const std::vector<MetricField>& getMetricFields();
+const ConditionFields& getConditionFields();
 
 // Whether f is one of the measures (at, peak, when), and the one that `kind` is written with.
 bool isMetricMeasure(const MetricField& f);

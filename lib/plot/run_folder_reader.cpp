@@ -53,7 +53,7 @@ MetricMark readMetric(const YAML::Node& m) {
                 : MetricMark::Kind::PeakMax;
     if (const YAML::Node when = m["when"]) {
         mark.kind = MetricMark::Kind::When;
-        mark.condition_quantity = when[io::kConditionQuantityKey].as<std::string>();
+        mark.condition_quantity = when[io::getConditionFields().quantity_key].as<std::string>();
         for (const auto& [direction, key] : getCrossingDirectionNames())
             if (when[key]) {
                 mark.rises_above = direction == CrossingDirection::RisesAbove;

@@ -384,12 +384,13 @@ private:
         expectValues(a.*m, b.*m, f);
     }
 
-    // The condition (`when:`).
-    void expectMetricMembers(const MetricSpec& a, const MetricSpec& b, std::monostate,
+    void expectMetricMembers(const MetricSpec& a, const MetricSpec& b,
+                             const io::ConditionFields& (*getFields)(),
                              const std::string& f) const {
-        EXPECT_EQ(a.condition_quantity, b.condition_quantity) << f;
-        EXPECT_EQ(a.direction, b.direction) << f;
-        expectNumbers(a.threshold, b.threshold, f + ".threshold");
+        const io::ConditionFields& k = getFields();
+        EXPECT_EQ(a.*k.quantity, b.*k.quantity) << f << "." << k.quantity_key;
+        EXPECT_EQ(a.*k.direction, b.*k.direction) << f;
+        expectNumbers(a.*k.threshold, b.*k.threshold, f + ".threshold");
     }
 
     // source_location (where the metric was read, a field of no list) differs by design.
