@@ -8,6 +8,7 @@
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
 #include "io/environment_schema.h"
+#include "io/muscle_schema.h"
 #include "io/quantity.h"
 
 namespace atb::io {
@@ -352,11 +353,12 @@ NamedFunction parseBeltFriction(const YamlNode& node, const FunctionTable& f,
 // leaves_path a point on_ellipsoid (the wrap test needs its surface normal).
 BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionTable& f,
                          std::optional<double> unit) {
-    node.checkKeys(withFieldKeys({"segment", "point"}, getBeltPointFlagFields(),
+    const PathPointKeys& keys = getPathPointKeys();
+    node.checkKeys(withFieldKeys({keys.segment, keys.position}, getBeltPointFlagFields(),
                                  getBeltPointFunctionFields()));
     BeltPoint p;
-    p.segment = parseSegment(node.at("segment"), body, true);
-    p.p_S_m = parsePoint(node.at("point"), unit);
+    p.segment = parseSegment(node.at(keys.segment), body, true);
+    p.p_S_m = parsePoint(node.at(keys.position), unit);
     for (const FlagField<BeltPoint>& k : getBeltPointFlagFields())
         if (auto b = node.find(k.key)) p.*k.member = b->asBool();
     parseFunctionFields(
@@ -373,10 +375,13 @@ BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionT
     if (!p.on_ellipsoid) return p;
     const Segment* segment = body.findSegment(p.segment);
     if (!segment)
-        node.at("segment").fail("on_ellipsoid needs a body segment (the vehicle has no ellipsoid)");
+        node.at(keys.segment)
+            .fail("on_ellipsoid needs a body segment (the vehicle has no ellipsoid)");
     if (!calcPointOnEllipsoid(segment->contact_ellipsoid, p.p_S_m))
-        node.at("point").fail(
-            "on_ellipsoid: the point is taken from the ellipsoid's centre and must not be zero");
+        node.at(keys.position)
+            .fail(
+                "on_ellipsoid: the point is taken from the ellipsoid's centre and must not be "
+                "zero");
     return p;
 }
 
