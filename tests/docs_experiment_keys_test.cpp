@@ -9,6 +9,7 @@
 
 #include "atb_test_paths.h"
 #include "io/added_mass_schema.h"
+#include "io/loading_schema.h"
 #include "io/environment_schema.h"
 #include "io/metric_schema.h"
 #include "io/output_schema.h"
@@ -48,6 +49,7 @@ TEST(DocsExperimentKeys, EveryFieldOfTheListsIsInTheReference) {
     expectDocumented(text, getFieldKeys(getPostureFields()), "posture");
     expectDocumented(text, getFieldKeys(getOrientationFields()), "posture.segments");
     expectDocumented(text, getFieldKeys(getSeatingFields()), "posture.seat_on");
+    expectDocumented(text, getFieldKeys(getLoadingFields()), "loading");
     expectDocumented(text, getFieldKeys(getAddedMassFields()), "loading.added_masses");
     expectDocumented(text, getFieldKeys(getPlaneFields()), "environment.planes");
     expectDocumented(text, getFieldKeys(getPulseDirectionFields()), "environment.pulse");

@@ -20,6 +20,7 @@
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
+#include "io/loading_schema.h"
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
@@ -362,16 +363,22 @@ void expectMusculaturesEqual(const Musculature& a, const Musculature& b) {
                                    "group " + a.groups[i].name);
 }
 
-void expectLoadingsEqual(const Loading& a, const Loading& b) {
-    expectClose(a.gravity_G_m_per_s2, b.gravity_G_m_per_s2, "gravity");
-    ASSERT_EQ(a.added_masses.size(), b.added_masses.size());
-    for (std::size_t i = 0; i < a.added_masses.size(); ++i) {
-        const AddedMass& x = a.added_masses[i];
-        const AddedMass& y = b.added_masses[i];
+void expectValuesEqual(const std::vector<AddedMass>& a, const std::vector<AddedMass>& b,
+                       const std::string& key) {
+    ASSERT_EQ(a.size(), b.size()) << key;
+    for (std::size_t i = 0; i < a.size(); ++i)
         for (const AddedMassField& f : getAddedMassFields())
-            std::visit([&](auto m) { expectValuesEqual(x.*m, y.*m, "added mass " + f.key); },
-                       f.member);
-    }
+            std::visit(
+                [&](auto m) {
+                    expectValuesEqual(a[i].*m, b[i].*m,
+                                      key + "[" + std::to_string(i) + "]." + f.key);
+                },
+                f.member);
+}
+
+void expectLoadingsEqual(const Loading& a, const Loading& b) {
+    for (const LoadingField& f : getLoadingFields())
+        std::visit([&](auto m) { expectValuesEqual(a.*m, b.*m, "loading." + f.key); }, f.member);
 }
 
 void expectSimulationsEqual(const SimulationSettings& a, const SimulationSettings& b) {

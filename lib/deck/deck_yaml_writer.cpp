@@ -7,6 +7,7 @@
 
 #include "io/experiment_writer.h"
 #include "io/muscle_schema.h"
+#include "io/loading_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
 
@@ -57,7 +58,7 @@ Annotations makeAnnotations(const DeckConversion& c, const YAML::Node& root) {
     a["posture." + io::getPostureKey(&Posture::p_G_base_m)] = p.base_position.describe();
     for (const auto& [segment, source] : p.posture)
         a["posture." + io::getPostureKey(&Posture::segments) + "." + segment] = source.describe();
-    a["loading.gravity"] = p.gravity.describe();
+    a["loading." + io::getLoadingKey(&Loading::gravity_G_m_per_s2)] = p.gravity.describe();
     a["simulation"] = p.simulation.describe();
     for (const auto& [name, source] : p.functions)
         a["environment.functions." + name] = source.describe();

@@ -14,6 +14,7 @@
 #include "io/input_error.h"
 #include "io/input_file.h"
 #include "io/input_kind.h"
+#include "io/loading_schema.h"
 #include "io/metric_schema.h"
 #include "io/musculature_loader.h"
 #include "io/output_schema.h"
@@ -439,16 +440,23 @@ AddedMass parseAddedMass(const YamlNode& node, const Body& body) {
     return a;
 }
 
-Loading parseLoading(const YamlNode& node, const Body& body) {
-    node.checkKeys({"gravity", "added_masses"});
-    Loading l;
-    if (auto g = node.find("gravity")) {
-        l.gravity_G_m_per_s2 = parseVector3Quantity(*g, Dimension::Acceleration);
-        failOnProblem(*g, findGravityProblem(l.gravity_G_m_per_s2));
+void parseLoadingField(const YamlNode& node, const LoadingField& f, const Body& body, Loading& l) {
+    if (f.kind == LoadingField::Kind::Gravity) {
+        Vector3& g_G = l.*std::get<Vector3 Loading::*>(f.member);
+        g_G = parseVector3Quantity(node, Dimension::Acceleration);
+        failOnProblem(node, findGravityProblem(g_G));
+        return;
     }
-    if (auto masses = node.find("added_masses"))
-        for (const YamlNode& m : masses->elements())
-            l.added_masses.push_back(parseAddedMass(m, body));
+    for (const YamlNode& m : node.elements())
+        (l.*std::get<std::vector<AddedMass> Loading::*>(f.member))
+            .push_back(parseAddedMass(m, body));
+}
+
+Loading parseLoading(const YamlNode& node, const Body& body) {
+    node.checkKeys(getFieldKeys(getLoadingFields()));
+    Loading l;
+    for (const LoadingField& f : getLoadingFields())
+        if (auto n = node.find(f.key)) parseLoadingField(*n, f, body, l);
     return l;
 }
 
@@ -476,6 +484,7 @@ double parseSimulationField(const YamlNode& node, const SimulationField& f) {
         case SimulationField::Kind::PositiveTime:
             return parsePositiveTime(node);
         case SimulationField::Kind::NonNegativeTime: {
+
             const double t = parseQuantity(node, Dimension::Time);
             if (!(t >= 0)) node.fail("must be >= 0 s");
             return t;

@@ -13,6 +13,7 @@
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
 #include "io/metric_schema.h"
+#include "io/loading_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
 #include "io/output_schema.h"
@@ -380,10 +381,18 @@ void writeAddedMass(YAML::Emitter& out, const AddedMass& a) {
 
 void writeLoading(YAML::Emitter& out, const Loading& l) {
     out << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
-    writeQuantities(out, "gravity", l.gravity_G_m_per_s2, Dimension::Acceleration);
-    out << YAML::Key << "added_masses" << YAML::Value << YAML::BeginSeq;
-    for (const AddedMass& a : l.added_masses) writeAddedMass(out, a);
-    out << YAML::EndSeq << YAML::EndMap;
+    for (const LoadingField& f : getLoadingFields()) {
+        if (f.kind == LoadingField::Kind::Gravity) {
+            writeQuantities(out, f.key, l.*std::get<Vector3 Loading::*>(f.member),
+                            Dimension::Acceleration);
+            continue;
+        }
+        out << YAML::Key << f.key << YAML::Value << YAML::BeginSeq;
+        for (const AddedMass& a : l.*std::get<std::vector<AddedMass> Loading::*>(f.member))
+            writeAddedMass(out, a);
+        out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
 }
 
 // A function as written under environment.functions, with the dimensions of its argument and

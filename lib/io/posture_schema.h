@@ -64,9 +64,7 @@ const std::vector<SeatingField>& getSeatingFields();
 // The key of the posture field that holds `member`.
 template <class Member>
 const std::string& getPostureKey(Member Posture::*member) {
-    for (const PostureField& f : getPostureFields())
-        if (f.member == decltype(f.member)(member)) return f.key;
-    return getPostureFields().front().key;
+    return getMemberKey(getPostureFields(), member);
 }
 
 }  // namespace atb::io

@@ -15,6 +15,7 @@
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
+#include "io/loading_schema.h"
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
@@ -41,16 +42,10 @@ public:
         EXPECT_EQ(a.selection.locked_joints, b.selection.locked_joints);
         expectPostures(a.posture, b.posture);
         expectMusculatures(a.musculature, b.musculature);
-        expectVectors(a.loading.gravity_G_m_per_s2, b.loading.gravity_G_m_per_s2, "gravity");
-        ASSERT_EQ(a.loading.added_masses.size(), b.loading.added_masses.size());
-        for (std::size_t i = 0; i < a.loading.added_masses.size(); ++i)
-            for (const io::AddedMassField& f : io::getAddedMassFields())
-                std::visit(
-                    [&](auto m) {
-                        expectValues(a.loading.added_masses[i].*m, b.loading.added_masses[i].*m,
-                                     "added mass " + std::to_string(i) + "." + f.key);
-                    },
-                    f.member);
+        for (const io::LoadingField& f : io::getLoadingFields())
+            std::visit(
+                [&](auto m) { expectValues(a.loading.*m, b.loading.*m, "loading." + f.key); },
+                f.member);
         expectSimulations(a.simulation, b.simulation);
         expectEnvironments(a.environment, b.environment);
         expectOutputs(a, b);
@@ -83,6 +78,18 @@ private:
     void expectValues(const std::optional<double>& a, const std::optional<double>& b,
                       const std::string& f) const {
         expectOptional(a, b, f);
+    }
+
+    void expectValues(const std::vector<AddedMass>& a, const std::vector<AddedMass>& b,
+                      const std::string& f) const {
+        ASSERT_EQ(a.size(), b.size()) << f;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            for (const io::AddedMassField& k : io::getAddedMassFields())
+                std::visit(
+                    [&](auto m) {
+                        expectValues(a[i].*m, b[i].*m, f + "[" + std::to_string(i) + "]." + k.key);
+                    },
+                    k.member);
     }
 
     void expectOptional(const std::optional<double>& a, const std::optional<double>& b,
