@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "atb_test_paths.h"
-#include "io/added_mass_schema.h"
-#include "io/loading_schema.h"
 #include "io/environment_schema.h"
+#include "io/loading_schema.h"
 #include "io/metric_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "support/atb_process.h"
 
@@ -46,6 +46,7 @@ TEST(DocsExperimentKeys, EveryFieldOfTheListsIsInTheReference) {
         atb::testing::readFile(std::string(ATB_SOURCE_DIR) + "/docs/experiment-reference.md");
     ASSERT_FALSE(text.empty());
     EXPECT_FALSE(isDocumented(text, "lateral_frictions"));  // a word, not a part of one
+    expectDocumented(text, getFieldKeys(getSelectionFields()), "body");
     expectDocumented(text, getFieldKeys(getPostureFields()), "posture");
     expectDocumented(text, getFieldKeys(getOrientationFields()), "posture.segments");
     expectDocumented(text, getFieldKeys(getSeatingFields()), "posture.seat_on");

@@ -27,6 +27,7 @@
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "io/yaml_node.h"
 #include "support/label_comparison.h"
@@ -287,10 +288,8 @@ void expectBodiesEqual(const Body& a, const Body& b) {
 }
 
 void expectSelectionsEqual(const BodySelection& a, const BodySelection& b) {
-    EXPECT_EQ(a.segments, b.segments);
-    EXPECT_EQ(a.base, b.base);
-    EXPECT_EQ(a.base_joint, b.base_joint);
-    EXPECT_EQ(a.locked_joints, b.locked_joints);
+    for (const SelectionField& f : getSelectionFields())
+        std::visit([&](auto m) { EXPECT_EQ(a.*m, b.*m) << "body." << f.key; }, f.member);
 }
 
 // Numbers and vectors to round-off, the rest exactly.

@@ -5,11 +5,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "io/experiment_schema.h"
 #include "io/experiment_writer.h"
-#include "io/muscle_schema.h"
 #include "io/loading_schema.h"
+#include "io/muscle_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
+#include "io/selection_schema.h"
 
 namespace atb::deck {
 
@@ -37,41 +39,49 @@ void annotateList(Annotations& a, const std::string& list, const std::vector<Car
 // The writer puts consecutive muscles of one region and side into one inline file each.
 void annotateMuscles(Annotations& a, const YAML::Node& root,
                      const std::vector<CardSource>& sources) {
+    const std::string& musculature = io::getExperimentKeys().musculature;
+    const std::string& inlineFile = io::getSourceKeys().inline_data;
     std::size_t next = 0;
-    const YAML::Node files = root["musculature"];
+    const YAML::Node files = root[musculature];
     for (std::size_t f = 0; f < files.size(); ++f) {
-        const YAML::Node muscles = files[f]["inline"][io::getMuscleListKey()];
+        const YAML::Node muscles = files[f][inlineFile][io::getMuscleListKey()];
         for (std::size_t m = 0; m < muscles.size() && next < sources.size(); ++m)
-            a[getIndexPath(getIndexPath("musculature", f) + ".inline." + io::getMuscleListKey(),
-                           m)] = sources[next++].describe();
+            a[getIndexPath(
+                getIndexPath(musculature, f) + "." + inlineFile + "." + io::getMuscleListKey(),
+                m)] = sources[next++].describe();
     }
 }
 
 Annotations makeAnnotations(const DeckConversion& c, const YAML::Node& root) {
     const DeckProvenance& p = c.provenance;
     const Experiment& e = c.experiment;
+    const io::ExperimentKeys& keys = io::getExperimentKeys();
+    const io::EnvironmentKeys& env = io::getEnvironmentKeys();
+    const std::string environment = keys.environment + ".";
     Annotations a;
     const io::BodyListKeys& body = io::getBodyListKeys();
-    annotateList(a, "body.inline." + body.segments, p.segments);
+    const std::string inlineBody = keys.body + "." + io::getSourceKeys().inline_data + ".";
+    annotateList(a, inlineBody + body.segments, p.segments);
     for (std::size_t j = 0; j < p.joints.size(); ++j)
-        a[getIndexPath("body.inline." + body.joints, j)] = joinSources(p.joints[j]);
-    a["posture." + io::getPostureKey(&Posture::p_G_base_m)] = p.base_position.describe();
+        a[getIndexPath(inlineBody + body.joints, j)] = joinSources(p.joints[j]);
+    const std::string posture = keys.posture + ".";
+    a[posture + io::getPostureKey(&Posture::p_G_base_m)] = p.base_position.describe();
     for (const auto& [segment, source] : p.posture)
-        a["posture." + io::getPostureKey(&Posture::segments) + "." + segment] = source.describe();
-    a["loading." + io::getLoadingKey(&Loading::gravity_G_m_per_s2)] = p.gravity.describe();
-    a["simulation"] = p.simulation.describe();
+        a[posture + io::getPostureKey(&Posture::segments) + "." + segment] = source.describe();
+    a[keys.loading + "." + io::getLoadingKey(&Loading::gravity_G_m_per_s2)] = p.gravity.describe();
+    a[keys.simulation] = p.simulation.describe();
     for (const auto& [name, source] : p.functions)
-        a["environment.functions." + name] = source.describe();
+        a[environment + env.functions + "." + name] = source.describe();
     for (std::size_t i = 0; i < e.environment.planes.size(); ++i)
-        a[getIndexPath("environment.planes", i)] =
+        a[getIndexPath(environment + env.planes, i)] =
             p.planes.at(e.environment.planes[i].name).describe();
-    annotateList(a, "environment.contacts", p.contacts);
-    annotateList(a, "environment.segment_contacts", p.segment_contacts);
-    annotateList(a, "environment.belts", p.belts);
-    a["environment.pulse"] = p.pulse.describe();
+    annotateList(a, environment + env.contacts, p.contacts);
+    annotateList(a, environment + env.segment_contacts, p.segment_contacts);
+    annotateList(a, environment + env.belts, p.belts);
+    a[environment + env.pulse] = p.pulse.describe();
     annotateMuscles(a, root, p.muscles);
-    a["outputs"] = "H cards";
-    annotateList(a, "metrics", p.metrics);
+    a[keys.outputs] = "H cards";
+    annotateList(a, keys.metrics, p.metrics);
     return a;
 }
 

@@ -8,6 +8,7 @@
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
 #include "io/environment_schema.h"
+#include "io/experiment_schema.h"
 #include "io/muscle_schema.h"
 #include "io/quantity.h"
 
@@ -101,9 +102,9 @@ TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
     return t;
 }
 
-FunctionTable parseFunctions(const YamlNode& root) {
+FunctionTable parseFunctions(const std::optional<YamlNode>& functions) {
     FunctionTable table;
-    if (auto functions = root.find("functions"))
+    if (functions)
         for (const auto& [name, node] : functions->entries())
             table[name] = parseFunction(name, node);
     return table;
@@ -431,25 +432,25 @@ VehiclePulse parsePulse(const YamlNode& node, const FunctionTable& f) {
 }  // namespace
 
 Environment loadEnvironment(const YamlNode& node, const Body& body) {
-    node.checkKeys({"functions", "planes", "contacts", "segment_contacts", "belts", "pulse",
-                    "fixed_segments"});
-    const FunctionTable functions = parseFunctions(node);
+    const EnvironmentKeys& keys = getEnvironmentKeys();
+    node.checkKeys(keys.getAll());
+    const FunctionTable functions = parseFunctions(node.find(keys.functions));
     Environment e;
-    if (auto planes = node.find("planes"))
+    if (auto planes = node.find(keys.planes))
         for (const YamlNode& p : planes->elements()) e.planes.push_back(parsePlane(p, body));
-    if (auto contacts = node.find("contacts"))
+    if (auto contacts = node.find(keys.contacts))
         for (const YamlNode& c : contacts->elements())
             for (PlaneContact& pc : parseContacts(c, body, e.planes, functions))
                 e.contacts.push_back(pc);
-    if (auto contacts = node.find("segment_contacts"))
+    if (auto contacts = node.find(keys.segment_contacts))
         for (const YamlNode& c : contacts->elements())
             e.segment_contacts.push_back(
                 parseSegmentContact(c, body, functions, e.segment_contacts));
-    if (auto belts = node.find("belts"))
+    if (auto belts = node.find(keys.belts))
         for (const YamlNode& b : belts->elements())
             e.belts.push_back(parseBelt(b, body, functions));
-    if (auto pulse = node.find("pulse")) e.pulse = parsePulse(*pulse, functions);
-    if (auto fixed = node.find("fixed_segments"))
+    if (auto pulse = node.find(keys.pulse)) e.pulse = parsePulse(*pulse, functions);
+    if (auto fixed = node.find(keys.fixed_segments))
         for (const YamlNode& s : fixed->elements())
             e.fixed_segments.push_back(parseSegment(s, body, false));
     return e;

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <set>
 
 #include "io/added_mass_schema.h"
 #include "io/body_loader.h"
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
 #include "io/environment_loader.h"
+#include "io/experiment_schema.h"
 #include "io/folder_name.h"
 #include "io/input_error.h"
 #include "io/input_file.h"
@@ -22,6 +22,7 @@
 #include "io/posture_schema.h"
 #include "io/quantity.h"
 #include "io/reference_loader.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "sim/run_budget.h"
 
@@ -189,14 +190,16 @@ std::vector<JointLoadOutput> parseJointLoadOutputs(const YamlNode& node, const E
 
 // Contacts and fixed segments act on simulated segments only.
 void checkEnvironmentSegments(const YamlNode& node, const Experiment& e) {
+    const EnvironmentKeys& keys = getEnvironmentKeys();
     for (const PlaneContact& c : e.environment.contacts)
         if (!contains(e.selection.segments, c.segment))
-            node.at("contacts").fail("contact segment " + c.segment + " is not simulated");
+            node.at(keys.contacts).fail("contact segment " + c.segment + " is not simulated");
     for (const std::string& s : e.environment.fixed_segments) {
         if (!contains(e.selection.segments, s))
-            node.at("fixed_segments").fail("segment " + s + " is not simulated");
+            node.at(keys.fixed_segments).fail("segment " + s + " is not simulated");
         if (s == e.selection.base && e.selection.base_joint == BaseJoint::Weld)
-            node.at("fixed_segments").fail("the base " + s + " is already welded to the vehicle");
+            node.at(keys.fixed_segments)
+                .fail("the base " + s + " is already welded to the vehicle");
     }
 }
 
@@ -223,32 +226,64 @@ YamlNode loadReferencedFile(const YamlNode& field) {
 }
 
 Body parseBodySource(const YamlNode& node) {
-    if (auto inlineBody = node.find("inline")) return loadBody(*inlineBody);
-    return loadBody(loadReferencedFile(node.at("file")));
+    const SourceKeys& keys = getSourceKeys();
+    if (auto inlineBody = node.find(keys.inline_data)) return loadBody(*inlineBody);
+    return loadBody(loadReferencedFile(node.at(keys.file)));
 }
 
+// Distinct segments of the body.
+std::vector<std::string> parseSelectedSegments(const YamlNode& node, const Body& body) {
+    std::vector<std::string> segments;
+    for (const YamlNode& s : node.elements()) {
+        const std::string name = parseSegmentName(s, body);
+        if (contains(segments, name)) s.fail("segment listed twice");
+        segments.push_back(name);
+    }
+    return segments;
+}
+
+void parseSelectionField(const YamlNode& node, const SelectionField& f, const Body& body,
+                         BodySelection& sel) {
+    using K = SelectionField::Kind;
+    using S = BodySelection;
+    switch (f.kind) {
+        case K::Segments:
+            sel.*std::get<std::vector<std::string> S::*>(f.member) =
+                parseSelectedSegments(node, body);
+            break;
+        case K::Base: {
+            const std::string base = parseSegmentName(node, body);
+            if (!contains(sel.segments, base))
+                node.fail("the base segment must be one of body.segments");
+            sel.*std::get<std::string S::*>(f.member) = base;
+            break;
+        }
+        case K::BaseJoint:
+            sel.*std::get<BaseJoint S::*>(f.member) =
+                parseEnum(node, getBaseJointNames(), "base joint");
+            break;
+        case K::LockedJoints:
+            for (const YamlNode& j : node.elements())
+                (sel.*std::get<std::vector<std::string> S::*>(f.member))
+                    .push_back(parseSimulatedJoint(j, body, sel, "a locked joint").name);
+            break;
+    }
+}
+
+// The segments are read first: the base and the locked joints must be simulated.
 BodySelection parseSelection(const YamlNode& node, const Body& body) {
     BodySelection sel;
-    if (auto segments = node.find("segments")) {
-        std::set<std::string> seen;
-        for (const YamlNode& s : segments->elements()) {
-            sel.segments.push_back(parseSegmentName(s, body));
-            if (!seen.insert(sel.segments.back()).second) s.fail("segment listed twice");
-        }
-    } else {
-        sel.segments = getSegmentNames(body);
-    }
-    const YamlNode base = node.at("base");
-    sel.base = parseSegmentName(base, body);
-    if (!contains(sel.segments, sel.base))
-        base.fail("the base segment must be one of body.segments");
-    if (auto joint = node.find("base_joint"))
-        sel.base_joint = parseEnum(*joint, getBaseJointNames(), "base joint");
-    if (auto locked = node.find("locked_joints")) {
-        for (const YamlNode& j : locked->elements())
-            sel.locked_joints.push_back(parseSimulatedJoint(j, body, sel, "a locked joint").name);
-    }
+    sel.segments = getSegmentNames(body);
+    for (const SelectionField& f : getSelectionFields())
+        if (auto n = findFieldNode(node, f.key, f.required)) parseSelectionField(*n, f, body, sel);
     return sel;
+}
+
+std::vector<std::string> getBodyKeys() {
+    const SourceKeys& source = getSourceKeys();
+    std::vector<std::string> keys{source.file, source.inline_data};
+    for (const std::string& k : getFieldKeys(getSelectionFields())) keys.push_back(k);
+    return keys;
 }
 
 // The simulated segments must form one tree through the base.
@@ -332,11 +367,12 @@ void readPostureKeys(const YamlNode& node, const Body& body, Posture& p) {
 // The experiment's posture, optionally from a posture file (`file:`, relative to the
 // experiment) whose keys the experiment's own keys then replace.
 Posture parsePosture(const YamlNode& node, const Body& body) {
+    const std::string& fileKey = getSourceKeys().file;
     std::vector<std::string> keys = getFieldKeys(getPostureFields());
-    keys.push_back("file");
+    keys.push_back(fileKey);
     node.checkKeys(keys);
     Posture p;
-    if (auto f = node.find("file")) {
+    if (auto f = node.find(fileKey)) {
         const YamlNode file = loadReferencedFile(*f);
         std::vector<std::string> fileKeys = getFieldKeys(getPostureFields());
         fileKeys.push_back("units");  // a posture file declares its own units (docs/units.md)
@@ -383,12 +419,13 @@ void appendMusculature(Musculature& into, Musculature more, const YamlNode& wher
 }
 
 Musculature parseMusculature(const YamlNode& list, const Body& body) {
+    const SourceKeys& source = getSourceKeys();
     Musculature out;
     for (const YamlNode& entry : list.elements()) {
-        entry.checkKeys({"file", "inline", "side", "include", "corrections"});
+        entry.checkKeys({source.file, source.inline_data, "side", "include", "corrections"});
         const MuscleFileSelection selection = parseMuscleSelection(entry);
-        const YamlNode file =
-            entry.find("inline") ? entry.at("inline") : loadReferencedFile(entry.at("file"));
+        const std::optional<YamlNode> data = entry.find(source.inline_data);
+        const YamlNode file = data ? *data : loadReferencedFile(entry.at(source.file));
         appendMusculature(out, loadMuscleFile(file, body, selection, entry), entry);
     }
     return out;
@@ -484,7 +521,6 @@ double parseSimulationField(const YamlNode& node, const SimulationField& f) {
         case SimulationField::Kind::PositiveTime:
             return parsePositiveTime(node);
         case SimulationField::Kind::NonNegativeTime: {
-
             const double t = parseQuantity(node, Dimension::Time);
             if (!(t >= 0)) node.fail("must be >= 0 s");
             return t;
@@ -607,62 +643,65 @@ MetricSpec parseMetric(const YamlNode& node) {
 
 Experiment loadExperiment(const YamlNode& root) {
     checkInputKind(root, {InputKind::Experiment}, "an experiment");
-    if (auto units = root.find("units")) DeclaredUnits::parse(*units);
-    root.checkKeys({"name", "description", "units", "body", "posture", "musculature",
-                    "muscle_parameters", "voluntary_groups", "loading", "environment", "simulation",
-                    "outputs", "metrics", "control", "comparisons", "references"});
+    const ExperimentKeys& keys = getExperimentKeys();
+    if (auto units = root.find(keys.units)) DeclaredUnits::parse(*units);
+    root.checkKeys(keys.getAll());
     Experiment e;
-    e.name = root.at("name").asString();
+    e.name = root.at(keys.name).asString();
     if (const std::optional<std::string> problem = findFolderNameProblem(e.name))
-        root.at("name").fail(*problem);
-    if (auto d = root.find("description")) e.description = d->asString();
+        root.at(keys.name).fail(*problem);
+    if (auto d = root.find(keys.description)) e.description = d->asString();
     e.source_file = root.file();
-    const YamlNode bodyNode = root.at("body");
-    bodyNode.checkKeys({"file", "inline", "segments", "base", "base_joint", "locked_joints"});
+    const YamlNode bodyNode = root.at(keys.body);
+    bodyNode.checkKeys(getBodyKeys());
     e.body = parseBodySource(bodyNode);
     e.selection = parseSelection(bodyNode, e.body);
     checkSimulatedTree(bodyNode, e.body, e.selection);
-    if (auto p = root.find("posture")) e.posture = parsePosture(*p, e.body);
+    if (auto p = root.find(keys.posture)) e.posture = parsePosture(*p, e.body);
     if (e.posture.v_G_base_m_per_s != Vector3{} && e.selection.base_joint == BaseJoint::Weld)
-        root.at("posture")
-            .at("base_velocity")
+        root.at(keys.posture)
+            .at(getPostureKey(&Posture::v_G_base_m_per_s))
             .fail("the base " + e.selection.base +
                   " is welded to the vehicle: base_velocity "
                   "needs body.base_joint: free");
-    if (auto m = root.find("musculature")) e.musculature = parseMusculature(*m, e.body);
-    if (auto params = root.find("muscle_parameters")) applyMuscleParameters(*params, e.musculature);
+    if (auto m = root.find(keys.musculature)) e.musculature = parseMusculature(*m, e.body);
+    if (auto params = root.find(keys.muscle_parameters))
+        applyMuscleParameters(*params, e.musculature);
     foldFscaleFactors(e.musculature);
-    if (auto v = root.find("voluntary_groups"))
+    if (auto v = root.find(keys.voluntary_groups))
         e.voluntary_groups = parseVoluntaryGroups(*v, e.musculature);
-    if (auto l = root.find("loading")) e.loading = parseLoading(*l, e.body);
-    if (auto env = root.find("environment")) {
+    if (auto l = root.find(keys.loading)) e.loading = parseLoading(*l, e.body);
+    if (auto env = root.find(keys.environment)) {
         e.environment = loadEnvironment(*env, e.body);
         checkEnvironmentSegments(*env, e);
     }
-    if (e.posture.seating) checkSeatingPlanes(root.at("posture").at("seat_on"), e);
-    e.simulation = parseSimulation(root.at("simulation"));
-    if (auto o = root.find("outputs")) {
-        o->checkKeys({"segments", "points", "accelerometers", "segment_angles", "angular",
-                      "joint_loads", "muscle_moments", "sums"});
-        if (auto points = o->find("points"))
+    if (e.posture.seating)
+        checkSeatingPlanes(root.at(keys.posture).at(getPostureKey(&Posture::seating)), e);
+    e.simulation = parseSimulation(root.at(keys.simulation));
+    if (auto o = root.find(keys.outputs)) {
+        const OutputKeys& outputs = getOutputKeys();
+        o->checkKeys(outputs.getAll());
+        if (auto points = o->find(outputs.points))
             for (const YamlNode& p : points->elements())
                 e.point_outputs.push_back(parseOutput(p, getPointOutputFields(), e));
-        if (auto accelerometers = o->find("accelerometers"))
+        if (auto accelerometers = o->find(outputs.accelerometers))
             for (const YamlNode& a : accelerometers->elements())
                 e.accelerometers.push_back(parseAccelerometer(a, e));
-        if (auto segs = o->find("segments")) e.segment_outputs = parseSegmentOutputs(*segs, e);
-        if (auto angles = o->find("segment_angles"))
+        if (auto segs = o->find(outputs.segments))
+            e.segment_outputs = parseSegmentOutputs(*segs, e);
+        if (auto angles = o->find(outputs.segment_angles))
             for (const YamlNode& a : angles->elements())
                 e.segment_angles.push_back(parseOutput(a, getSegmentAngleFields(), e));
-        if (auto a = o->find("angular")) e.angular_outputs = parseAngularOutputs(*a, e);
-        if (auto loads = o->find("joint_loads")) e.joint_loads = parseJointLoadOutputs(*loads, e);
-        if (auto m = o->find("muscle_moments"))
+        if (auto a = o->find(outputs.angular)) e.angular_outputs = parseAngularOutputs(*a, e);
+        if (auto loads = o->find(outputs.joint_loads))
+            e.joint_loads = parseJointLoadOutputs(*loads, e);
+        if (auto m = o->find(outputs.muscle_moments))
             e.muscle_moment_joints = parseMuscleMomentJoints(*m, e);
-        if (auto sums = o->find("sums"))
+        if (auto sums = o->find(outputs.sums))
             for (const YamlNode& s : sums->elements())
                 e.sums.push_back(parseOutput(s, getSumFields(), e));
     }
-    if (auto metrics = root.find("metrics"))
+    if (auto metrics = root.find(keys.metrics))
         for (const YamlNode& m : metrics->elements()) e.metrics.push_back(parseMetric(m));
     return e;
 }
@@ -718,13 +757,15 @@ ExperimentPlan loadExperimentPlan(const std::string& path,
 
 ExperimentPlan loadExperimentPlan(const YamlNode& root) {
     ExperimentPlan plan{loadExperiment(root), std::nullopt, {}, {}};
-    if (auto control = root.find("control")) plan.control = loadControl(root, *control);
-    if (auto comparisons = root.find("comparisons")) {
+    const ExperimentKeys& keys = getExperimentKeys();
+    if (auto control = root.find(keys.control)) plan.control = loadControl(root, *control);
+    if (auto comparisons = root.find(keys.comparisons)) {
         if (!plan.control) comparisons->fail("comparisons need a control case (control:)");
         for (const YamlNode& c : comparisons->elements())
             plan.comparisons.push_back(parseComparison(c, plan.main));
     }
-    if (auto references = root.find("references")) plan.references = parseReferences(*references);
+    if (auto references = root.find(keys.references))
+        plan.references = parseReferences(*references);
     return plan;
 }
 

@@ -11,15 +11,17 @@
 
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
+#include "io/experiment_schema.h"
 #include "io/joint_schema.h"
-#include "io/metric_schema.h"
 #include "io/loading_schema.h"
+#include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/quantity.h"
 #include "io/segment_schema.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "model/enum_names.h"
 
@@ -186,13 +188,19 @@ void writeBodyData(YAML::Emitter& out, const Body& body) {
 }
 
 void writeBody(YAML::Emitter& out, const Body& body, const BodySelection& sel) {
-    out << YAML::Key << "body" << YAML::Value << YAML::BeginMap << YAML::Key << "inline"
-        << YAML::Value;
+    using S = BodySelection;
+    out << YAML::Key << getExperimentKeys().body << YAML::Value << YAML::BeginMap << YAML::Key
+        << getSourceKeys().inline_data << YAML::Value;
     writeBodyData(out, body);
-    writeStrings(out, "segments", sel.segments);
-    writeField(out, "base", sel.base);
-    writeField(out, "base_joint", getEnumName(getBaseJointNames(), sel.base_joint));
-    writeStrings(out, "locked_joints", sel.locked_joints);
+    for (const SelectionField& f : getSelectionFields()) {
+        if (auto names = std::get_if<std::vector<std::string> S::*>(&f.member))
+            writeStrings(out, f.key, sel.*(*names));
+        else if (auto name = std::get_if<std::string S::*>(&f.member))
+            writeField(out, f.key, sel.*(*name));
+        else
+            writeField(out, f.key,
+                       getEnumName(getBaseJointNames(), sel.*std::get<BaseJoint S::*>(f.member)));
+    }
     out << YAML::EndMap;
 }
 
@@ -247,7 +255,7 @@ void writePostureField(YAML::Emitter& out, const PostureField& f, const Posture&
 }
 
 void writePosture(YAML::Emitter& out, const Posture& p) {
-    out << YAML::Key << "posture" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << getExperimentKeys().posture << YAML::Value << YAML::BeginMap;
     for (const PostureField& f : getPostureFields()) writePostureField(out, f, p);
     out << YAML::EndMap;
 }
@@ -345,7 +353,7 @@ void writeMuscleRun(YAML::Emitter& out, const MuscleRun& run,
     const char* side = run.side == "l" ? "left" : "right";
     out << YAML::BeginMap;
     writeField(out, "side", side);
-    out << YAML::Key << "inline" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << getSourceKeys().inline_data << YAML::Value << YAML::BeginMap;
     writeField(out, "region", run.region);
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time});
     writeField(out, "side", side);
@@ -357,7 +365,7 @@ void writeMuscleRun(YAML::Emitter& out, const MuscleRun& run,
 
 // Every group goes with the first file; the loader keeps each group name once, in order.
 void writeMusculature(YAML::Emitter& out, const Musculature& m) {
-    out << YAML::Key << "musculature" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << getExperimentKeys().musculature << YAML::Value << YAML::BeginSeq;
     const std::vector<MuscleRun> runs = splitIntoRuns(m);
     for (std::size_t i = 0; i < runs.size(); ++i)
         writeMuscleRun(out, runs[i], i == 0 ? m.groups : std::vector<MuscleGroup>{});
@@ -380,7 +388,7 @@ void writeAddedMass(YAML::Emitter& out, const AddedMass& a) {
 }
 
 void writeLoading(YAML::Emitter& out, const Loading& l) {
-    out << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << getExperimentKeys().loading << YAML::Value << YAML::BeginMap;
     for (const LoadingField& f : getLoadingFields()) {
         if (f.kind == LoadingField::Kind::Gravity) {
             writeQuantities(out, f.key, l.*std::get<Vector3 Loading::*>(f.member),
@@ -593,35 +601,36 @@ void writeBelt(YAML::Emitter& out, const Belt& b) {
 }
 
 void writeEnvironment(YAML::Emitter& out, const Environment& env) {
-    out << YAML::Key << "environment" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "functions" << YAML::Value << YAML::BeginMap;
+    const EnvironmentKeys& keys = getEnvironmentKeys();
+    out << YAML::Key << getExperimentKeys().environment << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << keys.functions << YAML::Value << YAML::BeginMap;
     for (const FunctionUse& use : collectFunctions(env)) writeFunction(out, use);
     out << YAML::EndMap;
-    out << YAML::Key << "planes" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << keys.planes << YAML::Value << YAML::BeginSeq;
     for (const Plane& p : env.planes) writePlane(out, p);
     out << YAML::EndSeq;
-    out << YAML::Key << "contacts" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << keys.contacts << YAML::Value << YAML::BeginSeq;
     for (const PlaneContact& c : env.contacts) writeContact(out, c);
     out << YAML::EndSeq;
-    out << YAML::Key << "segment_contacts" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << keys.segment_contacts << YAML::Value << YAML::BeginSeq;
     for (const SegmentContact& c : env.segment_contacts) writeSegmentContact(out, c);
     out << YAML::EndSeq;
-    out << YAML::Key << "belts" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << keys.belts << YAML::Value << YAML::BeginSeq;
     for (const Belt& b : env.belts) writeBelt(out, b);
     out << YAML::EndSeq;
     if (env.pulse) {
-        out << YAML::Key << "pulse" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        out << YAML::Key << keys.pulse << YAML::Value << YAML::Flow << YAML::BeginMap;
         for (const DirectionField<VehiclePulse>& k : getPulseDirectionFields())
             writeVector(out, k.key, (*env.pulse).*k.member);
         writeFunctionFields(out, getPulseFunctionFields(), *env.pulse);
         out << YAML::EndMap;
     }
-    writeStrings(out, "fixed_segments", env.fixed_segments);
+    writeStrings(out, keys.fixed_segments, env.fixed_segments);
     out << YAML::EndMap;
 }
 
 void writeSimulation(YAML::Emitter& out, const SimulationSettings& s) {
-    out << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << getExperimentKeys().simulation << YAML::Value << YAML::BeginMap;
     writeField(out, "integrator", getEnumName(getIntegratorNames(), s.integrator));
     for (const SimulationField& f : getSimulationFields()) {
         if (f.isWritten && !f.isWritten(s)) continue;
@@ -684,15 +693,16 @@ void writeOutputList(YAML::Emitter& out, const std::string& key, const std::vect
 }
 
 void writeOutputs(YAML::Emitter& out, const Experiment& e) {
-    out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
-    writeStrings(out, "segments", e.segment_outputs);
-    writeOutputList(out, "points", e.point_outputs, getPointOutputFields());
-    writeOutputList(out, "accelerometers", e.accelerometers, getAccelerometerFields());
-    writeOutputList(out, "segment_angles", e.segment_angles, getSegmentAngleFields());
-    writeOutputList(out, "angular", e.angular_outputs, getAngularOutputFields());
-    writeOutputList(out, "joint_loads", e.joint_loads, getJointLoadOutputFields());
-    writeStrings(out, "muscle_moments", e.muscle_moment_joints);
-    writeOutputList(out, "sums", e.sums, getSumFields(), YAML::Block);
+    const OutputKeys& keys = getOutputKeys();
+    out << YAML::Key << getExperimentKeys().outputs << YAML::Value << YAML::BeginMap;
+    writeStrings(out, keys.segments, e.segment_outputs);
+    writeOutputList(out, keys.points, e.point_outputs, getPointOutputFields());
+    writeOutputList(out, keys.accelerometers, e.accelerometers, getAccelerometerFields());
+    writeOutputList(out, keys.segment_angles, e.segment_angles, getSegmentAngleFields());
+    writeOutputList(out, keys.angular, e.angular_outputs, getAngularOutputFields());
+    writeOutputList(out, keys.joint_loads, e.joint_loads, getJointLoadOutputFields());
+    writeStrings(out, keys.muscle_moments, e.muscle_moment_joints);
+    writeOutputList(out, keys.sums, e.sums, getSumFields(), YAML::Block);
     out << YAML::EndMap;
 }
 
@@ -747,7 +757,7 @@ void writeMetric(YAML::Emitter& out, const MetricSpec& m) {
 }
 
 void writeMetrics(YAML::Emitter& out, const std::vector<MetricSpec>& metrics) {
-    out << YAML::Key << "metrics" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << getExperimentKeys().metrics << YAML::Value << YAML::BeginSeq;
     for (const MetricSpec& m : metrics) writeMetric(out, m);
     out << YAML::EndSeq;
 }
@@ -757,12 +767,13 @@ void writeMetrics(YAML::Emitter& out, const std::vector<MetricSpec>& metrics) {
 std::string writeResolvedExperiment(const Experiment& e) {
     YAML::Emitter out;
     out << YAML::BeginMap;
-    writeField(out, "name", e.name);
-    writeOptionalText(out, "description", e.description);
+    const ExperimentKeys& keys = getExperimentKeys();
+    writeField(out, keys.name, e.name);
+    writeOptionalText(out, keys.description, e.description);
     writeBody(out, e.body, e.selection);
     writePosture(out, e.posture);
     writeMusculature(out, e.musculature);
-    writeStrings(out, "voluntary_groups", e.voluntary_groups);
+    writeStrings(out, keys.voluntary_groups, e.voluntary_groups);
     writeLoading(out, e.loading);
     writeEnvironment(out, e.environment);
     writeSimulation(out, e.simulation);

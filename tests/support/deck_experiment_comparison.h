@@ -22,6 +22,7 @@
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "model/experiment.h"
 #include "support/label_comparison.h"
@@ -36,10 +37,10 @@ public:
         EXPECT_EQ(a.name, b.name);
         EXPECT_EQ(a.description, b.description);
         expectBodies(a.body, b.body);
-        EXPECT_EQ(a.selection.segments, b.selection.segments);
-        EXPECT_EQ(a.selection.base, b.selection.base);
-        EXPECT_EQ(a.selection.base_joint, b.selection.base_joint);
-        EXPECT_EQ(a.selection.locked_joints, b.selection.locked_joints);
+        for (const io::SelectionField& f : io::getSelectionFields())
+            std::visit(
+                [&](auto m) { EXPECT_EQ(a.selection.*m, b.selection.*m) << "body." << f.key; },
+                f.member);
         expectPostures(a.posture, b.posture);
         expectMusculatures(a.musculature, b.musculature);
         for (const io::LoadingField& f : io::getLoadingFields())

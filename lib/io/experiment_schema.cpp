@@ -1,0 +1,70 @@
+#include "io/experiment_schema.h"
+
+namespace atb::io {
+
+std::vector<std::string> ExperimentKeys::getAll() const {
+    return {name,
+            description,
+            units,
+            body,
+            posture,
+            musculature,
+            muscle_parameters,
+            voluntary_groups,
+            loading,
+            environment,
+            simulation,
+            outputs,
+            metrics,
+            control,
+            comparisons,
+            references};
+}
+
+std::vector<std::string> EnvironmentKeys::getAll() const {
+    return {functions, planes, contacts, segment_contacts, belts, pulse, fixed_segments};
+}
+
+std::vector<std::string> OutputKeys::getAll() const {
+    return {segments, points,      accelerometers, segment_angles,
+            angular,  joint_loads, muscle_moments, sums};
+}
+
+const ExperimentKeys& getExperimentKeys() {
+    static const ExperimentKeys keys{"name",
+                                     "description",
+                                     "units",
+                                     "body",
+                                     "posture",
+                                     "musculature",
+                                     "muscle_parameters",
+                                     "voluntary_groups",
+                                     "loading",
+                                     "environment",
+                                     "simulation",
+                                     "outputs",
+                                     "metrics",
+                                     "control",
+                                     "comparisons",
+                                     "references"};
+    return keys;
+}
+
+const EnvironmentKeys& getEnvironmentKeys() {
+    static const EnvironmentKeys keys{"functions", "planes", "contacts",      "segment_contacts",
+                                      "belts",     "pulse",  "fixed_segments"};
+    return keys;
+}
+
+const OutputKeys& getOutputKeys() {
+    static const OutputKeys keys{"segments", "points",      "accelerometers", "segment_angles",
+                                 "angular",  "joint_loads", "muscle_moments", "sums"};
+    return keys;
+}
+
+const SourceKeys& getSourceKeys() {
+    static const SourceKeys keys{"file", "inline"};
+    return keys;
+}
+
+}  // namespace atb::io
