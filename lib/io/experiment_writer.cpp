@@ -338,7 +338,7 @@ void writeMuscle(YAML::Emitter& out, const MuscleSpec& m) {
 
 void writeGroups(YAML::Emitter& out, const std::vector<MuscleGroup>& groups) {
     if (groups.empty()) return;
-    out << YAML::Key << "groups" << YAML::Value << YAML::BeginSeq;
+    out << YAML::Key << getMuscleFileKeys().groups << YAML::Value << YAML::BeginSeq;
     for (const MuscleGroup& g : groups) {
         out << YAML::Flow << YAML::BeginMap;
         writeLabels(out, getMuscleGroupLabelFields(), g, false);
@@ -353,10 +353,11 @@ void writeMuscleRun(YAML::Emitter& out, const MuscleRun& run,
     const char* side = run.side == "l" ? "left" : "right";
     out << YAML::BeginMap;
     writeField(out, "side", side);
+    const MuscleFileKeys& keys = getMuscleFileKeys();
     out << YAML::Key << getSourceKeys().inline_data << YAML::Value << YAML::BeginMap;
-    writeField(out, "region", run.region);
+    writeField(out, keys.region, run.region);
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time});
-    writeField(out, "side", side);
+    writeField(out, keys.side, side);
     writeGroups(out, groups);
     out << YAML::Key << getMuscleListKey() << YAML::Value << YAML::BeginSeq;
     for (const MuscleSpec* m : run.muscles) writeMuscle(out, *m);

@@ -27,6 +27,21 @@ const std::string& getMuscleListKey() {
     return key;
 }
 
+std::vector<std::string> MuscleFileKeys::getAll() const {
+    return {region, table, source, units, side, defaults, groups};
+}
+
+const MuscleFileKeys& getMuscleFileKeys() {
+    static const MuscleFileKeys keys{"region", "table",    "source", "units",
+                                     "side",   "defaults", "groups"};
+    return keys;
+}
+
+const CorrectionKeys& getCorrectionKeys() {
+    static const CorrectionKeys keys{"corrections", "name", "reason"};
+    return keys;
+}
+
 const std::vector<LabelField<MuscleGroup>>& getMuscleGroupLabelFields() {
     using G = MuscleGroup;
     static const std::vector<LabelField<G>> fields{

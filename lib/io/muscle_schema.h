@@ -49,4 +49,29 @@ const std::vector<LabelField<MuscleGroup>>& getMuscleGroupLabelFields();
 // The key of a muscle file's list of muscles.
 const std::string& getMuscleListKey();
 
+// The keys of a muscle file's top level besides its muscles, in the order the loader lists them:
+// the region its muscles belong to, `table` and `source` (accepted as notes for the reader and not
+// kept), its units, the side its points are published for, the defaults of its muscles'
+// parameters and its functional groups.
+struct MuscleFileKeys {
+    std::string region;
+    std::string table;
+    std::string source;
+    std::string units;
+    std::string side;
+    std::string defaults;
+    std::string groups;
+    std::vector<std::string> getAll() const;
+};
+const MuscleFileKeys& getMuscleFileKeys();
+
+// A muscle's published alternatives (under `list`), which an experiment chooses by name: each has
+// its name and a reason (required, and not kept) beside the FSCALE and path ends it replaces.
+struct CorrectionKeys {
+    std::string list;
+    std::string name;
+    std::string reason;
+};
+const CorrectionKeys& getCorrectionKeys();
+
 }  // namespace atb::io

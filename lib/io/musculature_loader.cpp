@@ -72,13 +72,14 @@ double parseForce(const YamlNode& node, const UnitSystem& u) {
 }
 
 Correction parseCorrection(const YamlNode& node, const Body& body, const UnitSystem& u) {
-    std::vector<std::string> keys{"name", "reason", getMuscleForceField().key};
+    const CorrectionKeys& names = getCorrectionKeys();
+    std::vector<std::string> keys{names.name, names.reason, getMuscleForceField().key};
     for (const MusclePathField& f : getMusclePathFields())
         if (f.place != MusclePathField::Place::Via) keys.push_back(f.key);
     node.checkKeys(keys);
     Correction c;
-    c.name = node.at("name").asString();
-    node.at("reason").asString();
+    c.name = node.at(names.name).asString();
+    node.at(names.reason).asString();
     for (const MusclePathField& f : getMusclePathFields())
         if (auto p = node.find(f.key); p && f.place != MusclePathField::Place::Via)
             c.ends[f.place] = parsePoint(*p, body, u.length_m);
@@ -90,7 +91,7 @@ std::vector<std::string> getFileMuscleKeys() {
     std::vector<std::string> keys = getFieldKeys(getMuscleLabelFields());
     keys.push_back(getMuscleForceField().key);
     for (const MusclePathField& f : getMusclePathFields()) keys.push_back(f.key);
-    keys.push_back("corrections");
+    keys.push_back(getCorrectionKeys().list);
     for (const std::string& k : getMuscleParameterKeys()) keys.push_back(k);
     return keys;
 }
@@ -104,7 +105,7 @@ FileMuscle parseFileMuscle(const YamlNode& node, const Body& body, const UnitSys
     m.spec.*force.member = parseForce(node.at(force.key), u);
     m.spec.path = parsePath(node, body, u.length_m);
     parseMuscleParameters(node, m.spec, &u);
-    if (auto cs = node.find("corrections"))
+    if (auto cs = node.find(getCorrectionKeys().list))
         for (const YamlNode& c : cs->elements())
             m.corrections.push_back(parseCorrection(c, body, u));
     return m;
@@ -166,7 +167,7 @@ void applyCorrection(const FileMuscle& m, const std::string& name, const YamlNod
 
 std::vector<MuscleGroup> parseGroups(const YamlNode& root) {
     std::vector<MuscleGroup> groups;
-    const std::optional<YamlNode> node = root.find("groups");
+    const std::optional<YamlNode> node = root.find(getMuscleFileKeys().groups);
     if (!node) return groups;
     for (const YamlNode& g : node->elements()) {
         g.checkKeys(getFieldKeys(getMuscleGroupLabelFields()));
@@ -178,9 +179,10 @@ std::vector<MuscleGroup> parseGroups(const YamlNode& root) {
 }
 
 MuscleSpec parseDefaults(const YamlNode& root, const UnitSystem& u) {
+    const MuscleFileKeys& keys = getMuscleFileKeys();
     MuscleSpec defaults;
-    defaults.region = root.at("region").asString();
-    if (auto d = root.find("defaults")) {
+    defaults.region = root.at(keys.region).asString();
+    if (auto d = root.find(keys.defaults)) {
         d->checkKeys(getMuscleParameterKeys());
         parseMuscleParameters(*d, defaults, &u);
     }
@@ -231,10 +233,12 @@ void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSys
 
 Musculature loadMuscleFile(const YamlNode& root, const Body& body,
                            const MuscleFileSelection& selection, const YamlNode& selectionNode) {
-    root.checkKeys(
-        {"region", "table", "source", "units", "side", "defaults", "groups", getMuscleListKey()});
-    const UnitSystem u = UnitSystem::parse(root.at("units"));
-    const Side published = parseSide(root.at("side"));
+    const MuscleFileKeys& keys = getMuscleFileKeys();
+    std::vector<std::string> allowed = keys.getAll();
+    allowed.push_back(getMuscleListKey());
+    root.checkKeys(allowed);
+    const UnitSystem u = UnitSystem::parse(root.at(keys.units));
+    const Side published = parseSide(root.at(keys.side));
     const MuscleSpec defaults = parseDefaults(root, u);
     std::vector<FileMuscle> fileMuscles;
     for (const YamlNode& m : root.at(getMuscleListKey()).elements())
