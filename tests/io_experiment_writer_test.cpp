@@ -30,6 +30,7 @@
 #include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "io/yaml_node.h"
+#include "support/joint_function_comparison.h"
 #include "support/label_comparison.h"
 
 namespace atb::io {
@@ -242,22 +243,6 @@ void expectJointNumbersEqual(const std::vector<JointNumberField<T>>& fields, con
         expectClose(a.*f.member, b.*f.member, which + "." + f.key);
 }
 
-void expectJointFunctionsEqual(const std::optional<JointTorqueFunction>& a,
-                               const std::optional<JointTorqueFunction>& b,
-                               const std::string& which) {
-    ASSERT_EQ(a.has_value(), b.has_value()) << which;
-    if (!a) return;
-    EXPECT_EQ(a->kind, b->kind) << which;
-    EXPECT_EQ(a->phi_rows, b->phi_rows) << which;
-    ASSERT_EQ(a->rows.size(), b->rows.size()) << which;
-    for (std::size_t i = 0; i < a->rows.size(); ++i) {
-        ASSERT_EQ(a->rows[i].size(), b->rows[i].size()) << which << " row " << i;
-        for (std::size_t k = 0; k < a->rows[i].size(); ++k)
-            expectClose(a->rows[i][k], b->rows[i][k],
-                        which + ".rows[" + std::to_string(i) + "][" + std::to_string(k) + "]");
-    }
-}
-
 void expectJointsEqual(const Joint& a, const Joint& b) {
     SCOPED_TRACE("joint " + a.name);
     testing::expectLabelsEqual(getJointLabelFields(), a, b, "joint");
@@ -267,7 +252,9 @@ void expectJointsEqual(const Joint& a, const Joint& b) {
         expectClose(a.*f.member, b.*f.member, f.key);
     for (const JointTorqueField& f : getJointTorqueFields()) {
         expectJointNumbersEqual(getJointSpringFields(), a.*f.spring, b.*f.spring, f.key);
-        expectJointFunctionsEqual(a.*f.function, b.*f.function, f.function_key);
+        testing::expectJointFunctionsEqual(
+            a.*f.function, b.*f.function, f.function_key,
+            [](double x, double y, const std::string& g) { expectClose(x, y, g); });
     }
     const auto& damping = getJointDampingBlock();
     expectJointNumbersEqual(damping.getFields(), a.*damping.member, b.*damping.member, damping.key);

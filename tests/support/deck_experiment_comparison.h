@@ -25,6 +25,7 @@
 #include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "model/experiment.h"
+#include "support/joint_function_comparison.h"
 #include "support/label_comparison.h"
 
 namespace atb::testing {
@@ -106,23 +107,6 @@ private:
             expectNumbers(a.*f.member, b.*f.member, field + "." + f.key);
     }
 
-    void expectJointFunctions(const std::optional<JointTorqueFunction>& a,
-                              const std::optional<JointTorqueFunction>& b,
-                              const std::string& field) const {
-        ASSERT_EQ(a.has_value(), b.has_value()) << field;
-        if (!a) return;
-        EXPECT_EQ(a->kind, b->kind) << field;
-        EXPECT_EQ(a->phi_rows, b->phi_rows) << field;
-        ASSERT_EQ(a->rows.size(), b->rows.size()) << field;
-        for (std::size_t i = 0; i < a->rows.size(); ++i) {
-            ASSERT_EQ(a->rows[i].size(), b->rows[i].size()) << field << " row " << i;
-            for (std::size_t k = 0; k < a->rows[i].size(); ++k)
-                expectNumbers(
-                    a->rows[i][k], b->rows[i][k],
-                    field + ".rows[" + std::to_string(i) + "][" + std::to_string(k) + "]");
-        }
-    }
-
     void expectSegments(const Segment& a, const Segment& b) const {
         const std::string f = "segment " + a.name;
         expectLabelsEqual(io::getSegmentLabelFields(), a, b, f);
@@ -142,7 +126,9 @@ private:
         for (const io::JointTorqueField& t : io::getJointTorqueFields()) {
             expectJointNumbers(io::getJointSpringFields(), a.*t.spring, b.*t.spring,
                                f + "." + t.key);
-            expectJointFunctions(a.*t.function, b.*t.function, f + "." + t.function_key);
+            expectJointFunctionsEqual(
+                a.*t.function, b.*t.function, f + "." + t.function_key,
+                [this](double x, double y, const std::string& g) { expectNumbers(x, y, g); });
         }
         const auto& damping = io::getJointDampingBlock();
         expectJointNumbers(damping.getFields(), a.*damping.member, b.*damping.member,
