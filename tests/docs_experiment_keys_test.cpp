@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "atb_test_paths.h"
-#include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
+#include "io/loading_schema.h"
 #include "io/metric_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "support/atb_process.h"
 
@@ -45,9 +46,11 @@ TEST(DocsExperimentKeys, EveryFieldOfTheListsIsInTheReference) {
         atb::testing::readFile(std::string(ATB_SOURCE_DIR) + "/docs/experiment-reference.md");
     ASSERT_FALSE(text.empty());
     EXPECT_FALSE(isDocumented(text, "lateral_frictions"));  // a word, not a part of one
+    expectDocumented(text, getFieldKeys(getSelectionFields()), "body");
     expectDocumented(text, getFieldKeys(getPostureFields()), "posture");
     expectDocumented(text, getFieldKeys(getOrientationFields()), "posture.segments");
     expectDocumented(text, getFieldKeys(getSeatingFields()), "posture.seat_on");
+    expectDocumented(text, getFieldKeys(getLoadingFields()), "loading");
     expectDocumented(text, getFieldKeys(getAddedMassFields()), "loading.added_masses");
     expectDocumented(text, getFieldKeys(getPlaneFields()), "environment.planes");
     expectDocumented(text, getFieldKeys(getPulseDirectionFields()), "environment.pulse");
@@ -67,6 +70,7 @@ TEST(DocsExperimentKeys, EveryFieldOfTheListsIsInTheReference) {
     expectDocumented(text, getFieldKeys(getJointLoadOutputFields()), "outputs.joint_loads");
     expectDocumented(text, getFieldKeys(getSumFields()), "outputs.sums");
     expectDocumented(text, getFieldKeys(getMetricFields()), "metrics");
+    expectDocumented(text, {getConditionFields().quantity_key}, "metrics.when");
 }
 
 }  // namespace

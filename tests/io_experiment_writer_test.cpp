@@ -20,14 +20,17 @@
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
+#include "io/loading_schema.h"
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "io/yaml_node.h"
+#include "support/joint_function_comparison.h"
 #include "support/label_comparison.h"
 
 namespace atb::io {
@@ -240,22 +243,6 @@ void expectJointNumbersEqual(const std::vector<JointNumberField<T>>& fields, con
         expectClose(a.*f.member, b.*f.member, which + "." + f.key);
 }
 
-void expectJointFunctionsEqual(const std::optional<JointTorqueFunction>& a,
-                               const std::optional<JointTorqueFunction>& b,
-                               const std::string& which) {
-    ASSERT_EQ(a.has_value(), b.has_value()) << which;
-    if (!a) return;
-    EXPECT_EQ(a->kind, b->kind) << which;
-    EXPECT_EQ(a->phi_rows, b->phi_rows) << which;
-    ASSERT_EQ(a->rows.size(), b->rows.size()) << which;
-    for (std::size_t i = 0; i < a->rows.size(); ++i) {
-        ASSERT_EQ(a->rows[i].size(), b->rows[i].size()) << which << " row " << i;
-        for (std::size_t k = 0; k < a->rows[i].size(); ++k)
-            expectClose(a->rows[i][k], b->rows[i][k],
-                        which + ".rows[" + std::to_string(i) + "][" + std::to_string(k) + "]");
-    }
-}
-
 void expectJointsEqual(const Joint& a, const Joint& b) {
     SCOPED_TRACE("joint " + a.name);
     testing::expectLabelsEqual(getJointLabelFields(), a, b, "joint");
@@ -265,11 +252,16 @@ void expectJointsEqual(const Joint& a, const Joint& b) {
         expectClose(a.*f.member, b.*f.member, f.key);
     for (const JointTorqueField& f : getJointTorqueFields()) {
         expectJointNumbersEqual(getJointSpringFields(), a.*f.spring, b.*f.spring, f.key);
-        expectJointFunctionsEqual(a.*f.function, b.*f.function, f.function_key);
+        testing::expectJointFunctionsEqual(
+            a.*f.function, b.*f.function, f.function_key,
+            [](double x, double y, const std::string& g) { expectClose(x, y, g); });
     }
-    expectJointNumbersEqual(getJointDampingFields(), a.damping, b.damping, "damping");
-    ASSERT_EQ(a.lock.has_value(), b.lock.has_value());
-    if (a.lock) expectJointNumbersEqual(getJointLockFields(), *a.lock, *b.lock, "lock");
+    const auto& damping = getJointDampingBlock();
+    expectJointNumbersEqual(damping.getFields(), a.*damping.member, b.*damping.member, damping.key);
+    const auto& lock = getJointLockBlock();
+    ASSERT_EQ((a.*lock.member).has_value(), (b.*lock.member).has_value()) << lock.key;
+    if (a.*lock.member)
+        expectJointNumbersEqual(lock.getFields(), *(a.*lock.member), *(b.*lock.member), lock.key);
 }
 
 // source_file is where the data was read from, so it differs by design.
@@ -283,10 +275,8 @@ void expectBodiesEqual(const Body& a, const Body& b) {
 }
 
 void expectSelectionsEqual(const BodySelection& a, const BodySelection& b) {
-    EXPECT_EQ(a.segments, b.segments);
-    EXPECT_EQ(a.base, b.base);
-    EXPECT_EQ(a.base_joint, b.base_joint);
-    EXPECT_EQ(a.locked_joints, b.locked_joints);
+    for (const SelectionField& f : getSelectionFields())
+        std::visit([&](auto m) { EXPECT_EQ(a.*m, b.*m) << "body." << f.key; }, f.member);
 }
 
 // Numbers and vectors to round-off, the rest exactly.
@@ -359,16 +349,22 @@ void expectMusculaturesEqual(const Musculature& a, const Musculature& b) {
                                    "group " + a.groups[i].name);
 }
 
-void expectLoadingsEqual(const Loading& a, const Loading& b) {
-    expectClose(a.gravity_G_m_per_s2, b.gravity_G_m_per_s2, "gravity");
-    ASSERT_EQ(a.added_masses.size(), b.added_masses.size());
-    for (std::size_t i = 0; i < a.added_masses.size(); ++i) {
-        const AddedMass& x = a.added_masses[i];
-        const AddedMass& y = b.added_masses[i];
+void expectValuesEqual(const std::vector<AddedMass>& a, const std::vector<AddedMass>& b,
+                       const std::string& key) {
+    ASSERT_EQ(a.size(), b.size()) << key;
+    for (std::size_t i = 0; i < a.size(); ++i)
         for (const AddedMassField& f : getAddedMassFields())
-            std::visit([&](auto m) { expectValuesEqual(x.*m, y.*m, "added mass " + f.key); },
-                       f.member);
-    }
+            std::visit(
+                [&](auto m) {
+                    expectValuesEqual(a[i].*m, b[i].*m,
+                                      key + "[" + std::to_string(i) + "]." + f.key);
+                },
+                f.member);
+}
+
+void expectLoadingsEqual(const Loading& a, const Loading& b) {
+    for (const LoadingField& f : getLoadingFields())
+        std::visit([&](auto m) { expectValuesEqual(a.*m, b.*m, "loading." + f.key); }, f.member);
 }
 
 void expectSimulationsEqual(const SimulationSettings& a, const SimulationSettings& b) {
@@ -531,12 +527,12 @@ void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b, V Metric
     expectValuesEqual(a.*m, b.*m, key);
 }
 
-// The condition (`when:`).
-void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b, std::monostate,
-                              const std::string& key) {
-    EXPECT_EQ(a.condition_quantity, b.condition_quantity) << key;
-    EXPECT_EQ(a.direction, b.direction) << key;
-    expectClose(a.threshold, b.threshold, key + ".threshold");
+void expectMetricMembersEqual(const MetricSpec& a, const MetricSpec& b,
+                              const ConditionFields& (*getFields)(), const std::string& key) {
+    const ConditionFields& f = getFields();
+    EXPECT_EQ(a.*f.quantity, b.*f.quantity) << key << "." << f.quantity_key;
+    EXPECT_EQ(a.*f.direction, b.*f.direction) << key;
+    expectClose(a.*f.threshold, b.*f.threshold, key + ".threshold");
 }
 
 // source_location (where the metric was read, a field of no list) differs by design.

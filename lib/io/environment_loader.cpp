@@ -8,6 +8,8 @@
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
 #include "io/environment_schema.h"
+#include "io/experiment_schema.h"
+#include "io/muscle_schema.h"
 #include "io/quantity.h"
 
 namespace atb::io {
@@ -100,9 +102,9 @@ TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
     return t;
 }
 
-FunctionTable parseFunctions(const YamlNode& root) {
+FunctionTable parseFunctions(const std::optional<YamlNode>& functions) {
     FunctionTable table;
-    if (auto functions = root.find("functions"))
+    if (functions)
         for (const auto& [name, node] : functions->entries())
             table[name] = parseFunction(name, node);
     return table;
@@ -352,11 +354,12 @@ NamedFunction parseBeltFriction(const YamlNode& node, const FunctionTable& f,
 // leaves_path a point on_ellipsoid (the wrap test needs its surface normal).
 BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionTable& f,
                          std::optional<double> unit) {
-    node.checkKeys(withFieldKeys({"segment", "point"}, getBeltPointFlagFields(),
+    const PathPointKeys& keys = getPathPointKeys();
+    node.checkKeys(withFieldKeys({keys.segment, keys.position}, getBeltPointFlagFields(),
                                  getBeltPointFunctionFields()));
     BeltPoint p;
-    p.segment = parseSegment(node.at("segment"), body, true);
-    p.p_S_m = parsePoint(node.at("point"), unit);
+    p.segment = parseSegment(node.at(keys.segment), body, true);
+    p.p_S_m = parsePoint(node.at(keys.position), unit);
     for (const FlagField<BeltPoint>& k : getBeltPointFlagFields())
         if (auto b = node.find(k.key)) p.*k.member = b->asBool();
     parseFunctionFields(
@@ -373,10 +376,13 @@ BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionT
     if (!p.on_ellipsoid) return p;
     const Segment* segment = body.findSegment(p.segment);
     if (!segment)
-        node.at("segment").fail("on_ellipsoid needs a body segment (the vehicle has no ellipsoid)");
+        node.at(keys.segment)
+            .fail("on_ellipsoid needs a body segment (the vehicle has no ellipsoid)");
     if (!calcPointOnEllipsoid(segment->contact_ellipsoid, p.p_S_m))
-        node.at("point").fail(
-            "on_ellipsoid: the point is taken from the ellipsoid's centre and must not be zero");
+        node.at(keys.position)
+            .fail(
+                "on_ellipsoid: the point is taken from the ellipsoid's centre and must not be "
+                "zero");
     return p;
 }
 
@@ -426,25 +432,25 @@ VehiclePulse parsePulse(const YamlNode& node, const FunctionTable& f) {
 }  // namespace
 
 Environment loadEnvironment(const YamlNode& node, const Body& body) {
-    node.checkKeys({"functions", "planes", "contacts", "segment_contacts", "belts", "pulse",
-                    "fixed_segments"});
-    const FunctionTable functions = parseFunctions(node);
+    const EnvironmentKeys& keys = getEnvironmentKeys();
+    node.checkKeys(keys.getAll());
+    const FunctionTable functions = parseFunctions(node.find(keys.functions));
     Environment e;
-    if (auto planes = node.find("planes"))
+    if (auto planes = node.find(keys.planes))
         for (const YamlNode& p : planes->elements()) e.planes.push_back(parsePlane(p, body));
-    if (auto contacts = node.find("contacts"))
+    if (auto contacts = node.find(keys.contacts))
         for (const YamlNode& c : contacts->elements())
             for (PlaneContact& pc : parseContacts(c, body, e.planes, functions))
                 e.contacts.push_back(pc);
-    if (auto contacts = node.find("segment_contacts"))
+    if (auto contacts = node.find(keys.segment_contacts))
         for (const YamlNode& c : contacts->elements())
             e.segment_contacts.push_back(
                 parseSegmentContact(c, body, functions, e.segment_contacts));
-    if (auto belts = node.find("belts"))
+    if (auto belts = node.find(keys.belts))
         for (const YamlNode& b : belts->elements())
             e.belts.push_back(parseBelt(b, body, functions));
-    if (auto pulse = node.find("pulse")) e.pulse = parsePulse(*pulse, functions);
-    if (auto fixed = node.find("fixed_segments"))
+    if (auto pulse = node.find(keys.pulse)) e.pulse = parsePulse(*pulse, functions);
+    if (auto fixed = node.find(keys.fixed_segments))
         for (const YamlNode& s : fixed->elements())
             e.fixed_segments.push_back(parseSegment(s, body, false));
     return e;

@@ -15,14 +15,17 @@
 #include "io/added_mass_schema.h"
 #include "io/environment_schema.h"
 #include "io/joint_schema.h"
+#include "io/loading_schema.h"
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/segment_schema.h"
+#include "io/selection_schema.h"
 #include "io/simulation_schema.h"
 #include "model/experiment.h"
+#include "support/joint_function_comparison.h"
 #include "support/label_comparison.h"
 
 namespace atb::testing {
@@ -35,22 +38,16 @@ public:
         EXPECT_EQ(a.name, b.name);
         EXPECT_EQ(a.description, b.description);
         expectBodies(a.body, b.body);
-        EXPECT_EQ(a.selection.segments, b.selection.segments);
-        EXPECT_EQ(a.selection.base, b.selection.base);
-        EXPECT_EQ(a.selection.base_joint, b.selection.base_joint);
-        EXPECT_EQ(a.selection.locked_joints, b.selection.locked_joints);
+        for (const io::SelectionField& f : io::getSelectionFields())
+            std::visit(
+                [&](auto m) { EXPECT_EQ(a.selection.*m, b.selection.*m) << "body." << f.key; },
+                f.member);
         expectPostures(a.posture, b.posture);
         expectMusculatures(a.musculature, b.musculature);
-        expectVectors(a.loading.gravity_G_m_per_s2, b.loading.gravity_G_m_per_s2, "gravity");
-        ASSERT_EQ(a.loading.added_masses.size(), b.loading.added_masses.size());
-        for (std::size_t i = 0; i < a.loading.added_masses.size(); ++i)
-            for (const io::AddedMassField& f : io::getAddedMassFields())
-                std::visit(
-                    [&](auto m) {
-                        expectValues(a.loading.added_masses[i].*m, b.loading.added_masses[i].*m,
-                                     "added mass " + std::to_string(i) + "." + f.key);
-                    },
-                    f.member);
+        for (const io::LoadingField& f : io::getLoadingFields())
+            std::visit(
+                [&](auto m) { expectValues(a.loading.*m, b.loading.*m, "loading." + f.key); },
+                f.member);
         expectSimulations(a.simulation, b.simulation);
         expectEnvironments(a.environment, b.environment);
         expectOutputs(a, b);
@@ -85,6 +82,18 @@ private:
         expectOptional(a, b, f);
     }
 
+    void expectValues(const std::vector<AddedMass>& a, const std::vector<AddedMass>& b,
+                      const std::string& f) const {
+        ASSERT_EQ(a.size(), b.size()) << f;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            for (const io::AddedMassField& k : io::getAddedMassFields())
+                std::visit(
+                    [&](auto m) {
+                        expectValues(a[i].*m, b[i].*m, f + "[" + std::to_string(i) + "]." + k.key);
+                    },
+                    k.member);
+    }
+
     void expectOptional(const std::optional<double>& a, const std::optional<double>& b,
                         const std::string& field) const {
         ASSERT_EQ(a.has_value(), b.has_value()) << field;
@@ -96,23 +105,6 @@ private:
                             const T& b, const std::string& field) const {
         for (const io::JointNumberField<T>& f : fields)
             expectNumbers(a.*f.member, b.*f.member, field + "." + f.key);
-    }
-
-    void expectJointFunctions(const std::optional<JointTorqueFunction>& a,
-                              const std::optional<JointTorqueFunction>& b,
-                              const std::string& field) const {
-        ASSERT_EQ(a.has_value(), b.has_value()) << field;
-        if (!a) return;
-        EXPECT_EQ(a->kind, b->kind) << field;
-        EXPECT_EQ(a->phi_rows, b->phi_rows) << field;
-        ASSERT_EQ(a->rows.size(), b->rows.size()) << field;
-        for (std::size_t i = 0; i < a->rows.size(); ++i) {
-            ASSERT_EQ(a->rows[i].size(), b->rows[i].size()) << field << " row " << i;
-            for (std::size_t k = 0; k < a->rows[i].size(); ++k)
-                expectNumbers(
-                    a->rows[i][k], b->rows[i][k],
-                    field + ".rows[" + std::to_string(i) + "][" + std::to_string(k) + "]");
-        }
     }
 
     void expectSegments(const Segment& a, const Segment& b) const {
@@ -134,11 +126,19 @@ private:
         for (const io::JointTorqueField& t : io::getJointTorqueFields()) {
             expectJointNumbers(io::getJointSpringFields(), a.*t.spring, b.*t.spring,
                                f + "." + t.key);
-            expectJointFunctions(a.*t.function, b.*t.function, f + "." + t.function_key);
+            expectJointFunctionsEqual(
+                a.*t.function, b.*t.function, f + "." + t.function_key,
+                [this](double x, double y, const std::string& g) { expectNumbers(x, y, g); });
         }
-        expectJointNumbers(io::getJointDampingFields(), a.damping, b.damping, f + ".damping");
-        ASSERT_EQ(a.lock.has_value(), b.lock.has_value()) << f + ".lock";
-        if (a.lock) expectJointNumbers(io::getJointLockFields(), *a.lock, *b.lock, f + ".lock");
+        const auto& damping = io::getJointDampingBlock();
+        expectJointNumbers(damping.getFields(), a.*damping.member, b.*damping.member,
+                           f + "." + damping.key);
+        const auto& lock = io::getJointLockBlock();
+        ASSERT_EQ((a.*lock.member).has_value(), (b.*lock.member).has_value())
+            << f << "." << lock.key;
+        if (a.*lock.member)
+            expectJointNumbers(lock.getFields(), *(a.*lock.member), *(b.*lock.member),
+                               f + "." + lock.key);
     }
 
     void expectBodies(const Body& a, const Body& b) const {
@@ -378,12 +378,13 @@ private:
         expectValues(a.*m, b.*m, f);
     }
 
-    // The condition (`when:`).
-    void expectMetricMembers(const MetricSpec& a, const MetricSpec& b, std::monostate,
+    void expectMetricMembers(const MetricSpec& a, const MetricSpec& b,
+                             const io::ConditionFields& (*getFields)(),
                              const std::string& f) const {
-        EXPECT_EQ(a.condition_quantity, b.condition_quantity) << f;
-        EXPECT_EQ(a.direction, b.direction) << f;
-        expectNumbers(a.threshold, b.threshold, f + ".threshold");
+        const io::ConditionFields& k = getFields();
+        EXPECT_EQ(a.*k.quantity, b.*k.quantity) << f << "." << k.quantity_key;
+        EXPECT_EQ(a.*k.direction, b.*k.direction) << f;
+        expectNumbers(a.*k.threshold, b.*k.threshold, f + ".threshold");
     }
 
     // source_location (where the metric was read, a field of no list) differs by design.
