@@ -8,37 +8,70 @@ using SimTK::Mat33;
 using SimTK::SpatialVec;
 using SimTK::Vec3;
 
+// The tree's hinge columns and body origins, read once: every row below is then a sum over a
+// body's ancestors' mobilities (about 300 instructions a getHCol, against a pass over the whole
+// tree, multiplyBySystemJacobianTranspose, per row).
 ForceJacobian::ForceJacobian(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s)
-    : m_matter(matter),
-      m_state(s),
-      m_n(s.getNU()),
+    : m_n(s.getNU()),
+      m_bodies(static_cast<std::size_t>(matter.getNumBodies())),
       m_D(static_cast<std::size_t>(m_n * m_n), 0.0),
-      m_K(static_cast<std::size_t>(m_n * m_n), 0.0) {}
-
-SimTK::Vector ForceJacobian::calcGeneralizedForce(
-    const SimTK::Vector_<SpatialVec>& bodyForces) const {
-    SimTK::Vector f;
-    m_matter.multiplyBySystemJacobianTranspose(m_state, bodyForces, f);
-    return f;
+      m_K(static_cast<std::size_t>(m_n * m_n), 0.0) {
+    m_bodies[0].parent = -1;
+    for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+        const SimTK::MobilizedBody& b = matter.getMobilizedBody(i);
+        TreeBody& body = m_bodies[i];
+        body.parent = b.getParentMobilizedBody().getMobilizedBodyIndex();
+        body.p_GB = b.getBodyOriginLocation(s);
+        const int first = b.getFirstUIndex(s);
+        for (SimTK::MobilizerUIndex k(0); k < b.getNumU(s); ++k) {
+            const SpatialVec H_G = b.getHCol(s, k);
+            body.mobilities.push_back({first + static_cast<int>(k), H_G[0], H_G[1]});
+        }
+    }
 }
 
-// into += G^T C G with G's rows g_i, over the mobilities where some row is not zero (a block
-// touches only the bodies between its two points and the root): into_kl += sum_ij g_i[k] C_ij
-// g_j[l].
-void ForceJacobian::addBlock(const SimTK::Vector (&rows)[3], const Mat33& C,
-                             std::vector<double>& into) {
-    if (C == Mat33(0)) return;
-    std::vector<int> nonzero;
-    for (int k = 0; k < m_n; ++k)
-        if (rows[0][k] != 0 || rows[1][k] != 0 || rows[2][k] != 0) nonzero.push_back(k);
-    std::vector<SimTK::Vec3> g(nonzero.size()), Cg(nonzero.size());
-    for (std::size_t a = 0; a < nonzero.size(); ++a) {
-        g[a] = SimTK::Vec3(rows[0][nonzero[a]], rows[1][nonzero[a]], rows[2][nonzero[a]]);
-        Cg[a] = C * g[a];
+// A station's velocity for a unit u_k of an ancestor A's mobility is v_k + w_k x (p - p_GA), an
+// angular velocity w_k: the columns of the station (or frame) Jacobian.
+ForceJacobian::SparseRows ForceJacobian::calcRelativeRows(int a, int b, const Vec3& p_G,
+                                                          bool angular) const {
+    const auto depth = [&](int i) {
+        int d = 0;
+        for (; i > 0; i = m_bodies[static_cast<std::size_t>(i)].parent) ++d;
+        return d;
+    };
+    SparseRows rows;
+    const auto add = [&](int i, double sign) {
+        const TreeBody& body = m_bodies[static_cast<std::size_t>(i)];
+        for (const Mobility& m : body.mobilities) {
+            rows.u.push_back(m.u);
+            rows.g.push_back(sign * (angular ? m.w_G : m.v_G + m.w_G % (p_G - body.p_GB)));
+        }
+    };
+    int da = depth(a), db = depth(b);
+    while (a != b) {
+        if (da >= db) {
+            add(a, 1);
+            a = m_bodies[static_cast<std::size_t>(a)].parent;
+            --da;
+        } else {
+            add(b, -1);
+            b = m_bodies[static_cast<std::size_t>(b)].parent;
+            --db;
+        }
     }
-    for (std::size_t a = 0; a < nonzero.size(); ++a)
-        for (std::size_t b = 0; b < nonzero.size(); ++b)
-            into[static_cast<std::size_t>(nonzero[a] * m_n + nonzero[b])] += ~g[a] * Cg[b];
+    return rows;
+}
+
+// into += G^T C G with G's rows g_i over the mobilities the block touches: into_kl += sum_ij
+// g_i[k] C_ij g_j[l] (each mobility appears once: a and b's chains below their common
+// ancestor are disjoint).
+void ForceJacobian::addBlock(const SparseRows& rows, const Mat33& C, std::vector<double>& into) {
+    if (C == Mat33(0)) return;
+    std::vector<Vec3> Cg(rows.g.size());
+    for (std::size_t a = 0; a < rows.g.size(); ++a) Cg[a] = C * rows.g[a];
+    for (std::size_t a = 0; a < rows.g.size(); ++a)
+        for (std::size_t b = 0; b < rows.g.size(); ++b)
+            into[static_cast<std::size_t>(rows.u[a] * m_n + rows.u[b])] += ~rows.g[a] * Cg[b];
 }
 
 SimTK::Matrix ForceJacobian::toMatrix(const std::vector<double>& m) const {
@@ -50,50 +83,45 @@ SimTK::Matrix ForceJacobian::toMatrix(const std::vector<double>& m) const {
 
 void ForceJacobian::addPointBlock(const SimTK::MobilizedBody& a, const SimTK::MobilizedBody& b,
                                   const Vec3& p_G, const Mat33& C_G, const Mat33& S_G) {
-    const Vec3 p_A = a.findStationAtGroundPoint(m_state, p_G);
-    const Vec3 p_B = b.findStationAtGroundPoint(m_state, p_G);
-    SimTK::Vector rows[3];
-    for (int i = 0; i < 3; ++i) {
-        SimTK::Vector_<SpatialVec> F(m_matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
-        Vec3 e(0);
-        e[i] = 1;
-        a.applyForceToBodyPoint(m_state, p_A, e, F);
-        b.applyForceToBodyPoint(m_state, p_B, -e, F);
-        rows[i] = calcGeneralizedForce(F);
-    }
+    const SparseRows rows =
+        calcRelativeRows(a.getMobilizedBodyIndex(), b.getMobilizedBodyIndex(), p_G, false);
     addBlock(rows, C_G, m_D);
     addBlock(rows, S_G, m_K);
 }
 
 void ForceJacobian::addAngularBlock(const SimTK::MobilizedBody& a, const SimTK::MobilizedBody& b,
                                     const Mat33& C_G, const Mat33& S_G) {
-    SimTK::Vector rows[3];
-    for (int i = 0; i < 3; ++i) {
-        SimTK::Vector_<SpatialVec> F(m_matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
-        Vec3 e(0);
-        e[i] = 1;
-        a.applyBodyTorque(m_state, e, F);
-        b.applyBodyTorque(m_state, -e, F);
-        rows[i] = calcGeneralizedForce(F);
-    }
+    const SparseRows rows =
+        calcRelativeRows(a.getMobilizedBodyIndex(), b.getMobilizedBodyIndex(), Vec3(0), true);
     addBlock(rows, C_G, m_D);
     addBlock(rows, S_G, m_K);
 }
 
+// g_k = sum over the bodies B with a force (t, f) at their origin, and over B's ancestors A
+// (B included) with their mobilities k: w_k . (t + (p_GB - p_GA) x f) + v_k . f, that is J^T F.
 void ForceJacobian::addPathBlock(const SimTK::Vector_<SpatialVec>& unitBodyForces, double c,
                                  double k) {
     c = std::max(c, 0.0);
     k = std::max(k, 0.0);
     if (c == 0 && k == 0) return;
-    const SimTK::Vector g = calcGeneralizedForce(unitBodyForces);
-    // The nonzero entries copied out once: SimTK's checked element access costs about 30
-    // instructions, and the product below reads each entry once per other entry.
+    std::vector<double> g(static_cast<std::size_t>(m_n), 0.0);
+    for (int i = 1; i < static_cast<int>(m_bodies.size()); ++i) {
+        const SpatialVec& F = unitBodyForces[i];
+        if (F == SpatialVec(Vec3(0), Vec3(0))) continue;
+        const Vec3& p_GB = m_bodies[static_cast<std::size_t>(i)].p_GB;
+        for (int a = i; a > 0; a = m_bodies[static_cast<std::size_t>(a)].parent) {
+            const TreeBody& body = m_bodies[static_cast<std::size_t>(a)];
+            const Vec3 torque = F[0] + (p_GB - body.p_GB) % F[1];
+            for (const Mobility& m : body.mobilities)
+                g[static_cast<std::size_t>(m.u)] += ~m.w_G * torque + ~m.v_G * F[1];
+        }
+    }
     std::vector<int> nonzero;
     std::vector<double> value;
     for (int i = 0; i < m_n; ++i)
-        if (g[i] != 0) {
+        if (g[static_cast<std::size_t>(i)] != 0) {
             nonzero.push_back(i);
-            value.push_back(g[i]);
+            value.push_back(g[static_cast<std::size_t>(i)]);
         }
     for (std::size_t a = 0; a < nonzero.size(); ++a)
         for (std::size_t b = 0; b < nonzero.size(); ++b) {

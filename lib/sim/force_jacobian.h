@@ -5,7 +5,8 @@
 //
 // Every element reports blocks: rows g_1..g_k (each the generalized force of a unit force,
 // torque or path tension, so that g_i . u is the velocity that force does work on, and g_i . du
-// the displacement for a change du of the integrated speeds) and two small k x k coefficient
+// the displacement for a change du of the integrated speeds; formed here from the mobilizers'
+// hinge columns as station, frame or path Jacobians) and two small k x k coefficient
 // blocks of its law at the current State: C = -dF/dv and S = -dF/dx (the tangents, by central
 // differences of the element's own law: ATB defines most of its laws by tables with no analytic
 // slope). Then F = -C v - S x with v_i = g_i . u, so D = sum G^T C G and K = sum G^T S G.
@@ -45,13 +46,33 @@ public:
     const std::vector<double>& getRowMajorK() const { return m_K; }
 
 private:
-    SimTK::Vector calcGeneralizedForce(const SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
-    void addBlock(const SimTK::Vector (&rows)[3], const SimTK::Mat33& C, std::vector<double>& into);
+    // One mobility's hinge-matrix column (Simbody's H, in Ground): the spatial velocity of its
+    // body's origin relative to the parent per unit u.
+    struct Mobility {
+        int u;
+        SimTK::Vec3 w_G, v_G;
+    };
+    // A mobilized body's place in the tree: its parent, origin and own mobilities.
+    struct TreeBody {
+        int parent;  // -1 for Ground
+        SimTK::Vec3 p_GB;
+        std::vector<Mobility> mobilities;
+    };
+    // A sparse set of rows: for each mobility k touched, (g_1[k], g_2[k], g_3[k]).
+    struct SparseRows {
+        std::vector<int> u;
+        std::vector<SimTK::Vec3> g;
+    };
+
+    // The rows of unit forces e_i (or torques, `angular`) on a's material point at the Ground
+    // point p_G and -e_i on b's: the station (or angular) Jacobian of a less b's, over the
+    // mobilities between a, b and their common ancestor (the others cancel).
+    SparseRows calcRelativeRows(int a, int b, const SimTK::Vec3& p_G, bool angular) const;
+    void addBlock(const SparseRows& rows, const SimTK::Mat33& C, std::vector<double>& into);
     SimTK::Matrix toMatrix(const std::vector<double>& m) const;
 
-    const SimTK::SimbodyMatterSubsystem& m_matter;
-    const SimTK::State& m_state;
     int m_n;
+    std::vector<TreeBody> m_bodies;  // by MobilizedBodyIndex
     std::vector<double> m_D,
         m_K;  // row-major n x n (element access of a Simbody Matrix is checked)
 };
