@@ -220,7 +220,8 @@ void MuscleForceImpl::applyTension(const MuscleDynamics& d, double tension_N,
 }
 
 // dF/dldot (f_v, f_DE) and dF/dl (f_l, f_PE) at the current strain and rate, by central
-// differences of the laws (everything else held), with the path's unit-tension forces.
+// differences of the laws (everything else held), with the path's segments (their station
+// Jacobians).
 void MuscleForceImpl::addForceJacobian(const State& s, sim::ForceJacobian& jacobian) const {
     const MuscleDynamics& d = getDynamics(s);
     if (d.force_N == 0) return;
@@ -236,12 +237,15 @@ void MuscleForceImpl::addForceJacobian(const State& s, sim::ForceJacobian& jacob
                                            d.strain_rate_per_s, 1e-4 * d.strain_rate_max_per_s);
     const double dF_dStrain =
         sim::calcSlope([&](double e) { return force(e, d.strain_rate_per_s); }, d.strain, 1e-6);
-    SimTK::Vector_<SimTK::SpatialVec> unit(
-        m_config.path.front().body.getMatterSubsystem().getNumBodies(),
-        SimTK::SpatialVec(Vec3(0), Vec3(0)));
-    applyTension(d, 1.0, unit);
+    std::vector<sim::ForceJacobian::PathSegment> segments;
+    for (std::size_t i = 0; i + 1 < m_config.path.size(); ++i) {
+        const SimTK::MobilizedBodyIndex a = m_config.path[i].body.getMobilizedBodyIndex();
+        const SimTK::MobilizedBodyIndex b = m_config.path[i + 1].body.getMobilizedBodyIndex();
+        const PathSegmentGeometry& geometry = d.segments[i];
+        if (a != b) segments.push_back({a, b, geometry.r_A_G, geometry.r_B_G, geometry.unit_G});
+    }
     const double l0 = m_config.rest_length_m;
-    jacobian.addPathBlock(unit, dF_dRate / l0, dF_dStrain / l0);
+    jacobian.addPathBlock(segments, dF_dRate / l0, dF_dStrain / l0);
 }
 
 void MuscleForceImpl::realizeDynamics(const State& s) const {

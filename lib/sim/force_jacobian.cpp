@@ -32,15 +32,15 @@ ForceJacobian::ForceJacobian(const SimTK::SimbodyMatterSubsystem& matter, const 
 
 // A station's velocity for a unit u_k of an ancestor A's mobility is v_k + w_k x (p - p_GA), an
 // angular velocity w_k: the columns of the station (or frame) Jacobian.
-ForceJacobian::SparseRows ForceJacobian::calcRelativeRows(int a, int b, const Vec3& p_G,
-                                                          bool angular) const {
+ForceJacobian::SparseRows ForceJacobian::calcRelativeRows(int a, const Vec3& p_aG, int b,
+                                                          const Vec3& p_bG, bool angular) const {
     const auto depth = [&](int i) {
         int d = 0;
         for (; i > 0; i = m_bodies[static_cast<std::size_t>(i)].parent) ++d;
         return d;
     };
     SparseRows rows;
-    const auto add = [&](int i, double sign) {
+    const auto add = [&](int i, const Vec3& p_G, double sign) {
         const TreeBody& body = m_bodies[static_cast<std::size_t>(i)];
         for (const Mobility& m : body.mobilities) {
             rows.u.push_back(m.u);
@@ -50,11 +50,11 @@ ForceJacobian::SparseRows ForceJacobian::calcRelativeRows(int a, int b, const Ve
     int da = depth(a), db = depth(b);
     while (a != b) {
         if (da >= db) {
-            add(a, 1);
+            add(a, p_aG, 1);
             a = m_bodies[static_cast<std::size_t>(a)].parent;
             --da;
         } else {
-            add(b, -1);
+            add(b, p_bG, -1);
             b = m_bodies[static_cast<std::size_t>(b)].parent;
             --db;
         }
@@ -84,7 +84,7 @@ SimTK::Matrix ForceJacobian::toMatrix(const std::vector<double>& m) const {
 void ForceJacobian::addPointBlock(const SimTK::MobilizedBody& a, const SimTK::MobilizedBody& b,
                                   const Vec3& p_G, const Mat33& C_G, const Mat33& S_G) {
     const SparseRows rows =
-        calcRelativeRows(a.getMobilizedBodyIndex(), b.getMobilizedBodyIndex(), p_G, false);
+        calcRelativeRows(a.getMobilizedBodyIndex(), p_G, b.getMobilizedBodyIndex(), p_G, false);
     addBlock(rows, C_G, m_D);
     addBlock(rows, S_G, m_K);
 }
@@ -92,29 +92,23 @@ void ForceJacobian::addPointBlock(const SimTK::MobilizedBody& a, const SimTK::Mo
 void ForceJacobian::addAngularBlock(const SimTK::MobilizedBody& a, const SimTK::MobilizedBody& b,
                                     const Mat33& C_G, const Mat33& S_G) {
     const SparseRows rows =
-        calcRelativeRows(a.getMobilizedBodyIndex(), b.getMobilizedBodyIndex(), Vec3(0), true);
+        calcRelativeRows(a.getMobilizedBodyIndex(), Vec3(0), b.getMobilizedBodyIndex(), Vec3(0), true);
     addBlock(rows, C_G, m_D);
     addBlock(rows, S_G, m_K);
 }
 
-// g_k = sum over the bodies B with a force (t, f) at their origin, and over B's ancestors A
-// (B included) with their mobilities k: w_k . (t + (p_GB - p_GA) x f) + v_k . f, that is J^T F.
-void ForceJacobian::addPathBlock(const SimTK::Vector_<SpatialVec>& unitBodyForces, double c,
-                                 double k) {
+// g = sum over the segments of unit_G . (the station Jacobian of a's point less b's).
+void ForceJacobian::addPathBlock(const std::vector<PathSegment>& segments, double c, double k) {
     c = std::max(c, 0.0);
     k = std::max(k, 0.0);
     if (c == 0 && k == 0) return;
     std::vector<double> g(static_cast<std::size_t>(m_n), 0.0);
-    for (int i = 1; i < static_cast<int>(m_bodies.size()); ++i) {
-        const SpatialVec& F = unitBodyForces[i];
-        if (F == SpatialVec(Vec3(0), Vec3(0))) continue;
-        const Vec3& p_GB = m_bodies[static_cast<std::size_t>(i)].p_GB;
-        for (int a = i; a > 0; a = m_bodies[static_cast<std::size_t>(a)].parent) {
-            const TreeBody& body = m_bodies[static_cast<std::size_t>(a)];
-            const Vec3 torque = F[0] + (p_GB - body.p_GB) % F[1];
-            for (const Mobility& m : body.mobilities)
-                g[static_cast<std::size_t>(m.u)] += ~m.w_G * torque + ~m.v_G * F[1];
-        }
+    for (const PathSegment& segment : segments) {
+        const Vec3 p_aG = m_bodies[segment.a].p_GB + segment.r_A_G;
+        const Vec3 p_bG = m_bodies[segment.b].p_GB + segment.r_B_G;
+        const SparseRows rows = calcRelativeRows(segment.a, p_aG, segment.b, p_bG, false);
+        for (std::size_t i = 0; i < rows.u.size(); ++i)
+            g[static_cast<std::size_t>(rows.u[i])] += ~segment.unit_G * rows.g[i];
     }
     std::vector<int> nonzero;
     std::vector<double> value;

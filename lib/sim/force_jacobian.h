@@ -34,10 +34,16 @@ public:
     // A torque T_G = -C_G (w_a - w_b) - S_G (theta_a - theta_b) on a, and -T_G on b.
     void addAngularBlock(const SimTK::MobilizedBody& a, const SimTK::MobilizedBody& b,
                          const SimTK::Mat33& C_G, const SimTK::Mat33& S_G);
-    // A tension T(l, ldot) along a path, with `unitBodyForces` the body forces of T = 1 (pulling,
-    // so the path's lengthening speed is -g . u), c = dT/dldot and k = dT/dl. Negative values
-    // are dropped.
-    void addPathBlock(const SimTK::Vector_<SimTK::SpatialVec>& unitBodyForces, double c, double k);
+    // One straight piece of a path from a's point (r_A_G from a's origin, in Ground) to b's
+    // (r_B_G from b's origin), `unit_G` from a's point towards b's.
+    struct PathSegment {
+        SimTK::MobilizedBodyIndex a, b;
+        SimTK::Vec3 r_A_G, r_B_G, unit_G;
+    };
+    // A tension T(l, ldot) along a path of straight segments (pulling each segment's ends
+    // together, so the path's lengthening speed is -g . u), c = dT/dldot and k = dT/dl.
+    // Negative values are dropped.
+    void addPathBlock(const std::vector<PathSegment>& segments, double c, double k);
 
     SimTK::Matrix getD() const { return toMatrix(m_D); }
     SimTK::Matrix getK() const { return toMatrix(m_K); }
@@ -65,9 +71,11 @@ private:
     };
 
     // The rows of unit forces e_i (or torques, `angular`) on a's material point at the Ground
-    // point p_G and -e_i on b's: the station (or angular) Jacobian of a less b's, over the
-    // mobilities between a, b and their common ancestor (the others cancel).
-    SparseRows calcRelativeRows(int a, int b, const SimTK::Vec3& p_G, bool angular) const;
+    // point p_aG and -e_i on b's at p_bG: the station (or angular) Jacobian of a less b's, over
+    // the mobilities between a, b and their common ancestor (the others cancel when p_aG = p_bG,
+    // and for a force along p_bG - p_aG).
+    SparseRows calcRelativeRows(int a, const SimTK::Vec3& p_aG, int b, const SimTK::Vec3& p_bG,
+                                bool angular) const;
     void addBlock(const SparseRows& rows, const SimTK::Mat33& C, std::vector<double>& into);
     SimTK::Matrix toMatrix(const std::vector<double>& m) const;
 
