@@ -56,33 +56,33 @@ std::vector<double> parsePolynomial(const YamlNode& node, double xs, double ys) 
 }
 
 TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
-    node.checkKeys({"constant", "table", "quadratic_table", "polynomial", "half_sine", "range",
-                    "x_unit", "y_unit", "note"});
+    const FunctionKeys& keys = getFunctionKeys();
+    node.checkKeys(keys.getAll());
     TypedFunction t;
     t.named.name = name;
     double xs = 1, ys = 1;
-    parseUnit(node, "x_unit", t.x_dimension, xs);
-    parseUnit(node, "y_unit", t.y_dimension, ys);
+    parseUnit(node, keys.x_unit, t.x_dimension, xs);
+    parseUnit(node, keys.y_unit, t.y_dimension, ys);
     Function1D& f = t.named.function;
-    const int kinds = node.has("constant") + node.has("table") + node.has("quadratic_table") +
-                      node.has("polynomial") + node.has("half_sine");
+    const int kinds = node.has(keys.constant) + node.has(keys.table) +
+                      node.has(keys.quadratic_table) + node.has(keys.polynomial) +
+                      node.has(keys.half_sine);
     if (kinds != 1)
-        node.fail(
-            "a function needs exactly one of constant, table, quadratic_table, polynomial or "
-            "half_sine");
-    if (auto h = node.find("half_sine")) {
-        h->checkKeys({"peak", "duration"});
+        node.fail("a function needs exactly one of " + keys.constant + ", " + keys.table + ", " +
+                  keys.quadratic_table + ", " + keys.polynomial + " or " + keys.half_sine);
+    if (auto h = node.find(keys.half_sine)) {
+        h->checkKeys({keys.peak, keys.duration});
         f.kind = Function1D::Kind::HalfSine;
-        f.constant = h->at("peak").asDouble() * ys;
-        f.x_max = h->at("duration").asDouble() * xs;
-        if (!(f.x_max > 0)) h->at("duration").fail("must be > 0");
-    } else if (auto c = node.find("constant")) {
+        f.constant = h->at(keys.peak).asDouble() * ys;
+        f.x_max = h->at(keys.duration).asDouble() * xs;
+        if (!(f.x_max > 0)) h->at(keys.duration).fail("must be > 0");
+    } else if (auto c = node.find(keys.constant)) {
         f.kind = Function1D::Kind::Constant;
         f.constant = c->asDouble() * ys;
-    } else if (auto table = node.find("table")) {
+    } else if (auto table = node.find(keys.table)) {
         f.kind = Function1D::Kind::Table;
         f.points = parseTable(*table, xs, ys);
-    } else if (auto quadratic = node.find("quadratic_table")) {
+    } else if (auto quadratic = node.find(keys.quadratic_table)) {
         f.kind = Function1D::Kind::QuadraticTable;
         f.points = parseTable(*quadratic, xs, ys);
         if (f.points.size() % 2 == 0)
@@ -90,8 +90,8 @@ TypedFunction parseFunction(const std::string& name, const YamlNode& node) {
                 "a quadratic table needs an odd number of points (one quadratic per triple)");
     } else {
         f.kind = Function1D::Kind::Polynomial;
-        f.coefficients = parsePolynomial(node.at("polynomial"), xs, ys);
-        if (auto range = node.find("range")) {
+        f.coefficients = parsePolynomial(node.at(keys.polynomial), xs, ys);
+        if (auto range = node.find(keys.range)) {
             const std::vector<YamlNode> r = range->elements();
             if (r.size() != 2) range->fail("expected [x_min, x_max]");
             f.x_min = r[0].asDouble() * xs;
@@ -146,12 +146,20 @@ Vector3 parsePoint(const YamlNode& node, std::optional<double> unit) {
     return {v[0] * *unit, v[1] * *unit, v[2] * *unit};
 }
 
-std::optional<double> parseLengthUnit(const YamlNode& node) {
-    const std::optional<YamlNode> unit = node.find("unit");
+// The length unit `key` of a plane's corners or a belt's points, if given.
+std::optional<double> parseLengthUnit(const YamlNode& node, const std::string& key) {
+    const std::optional<YamlNode> unit = node.find(key);
     if (!unit) return std::nullopt;
     const double factor = findUnitFactor(unit->asString(), Dimension::Length);
     if (factor == 0) unit->fail("unknown length unit; known: m, cm, mm, in, ft");
     return factor;
+}
+
+// The key of the length unit of a plane's corners (its CornerUnit field).
+const std::string& getPlaneCornerUnitKey() {
+    for (const PlaneField& f : getPlaneFields())
+        if (f.kind == PlaneField::Kind::CornerUnit) return f.key;
+    return getPlaneFields().front().key;
 }
 
 // A bounded plane's edge rule (ATB F.1.b NX = 0 or > 0).
@@ -163,7 +171,7 @@ PlaneEdgeRule parseEdgeRule(const YamlNode& node, bool bounded) {
 // The corners of `points` in the plane's `unit:`.
 void parseCorners(const YamlNode& plane, const YamlNode& points,
                   const std::vector<PlaneCorner>& corners, Plane& p) {
-    const std::optional<double> unit = parseLengthUnit(plane);
+    const std::optional<double> unit = parseLengthUnit(plane, getPlaneCornerUnitKey());
     const std::vector<YamlNode> elements = points.elements();
     if (elements.size() != corners.size()) points.fail("expected three points [P1, P2, P3]");
     for (std::size_t i = 0; i < corners.size(); ++i)
@@ -283,7 +291,7 @@ std::vector<std::string> withFieldKeys(std::vector<std::string> keys, const Fiel
 
 // The keys of a contact's force laws (F.1, F.3), shared by plane and segment contacts.
 std::vector<std::string> withContactLawKeys(std::vector<std::string> keys) {
-    keys.push_back("unloading");
+    keys.push_back(getUnloadingKey());
     return withFieldKeys(keys, getContactLawFunctionFields(), getContactLawNumberFields());
 }
 
@@ -291,15 +299,17 @@ void parseContactLaw(const YamlNode& node, const FunctionTable& f, ContactLaw& c
     if (node.has("damping") != node.has("rate_factor"))
         node.fail("damping C(d) and rate_factor h(ddot) go together (F = F(d) + C(d) h(ddot))");
     resolveFunctionFields(node, getContactLawFunctionFields(), c, f);
-    if (auto u = node.find("unloading")) c.unloading = parseUnloading(*u, f, Dimension::Length);
+    if (auto u = node.find(getUnloadingKey()))
+        c.unloading = parseUnloading(*u, f, Dimension::Length);
     parseNumberFields(node, getContactLawNumberFields(), c);
 }
 
 std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
                                         const std::vector<Plane>& planes, const FunctionTable& f) {
-    node.checkKeys(withContactLawKeys({"plane", "segments"}));
+    const ContactKeys& keys = getContactKeys();
+    node.checkKeys(withContactLawKeys({keys.plane, keys.segments}));
     PlaneContact c;
-    const YamlNode planeNode = node.at("plane");
+    const YamlNode planeNode = node.at(keys.plane);
     c.plane = planeNode.asString();
     std::vector<std::string> names;
     for (const Plane& p : planes) names.push_back(p.name);
@@ -307,7 +317,7 @@ std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
         planeNode.fail("unknown plane" + didYouMean(c.plane, names));
     parseContactLaw(node, f, c);
     std::vector<PlaneContact> out;
-    for (const YamlNode& s : node.at("segments").elements()) {
+    for (const YamlNode& s : node.at(keys.segments).elements()) {
         c.segment = parseSegment(s, body, false);
         out.push_back(c);
     }
@@ -318,10 +328,11 @@ std::vector<PlaneContact> parseContacts(const YamlNode& node, const Body& body,
 // in either order.
 SegmentContact parseSegmentContact(const YamlNode& node, const Body& body, const FunctionTable& f,
                                    const std::vector<SegmentContact>& earlier) {
-    node.checkKeys(withContactLawKeys({"segment", "other_segment"}));
+    const ContactKeys& keys = getContactKeys();
+    node.checkKeys(withContactLawKeys({keys.segment, keys.other_segment}));
     SegmentContact c;
-    c.segment = parseSegment(node.at("segment"), body, false);
-    const YamlNode other = node.at("other_segment");
+    c.segment = parseSegment(node.at(keys.segment), body, false);
+    const YamlNode other = node.at(keys.other_segment);
     c.other_segment = parseSegment(other, body, false);
     if (c.other_segment == c.segment) other.fail("a segment cannot contact itself");
     for (const SegmentContact& e : earlier)
@@ -387,16 +398,17 @@ BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionT
 }
 
 Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
-    node.checkKeys(withFieldKeys({"name", "unit", "points", "unloading"}, getBeltFunctionFields(),
-                                 getBeltNumberFields()));
+    const BeltKeys& keys = getBeltKeys();
+    node.checkKeys(withFieldKeys({keys.name, keys.unit, keys.points, getUnloadingKey()},
+                                 getBeltFunctionFields(), getBeltNumberFields()));
     Belt b;
-    b.name = node.at("name").asString();
+    b.name = node.at(keys.name).asString();
     resolveFunctionFields(node, getBeltFunctionFields(), b, f);
-    if (auto u = node.find("unloading"))
+    if (auto u = node.find(getUnloadingKey()))
         b.unloading = parseUnloading(*u, f, Dimension::Dimensionless);
     parseNumberFields(node, getBeltNumberFields(), b);
-    const std::optional<double> unit = parseLengthUnit(node);
-    const YamlNode points = node.at("points");
+    const std::optional<double> unit = parseLengthUnit(node, keys.unit);
+    const YamlNode points = node.at(keys.points);
     for (const YamlNode& p : points.elements())
         b.points.push_back(parseBeltPoint(p, body, f, unit));
     if (b.points.size() < 2) points.fail("a belt needs at least two points");

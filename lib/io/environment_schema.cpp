@@ -14,6 +14,32 @@ const NamedFunction* findFunction(const std::optional<NamedFunction>& f) {
 
 }  // namespace
 
+std::vector<std::string> FunctionKeys::getAll() const {
+    return {constant, table, quadratic_table, polynomial, half_sine, range, x_unit, y_unit, note};
+}
+
+const FunctionKeys& getFunctionKeys() {
+    static const FunctionKeys keys{
+        "constant", "table", "quadratic_table", "polynomial", "half_sine", "peak",
+        "duration", "range", "x_unit",          "y_unit",     "note"};
+    return keys;
+}
+
+const ContactKeys& getContactKeys() {
+    static const ContactKeys keys{"plane", "segments", "segment", "other_segment"};
+    return keys;
+}
+
+const BeltKeys& getBeltKeys() {
+    static const BeltKeys keys{"name", "unit", "points"};
+    return keys;
+}
+
+const std::string& getUnloadingKey() {
+    static const std::string key = "unloading";
+    return key;
+}
+
 const std::vector<PlaneCorner>& getPlaneCorners() {
     static const std::vector<PlaneCorner> corners{
         {"P1", &Plane::p1_m}, {"P2", &Plane::p2_m}, {"P3", &Plane::p3_m}};

@@ -89,6 +89,45 @@ struct DirectionField {
     Vector3 T::*member;
 };
 
+// The keys of a function of environment.functions: its kinds (exactly one is given), a half sine's
+// peak and duration, a polynomial's range, the units of its argument and value, and a note for the
+// reader.
+struct FunctionKeys {
+    std::string constant;
+    std::string table;
+    std::string quadratic_table;
+    std::string polynomial;
+    std::string half_sine;
+    std::string peak;
+    std::string duration;
+    std::string range;
+    std::string x_unit;
+    std::string y_unit;
+    std::string note;
+    std::vector<std::string> getAll() const;  // the keys of the function's own map
+};
+
+// The keys that say what a contact's force law acts between: a plane and its segments (each one
+// contact), or two segments.
+struct ContactKeys {
+    std::string plane;
+    std::string segments;
+    std::string segment;
+    std::string other_segment;
+};
+
+// A belt's name, the length unit of its points and its list of points.
+struct BeltKeys {
+    std::string name;
+    std::string unit;
+    std::string points;
+};
+
+const FunctionKeys& getFunctionKeys();
+const ContactKeys& getContactKeys();
+const BeltKeys& getBeltKeys();
+// The F.9 unloading block (getUnloadingFields) of a contact or belt.
+const std::string& getUnloadingKey();
 const std::vector<PlaneCorner>& getPlaneCorners();
 const std::vector<PlaneField>& getPlaneFields();
 const std::vector<FunctionField<ContactLaw>>& getContactLawFunctionFields();

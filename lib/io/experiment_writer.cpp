@@ -453,35 +453,37 @@ void writeFunctionUnit(YAML::Emitter& out, const std::string& key, Dimension d) 
 
 void writeFunction(YAML::Emitter& out, const FunctionUse& use) {
     const Function1D& f = use.named->function;
+    const FunctionKeys& keys = getFunctionKeys();
     out << YAML::Key << use.named->name << YAML::Value << YAML::BeginMap;
     switch (f.kind) {
         case Function1D::Kind::Constant:
-            writeNumber(out, "constant", f.constant);
+            writeNumber(out, keys.constant, f.constant);
             break;
         case Function1D::Kind::HalfSine:
-            out << YAML::Key << "half_sine" << YAML::Value << YAML::Flow << YAML::BeginMap;
-            writeNumber(out, "peak", f.constant);
-            writeNumber(out, "duration", f.x_max);
+            out << YAML::Key << keys.half_sine << YAML::Value << YAML::Flow << YAML::BeginMap;
+            writeNumber(out, keys.peak, f.constant);
+            writeNumber(out, keys.duration, f.x_max);
             out << YAML::EndMap;
             break;
         case Function1D::Kind::Table:
         case Function1D::Kind::QuadraticTable:
-            out << YAML::Key << (f.kind == Function1D::Kind::Table ? "table" : "quadratic_table")
+            out << YAML::Key
+                << (f.kind == Function1D::Kind::Table ? keys.table : keys.quadratic_table)
                 << YAML::Value << YAML::Flow << YAML::BeginSeq;
             for (const auto& [x, y] : f.points)
                 out << YAML::BeginSeq << formatNumber(x) << formatNumber(y) << YAML::EndSeq;
             out << YAML::EndSeq;
             break;
         case Function1D::Kind::Polynomial:
-            writeNumbers(out, "polynomial", f.coefficients);
+            writeNumbers(out, keys.polynomial, f.coefficients);
             // The loader's default range when none is given.
             if (f.x_min != 0 || f.x_max != std::numeric_limits<double>::infinity())
-                writeNumbers(out, "range", {f.x_min, f.x_max});
+                writeNumbers(out, keys.range, {f.x_min, f.x_max});
             break;
     }
     // A constant's argument is not checked, so it fits any use.
-    if (f.kind != Function1D::Kind::Constant) writeFunctionUnit(out, "x_unit", use.x);
-    writeFunctionUnit(out, "y_unit", use.y);
+    if (f.kind != Function1D::Kind::Constant) writeFunctionUnit(out, keys.x_unit, use.x);
+    writeFunctionUnit(out, keys.y_unit, use.y);
     out << YAML::EndMap;
 }
 
@@ -551,7 +553,7 @@ void writeNumberFields(YAML::Emitter& out, const std::vector<NumberField<T>>& fi
 
 void writeUnloading(YAML::Emitter& out, const Unloading& u) {
     if (!u.r_factor && !u.permanent_set && !u.spike) return;
-    out << YAML::Key << "unloading" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << getUnloadingKey() << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const UnloadingField& k : getUnloadingFields())
         if (u.*k.member) writeFunctionReference(out, k.key, *(u.*k.member));
     out << YAML::EndMap;
@@ -566,16 +568,18 @@ void writeContactLaw(YAML::Emitter& out, const ContactLaw& c) {
 // One entry per segment, so each contact keeps its own functions.
 void writeContact(YAML::Emitter& out, const PlaneContact& c) {
     out << YAML::Flow << YAML::BeginMap;
-    writeField(out, "plane", c.plane);
-    writeStrings(out, "segments", {c.segment});
+    const ContactKeys& keys = getContactKeys();
+    writeField(out, keys.plane, c.plane);
+    writeStrings(out, keys.segments, {c.segment});
     writeContactLaw(out, c);
     out << YAML::EndMap;
 }
 
 void writeSegmentContact(YAML::Emitter& out, const SegmentContact& c) {
     out << YAML::Flow << YAML::BeginMap;
-    writeField(out, "segment", c.segment);
-    writeField(out, "other_segment", c.other_segment);
+    const ContactKeys& keys = getContactKeys();
+    writeField(out, keys.segment, c.segment);
+    writeField(out, keys.other_segment, c.other_segment);
     writeContactLaw(out, c);
     out << YAML::EndMap;
 }
@@ -590,13 +594,14 @@ void writeBeltPoint(YAML::Emitter& out, const BeltPoint& p) {
 }
 
 void writeBelt(YAML::Emitter& out, const Belt& b) {
+    const BeltKeys& keys = getBeltKeys();
     out << YAML::BeginMap;
-    writeField(out, "name", b.name);
+    writeField(out, keys.name, b.name);
     writeFunctionFields(out, getBeltFunctionFields(), b);
     writeUnloading(out, b.unloading);
     writeNumberFields(out, getBeltNumberFields(), b);
-    writeField(out, "unit", getSIUnitName(Dimension::Length));
-    out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+    writeField(out, keys.unit, getSIUnitName(Dimension::Length));
+    out << YAML::Key << keys.points << YAML::Value << YAML::BeginSeq;
     for (const BeltPoint& p : b.points) writeBeltPoint(out, p);
     out << YAML::EndSeq << YAML::EndMap;
 }
