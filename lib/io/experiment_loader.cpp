@@ -709,40 +709,44 @@ Experiment loadExperiment(const YamlNode& root) {
 namespace {
 
 Experiment loadControl(const YamlNode& root, const YamlNode& control) {
-    control.checkKeys({"name", "description", "set"});
+    const ControlKeys& keys = getControlKeys();
+    const ExperimentKeys& experiment = getExperimentKeys();
+    control.checkKeys(keys.getAll());
     YamlNode copy = root.clone();
-    copy.applyOverride("name=" + control.at("name").asString());
-    if (auto d = control.find("description")) copy.applyOverride("description=" + d->text());
-    if (auto set = control.find("set"))
+    copy.applyOverride(experiment.name + "=" + control.at(keys.name).asString());
+    if (auto d = control.find(keys.description))
+        copy.applyOverride(experiment.description + "=" + d->text());
+    if (auto set = control.find(keys.set))
         for (const auto& [path, value] : set->entries())
             copy.applyOverride(path + "=" + value.text());
     return loadExperiment(copy);
 }
 
 ComparisonSpec parseComparison(const YamlNode& node, const Experiment& main) {
-    node.checkKeys({"name", "difference", "lag", "reference", "reference_note"});
+    const ComparisonKeys& keys = getComparisonKeys();
+    node.checkKeys(keys.getAll());
     ComparisonSpec c;
-    c.name = node.at("name").asString();
-    if (node.has("difference") == node.has("lag"))
-        node.fail("give exactly one of difference or lag");
-    if (auto d = node.find("difference")) {
+    c.name = node.at(keys.name).asString();
+    if (node.has(keys.difference) == node.has(keys.lag))
+        node.fail("give exactly one of " + keys.difference + " or " + keys.lag);
+    if (auto d = node.find(keys.difference)) {
         c.kind = ComparisonSpec::Kind::Difference;
         c.metric = d->asString();
         std::vector<std::string> names;
         for (const MetricSpec& m : main.metrics) names.push_back(m.name);
         if (!contains(names, c.metric)) d->fail("unknown metric" + didYouMean(c.metric, names));
     } else {
-        const YamlNode lag = node.at("lag");
-        lag.checkKeys({"quantity", "until", "max_shift"});
+        const YamlNode lag = node.at(keys.lag);
+        lag.checkKeys(keys.getLagKeys());
         c.kind = ComparisonSpec::Kind::Lag;
-        c.quantity = lag.at("quantity").asString();
-        c.until_s = parseQuantity(lag.at("until"), Dimension::Time);
-        if (auto m = lag.find("max_shift")) c.max_shift_s = parseQuantity(*m, Dimension::Time);
+        c.quantity = lag.at(keys.quantity).asString();
+        c.until_s = parseQuantity(lag.at(keys.until), Dimension::Time);
+        if (auto m = lag.find(keys.max_shift)) c.max_shift_s = parseQuantity(*m, Dimension::Time);
         if (!(c.max_shift_s > 0) || !(c.until_s > c.max_shift_s))
-            lag.fail("need 0 < max_shift < until");
+            lag.fail("need 0 < " + keys.max_shift + " < " + keys.until);
     }
-    if (auto r = node.find("reference")) c.reference = r->asDouble();
-    if (auto n = node.find("reference_note")) c.reference_note = n->asString();
+    if (auto r = node.find(keys.reference)) c.reference = r->asDouble();
+    if (auto n = node.find(keys.reference_note)) c.reference_note = n->asString();
     return c;
 }
 
@@ -760,7 +764,8 @@ ExperimentPlan loadExperimentPlan(const YamlNode& root) {
     const ExperimentKeys& keys = getExperimentKeys();
     if (auto control = root.find(keys.control)) plan.control = loadControl(root, *control);
     if (auto comparisons = root.find(keys.comparisons)) {
-        if (!plan.control) comparisons->fail("comparisons need a control case (control:)");
+        if (!plan.control)
+            comparisons->fail(keys.comparisons + " need a control case (" + keys.control + ":)");
         for (const YamlNode& c : comparisons->elements())
             plan.comparisons.push_back(parseComparison(c, plan.main));
     }

@@ -30,6 +30,32 @@ std::vector<std::string> OutputKeys::getAll() const {
             angular,  joint_loads, muscle_moments, sums};
 }
 
+std::vector<std::string> ControlKeys::getAll() const { return {name, description, set}; }
+
+std::vector<std::string> ComparisonKeys::getAll() const {
+    return {name, difference, lag, reference, reference_note};
+}
+
+std::vector<std::string> ComparisonKeys::getLagKeys() const { return {quantity, until, max_shift}; }
+
+std::vector<std::string> ReferenceKeys::getAll() const { return {file, map}; }
+
+const ControlKeys& getControlKeys() {
+    static const ControlKeys keys{"name", "description", "set"};
+    return keys;
+}
+
+const ComparisonKeys& getComparisonKeys() {
+    static const ComparisonKeys keys{"name",           "difference", "lag",   "reference",
+                                     "reference_note", "quantity",   "until", "max_shift"};
+    return keys;
+}
+
+const ReferenceKeys& getReferenceKeys() {
+    static const ReferenceKeys keys{"file", "map"};
+    return keys;
+}
+
 const ExperimentKeys& getExperimentKeys() {
     static const ExperimentKeys keys{"name",
                                      "description",

@@ -60,7 +60,41 @@ struct SourceKeys {
     std::string inline_data;
 };
 
+// The control case (`control:`): its name and description and the overrides (path: value) that
+// make it from the experiment.
+struct ControlKeys {
+    std::string name;
+    std::string description;
+    std::string set;
+    std::vector<std::string> getAll() const;
+};
+
+// A comparison of the main case with the control (`comparisons:`): the difference of a metric or
+// the lag of a quantity (its quantity, until and max_shift), and the report's value with its note.
+struct ComparisonKeys {
+    std::string name;
+    std::string difference;
+    std::string lag;
+    std::string reference;
+    std::string reference_note;
+    std::string quantity;
+    std::string until;
+    std::string max_shift;
+    std::vector<std::string> getAll() const;      // of a comparison
+    std::vector<std::string> getLagKeys() const;  // of its lag
+};
+
+// A reference table (`references:`): its file and the map of its columns to the run's.
+struct ReferenceKeys {
+    std::string file;
+    std::string map;
+    std::vector<std::string> getAll() const;
+};
+
 const ExperimentKeys& getExperimentKeys();
+const ControlKeys& getControlKeys();
+const ComparisonKeys& getComparisonKeys();
+const ReferenceKeys& getReferenceKeys();
 const EnvironmentKeys& getEnvironmentKeys();
 const OutputKeys& getOutputKeys();
 const SourceKeys& getSourceKeys();

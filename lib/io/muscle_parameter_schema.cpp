@@ -2,6 +2,13 @@
 
 namespace atb::io {
 
+std::vector<std::string> MuscleParameterPartKeys::getAll() const { return {all, groups, muscles}; }
+
+const MuscleParameterPartKeys& getMuscleParameterParts() {
+    static const MuscleParameterPartKeys keys{"all", "groups", "muscles"};
+    return keys;
+}
+
 const std::vector<MuscleNumberField>& getMuscleNumberFields() {
     static const std::vector<MuscleNumberField> fields{
         {"ftyp1", Dimension::Dimensionless, 0, 100, true, "",

@@ -29,4 +29,15 @@ struct MuscleNumberField {
 
 const std::vector<MuscleNumberField>& getMuscleNumberFields();
 
+// The parts of an experiment's muscle_parameters: for all muscles, per group name and per muscle
+// id, applied in this order.
+struct MuscleParameterPartKeys {
+    std::string all;
+    std::string groups;
+    std::string muscles;
+    std::vector<std::string> getAll() const;
+};
+
+const MuscleParameterPartKeys& getMuscleParameterParts();
+
 }  // namespace atb::io

@@ -277,13 +277,14 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
 }
 
 void applyMuscleParameters(const YamlNode& node, Musculature& musculature) {
-    node.checkKeys({"all", "groups", "muscles"});
+    const MuscleParameterPartKeys& parts = getMuscleParameterParts();
+    node.checkKeys(parts.getAll());
     const std::vector<std::string>& keys = getMuscleParameterKeys();
-    if (auto all = node.find("all")) {
+    if (auto all = node.find(parts.all)) {
         all->checkKeys(keys);
         for (MuscleSpec& m : musculature.muscles) parseMuscleParameters(*all, m, nullptr);
     }
-    if (auto groups = node.find("groups")) {
+    if (auto groups = node.find(parts.groups)) {
         for (const auto& [name, params] : groups->entries()) {
             params.checkKeys(keys);
             bool any = false;
@@ -295,7 +296,7 @@ void applyMuscleParameters(const YamlNode& node, Musculature& musculature) {
             if (!any) params.fail("no selected muscle belongs to group '" + name + "'");
         }
     }
-    if (auto muscles = node.find("muscles")) {
+    if (auto muscles = node.find(parts.muscles)) {
         std::vector<std::string> ids;
         for (const MuscleSpec& m : musculature.muscles) ids.push_back(m.id);
         for (const auto& [id, params] : muscles->entries()) {

@@ -2,13 +2,15 @@
 
 #include "compare/reference_table.h"
 #include "io/did_you_mean.h"
+#include "io/experiment_schema.h"
 #include "io/input_error.h"
 
 namespace atb::io {
 
 compare::ReferenceSpec parseReference(const YamlNode& node) {
-    node.checkKeys({"file", "map"});
-    const YamlNode file = node.at("file");
+    const ReferenceKeys& keys = getReferenceKeys();
+    node.checkKeys(keys.getAll());
+    const YamlNode file = node.at(keys.file);
     compare::ReferenceSpec spec{file.resolveRelativePath(file.asString()), {}};
     compare::CurveTable table;
     try {
@@ -16,7 +18,7 @@ compare::ReferenceSpec parseReference(const YamlNode& node) {
     } catch (const InputError& e) {
         file.fail(e.what());
     }
-    if (auto map = node.find("map")) {
+    if (auto map = node.find(keys.map)) {
         for (const auto& [column, value] : map->entries()) {
             const compare::ColumnPairing pairing =
                 compare::parseReferenceColumn(column, value.asString(), value.location());
