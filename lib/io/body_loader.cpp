@@ -5,6 +5,7 @@
 
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
+#include "io/experiment_schema.h"
 #include "io/input_error.h"
 #include "io/joint_schema.h"
 #include "io/physical_limits.h"
@@ -256,10 +257,9 @@ void checkTopology(const Body& body, const YamlNode& root) {
 Body loadBody(const YamlNode& root) {
     const BodyListKeys& lists = getBodyListKeys();
     std::vector<std::string> keys = getFieldKeys(getBodyLabelFields());
-    for (const std::string& k : {std::string("units"), lists.segments, lists.joints})
-        keys.push_back(k);
+    for (const std::string& k : {getUnitsKey(), lists.segments, lists.joints}) keys.push_back(k);
     root.checkKeys(keys);
-    const UnitSystem units = UnitSystem::parse(root.at("units"));
+    const UnitSystem units = UnitSystem::parse(root.at(getUnitsKey()));
     Body body;
     parseLabels(root, getBodyLabelFields(), body);
     body.source_file = root.file();

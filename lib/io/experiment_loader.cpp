@@ -375,9 +375,9 @@ Posture parsePosture(const YamlNode& node, const Body& body) {
     if (auto f = node.find(fileKey)) {
         const YamlNode file = loadReferencedFile(*f);
         std::vector<std::string> fileKeys = getFieldKeys(getPostureFields());
-        fileKeys.push_back("units");  // a posture file declares its own units (docs/units.md)
+        fileKeys.push_back(getUnitsKey());  // a posture file declares its own units
         file.checkKeys(fileKeys);
-        if (auto units = file.find("units")) DeclaredUnits::parse(*units);
+        if (auto units = file.find(getUnitsKey())) DeclaredUnits::parse(*units);
         readPostureKeys(file, body, p);
     }
     readPostureKeys(node, body, p);
@@ -385,20 +385,19 @@ Posture parsePosture(const YamlNode& node, const Body& body) {
 }
 
 MuscleFileSelection parseMuscleSelection(const YamlNode& node) {
+    const MusculatureEntryKeys& keys = getMusculatureEntryKeys();
     MuscleFileSelection sel;
-    if (auto side = node.find("side")) {
-        const std::string s = side->asString();
-        if (s == "right")
-            sel.sides = {Side::Right};
-        else if (s == "left")
-            sel.sides = {Side::Left};
-        else if (s == "both")
+    if (auto side = node.find(keys.side)) {
+        if (side->asString() == keys.both) {
             sel.sides = {Side::Right, Side::Left};
-        else
-            side->fail("unknown side" + describeUnknownName(s, {"right", "left", "both"}));
+        } else {
+            EnumNames<Side> names = getSideNames();
+            names.emplace_back(Side::Right, keys.both);  // listed as known, handled above
+            sel.sides = {parseEnum(*side, names, "side")};
+        }
     }
-    if (auto include = node.find("include")) sel.include = include->asStringList();
-    if (auto corrections = node.find("corrections"))
+    if (auto include = node.find(keys.include)) sel.include = include->asStringList();
+    if (auto corrections = node.find(keys.corrections))
         for (const auto& [id, names] : corrections->entries())
             sel.corrections[id] = names.isSequence() ? names.asStringList()
                                                      : std::vector<std::string>{names.asString()};
@@ -422,7 +421,7 @@ Musculature parseMusculature(const YamlNode& list, const Body& body) {
     const SourceKeys& source = getSourceKeys();
     Musculature out;
     for (const YamlNode& entry : list.elements()) {
-        entry.checkKeys({source.file, source.inline_data, "side", "include", "corrections"});
+        entry.checkKeys(getMusculatureEntryKeys().getAll());
         const MuscleFileSelection selection = parseMuscleSelection(entry);
         const std::optional<YamlNode> data = entry.find(source.inline_data);
         const YamlNode file = data ? *data : loadReferencedFile(entry.at(source.file));

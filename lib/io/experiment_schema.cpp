@@ -40,6 +40,20 @@ std::vector<std::string> ComparisonKeys::getLagKeys() const { return {quantity, 
 
 std::vector<std::string> ReferenceKeys::getAll() const { return {file, map}; }
 
+std::vector<std::string> MusculatureEntryKeys::getAll() const {
+    return {getSourceKeys().file, getSourceKeys().inline_data, side, include, corrections};
+}
+
+const MusculatureEntryKeys& getMusculatureEntryKeys() {
+    static const MusculatureEntryKeys keys{"side", "include", "corrections", "both"};
+    return keys;
+}
+
+const std::string& getUnitsKey() {
+    static const std::string key = "units";
+    return key;
+}
+
 const ControlKeys& getControlKeys() {
     static const ControlKeys keys{"name", "description", "set"};
     return keys;
@@ -57,22 +71,11 @@ const ReferenceKeys& getReferenceKeys() {
 }
 
 const ExperimentKeys& getExperimentKeys() {
-    static const ExperimentKeys keys{"name",
-                                     "description",
-                                     "units",
-                                     "body",
-                                     "posture",
-                                     "musculature",
-                                     "muscle_parameters",
-                                     "voluntary_groups",
-                                     "loading",
-                                     "environment",
-                                     "simulation",
-                                     "outputs",
-                                     "metrics",
-                                     "control",
-                                     "comparisons",
-                                     "references"};
+    static const ExperimentKeys keys{
+        "name",    "description", getUnitsKey(),       "body",
+        "posture", "musculature", "muscle_parameters", "voluntary_groups",
+        "loading", "environment", "simulation",        "outputs",
+        "metrics", "control",     "comparisons",       "references"};
     return keys;
 }
 

@@ -91,7 +91,20 @@ struct ReferenceKeys {
     std::vector<std::string> getAll() const;
 };
 
+// An entry of the experiment's musculature: a muscle file (getSourceKeys), the sides to simulate (a
+// side's name, model/enum_names.h, or `both`), the muscles to include and the corrections to apply.
+struct MusculatureEntryKeys {
+    std::string side;
+    std::string include;
+    std::string corrections;
+    std::string both;                         // the side value for both sides
+    std::vector<std::string> getAll() const;  // with the source keys
+};
+
 const ExperimentKeys& getExperimentKeys();
+const MusculatureEntryKeys& getMusculatureEntryKeys();
+// The key of a file's declared units (an experiment, posture, body or muscle file, docs/units.md).
+const std::string& getUnitsKey();
 const ControlKeys& getControlKeys();
 const ComparisonKeys& getComparisonKeys();
 const ReferenceKeys& getReferenceKeys();

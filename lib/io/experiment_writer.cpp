@@ -17,6 +17,7 @@
 #include "io/metric_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
+#include "io/musculature_loader.h"
 #include "io/output_schema.h"
 #include "io/posture_schema.h"
 #include "io/quantity.h"
@@ -86,7 +87,7 @@ void writeOptionalText(YAML::Emitter& out, const std::string& key, const std::st
 
 // The base units of an inline data file, all SI.
 void writeUnits(YAML::Emitter& out, std::initializer_list<Dimension> dimensions) {
-    out << YAML::Key << "units" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << getUnitsKey() << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (Dimension d : dimensions) writeField(out, getDimensionName(d), getSIUnitName(d));
     out << YAML::EndMap;
 }
@@ -350,9 +351,10 @@ void writeGroups(YAML::Emitter& out, const std::vector<MuscleGroup>& groups) {
 // Published side = selected side, so the loader takes the points as they are.
 void writeMuscleRun(YAML::Emitter& out, const MuscleRun& run,
                     const std::vector<MuscleGroup>& groups) {
-    const char* side = run.side == "l" ? "left" : "right";
+    const std::string& side = getEnumName(
+        getSideNames(), run.side == getSideSuffix(Side::Left) ? Side::Left : Side::Right);
     out << YAML::BeginMap;
-    writeField(out, "side", side);
+    writeField(out, getMusculatureEntryKeys().side, side);
     const MuscleFileKeys& keys = getMuscleFileKeys();
     out << YAML::Key << getSourceKeys().inline_data << YAML::Value << YAML::BeginMap;
     writeField(out, keys.region, run.region);

@@ -1,5 +1,7 @@
 #include "io/muscle_schema.h"
 
+#include "io/experiment_schema.h"
+
 namespace atb::io {
 
 const PathPointKeys& getPathPointKeys() {
@@ -32,7 +34,7 @@ std::vector<std::string> MuscleFileKeys::getAll() const {
 }
 
 const MuscleFileKeys& getMuscleFileKeys() {
-    static const MuscleFileKeys keys{"region", "table",    "source", "units",
+    static const MuscleFileKeys keys{"region", "table",    "source", getUnitsKey(),
                                      "side",   "defaults", "groups"};
     return keys;
 }

@@ -111,12 +111,7 @@ FileMuscle parseFileMuscle(const YamlNode& node, const Body& body, const UnitSys
     return m;
 }
 
-Side parseSide(const YamlNode& node) {
-    const std::string s = node.asString();
-    if (s == "right") return Side::Right;
-    if (s == "left") return Side::Left;
-    node.fail("unknown side" + describeUnknownName(s, {"right", "left"}));
-}
+Side parseSide(const YamlNode& node) { return parseEnum(node, getSideNames(), "side"); }
 
 PathPoint mirrorPoint(const PathPoint& p, const Body& body) {
     PathPoint m = p;

@@ -14,8 +14,6 @@
 
 namespace atb::io {
 
-enum class Side { Right, Left };
-
 // One musculature entry of an experiment.
 struct MuscleFileSelection {
     std::vector<Side> sides{Side::Right};

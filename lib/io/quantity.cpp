@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "io/did_you_mean.h"
+#include "io/experiment_schema.h"
 #include "io/input_error.h"
 
 namespace atb::io {
@@ -233,7 +234,7 @@ std::string describeExpectedQuantity(Dimension d) {
 std::optional<double> findDeclaredUnit(const YamlNode& node, Dimension d) {
     const YamlNode root = node.root();
     if (!root.isMap()) return std::nullopt;
-    const std::optional<YamlNode> units = root.find("units");
+    const std::optional<YamlNode> units = root.find(getUnitsKey());
     if (!units) return std::nullopt;
     return DeclaredUnits::parse(*units).find(d);
 }

@@ -7,6 +7,11 @@ const EnumNames<BaseJoint>& getBaseJointNames() {
     return names;
 }
 
+const EnumNames<Side>& getSideNames() {
+    static const EnumNames<Side> names{{Side::Right, "right"}, {Side::Left, "left"}};
+    return names;
+}
+
 const EnumNames<IntegratorKind>& getIntegratorNames() {
     static const EnumNames<IntegratorKind> names{
         {IntegratorKind::RungeKuttaMerson, "rk_merson"},

@@ -17,6 +17,7 @@ template <typename E>
 using EnumNames = std::vector<std::pair<E, std::string>>;
 
 const EnumNames<BaseJoint>& getBaseJointNames();
+const EnumNames<Side>& getSideNames();
 const EnumNames<IntegratorKind>& getIntegratorNames();
 const EnumNames<MuscleVariant>& getMuscleVariantNames();
 const EnumNames<PlaneEdgeRule>& getPlaneEdgeRuleNames();

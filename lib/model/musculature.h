@@ -28,6 +28,9 @@ struct PathPoint {
     Vector3 p_S_m{};
 };
 
+// The side of the body a muscle file's points are published for, or a muscle is simulated on.
+enum class Side { Right, Left };
+
 struct MuscleSpec {
     std::string id;       // <muscle>[_<section>]_<r|l>, e.g. biceps_brachii_short_head_r
     std::string muscle;   // e.g. biceps_brachii
