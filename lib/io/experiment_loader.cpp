@@ -375,9 +375,9 @@ Posture parsePosture(const YamlNode& node, const Body& body) {
     if (auto f = node.find(fileKey)) {
         const YamlNode file = loadReferencedFile(*f);
         std::vector<std::string> fileKeys = getFieldKeys(getPostureFields());
-        fileKeys.push_back("units");  // a posture file declares its own units (docs/units.md)
+        fileKeys.push_back(getUnitsKey());  // a posture file declares its own units
         file.checkKeys(fileKeys);
-        if (auto units = file.find("units")) DeclaredUnits::parse(*units);
+        if (auto units = file.find(getUnitsKey())) DeclaredUnits::parse(*units);
         readPostureKeys(file, body, p);
     }
     readPostureKeys(node, body, p);
@@ -385,20 +385,19 @@ Posture parsePosture(const YamlNode& node, const Body& body) {
 }
 
 MuscleFileSelection parseMuscleSelection(const YamlNode& node) {
+    const MusculatureEntryKeys& keys = getMusculatureEntryKeys();
     MuscleFileSelection sel;
-    if (auto side = node.find("side")) {
-        const std::string s = side->asString();
-        if (s == "right")
-            sel.sides = {Side::Right};
-        else if (s == "left")
-            sel.sides = {Side::Left};
-        else if (s == "both")
+    if (auto side = node.find(keys.side)) {
+        if (side->asString() == keys.both) {
             sel.sides = {Side::Right, Side::Left};
-        else
-            side->fail("unknown side" + describeUnknownName(s, {"right", "left", "both"}));
+        } else {
+            EnumNames<Side> names = getSideNames();
+            names.emplace_back(Side::Right, keys.both);  // listed as known, handled above
+            sel.sides = {parseEnum(*side, names, "side")};
+        }
     }
-    if (auto include = node.find("include")) sel.include = include->asStringList();
-    if (auto corrections = node.find("corrections"))
+    if (auto include = node.find(keys.include)) sel.include = include->asStringList();
+    if (auto corrections = node.find(keys.corrections))
         for (const auto& [id, names] : corrections->entries())
             sel.corrections[id] = names.isSequence() ? names.asStringList()
                                                      : std::vector<std::string>{names.asString()};
@@ -422,7 +421,7 @@ Musculature parseMusculature(const YamlNode& list, const Body& body) {
     const SourceKeys& source = getSourceKeys();
     Musculature out;
     for (const YamlNode& entry : list.elements()) {
-        entry.checkKeys({source.file, source.inline_data, "side", "include", "corrections"});
+        entry.checkKeys(getMusculatureEntryKeys().getAll());
         const MuscleFileSelection selection = parseMuscleSelection(entry);
         const std::optional<YamlNode> data = entry.find(source.inline_data);
         const YamlNode file = data ? *data : loadReferencedFile(entry.at(source.file));
@@ -709,40 +708,44 @@ Experiment loadExperiment(const YamlNode& root) {
 namespace {
 
 Experiment loadControl(const YamlNode& root, const YamlNode& control) {
-    control.checkKeys({"name", "description", "set"});
+    const ControlKeys& keys = getControlKeys();
+    const ExperimentKeys& experiment = getExperimentKeys();
+    control.checkKeys(keys.getAll());
     YamlNode copy = root.clone();
-    copy.applyOverride("name=" + control.at("name").asString());
-    if (auto d = control.find("description")) copy.applyOverride("description=" + d->text());
-    if (auto set = control.find("set"))
+    copy.applyOverride(experiment.name + "=" + control.at(keys.name).asString());
+    if (auto d = control.find(keys.description))
+        copy.applyOverride(experiment.description + "=" + d->text());
+    if (auto set = control.find(keys.set))
         for (const auto& [path, value] : set->entries())
             copy.applyOverride(path + "=" + value.text());
     return loadExperiment(copy);
 }
 
 ComparisonSpec parseComparison(const YamlNode& node, const Experiment& main) {
-    node.checkKeys({"name", "difference", "lag", "reference", "reference_note"});
+    const ComparisonKeys& keys = getComparisonKeys();
+    node.checkKeys(keys.getAll());
     ComparisonSpec c;
-    c.name = node.at("name").asString();
-    if (node.has("difference") == node.has("lag"))
-        node.fail("give exactly one of difference or lag");
-    if (auto d = node.find("difference")) {
+    c.name = node.at(keys.name).asString();
+    if (node.has(keys.difference) == node.has(keys.lag))
+        node.fail("give exactly one of " + keys.difference + " or " + keys.lag);
+    if (auto d = node.find(keys.difference)) {
         c.kind = ComparisonSpec::Kind::Difference;
         c.metric = d->asString();
         std::vector<std::string> names;
         for (const MetricSpec& m : main.metrics) names.push_back(m.name);
         if (!contains(names, c.metric)) d->fail("unknown metric" + didYouMean(c.metric, names));
     } else {
-        const YamlNode lag = node.at("lag");
-        lag.checkKeys({"quantity", "until", "max_shift"});
+        const YamlNode lag = node.at(keys.lag);
+        lag.checkKeys(keys.getLagKeys());
         c.kind = ComparisonSpec::Kind::Lag;
-        c.quantity = lag.at("quantity").asString();
-        c.until_s = parseQuantity(lag.at("until"), Dimension::Time);
-        if (auto m = lag.find("max_shift")) c.max_shift_s = parseQuantity(*m, Dimension::Time);
+        c.quantity = lag.at(keys.quantity).asString();
+        c.until_s = parseQuantity(lag.at(keys.until), Dimension::Time);
+        if (auto m = lag.find(keys.max_shift)) c.max_shift_s = parseQuantity(*m, Dimension::Time);
         if (!(c.max_shift_s > 0) || !(c.until_s > c.max_shift_s))
-            lag.fail("need 0 < max_shift < until");
+            lag.fail("need 0 < " + keys.max_shift + " < " + keys.until);
     }
-    if (auto r = node.find("reference")) c.reference = r->asDouble();
-    if (auto n = node.find("reference_note")) c.reference_note = n->asString();
+    if (auto r = node.find(keys.reference)) c.reference = r->asDouble();
+    if (auto n = node.find(keys.reference_note)) c.reference_note = n->asString();
     return c;
 }
 
@@ -760,7 +763,8 @@ ExperimentPlan loadExperimentPlan(const YamlNode& root) {
     const ExperimentKeys& keys = getExperimentKeys();
     if (auto control = root.find(keys.control)) plan.control = loadControl(root, *control);
     if (auto comparisons = root.find(keys.comparisons)) {
-        if (!plan.control) comparisons->fail("comparisons need a control case (control:)");
+        if (!plan.control)
+            comparisons->fail(keys.comparisons + " need a control case (" + keys.control + ":)");
         for (const YamlNode& c : comparisons->elements())
             plan.comparisons.push_back(parseComparison(c, plan.main));
     }

@@ -60,7 +60,54 @@ struct SourceKeys {
     std::string inline_data;
 };
 
+// The control case (`control:`): its name and description and the overrides (path: value) that
+// make it from the experiment.
+struct ControlKeys {
+    std::string name;
+    std::string description;
+    std::string set;
+    std::vector<std::string> getAll() const;
+};
+
+// A comparison of the main case with the control (`comparisons:`): the difference of a metric or
+// the lag of a quantity (its quantity, until and max_shift), and the report's value with its note.
+struct ComparisonKeys {
+    std::string name;
+    std::string difference;
+    std::string lag;
+    std::string reference;
+    std::string reference_note;
+    std::string quantity;
+    std::string until;
+    std::string max_shift;
+    std::vector<std::string> getAll() const;      // of a comparison
+    std::vector<std::string> getLagKeys() const;  // of its lag
+};
+
+// A reference table (`references:`): its file and the map of its columns to the run's.
+struct ReferenceKeys {
+    std::string file;
+    std::string map;
+    std::vector<std::string> getAll() const;
+};
+
+// An entry of the experiment's musculature: a muscle file (getSourceKeys), the sides to simulate (a
+// side's name, model/enum_names.h, or `both`), the muscles to include and the corrections to apply.
+struct MusculatureEntryKeys {
+    std::string side;
+    std::string include;
+    std::string corrections;
+    std::string both;                         // the side value for both sides
+    std::vector<std::string> getAll() const;  // with the source keys
+};
+
 const ExperimentKeys& getExperimentKeys();
+const MusculatureEntryKeys& getMusculatureEntryKeys();
+// The key of a file's declared units (an experiment, posture, body or muscle file, docs/units.md).
+const std::string& getUnitsKey();
+const ControlKeys& getControlKeys();
+const ComparisonKeys& getComparisonKeys();
+const ReferenceKeys& getReferenceKeys();
 const EnvironmentKeys& getEnvironmentKeys();
 const OutputKeys& getOutputKeys();
 const SourceKeys& getSourceKeys();
