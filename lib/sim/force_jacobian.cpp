@@ -91,8 +91,8 @@ void ForceJacobian::addPointBlock(const SimTK::MobilizedBody& a, const SimTK::Mo
 
 void ForceJacobian::addAngularBlock(const SimTK::MobilizedBody& a, const SimTK::MobilizedBody& b,
                                     const Mat33& C_G, const Mat33& S_G) {
-    const SparseRows rows =
-        calcRelativeRows(a.getMobilizedBodyIndex(), Vec3(0), b.getMobilizedBodyIndex(), Vec3(0), true);
+    const SparseRows rows = calcRelativeRows(a.getMobilizedBodyIndex(), Vec3(0),
+                                             b.getMobilizedBodyIndex(), Vec3(0), true);
     addBlock(rows, C_G, m_D);
     addBlock(rows, S_G, m_K);
 }
