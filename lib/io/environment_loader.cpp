@@ -118,8 +118,8 @@ NamedFunction resolveFunction(const YamlNode& ref, const FunctionTable& table, D
     if (it == table.end()) {
         std::vector<std::string> names;
         for (const auto& [n, f] : table) names.push_back(n);
-        ref.fail("unknown function" + didYouMean(name, names) +
-                 " (define it under environment.functions)");
+        ref.fail("unknown function" + didYouMean(name, names) + " (define it under " +
+                 getExperimentKeys().environment + "." + getEnvironmentKeys().functions + ")");
     }
     const TypedFunction& t = it->second;
     const bool xOk = t.named.function.kind == Function1D::Kind::Constant || t.x_dimension == x;
@@ -164,7 +164,9 @@ const std::string& getPlaneCornerUnitKey() {
 
 // A bounded plane's edge rule (ATB F.1.b NX = 0 or > 0).
 PlaneEdgeRule parseEdgeRule(const YamlNode& node, bool bounded) {
-    if (!bounded) node.fail("an edge rule needs a bounded plane (bounded: true)");
+    if (!bounded)
+        node.fail("an edge rule needs a bounded plane (" +
+                  getMemberKey(getPlaneFields(), &Plane::bounded) + ": true)");
     return parseEnum(node, getPlaneEdgeRuleNames(), "edge rule");
 }
 
@@ -231,9 +233,10 @@ NamedFunction parseFactor(const YamlNode& node, const FunctionTable& f, Dimensio
 // The F.9 `unloading:` block of a contact (x = deflection) or belt (x = strain).
 Unloading parseUnloading(const YamlNode& node, const FunctionTable& f, Dimension x) {
     node.checkKeys(getFieldKeys(getUnloadingFields()));
-    if (node.has("permanent_set") && !node.has("r_factor"))
-        node.at("permanent_set")
-            .fail("permanent_set (G) needs r_factor (R): without R unloading is elastic");
+    const std::string& g = getMemberKey(getUnloadingFields(), &Unloading::permanent_set);
+    const std::string& r = getMemberKey(getUnloadingFields(), &Unloading::r_factor);
+    if (node.has(g) && !node.has(r))
+        node.at(g).fail(g + " (G) needs " + r + " (R): without R unloading is elastic");
     Unloading u;
     for (const UnloadingField& k : getUnloadingFields())
         if (auto n = node.find(k.key))
@@ -296,8 +299,10 @@ std::vector<std::string> withContactLawKeys(std::vector<std::string> keys) {
 }
 
 void parseContactLaw(const YamlNode& node, const FunctionTable& f, ContactLaw& c) {
-    if (node.has("damping") != node.has("rate_factor"))
-        node.fail("damping C(d) and rate_factor h(ddot) go together (F = F(d) + C(d) h(ddot))");
+    const std::string& damping = getMemberKey(getContactLawFunctionFields(), &ContactLaw::damping);
+    const std::string& rate = getMemberKey(getContactLawFunctionFields(), &ContactLaw::rate_factor);
+    if (node.has(damping) != node.has(rate))
+        node.fail(damping + " C(d) and " + rate + " h(ddot) go together (F = F(d) + C(d) h(ddot))");
     resolveFunctionFields(node, getContactLawFunctionFields(), c, f);
     if (auto u = node.find(getUnloadingKey()))
         c.unloading = parseUnloading(*u, f, Dimension::Length);
@@ -343,6 +348,21 @@ SegmentContact parseSegmentContact(const YamlNode& node, const Body& body, const
     return c;
 }
 
+// The keys of a belt point's fields that the checks across them name.
+struct BeltPointKeys {
+    const std::string& friction;
+    const std::string& lateral_friction;
+    const std::string& on_ellipsoid;
+    const std::string& leaves_path;
+};
+
+BeltPointKeys getBeltPointKeys() {
+    return {getMemberKey(getBeltPointFunctionFields(), &BeltPoint::friction),
+            getMemberKey(getBeltPointFunctionFields(), &BeltPoint::lateral_friction),
+            getMemberKey(getBeltPointFlagFields(), &BeltPoint::on_ellipsoid),
+            getMemberKey(getBeltPointFlagFields(), &BeltPoint::leaves_path)};
+}
+
 // A belt point's slip-ring friction mu, taken at 0 (env/belt_force.h): a number >= 0 (no name),
 // or the name of a dimensionless function without negative values (a polynomial is not checked).
 NamedFunction parseBeltFriction(const YamlNode& node, const FunctionTable& f,
@@ -376,24 +396,24 @@ BeltPoint parseBeltPoint(const YamlNode& node, const Body& body, const FunctionT
     parseFunctionFields(
         node, getBeltPointFunctionFields(), p,
         [&f](const YamlNode& n, const auto& k) { return parseBeltFriction(n, f, k); });
+    const BeltPointKeys k = getBeltPointKeys();
     if (p.lateral_friction && !(p.on_ellipsoid && p.friction))
-        node.at("lateral_friction")
-            .fail(
-                "needs on_ellipsoid: true and a friction along the belt (the point slides over the "
-                "ellipsoid)");
+        node.at(k.lateral_friction)
+            .fail("needs " + k.on_ellipsoid + ": true and a " + k.friction +
+                  " along the belt (the point slides over the ellipsoid)");
     if (p.leaves_path && !p.on_ellipsoid)
-        node.at("leaves_path")
-            .fail("needs on_ellipsoid: true (the belt leaves a point of the ellipsoid's surface)");
+        node.at(k.leaves_path)
+            .fail("needs " + k.on_ellipsoid +
+                  ": true (the belt leaves a point of the ellipsoid's surface)");
     if (!p.on_ellipsoid) return p;
     const Segment* segment = body.findSegment(p.segment);
     if (!segment)
         node.at(keys.segment)
-            .fail("on_ellipsoid needs a body segment (the vehicle has no ellipsoid)");
+            .fail(k.on_ellipsoid + " needs a body segment (the vehicle has no ellipsoid)");
     if (!calcPointOnEllipsoid(segment->contact_ellipsoid, p.p_S_m))
         node.at(keys.position)
-            .fail(
-                "on_ellipsoid: the point is taken from the ellipsoid's centre and must not be "
-                "zero");
+            .fail(k.on_ellipsoid +
+                  ": the point is taken from the ellipsoid's centre and must not be zero");
     return p;
 }
 
@@ -412,14 +432,15 @@ Belt parseBelt(const YamlNode& node, const Body& body, const FunctionTable& f) {
     for (const YamlNode& p : points.elements())
         b.points.push_back(parseBeltPoint(p, body, f, unit));
     if (b.points.size() < 2) points.fail("a belt needs at least two points");
-    for (std::size_t k : {std::size_t{0}, b.points.size() - 1}) {
-        if (b.points[k].friction)
-            points.elements()[k]
-                .at("friction")
+    const BeltPointKeys k = getBeltPointKeys();
+    for (std::size_t i : {std::size_t{0}, b.points.size() - 1}) {
+        if (b.points[i].friction)
+            points.elements()[i]
+                .at(k.friction)
                 .fail("an end point anchors the belt and cannot slip");
-        if (b.points[k].leaves_path)
-            points.elements()[k]
-                .at("leaves_path")
+        if (b.points[i].leaves_path)
+            points.elements()[i]
+                .at(k.leaves_path)
                 .fail("an end point anchors the belt and cannot leave its path");
     }
     return b;

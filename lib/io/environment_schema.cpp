@@ -8,10 +8,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-const NamedFunction* findFunction(const std::optional<NamedFunction>& f) {
-    return f ? &*f : nullptr;
-}
-
 }  // namespace
 
 std::vector<std::string> FunctionKeys::getAll() const {
@@ -61,21 +57,12 @@ const std::vector<PlaneField>& getPlaneFields() {
 
 const std::vector<FunctionField<ContactLaw>>& getContactLawFunctionFields() {
     using C = ContactLaw;
-    using F = NamedFunction;
     static const std::vector<FunctionField<C>> fields{
-        {"force", Dimension::Length, Dimension::Force, true, [](const C& c) { return &c.force; },
-         [](C& c, const F& f) { c.force = f; }},
-        {"damping", Dimension::Length, Dimension::Force, false,
-         [](const C& c) { return findFunction(c.damping); },
-         [](C& c, const F& f) { c.damping = f; }},
-        {"rate_factor", Dimension::Velocity, Dimension::Dimensionless, false,
-         [](const C& c) { return findFunction(c.rate_factor); },
-         [](C& c, const F& f) { c.rate_factor = f; }},
-        {"rate_force", Dimension::Velocity, Dimension::Force, false,
-         [](const C& c) { return findFunction(c.rate_force); },
-         [](C& c, const F& f) { c.rate_force = f; }},
-        {"friction", Dimension::Length, Dimension::Dimensionless, true,
-         [](const C& c) { return &c.friction; }, [](C& c, const F& f) { c.friction = f; }},
+        {"force", Dimension::Length, Dimension::Force, true, &C::force},
+        {"damping", Dimension::Length, Dimension::Force, false, &C::damping},
+        {"rate_factor", Dimension::Velocity, Dimension::Dimensionless, false, &C::rate_factor},
+        {"rate_force", Dimension::Velocity, Dimension::Force, false, &C::rate_force},
+        {"friction", Dimension::Length, Dimension::Dimensionless, true, &C::friction},
     };
     return fields;
 }
@@ -103,9 +90,7 @@ const std::vector<UnloadingField>& getUnloadingFields() {
 
 const std::vector<FunctionField<Belt>>& getBeltFunctionFields() {
     static const std::vector<FunctionField<Belt>> fields{
-        {"force", Dimension::Dimensionless, Dimension::Force, true,
-         [](const Belt& b) { return &b.force; },
-         [](Belt& b, const NamedFunction& f) { b.force = f; }},
+        {"force", Dimension::Dimensionless, Dimension::Force, true, &Belt::force},
     };
     return fields;
 }
@@ -125,14 +110,10 @@ const std::vector<NumberField<Belt>>& getBeltNumberFields() {
 
 const std::vector<FunctionField<BeltPoint>>& getBeltPointFunctionFields() {
     using P = BeltPoint;
-    using F = NamedFunction;
     static const std::vector<FunctionField<P>> fields{
-        {"friction", Dimension::Dimensionless, Dimension::Dimensionless, false,
-         [](const P& p) { return findFunction(p.friction); },
-         [](P& p, const F& f) { p.friction = f; }},
+        {"friction", Dimension::Dimensionless, Dimension::Dimensionless, false, &P::friction},
         {"lateral_friction", Dimension::Dimensionless, Dimension::Dimensionless, false,
-         [](const P& p) { return findFunction(p.lateral_friction); },
-         [](P& p, const F& f) { p.lateral_friction = f; }},
+         &P::lateral_friction},
     };
     return fields;
 }
@@ -152,9 +133,7 @@ const std::vector<DirectionField<VehiclePulse>>& getPulseDirectionFields() {
 const std::vector<FunctionField<VehiclePulse>>& getPulseFunctionFields() {
     using P = VehiclePulse;
     static const std::vector<FunctionField<P>> fields{
-        {"acceleration", Dimension::Time, Dimension::Acceleration, true,
-         [](const P& p) { return &p.acceleration; },
-         [](P& p, const NamedFunction& f) { p.acceleration = f; }},
+        {"acceleration", Dimension::Time, Dimension::Acceleration, true, &P::acceleration},
     };
     return fields;
 }

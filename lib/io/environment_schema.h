@@ -31,15 +31,26 @@ struct NumberField {
 };
 
 // The name of a function of `x` giving `y` (environment.functions); belt points also take an
-// inline number.
+// inline number. A required function is a member of its own, an optional one a std::optional.
 template <class T>
 struct FunctionField {
     std::string key;
     Dimension x;
     Dimension y;
     bool required;
-    const NamedFunction* (*get)(const T&);  // nullptr: not given
-    void (*set)(T&, const NamedFunction&);
+    std::variant<NamedFunction T::*, std::optional<NamedFunction> T::*> member;
+
+    const NamedFunction* get(const T& owner) const {  // nullptr: not given
+        if (auto m = std::get_if<NamedFunction T::*>(&member)) return &(owner.**m);
+        const std::optional<NamedFunction>& f = owner.*std::get<1>(member);
+        return f ? &*f : nullptr;
+    }
+    void set(T& owner, const NamedFunction& f) const {
+        if (auto m = std::get_if<NamedFunction T::*>(&member))
+            owner.** m = f;
+        else
+            owner.*std::get<1>(member) = f;
+    }
 };
 
 // A flag that is false unless given.
