@@ -220,7 +220,7 @@ void checkNoLoop(const Body& body, const std::vector<YamlNode>& joints) {
             if (up == jointByDistal.end()) break;
             if (hops == body.joints.size())
                 joints[start]
-                    .at("proximal")
+                    .at(getMemberKey(getJointLabelFields(), &Joint::proximal))
                     .fail("the joints form a loop (" + path + "): they must form a tree");
             i = up->second;
         }
@@ -235,19 +235,23 @@ void checkTopology(const Body& body, const YamlNode& root) {
     const std::vector<YamlNode> segments = root.at(lists.segments).elements();
     for (std::size_t i = 0; i < segments.size(); ++i) {
         if (!names.insert(body.segments[i].name).second)
-            segments[i].at("name").fail("duplicate segment name");
+            segments[i]
+                .at(getMemberKey(getSegmentLabelFields(), &Segment::name))
+                .fail("duplicate segment name");
         checkSegmentLabels(body, segments[i], getSegmentLabelFields());
     }
     std::set<std::string> distal, jointNames;
     const std::vector<YamlNode> joints = root.at(lists.joints).elements();
+    const std::string& nameKey = getMemberKey(getJointLabelFields(), &Joint::name);
+    const std::string& distalKey = getMemberKey(getJointLabelFields(), &Joint::distal);
     for (std::size_t i = 0; i < joints.size(); ++i) {
         const Joint& j = body.joints[i];
-        if (!jointNames.insert(j.name).second) joints[i].at("name").fail("duplicate joint name");
+        if (!jointNames.insert(j.name).second) joints[i].at(nameKey).fail("duplicate joint name");
         checkSegmentLabels(body, joints[i], getJointLabelFields());
         if (!distal.insert(j.distal).second)
-            joints[i].at("distal").fail("segment is already the distal segment of another joint");
+            joints[i].at(distalKey).fail("segment is already the distal segment of another joint");
         if (j.proximal == j.distal)
-            joints[i].at("distal").fail("a joint must connect two segments");
+            joints[i].at(distalKey).fail("a joint must connect two segments");
     }
     checkNoLoop(body, joints);
 }

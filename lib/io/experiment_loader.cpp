@@ -139,7 +139,8 @@ T parseOutput(const YamlNode& node, const std::vector<OutputField<T>>& fields,
 
 AccelerometerOutput parseAccelerometer(const YamlNode& node, const Experiment& e) {
     AccelerometerOutput a = parseOutput(node, getAccelerometerFields(), e);
-    if (!node.has("axes")) a.axes = a.segment;
+    if (!node.has(getMemberKey(getAccelerometerFields(), &AccelerometerOutput::axes)))
+        a.axes = a.segment;
     return a;
 }
 
@@ -206,7 +207,8 @@ void checkEnvironmentSegments(const YamlNode& node, const Experiment& e) {
 void checkSeatingPlanes(const YamlNode& node, const Experiment& e) {
     std::vector<std::string> names;
     for (const Plane& p : e.environment.planes) names.push_back(p.name);
-    const std::vector<YamlNode> planes = node.at("planes").elements();
+    const std::vector<YamlNode> planes =
+        node.at(getMemberKey(getSeatingFields(), &Seating::planes)).elements();
     for (std::size_t i = 0; i < planes.size(); ++i)
         if (!contains(names, e.posture.seating->planes[i]))
             planes[i].fail("unknown plane" + didYouMean(e.posture.seating->planes[i], names));
@@ -290,7 +292,7 @@ std::vector<std::string> getBodyKeys() {
 void checkSimulatedTree(const YamlNode& node, const Body& body, const BodySelection& sel) {
     const std::vector<std::string> loose = body.findDisconnected(sel.segments, sel.base);
     if (!loose.empty())
-        node.find("segments")
+        node.find(getMemberKey(getSelectionFields(), &BodySelection::segments))
             .value_or(node)
             .fail("segment " + loose.front() + " is not connected to the base " + sel.base +
                   " through simulated segments");
@@ -534,27 +536,28 @@ double parseSimulationField(const YamlNode& node, const SimulationField& f) {
 
 // The rows the settings imply are checked here, where the error can name the line.
 void checkOutputRows(const YamlNode& node, const SimulationSettings& s) {
+    const SimulationKeys& keys = getSimulationKeys();
     const double rows = sim::calcOutputRows(s);
     if (rows > s.limits.max_output_rows)
-        node.at(node.has("output_interval") ? "output_interval" : "duration")
-            .fail("the run would write " + formatCount(rows) +
-                  " output rows (duration / output_interval + 1), more "
-                  "than simulation.max_output_rows = " +
+        node.at(node.has(keys.output_interval) ? keys.output_interval : keys.duration)
+            .fail("the run would write " + formatCount(rows) + " output rows (" + keys.duration +
+                  " / " + keys.output_interval + " + 1), more than " +
+                  getExperimentKeys().simulation + "." + keys.max_output_rows + " = " +
                   std::to_string(s.limits.max_output_rows));
 }
 
 SimulationSettings parseSimulation(const YamlNode& node) {
-    std::vector<std::string> keys;
-    for (const SimulationField& f : getSimulationFields()) keys.push_back(f.key);
-    keys.insert(keys.begin() + 2, "integrator");
-    node.checkKeys(keys);
-    node.at("duration");  // required: the only field without a default
+    const SimulationKeys& keys = getSimulationKeys();
+    std::vector<std::string> allowed = getFieldKeys(getSimulationFields());
+    allowed.insert(allowed.begin() + 2, keys.integrator);
+    node.checkKeys(allowed);
+    node.at(keys.duration);  // required: the only field without a default
     SimulationSettings s;
     for (const SimulationField& f : getSimulationFields())
         if (auto n = node.find(f.key)) f.set(s, parseSimulationField(*n, f));
     if (s.output_interval_s > s.duration_s)
-        node.at("output_interval").fail("must not exceed the duration");
-    if (auto i = node.find("integrator"))
+        node.at(keys.output_interval).fail("must not exceed the duration");
+    if (auto i = node.find(keys.integrator))
         s.integrator = parseEnum(*i, getIntegratorNames(), "integrator");
     checkOutputRows(node, s);
     return s;

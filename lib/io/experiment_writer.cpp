@@ -178,7 +178,7 @@ void writeJoint(YAML::Emitter& out, const Joint& j) {
 void writeBodyData(YAML::Emitter& out, const Body& body) {
     out << YAML::BeginMap;
     writeLabels(out, getBodyLabelFields(), body, false);
-    writeOptionalText(out, "source", body.source_file);
+    writeOptionalText(out, getBodySourceKey(), body.source_file);
     writeUnits(out, {Dimension::Length, Dimension::Force, Dimension::Time, Dimension::Angle});
     const BodyListKeys& lists = getBodyListKeys();
     out << YAML::Key << lists.segments << YAML::Value << YAML::BeginSeq;
@@ -276,7 +276,8 @@ std::vector<MuscleRun> splitIntoRuns(const Musculature& m) {
             runs.push_back({spec.region, spec.side, {}});
         runs.back().muscles.push_back(&spec);
     }
-    if (runs.empty() && !m.groups.empty()) runs.push_back({"groups", "r", {}});  // groups alone
+    if (runs.empty() && !m.groups.empty())  // groups alone: a region named after their key
+        runs.push_back({getMuscleFileKeys().groups, getSideSuffix(Side::Right), {}});
     return runs;
 }
 
@@ -293,8 +294,9 @@ void writePoint(YAML::Emitter& out, const PathPoint& p) {
 }
 
 void writeMuscleParameters(YAML::Emitter& out, const MuscleSpec& m) {
-    writeField(out, "variant", getEnumName(getMuscleVariantNames(), m.variant));
-    writeField(out, "start_recruited", m.start_recruited);
+    const MuscleModelKeys& keys = getMuscleModelKeys();
+    writeField(out, keys.variant, getEnumName(getMuscleVariantNames(), m.variant));
+    writeField(out, keys.start_recruited, m.start_recruited);
     for (const MuscleNumberField& f : getMuscleNumberFields()) {
         const std::optional<double> x = f.get(m);
         if (!f.written || !x) continue;
@@ -639,7 +641,8 @@ void writeEnvironment(YAML::Emitter& out, const Environment& env) {
 
 void writeSimulation(YAML::Emitter& out, const SimulationSettings& s) {
     out << YAML::Key << getExperimentKeys().simulation << YAML::Value << YAML::BeginMap;
-    writeField(out, "integrator", getEnumName(getIntegratorNames(), s.integrator));
+    writeField(out, getSimulationKeys().integrator,
+               getEnumName(getIntegratorNames(), s.integrator));
     for (const SimulationField& f : getSimulationFields()) {
         if (f.isWritten && !f.isWritten(s)) continue;
         const bool time = f.kind == SimulationField::Kind::PositiveTime ||

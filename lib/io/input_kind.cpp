@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "io/experiment_schema.h"
 #include "io/input_error.h"
 
 namespace atb::io {
@@ -38,7 +39,7 @@ InputKind findInputKind(const YamlNode& root) {
         if (root.has("sensitivity")) return InputKind::Sensitivity;
         if (root.has("parameters")) return InputKind::Fit;
     }
-    if (root.has("body")) return InputKind::Experiment;
+    if (root.has(getExperimentKeys().body)) return InputKind::Experiment;
     return InputKind::Unknown;
 }
 

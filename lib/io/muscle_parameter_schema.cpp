@@ -4,6 +4,11 @@ namespace atb::io {
 
 std::vector<std::string> MuscleParameterPartKeys::getAll() const { return {all, groups, muscles}; }
 
+const MuscleModelKeys& getMuscleModelKeys() {
+    static const MuscleModelKeys keys{"variant", "start_recruited"};
+    return keys;
+}
+
 const MuscleParameterPartKeys& getMuscleParameterParts() {
     static const MuscleParameterPartKeys keys{"all", "groups", "muscles"};
     return keys;

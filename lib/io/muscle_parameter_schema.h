@@ -29,6 +29,15 @@ struct MuscleNumberField {
 
 const std::vector<MuscleNumberField>& getMuscleNumberFields();
 
+// The parameters given beside the numeric ones: the muscle model's variant (model/enum_names.h)
+// and whether the muscle starts recruited.
+struct MuscleModelKeys {
+    std::string variant;
+    std::string start_recruited;
+};
+
+const MuscleModelKeys& getMuscleModelKeys();
+
 // The parts of an experiment's muscle_parameters: for all muscles, per group name and per muscle
 // id, applied in this order.
 struct MuscleParameterPartKeys {

@@ -6,6 +6,7 @@
 
 #include "io/did_you_mean.h"
 #include "io/enum_parse.h"
+#include "io/experiment_schema.h"
 #include "io/input_error.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/muscle_schema.h"
@@ -190,7 +191,8 @@ std::string getSideSuffix(Side side) { return side == Side::Right ? "r" : "l"; }
 
 const std::vector<std::string>& getMuscleParameterKeys() {
     static const std::vector<std::string> keys = [] {
-        std::vector<std::string> k{"variant", "start_recruited"};
+        const MuscleModelKeys& model = getMuscleModelKeys();
+        std::vector<std::string> k{model.variant, model.start_recruited};
         for (const MuscleNumberField& f : getMuscleNumberFields()) k.push_back(f.key);
         return k;
     }();
@@ -219,9 +221,10 @@ double parseNumberField(const YamlNode& node, const MuscleNumberField& f, const 
 }  // namespace
 
 void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSystem* u) {
-    if (auto v = node.find("variant"))
+    const MuscleModelKeys& keys = getMuscleModelKeys();
+    if (auto v = node.find(keys.variant))
         spec.variant = parseEnum(*v, getMuscleVariantNames(), "muscle model variant");
-    if (auto s = node.find("start_recruited")) spec.start_recruited = s->asBool();
+    if (auto s = node.find(keys.start_recruited)) spec.start_recruited = s->asBool();
     for (const MuscleNumberField& f : getMuscleNumberFields())
         if (auto n = node.find(f.key)) f.set(spec, parseNumberField(*n, f, u));
 }
@@ -229,6 +232,7 @@ void parseMuscleParameters(const YamlNode& node, MuscleSpec& spec, const UnitSys
 Musculature loadMuscleFile(const YamlNode& root, const Body& body,
                            const MuscleFileSelection& selection, const YamlNode& selectionNode) {
     const MuscleFileKeys& keys = getMuscleFileKeys();
+    const MusculatureEntryKeys& entryKeys = getMusculatureEntryKeys();
     std::vector<std::string> allowed = keys.getAll();
     allowed.push_back(getMuscleListKey());
     root.checkKeys(allowed);
@@ -254,9 +258,9 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
             if (!wanted) continue;
             if (auto c = selection.corrections.find(spec.id); c != selection.corrections.end())
                 for (const std::string& name : c->second)
-                    applyCorrection(m, name,
-                                    findSelectionField(selectionNode, "corrections", spec.id), spec,
-                                    body, side != published);
+                    applyCorrection(
+                        m, name, findSelectionField(selectionNode, entryKeys.corrections, spec.id),
+                        spec, body, side != published);
             out.muscles.push_back(spec);
         }
     }
@@ -266,8 +270,8 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
             .fail("unknown muscle id '" + id + "' in " + root.file() + didYouMean(id, allIds));
     };
     if (selection.include)
-        for (const std::string& id : *selection.include) checkId(id, "include");
-    for (const auto& [id, names] : selection.corrections) checkId(id, "corrections");
+        for (const std::string& id : *selection.include) checkId(id, entryKeys.include);
+    for (const auto& [id, names] : selection.corrections) checkId(id, entryKeys.corrections);
     return out;
 }
 

@@ -1,6 +1,7 @@
 #include "io/quantity.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -55,8 +56,9 @@ std::string listUnits(Dimension d) {
     return out;
 }
 
-double parseBaseUnit(const YamlNode& units, const std::string& key, Dimension d) {
-    const std::optional<YamlNode> node = units.find(key);
+// A units map's unit of base dimension d, under d's name; 1 (SI) unless given.
+double parseBaseUnit(const YamlNode& units, Dimension d) {
+    const std::optional<YamlNode> node = units.find(getDimensionName(d));
     if (!node) return 1.0;
     const std::string name = node->asString();
     const double factor = findUnitFactor(name, d);
@@ -64,6 +66,13 @@ double parseBaseUnit(const YamlNode& units, const std::string& key, Dimension d)
         node->fail("unknown " + getDimensionName(d) + " unit" + didYouMean(name, getUnitNames(d)) +
                    "; known: " + listUnits(d));
     return factor;
+}
+
+// The keys of a units map of these base dimensions: their names.
+std::vector<std::string> getUnitKeys(std::initializer_list<Dimension> dimensions) {
+    std::vector<std::string> keys;
+    for (Dimension d : dimensions) keys.push_back(getDimensionName(d));
+    return keys;
 }
 
 }  // namespace
@@ -279,29 +288,28 @@ Vector3 parseVector3Quantity(const YamlNode& node, Dimension d) {
 }
 
 UnitSystem UnitSystem::parse(const YamlNode& units) {
-    units.checkKeys({"length", "force", "time", "angle"});
+    units.checkKeys(
+        getUnitKeys({Dimension::Length, Dimension::Force, Dimension::Time, Dimension::Angle}));
     UnitSystem u;
-    u.length_m = parseBaseUnit(units, "length", Dimension::Length);
-    u.force_N = parseBaseUnit(units, "force", Dimension::Force);
-    u.time_s = parseBaseUnit(units, "time", Dimension::Time);
-    u.angle_rad = parseBaseUnit(units, "angle", Dimension::Angle);
+    u.length_m = parseBaseUnit(units, Dimension::Length);
+    u.force_N = parseBaseUnit(units, Dimension::Force);
+    u.time_s = parseBaseUnit(units, Dimension::Time);
+    u.angle_rad = parseBaseUnit(units, Dimension::Angle);
     return u;
 }
 
 DeclaredUnits DeclaredUnits::parse(const YamlNode& units) {
+    const std::initializer_list<Dimension> dimensions{
+        Dimension::Length, Dimension::Mass, Dimension::Time, Dimension::Force, Dimension::Angle};
     DeclaredUnits declared;
     if (units.isScalar() && units.asString() == "SI") {
-        for (Dimension d : {Dimension::Length, Dimension::Mass, Dimension::Time, Dimension::Force,
-                            Dimension::Angle})
-            declared.base[d] = 1.0;
+        for (Dimension d : dimensions) declared.base[d] = 1.0;
         return declared;
     }
     if (!units.isMap()) units.fail("expected SI or a map such as {length: in, mass: lb, time: s}");
-    units.checkKeys({"length", "mass", "time", "force", "angle"});
-    for (Dimension d :
-         {Dimension::Length, Dimension::Mass, Dimension::Time, Dimension::Force, Dimension::Angle})
-        if (units.has(getDimensionName(d)))
-            declared.base[d] = parseBaseUnit(units, getDimensionName(d), d);
+    units.checkKeys(getUnitKeys(dimensions));
+    for (Dimension d : dimensions)
+        if (units.has(getDimensionName(d))) declared.base[d] = parseBaseUnit(units, d);
     return declared;
 }
 

@@ -4,11 +4,16 @@
 
 namespace atb::io {
 
+const std::string& getBodySourceKey() {
+    static const std::string key = "source";
+    return key;
+}
+
 const std::vector<LabelField<Body>>& getBodyLabelFields() {
     static const std::vector<LabelField<Body>> fields{
         {"name", true, &Body::name},
         {"description", false, &Body::description},
-        {"source", false, std::monostate{}},
+        {getBodySourceKey(), false, std::monostate{}},
     };
     return fields;
 }

@@ -42,6 +42,8 @@ struct SegmentMassField {
 // The body's own name and description; `source` (the file a resolved body came from) is accepted
 // and not kept: a loaded body's source is the file it is read from.
 const std::vector<LabelField<Body>>& getBodyLabelFields();
+// The key of that source, which the resolved writer writes.
+const std::string& getBodySourceKey();
 const std::vector<LabelField<Segment>>& getSegmentLabelFields();
 // The keys of the body's lists of segments and of joints.
 struct BodyListKeys {

@@ -2,13 +2,20 @@
 
 namespace atb::io {
 
+const SimulationKeys& getSimulationKeys() {
+    static const SimulationKeys keys{"integrator", "duration", "output_interval",
+                                     "max_output_rows"};
+    return keys;
+}
+
 const std::vector<SimulationField>& getSimulationFields() {
     using Kind = SimulationField::Kind;
     using S = SimulationSettings;
+    const SimulationKeys& keys = getSimulationKeys();
     static const std::vector<SimulationField> fields{
-        {"duration", Kind::PositiveTime, 0, 0, [](const S& s) { return s.duration_s; },
+        {keys.duration, Kind::PositiveTime, 0, 0, [](const S& s) { return s.duration_s; },
          [](S& s, double x) { s.duration_s = x; }, nullptr},
-        {"output_interval", Kind::PositiveTime, 0, 0,
+        {keys.output_interval, Kind::PositiveTime, 0, 0,
          [](const S& s) { return s.output_interval_s; },
          [](S& s, double x) { s.output_interval_s = x; }, nullptr},
         {"accuracy", Kind::Number, 1e-12, 0.1, [](const S& s) { return s.accuracy; },
@@ -23,7 +30,7 @@ const std::vector<SimulationField>& getSimulationFields() {
          [](S& s, double x) { s.limits.max_steps = static_cast<long>(x); }, nullptr},
         {"min_step", Kind::NonNegativeTime, 0, 0, [](const S& s) { return s.limits.min_step_s; },
          [](S& s, double x) { s.limits.min_step_s = x; }, nullptr},
-        {"max_output_rows", Kind::Count, 2, 1e12,
+        {keys.max_output_rows, Kind::Count, 2, 1e12,
          [](const S& s) { return static_cast<double>(s.limits.max_output_rows); },
          [](S& s, double x) { s.limits.max_output_rows = static_cast<long>(x); }, nullptr},
     };

@@ -24,4 +24,15 @@ struct SimulationField {
 
 const std::vector<SimulationField>& getSimulationFields();
 
+// The integrator's key and the keys of the fields that the loader's checks across fields name
+// (the field list takes its keys from here).
+struct SimulationKeys {
+    std::string integrator;
+    std::string duration;
+    std::string output_interval;
+    std::string max_output_rows;
+};
+
+const SimulationKeys& getSimulationKeys();
+
 }  // namespace atb::io
