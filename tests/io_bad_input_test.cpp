@@ -187,7 +187,7 @@ const BadEdit kBadEdits[] = {
      "a factor's values must lie within [0, 1]"},
     {"PermanentSetWithoutRFactor", "{r_factor: 0.1, permanent_set", "{permanent_set",
      "unloading: {", "environment.belts[0].unloading.permanent_set", "'webbing_set'",
-     "needs r_factor"},
+     "permanent_set (G) needs r_factor (R): without R unloading is elastic"},
     {"UnknownUnloadingKey", "permanent_set: webbing_set", "permanent_sett: webbing_set",
      "unloading: {", "environment.belts[0].unloading.permanent_sett", "'permanent_sett'",
      "(did you mean 'permanent_set'?)"},
@@ -195,19 +195,21 @@ const BadEdit kBadEdits[] = {
      "environment.belts[0].unloading.spike", "'webing'", "unknown function"},
     {"OnEllipsoidOnTheVehicle", "{segment: vehicle, point: [0.3 m, 0, 0]}",
      "{segment: vehicle, point: [0.3 m, 0, 0], on_ellipsoid: true}", "segment: vehicle",
-     "environment.belts[0].points[0].segment", "'vehicle'", "the vehicle has no ellipsoid"},
+     "environment.belts[0].points[0].segment", "'vehicle'",
+     "on_ellipsoid needs a body segment (the vehicle has no ellipsoid)"},
     {"OnEllipsoidAtItsCentre", "point: [0, 0.05 m, 0]", "point: [0, 0, 0]", "point: [0, 0, 0]",
-     "environment.belts[0].points[1].point", "'[0, 0, 0]'", "must not be zero"},
+     "environment.belts[0].points[1].point", "'[0, 0, 0]'",
+     "on_ellipsoid: the point is taken from the ellipsoid's centre and must not be zero"},
     {"BeltFrictionNegative", "point: [0, 0.05 m, 0], on_ellipsoid: true}",
      "point: [0, 0.05 m, 0], on_ellipsoid: true, friction: -0.2}", "friction: -0.2",
      "environment.belts[0].points[1].friction", "'-0.2'", "must not be negative"},
     {"LateralFrictionWithoutFrictionAlong", "point: [0, 0.05 m, 0], on_ellipsoid: true}",
      "point: [0, 0.05 m, 0], on_ellipsoid: true, lateral_friction: 0.5}", "lateral_friction: 0.5",
      "environment.belts[0].points[1].lateral_friction", "'0.5'",
-     "needs on_ellipsoid: true and a friction"},
+     "needs on_ellipsoid: true and a friction along the belt"},
     {"LeavesPathOffTheEllipsoid", "{segment: vehicle, point: [0.3 m, 0, 0]}",
      "{segment: vehicle, point: [0.3 m, 0, 0], leaves_path: true}", "segment: vehicle",
-     "environment.belts[0].points[0].leaves_path", "'true'", "needs on_ellipsoid"},
+     "environment.belts[0].points[0].leaves_path", "'true'", "needs on_ellipsoid: true (the belt"},
     {"LeavesPathAtAnEnd", "point: [0, 0.05 m, 0], on_ellipsoid: true}",
      "point: [0, 0.05 m, 0], on_ellipsoid: true, leaves_path: true}", "leaves_path: true",
      "environment.belts[0].points[1].leaves_path", "'true'", "cannot leave its path"},
@@ -338,7 +340,15 @@ const BadEdit kBadEdits[] = {
      "  planes:\n    - {name: pan, points: [[0, 0, 0], [1 m, 0, 0], [0, 1 m, 0]], bounded: false,\n"
      "       edge_rule: cut_area}\n  segment_contacts:\n",
      "edge_rule: cut_area}", "environment.planes[0].edge_rule", "'cut_area'",
-     "an edge rule needs a bounded plane"},
+     "an edge rule needs a bounded plane (bounded: true)"},
+    {"DampingWithoutRateFactor", "force: pad, friction: slip}",
+     "force: pad, damping: pad, friction: slip}", "damping: pad", "environment.segment_contacts[0]",
+     "'{segment: RUA", "damping C(d) and rate_factor h(ddot) go together"},
+    {"UnknownContactForceFunction", "force: pad, friction: slip}", "force: pads, friction: slip}",
+     "force: pads", "environment.segment_contacts[0].force", "'pads'",
+     "(define it under environment.functions)"},
+    {"OutputIntervalAboveDuration", "output_interval: 1 ms", "output_interval: 1 s",
+     "output_interval: 1 s", "simulation.output_interval", "'1 s'", "must not exceed the duration"},
 };
 
 class BadInputEdit : public ::testing::TestWithParam<BadEdit> {
@@ -509,6 +519,31 @@ TEST(BadInputFile, BadValueInBodyFile) {
     EXPECT_TRUE(contains(message, bodyPath + findLine(body, "weight: -3.4")));
     EXPECT_TRUE(contains(message, "field 'segments[1].weight' = '-3.4'"));
     EXPECT_TRUE(contains(message, "out of range"));
+}
+
+// A body's checks across segments and joints point at the key that breaks them.
+TEST(BadInputFile, BodyTopologyNamesTheKey) {
+    struct Case {
+        const char* from;
+        const char* to;
+        const char* line;
+        const char* field;
+        const char* reason;
+    };
+    for (const Case& c :
+         {Case{"  - name: B\n", "  - name: A\n", "  - name: A", "field 'segments[1].name' = 'A'",
+               "duplicate segment name"},
+          Case{"distal: B", "distal: A", "distal: A", "field 'joints[0].distal' = 'A'",
+               "a joint must connect two segments"}}) {
+        const TempFolder folder;
+        folder.write("muscles.yaml", kSmallMuscles);
+        const std::string body = replaceOnce(kSmallBody, c.from, c.to);
+        const std::string path = folder.write("body.yaml", body);
+        const std::string message = getLoadError(folder.write("experiment.yaml", kSmallExperiment));
+        EXPECT_TRUE(contains(message, path + findLine(body, c.line))) << message;
+        EXPECT_TRUE(contains(message, c.field)) << message;
+        EXPECT_TRUE(contains(message, c.reason)) << message;
+    }
 }
 
 // A segment gives its weight or its mass (resolved files), not both; a mass needs its unit.
