@@ -5,7 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "io/experiment_schema.h"
 #include "io/metric_schema.h"
+#include "io/muscle_schema.h"
+#include "io/output_schema.h"
+#include "io/summary_schema.h"
 #include "model/enum_names.h"
 #include "model/input_error.h"
 
@@ -41,17 +45,23 @@ double readSeconds(const YAML::Node& node) {
     return std::strtod(node.as<std::string>().c_str(), nullptr);
 }
 
+// The key of the metric field (io/metric_schema.h) that holds `member`.
+template <class Member>
+const std::string& getMetricKey(Member member) {
+    return io::getMemberKey(io::getMetricFields(), member);
+}
+
+// A metric as the resolved writer writes it (io/metric_schema.h).
 MetricMark readMetric(const YAML::Node& m) {
     MetricMark mark;
-    mark.name = m["name"].as<std::string>();
-    mark.quantity = m["quantity"].as<std::string>();
-    if (m["at"]) mark.at_s = readSeconds(m["at"]);
-    if (m["peak"])
-        mark.kind =
-            m["peak"].as<std::string>() == getEnumName(getMetricPeakNames(), MetricKind::Min)
-                ? MetricMark::Kind::PeakMin
-                : MetricMark::Kind::PeakMax;
-    if (const YAML::Node when = m["when"]) {
+    mark.name = m[getMetricKey(&MetricSpec::name)].as<std::string>();
+    mark.quantity = m[getMetricKey(&MetricSpec::quantity)].as<std::string>();
+    if (const YAML::Node at = m[getMetricKey(&MetricSpec::time_s)]) mark.at_s = readSeconds(at);
+    if (const YAML::Node peak = m[getMetricKey(&MetricSpec::kind)])
+        mark.kind = peak.as<std::string>() == getEnumName(getMetricPeakNames(), MetricKind::Min)
+                        ? MetricMark::Kind::PeakMin
+                        : MetricMark::Kind::PeakMax;
+    if (const YAML::Node when = m[getMetricKey(&io::getConditionFields)]) {
         mark.kind = MetricMark::Kind::When;
         mark.condition_quantity = when[io::getConditionFields().quantity_key].as<std::string>();
         for (const auto& [direction, key] : getCrossingDirectionNames())
@@ -60,21 +70,30 @@ MetricMark readMetric(const YAML::Node& m) {
                 mark.threshold = when[key].as<double>();
             }
     }
-    if (m["relative_to_initial"]) mark.relative_to_initial = m["relative_to_initial"].as<bool>();
-    if (m["scale"]) mark.scale = m["scale"].as<double>();
+    if (const YAML::Node relative = m[getMetricKey(&MetricSpec::relative_to_initial)])
+        mark.relative_to_initial = relative.as<bool>();
+    if (const YAML::Node scale = m[getMetricKey(&MetricSpec::scale)])
+        mark.scale = scale.as<double>();
     return mark;
 }
 
 // Muscle ids are <muscle>[_<section>]_<r|l>: the resolved musculature gives each its group.
 void readMuscleGroups(const YAML::Node& musculature, RunData& run) {
+    const std::string& inlineKey = io::getSourceKeys().inline_data;
+    const std::string& muscleKey =
+        io::getMemberKey(io::getMuscleLabelFields(), &MuscleSpec::muscle);
+    const std::string& sectionKey =
+        io::getMemberKey(io::getMuscleLabelFields(), &MuscleSpec::section);
+    const std::string& groupKey = io::getMemberKey(io::getMuscleLabelFields(), &MuscleSpec::group);
     std::map<std::string, std::string> byName;
     for (const YAML::Node& entry : musculature) {
-        const YAML::Node muscles = entry["inline"] ? entry["inline"]["muscles"] : entry["muscles"];
+        const YAML::Node muscles = entry[inlineKey] ? entry[inlineKey][io::getMuscleListKey()]
+                                                    : entry[io::getMuscleListKey()];
         for (const YAML::Node& m : muscles) {
-            if (!m["muscle"] || !m["group"]) continue;
-            const std::string name = m["muscle"].as<std::string>() +
-                                     (m["section"] ? "_" + m["section"].as<std::string>() : "");
-            byName[name] = m["group"].as<std::string>();
+            if (!m[muscleKey] || !m[groupKey]) continue;
+            const std::string name = m[muscleKey].as<std::string>() +
+                                     (m[sectionKey] ? "_" + m[sectionKey].as<std::string>() : "");
+            byName[name] = m[groupKey].as<std::string>();
         }
     }
     for (const std::string& column : run.main.columns) {
@@ -86,15 +105,21 @@ void readMuscleGroups(const YAML::Node& musculature, RunData& run) {
 }
 
 void readResolvedExperiment(const fs::path& file, RunData& run) {
+    const io::ExperimentKeys& keys = io::getExperimentKeys();
+    const std::string& angles = io::getOutputKeys().segment_angles;
+    const std::string& included =
+        io::getMemberKey(io::getSegmentAngleFields(), &SegmentAngleOutput::included);
+    const std::string& angleName =
+        io::getMemberKey(io::getSegmentAngleFields(), &SegmentAngleOutput::name);
     const YAML::Node e = loadYaml(file);
     try {
-        run.name = e["name"].as<std::string>();
-        for (const YAML::Node& m : e["metrics"]) run.metrics.push_back(readMetric(m));
-        if (e["outputs"] && e["outputs"]["segment_angles"])
-            for (const YAML::Node& a : e["outputs"]["segment_angles"])
-                if (a["included"] && a["included"].as<bool>())
-                    run.included_angles.push_back(a["name"].as<std::string>());
-        if (e["musculature"]) readMuscleGroups(e["musculature"], run);
+        run.name = e[keys.name].as<std::string>();
+        for (const YAML::Node& m : e[keys.metrics]) run.metrics.push_back(readMetric(m));
+        if (e[keys.outputs] && e[keys.outputs][angles])
+            for (const YAML::Node& a : e[keys.outputs][angles])
+                if (a[included] && a[included].as<bool>())
+                    run.included_angles.push_back(a[angleName].as<std::string>());
+        if (e[keys.musculature]) readMuscleGroups(e[keys.musculature], run);
     } catch (const YAML::Exception& x) {
         throw InputError(file.string() +
                          ": not a resolved experiment as atb run writes it: " + x.what());
@@ -102,17 +127,20 @@ void readResolvedExperiment(const fs::path& file, RunData& run) {
 }
 
 void readComparisons(const fs::path& file, RunData& run) {
+    const io::SummaryKeys& keys = io::getSummaryKeys();
+    const io::SummaryMetricKeys& metric = io::getSummaryMetricKeys();
     const YAML::Node s = loadYaml(file);
     try {
-        if (s["control"] && s["control"]["experiment"])
-            run.control_name = s["control"]["experiment"].as<std::string>();
-        for (const auto& c : s["comparisons"]) {
+        if (s[keys.control] && s[keys.control][keys.experiment])
+            run.control_name = s[keys.control][keys.experiment].as<std::string>();
+        for (const auto& c : s[keys.comparisons]) {
             ComparisonMark mark{c.first.as<std::string>(), "", std::nullopt, ""};
-            if (c.second["difference_of"])
-                mark.difference_of = c.second["difference_of"].as<std::string>();
-            if (c.second["reference"]) mark.reference = c.second["reference"].as<double>();
-            if (c.second["reference_note"])
-                mark.reference_note = c.second["reference_note"].as<std::string>();
+            if (const YAML::Node of = c.second[metric.difference_of])
+                mark.difference_of = of.as<std::string>();
+            if (const YAML::Node reference = c.second[metric.reference])
+                mark.reference = reference.as<double>();
+            if (const YAML::Node note = c.second[metric.reference_note])
+                mark.reference_note = note.as<std::string>();
             run.comparisons.push_back(mark);
         }
     } catch (const YAML::Exception& x) {

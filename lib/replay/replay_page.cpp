@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "io/experiment_schema.h"
+#include "io/metric_schema.h"
+
 namespace atb::replay {
 
 namespace {
@@ -160,8 +163,11 @@ std::vector<std::string> findMetricColumns(const draw::DrawingCase& c) {
     const std::filesystem::path resolved =
         std::filesystem::path(c.folder) / "experiment.resolved.yaml";
     try {
-        for (const YAML::Node& m : YAML::LoadFile(resolved.string())["metrics"]) {
-            const std::string q = m["quantity"] ? m["quantity"].as<std::string>() : "";
+        const std::string& quantity =
+            io::getMemberKey(io::getMetricFields(), &MetricSpec::quantity);
+        YAML::Node resolvedYaml = YAML::LoadFile(resolved.string());
+        for (const YAML::Node& m : resolvedYaml[io::getExperimentKeys().metrics]) {
+            const std::string q = m[quantity] ? m[quantity].as<std::string>() : "";
             if (c.series.findColumn(q) >= 0 &&
                 std::find(columns.begin(), columns.end(), q) == columns.end())
                 columns.push_back(q);

@@ -5,6 +5,7 @@
 
 #include "io/csv_writer.h"
 #include "io/output_folder.h"
+#include "io/summary_schema.h"
 #include "sim/geometry_writer.h"
 #include "sim/peaks_report.h"
 
@@ -22,32 +23,34 @@ double findPeak(const TimeSeries& series, const std::string& column) {
 }
 
 JsonValue makeMuscles(const Experiment& e, const SimulationResult& r) {
+    const io::SummaryMuscleKeys& keys = io::getSummaryMuscleKeys();
     JsonValue::Array muscles;
     for (std::size_t i = 0; i < e.musculature.muscles.size(); ++i) {
         const MuscleSpec& m = e.musculature.muscles[i];
-        JsonValue::Object o{{"id", m.id},
-                            {"fscale_N", m.fscale_N},
-                            {"peak_force_N", findPeak(r.series, "muscle." + m.id + ".force")}};
+        JsonValue::Object o{{keys.id, m.id},
+                            {keys.fscale_N, m.fscale_N},
+                            {keys.peak_force_N, findPeak(r.series, "muscle." + m.id + ".force")}};
         if (i < r.statistics.reflex_trips.size())
-            o.emplace_back("clasp_knife_trips", r.statistics.reflex_trips[i].second);
-        if (!m.note.empty()) o.emplace_back("note", m.note);
+            o.emplace_back(keys.clasp_knife_trips, r.statistics.reflex_trips[i].second);
+        if (!m.note.empty()) o.emplace_back(keys.note, m.note);
         muscles.emplace_back(std::move(o));
     }
     return JsonValue(std::move(muscles));
 }
 
 JsonValue makeMetrics(const std::vector<MetricValue>& values) {
+    const io::SummaryMetricKeys& keys = io::getSummaryMetricKeys();
     JsonValue::Object metrics;
     for (const MetricValue& m : values) {
-        JsonValue::Object o{{"value", m.value}, {"unit", m.unit}};
+        JsonValue::Object o{{keys.value, m.value}, {keys.unit, m.unit}};
         if (m.peak_place != PeakPlace::Inside) {
-            o.emplace_back("peak_at", getPeakPlaceName(m.peak_place));
-            o.emplace_back("peak_note", describePeakPlace(m.peak_place, m.peak_sense));
+            o.emplace_back(keys.peak_at, getPeakPlaceName(m.peak_place));
+            o.emplace_back(keys.peak_note, describePeakPlace(m.peak_place, m.peak_sense));
         }
-        if (m.reference) o.emplace_back("reference", *m.reference);
-        if (!m.reference_note.empty()) o.emplace_back("reference_note", m.reference_note);
-        if (!m.note.empty()) o.emplace_back("note", m.note);
-        if (!m.difference_of.empty()) o.emplace_back("difference_of", m.difference_of);
+        if (m.reference) o.emplace_back(keys.reference, *m.reference);
+        if (!m.reference_note.empty()) o.emplace_back(keys.reference_note, m.reference_note);
+        if (!m.note.empty()) o.emplace_back(keys.note, m.note);
+        if (!m.difference_of.empty()) o.emplace_back(keys.difference_of, m.difference_of);
         metrics.emplace_back(m.name, JsonValue(std::move(o)));
     }
     return JsonValue(std::move(metrics));
@@ -56,20 +59,21 @@ JsonValue makeMetrics(const std::vector<MetricValue>& values) {
 }  // namespace
 
 JsonValue makeSummary(const Experiment& e, const SimulationResult& r) {
-    JsonValue::Object o{{"experiment", e.name},
-                        {"description", e.description},
-                        {"source_file", e.source_file},
-                        {"status", r.completed ? "completed" : "failed"}};
-    if (!r.completed) o.emplace_back("error", r.error);
-    o.emplace_back("requested_duration_s", e.simulation.duration_s);
-    o.emplace_back("simulated_time_s", r.statistics.simulated_s);
-    o.emplace_back("wall_time_s", r.statistics.wall_s);
-    o.emplace_back("integrator_steps", r.statistics.steps);
-    o.emplace_back("realizations", r.statistics.realizations);
-    o.emplace_back("muscles", makeMuscles(e, r));
-    o.emplace_back("metrics", makeMetrics(r.metrics));
-    o.emplace_back("peaks", makePeaksJson(findRunPeaks(r.series)));
-    o.emplace_back("warnings", JsonValue::fromStrings(r.warnings));
+    const io::SummaryKeys& keys = io::getSummaryKeys();
+    JsonValue::Object o{{keys.experiment, e.name},
+                        {keys.description, e.description},
+                        {keys.source_file, e.source_file},
+                        {keys.status, r.completed ? "completed" : "failed"}};
+    if (!r.completed) o.emplace_back(keys.error, r.error);
+    o.emplace_back(keys.requested_duration_s, e.simulation.duration_s);
+    o.emplace_back(keys.simulated_time_s, r.statistics.simulated_s);
+    o.emplace_back(keys.wall_time_s, r.statistics.wall_s);
+    o.emplace_back(keys.integrator_steps, r.statistics.steps);
+    o.emplace_back(keys.realizations, r.statistics.realizations);
+    o.emplace_back(keys.muscles, makeMuscles(e, r));
+    o.emplace_back(keys.metrics, makeMetrics(r.metrics));
+    o.emplace_back(keys.peaks, makePeaksJson(findRunPeaks(r.series)));
+    o.emplace_back(keys.warnings, JsonValue::fromStrings(r.warnings));
     return JsonValue(std::move(o));
 }
 
@@ -77,8 +81,9 @@ JsonValue makePlanSummary(const CaseOutput& main, const CaseOutput* control,
                           const std::vector<MetricValue>& comparisons) {
     JsonValue summary = makeSummary(main.experiment, main.result);
     if (!control) return summary;
-    return summary.with("control", makeSummary(control->experiment, control->result))
-        .with("comparisons", makeMetrics(comparisons));
+    const io::SummaryKeys& keys = io::getSummaryKeys();
+    return summary.with(keys.control, makeSummary(control->experiment, control->result))
+        .with(keys.comparisons, makeMetrics(comparisons));
 }
 
 namespace {

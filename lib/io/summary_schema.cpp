@@ -1,0 +1,37 @@
+#include "io/summary_schema.h"
+
+namespace atb::io {
+
+const SummaryKeys& getSummaryKeys() {
+    static const SummaryKeys keys{"experiment",
+                                  "description",
+                                  "source_file",
+                                  "status",
+                                  "error",
+                                  "requested_duration_s",
+                                  "simulated_time_s",
+                                  "wall_time_s",
+                                  "integrator_steps",
+                                  "realizations",
+                                  "muscles",
+                                  "metrics",
+                                  "peaks",
+                                  "warnings",
+                                  "control",
+                                  "comparisons"};
+    return keys;
+}
+
+const SummaryMuscleKeys& getSummaryMuscleKeys() {
+    static const SummaryMuscleKeys keys{"id", "fscale_N", "peak_force_N", "clasp_knife_trips",
+                                        "note"};
+    return keys;
+}
+
+const SummaryMetricKeys& getSummaryMetricKeys() {
+    static const SummaryMetricKeys keys{"value",     "unit",           "peak_at", "peak_note",
+                                        "reference", "reference_note", "note",    "difference_of"};
+    return keys;
+}
+
+}  // namespace atb::io
