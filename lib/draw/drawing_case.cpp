@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/geometry_schema.h"
 #include "model/input_error.h"
 #include "study/csv_text.h"
 
@@ -57,42 +58,46 @@ Vec3 readVec3(const YAML::Node& node) {
 }
 
 std::vector<FixedPoint> readPoints(const YAML::Node& node) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     std::vector<FixedPoint> points;
     for (const YAML::Node& p : node)
-        points.push_back({p["segment"].as<std::string>(), readVec3(p["point"])});
+        points.push_back({p[k.segment].as<std::string>(), readVec3(p[k.point])});
     return points;
 }
 
 SegmentShape readSegment(const YAML::Node& node) {
-    const YAML::Node e = node["ellipsoid"];
-    const YAML::Node q = e["orientation"];
+    const io::GeometryKeys& k = io::getGeometryKeys();
+    const YAML::Node e = node[k.ellipsoid];
+    const YAML::Node q = e[k.orientation];
     const SimTK::Quaternion q_SE(q[0].as<double>(), q[1].as<double>(), q[2].as<double>(),
                                  q[3].as<double>());
-    return {node["name"].as<std::string>(), readVec3(e["semi_axes"]), readVec3(e["center"]),
+    return {node[k.name].as<std::string>(), readVec3(e[k.semi_axes]), readVec3(e[k.center]),
             SimTK::Rotation(q_SE)};
 }
 
 PlaneShape readPlane(const YAML::Node& node) {
-    PlaneShape plane{node["name"].as<std::string>(),
-                     node["segment"].as<std::string>(),
-                     node["bounded"].as<bool>(),
+    const io::GeometryKeys& k = io::getGeometryKeys();
+    PlaneShape plane{node[k.name].as<std::string>(),
+                     node[k.segment].as<std::string>(),
+                     node[k.bounded].as<bool>(),
                      {}};
-    for (const YAML::Node& p : node[plane.bounded ? "corners" : "points"])
+    for (const YAML::Node& p : node[plane.bounded ? k.corners : k.points])
         plane.points_S.push_back(readVec3(p));
     return plane;
 }
 
 Geometry parseGeometry(const std::string& text) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     const YAML::Node root = YAML::Load(text);
     Geometry g;
-    g.experiment = root["experiment"].as<std::string>();
-    for (const YAML::Node& s : root["segments"]) g.segments.push_back(readSegment(s));
-    for (const YAML::Node& p : root["planes"]) g.planes.push_back(readPlane(p));
-    for (const YAML::Node& b : root["belts"])
-        g.belts.push_back({b["name"].as<std::string>(), readPoints(b["points"])});
-    for (const YAML::Node& m : root["muscles"])
-        g.muscles.push_back({m["id"].as<std::string>(), m["force_column"].as<std::string>(),
-                             readPoints(m["path"])});
+    g.experiment = root[k.experiment].as<std::string>();
+    for (const YAML::Node& s : root[k.segments]) g.segments.push_back(readSegment(s));
+    for (const YAML::Node& p : root[k.planes]) g.planes.push_back(readPlane(p));
+    for (const YAML::Node& b : root[k.belts])
+        g.belts.push_back({b[k.name].as<std::string>(), readPoints(b[k.points])});
+    for (const YAML::Node& m : root[k.muscles])
+        g.muscles.push_back({m[k.id].as<std::string>(), m[k.force_column].as<std::string>(),
+                             readPoints(m[k.path])});
     return g;
 }
 

@@ -1,5 +1,8 @@
 #include "sim/geometry_writer.h"
 
+#include "io/geometry_schema.h"
+#include "io/quantity.h"
+#include "model/enum_names.h"
 #include "sim/model_system.h"
 
 namespace atb::sim {
@@ -16,8 +19,9 @@ std::string nameFrame(const std::string& segment) {
 }
 
 JsonValue makePoint(const PathPoint& p) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     return JsonValue(
-        JsonValue::Object{{"segment", nameFrame(p.segment)}, {"point", toJson(p.p_S_m)}});
+        JsonValue::Object{{k.segment, nameFrame(p.segment)}, {k.point, toJson(p.p_S_m)}});
 }
 
 JsonValue makePoints(const std::vector<PathPoint>& points) {
@@ -28,43 +32,46 @@ JsonValue makePoints(const std::vector<PathPoint>& points) {
 
 // The ellipsoid's axes are the segment's (model/body.h), so its orientation is the identity.
 JsonValue makeSegments(const Experiment& e) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     JsonValue::Array a;
     for (const Segment& s : e.body.segments) {
         const JsonValue ellipsoid(
-            JsonValue::Object{{"semi_axes", toJson(s.contact_ellipsoid.semi_axes_m)},
-                              {"center", toJson(s.contact_ellipsoid.p_S_center_m)},
-                              {"orientation", JsonValue(JsonValue::Array{1.0, 0.0, 0.0, 0.0})}});
+            JsonValue::Object{{k.semi_axes, toJson(s.contact_ellipsoid.semi_axes_m)},
+                              {k.center, toJson(s.contact_ellipsoid.p_S_center_m)},
+                              {k.orientation, JsonValue(JsonValue::Array{1.0, 0.0, 0.0, 0.0})}});
         a.emplace_back(JsonValue::Object{
-            {"name", s.name}, {"description", s.description}, {"ellipsoid", ellipsoid}});
+            {k.name, s.name}, {k.description, s.description}, {k.ellipsoid, ellipsoid}});
     }
     return JsonValue(std::move(a));
 }
 
 JsonValue makeJoints(const Experiment& e) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     JsonValue::Array a;
     for (const Joint& j : e.body.joints)
-        a.emplace_back(JsonValue::Object{{"name", j.name},
-                                         {"type", j.type == JointType::Pin ? "pin" : "ball"},
-                                         {"proximal", j.proximal},
-                                         {"distal", j.distal},
-                                         {"center_in_proximal", toJson(j.p_P_J_m)},
-                                         {"center_in_distal", toJson(j.p_D_J_m)}});
+        a.emplace_back(JsonValue::Object{{k.name, j.name},
+                                         {k.type, getEnumName(getJointTypeNames(), j.type)},
+                                         {k.proximal, j.proximal},
+                                         {k.distal, j.distal},
+                                         {k.center_in_proximal, toJson(j.p_P_J_m)},
+                                         {k.center_in_distal, toJson(j.p_D_J_m)}});
     return JsonValue(std::move(a));
 }
 
 // A bounded plane's parallelogram corners in order round it: p1, p2, p2 + p3 - p1, p3.
 JsonValue makePlanes(const Experiment& e) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     JsonValue::Array a;
     for (const Plane& p : e.environment.planes) {
         const Vector3 p4{p.p2_m[0] + p.p3_m[0] - p.p1_m[0], p.p2_m[1] + p.p3_m[1] - p.p1_m[1],
                          p.p2_m[2] + p.p3_m[2] - p.p1_m[2]};
         JsonValue::Object o{
-            {"name", p.name}, {"segment", nameFrame(p.segment)}, {"bounded", p.bounded}};
+            {k.name, p.name}, {k.segment, nameFrame(p.segment)}, {k.bounded, p.bounded}};
         if (p.bounded)
-            o.emplace_back("corners", JsonValue(JsonValue::Array{toJson(p.p1_m), toJson(p.p2_m),
+            o.emplace_back(k.corners, JsonValue(JsonValue::Array{toJson(p.p1_m), toJson(p.p2_m),
                                                                  toJson(p4), toJson(p.p3_m)}));
         else
-            o.emplace_back("points", JsonValue(JsonValue::Array{toJson(p.p1_m), toJson(p.p2_m),
+            o.emplace_back(k.points, JsonValue(JsonValue::Array{toJson(p.p1_m), toJson(p.p2_m),
                                                                 toJson(p.p3_m)}));
         a.emplace_back(std::move(o));
     }
@@ -72,41 +79,46 @@ JsonValue makePlanes(const Experiment& e) {
 }
 
 JsonValue makeBelts(const Experiment& e) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     JsonValue::Array a;
     for (const Belt& b : e.environment.belts)
-        a.emplace_back(JsonValue::Object{{"name", b.name},
-                                         {"points", makePoints(resolveBeltPoints(b, e.body))}});
+        a.emplace_back(JsonValue::Object{{k.name, b.name},
+                                         {k.points, makePoints(resolveBeltPoints(b, e.body))}});
     return JsonValue(std::move(a));
 }
 
 JsonValue makeMuscles(const Experiment& e) {
+    const io::GeometryKeys& k = io::getGeometryKeys();
     JsonValue::Array a;
     for (const MuscleSpec& m : e.musculature.muscles)
-        a.emplace_back(JsonValue::Object{{"id", m.id},
-                                         {"group", m.group},
-                                         {"force_column", "muscle." + m.id + ".force"},
-                                         {"path", makePoints(m.path)}});
+        a.emplace_back(JsonValue::Object{{k.id, m.id},
+                                         {k.group, m.group},
+                                         {k.force_column, "muscle." + m.id + ".force"},
+                                         {k.path, makePoints(m.path)}});
     return JsonValue(std::move(a));
 }
 
 }  // namespace
 
 JsonValue makeGeometry(const Experiment& e) {
-    const JsonValue units(JsonValue::Object{{"length", "m"}, {"force", "N"}, {"time", "s"}});
+    const io::GeometryKeys& k = io::getGeometryKeys();
+    JsonValue::Object units;
+    for (io::Dimension d : {io::Dimension::Length, io::Dimension::Force, io::Dimension::Time})
+        units.emplace_back(io::getDimensionName(d), io::getSIUnitName(d));
     return JsonValue(JsonValue::Object{
-        {"format", "atb-geometry"},
-        {"version", kGeometryFormatVersion},
-        {"experiment", e.name},
-        {"units", units},
-        {"frames",
+        {k.format, "atb-geometry"},
+        {k.version, kGeometryFormatVersion},
+        {k.experiment, e.name},
+        {k.units, JsonValue(std::move(units))},
+        {k.frames,
          "points in the frame of their segment (origin at its centre of mass, x forward, "
          "y right, z down when standing) or of the vehicle (Ground, z down); poses.csv "
          "gives each segment's pose in the vehicle frame"},
-        {"segments", makeSegments(e)},
-        {"joints", makeJoints(e)},
-        {"planes", makePlanes(e)},
-        {"belts", makeBelts(e)},
-        {"muscles", makeMuscles(e)}});
+        {k.segments, makeSegments(e)},
+        {k.joints, makeJoints(e)},
+        {k.planes, makePlanes(e)},
+        {k.belts, makeBelts(e)},
+        {k.muscles, makeMuscles(e)}});
 }
 
 }  // namespace atb::sim
