@@ -34,4 +34,13 @@ const SummaryMetricKeys& getSummaryMetricKeys() {
     return keys;
 }
 
+const SummaryPeakKeys& getSummaryPeakKeys() {
+    static const SummaryPeakKeys keys{"belts",          "plane_contacts", "segment_contacts",
+                                      "accelerometers", "muscles",        "head_displacement",
+                                      "name",           "quantity",       "time_s",
+                                      "segment",        "peak",           "peak_time_s",
+                                      "final",          "final_xyz",      "final_time_s"};
+    return keys;
+}
+
 }  // namespace atb::io

@@ -1,8 +1,8 @@
 #pragma once
-// The keys of a run's summary.json (docs/outputs-summary.md): the run's own, each muscle's and each
-// metric's or comparison's. sim/run_outputs.cpp writes the file with these and
-// plot/run_folder_reader.cpp reads it with them, so a key is named here once and writer and reader
-// cannot drift apart.
+// The keys of a run's summary.json (docs/outputs-summary.md): the run's own, each muscle's, each
+// metric's or comparison's and the peaks'. sim/run_outputs.cpp and sim/peaks_report.cpp write the
+// file with these and plot/run_folder_reader.cpp reads it with them, so a key is named here once
+// and writer and reader cannot drift apart.
 
 #include <string>
 
@@ -48,8 +48,29 @@ struct SummaryMetricKeys {
     std::string difference_of;
 };
 
+// The parts of `peaks` (sim/peaks_report.cpp), a peak's keys and the head displacement's; a peak
+// gives its value, unit, peak_at and note under the metrics' keys.
+struct SummaryPeakKeys {
+    std::string belts;
+    std::string plane_contacts;
+    std::string segment_contacts;
+    std::string accelerometers;
+    std::string muscles;
+    std::string head_displacement;
+    std::string name;
+    std::string quantity;
+    std::string time_s;
+    std::string segment;
+    std::string peak;
+    std::string peak_time_s;
+    std::string final;
+    std::string final_xyz;
+    std::string final_time_s;
+};
+
 const SummaryKeys& getSummaryKeys();
 const SummaryMuscleKeys& getSummaryMuscleKeys();
 const SummaryMetricKeys& getSummaryMetricKeys();
+const SummaryPeakKeys& getSummaryPeakKeys();
 
 }  // namespace atb::io

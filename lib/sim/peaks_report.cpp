@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/summary_schema.h"
+
 namespace atb::sim {
 
 using io::JsonValue;
@@ -15,10 +17,12 @@ constexpr std::size_t kShownContacts = 5;
 constexpr std::size_t kShownMuscles = 3;
 
 JsonValue makePeakJson(const Peak& p) {
-    JsonValue::Object o{{"name", p.name},     {"quantity", p.column},
-                        {"value", p.value},   {"unit", p.unit},
-                        {"time_s", p.time_s}, {"peak_at", getPeakPlaceName(p.place)}};
-    if (p.place != PeakPlace::Inside) o.emplace_back("note", describePeakPlace(p.place));
+    const io::SummaryPeakKeys& k = io::getSummaryPeakKeys();
+    const io::SummaryMetricKeys& m = io::getSummaryMetricKeys();
+    JsonValue::Object o{{k.name, p.name},     {k.quantity, p.column},
+                        {m.value, p.value},   {m.unit, p.unit},
+                        {k.time_s, p.time_s}, {m.peak_at, getPeakPlaceName(p.place)}};
+    if (p.place != PeakPlace::Inside) o.emplace_back(m.note, describePeakPlace(p.place));
     return JsonValue(std::move(o));
 }
 
@@ -29,17 +33,19 @@ JsonValue makePeakList(const std::vector<Peak>& peaks) {
 }
 
 JsonValue makeDisplacementJson(const Displacement& d) {
-    JsonValue::Object o{{"segment", d.segment},
-                        {"quantity", "segment." + d.segment + ".x, .y, .z from the first sample"},
-                        {"unit", "m"},
-                        {"peak", d.peak_m},
-                        {"peak_time_s", d.peak_time_s},
-                        {"peak_at", getPeakPlaceName(d.peak_place)}};
-    if (d.peak_place != PeakPlace::Inside) o.emplace_back("note", describePeakPlace(d.peak_place));
-    o.emplace_back("final", d.final_m);
-    o.emplace_back("final_xyz", JsonValue(JsonValue::Array{d.final_xyz_m[0], d.final_xyz_m[1],
+    const io::SummaryPeakKeys& k = io::getSummaryPeakKeys();
+    const io::SummaryMetricKeys& m = io::getSummaryMetricKeys();
+    JsonValue::Object o{{k.segment, d.segment},
+                        {k.quantity, "segment." + d.segment + ".x, .y, .z from the first sample"},
+                        {m.unit, "m"},
+                        {k.peak, d.peak_m},
+                        {k.peak_time_s, d.peak_time_s},
+                        {m.peak_at, getPeakPlaceName(d.peak_place)}};
+    if (d.peak_place != PeakPlace::Inside) o.emplace_back(m.note, describePeakPlace(d.peak_place));
+    o.emplace_back(k.final, d.final_m);
+    o.emplace_back(k.final_xyz, JsonValue(JsonValue::Array{d.final_xyz_m[0], d.final_xyz_m[1],
                                                            d.final_xyz_m[2]}));
-    o.emplace_back("final_time_s", d.final_time_s);
+    o.emplace_back(k.final_time_s, d.final_time_s);
     return JsonValue(std::move(o));
 }
 
@@ -133,12 +139,13 @@ std::string formatDisplacement(const Displacement& d, std::size_t width) {
 }  // namespace
 
 JsonValue makePeaksJson(const RunPeaks& peaks) {
-    JsonValue::Object o{{"belts", makePeakList(peaks.belts)},
-                        {"plane_contacts", makePeakList(peaks.plane_contacts)},
-                        {"segment_contacts", makePeakList(peaks.segment_contacts)},
-                        {"accelerometers", makePeakList(peaks.accelerometers)},
-                        {"muscles", makePeakList(peaks.muscles)}};
-    o.emplace_back("head_displacement",
+    const io::SummaryPeakKeys& k = io::getSummaryPeakKeys();
+    JsonValue::Object o{{k.belts, makePeakList(peaks.belts)},
+                        {k.plane_contacts, makePeakList(peaks.plane_contacts)},
+                        {k.segment_contacts, makePeakList(peaks.segment_contacts)},
+                        {k.accelerometers, makePeakList(peaks.accelerometers)},
+                        {k.muscles, makePeakList(peaks.muscles)}};
+    o.emplace_back(k.head_displacement,
                    peaks.head ? makeDisplacementJson(*peaks.head) : JsonValue());
     return JsonValue(std::move(o));
 }
