@@ -542,7 +542,7 @@ void checkOutputRows(const YamlNode& node, const SimulationSettings& s) {
         node.at(node.has(keys.output_interval) ? keys.output_interval : keys.duration)
             .fail("the run would write " + formatCount(rows) + " output rows (" + keys.duration +
                   " / " + keys.output_interval + " + 1), more than " +
-                  getExperimentKeys().simulation + "." + keys.max_output_rows + " = " +
+                  getSimulationPath(keys.max_output_rows) + " = " +
                   std::to_string(s.limits.max_output_rows));
 }
 

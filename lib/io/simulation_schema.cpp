@@ -1,11 +1,17 @@
 #include "io/simulation_schema.h"
 
+#include "io/experiment_schema.h"
+
 namespace atb::io {
 
 const SimulationKeys& getSimulationKeys() {
-    static const SimulationKeys keys{"integrator", "duration", "output_interval",
-                                     "max_output_rows"};
+    static const SimulationKeys keys{"integrator", "duration", "output_interval", "max_wall_time",
+                                     "max_steps",  "min_step", "max_output_rows"};
     return keys;
+}
+
+std::string getSimulationPath(const std::string& key) {
+    return getExperimentKeys().simulation + "." + key;
 }
 
 const std::vector<SimulationField>& getSimulationFields() {
@@ -22,13 +28,13 @@ const std::vector<SimulationField>& getSimulationFields() {
          [](S& s, double x) { s.accuracy = x; }, nullptr},
         {"max_step", Kind::PositiveTime, 0, 0, [](const S& s) { return s.max_step_s; },
          [](S& s, double x) { s.max_step_s = x; }, [](const S& s) { return s.max_step_s > 0; }},
-        {"max_wall_time", Kind::PositiveTime, 0, 0,
+        {keys.max_wall_time, Kind::PositiveTime, 0, 0,
          [](const S& s) { return s.limits.max_wall_time_s; },
          [](S& s, double x) { s.limits.max_wall_time_s = x; }, nullptr},
-        {"max_steps", Kind::Count, 1, 1e15,
+        {keys.max_steps, Kind::Count, 1, 1e15,
          [](const S& s) { return static_cast<double>(s.limits.max_steps); },
          [](S& s, double x) { s.limits.max_steps = static_cast<long>(x); }, nullptr},
-        {"min_step", Kind::NonNegativeTime, 0, 0, [](const S& s) { return s.limits.min_step_s; },
+        {keys.min_step, Kind::NonNegativeTime, 0, 0, [](const S& s) { return s.limits.min_step_s; },
          [](S& s, double x) { s.limits.min_step_s = x; }, nullptr},
         {keys.max_output_rows, Kind::Count, 2, 1e12,
          [](const S& s) { return static_cast<double>(s.limits.max_output_rows); },

@@ -24,15 +24,20 @@ struct SimulationField {
 
 const std::vector<SimulationField>& getSimulationFields();
 
-// The integrator's key and the keys of the fields that the loader's checks across fields name
-// (the field list takes its keys from here).
+// The integrator's key and the keys of the fields that the checks across fields and the run's
+// limits name (the field list takes its keys from here).
 struct SimulationKeys {
     std::string integrator;
     std::string duration;
     std::string output_interval;
+    std::string max_wall_time;
+    std::string max_steps;
+    std::string min_step;
     std::string max_output_rows;
 };
 
 const SimulationKeys& getSimulationKeys();
+// The path of a field of `simulation:` in an experiment (as --set takes it), for messages.
+std::string getSimulationPath(const std::string& key);
 
 }  // namespace atb::io
