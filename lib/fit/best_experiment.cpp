@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "fit/evaluator.h"
+#include "io/experiment_schema.h"
 #include "io/yaml_node.h"
 
 namespace atb::fit {
@@ -19,15 +20,18 @@ void rebaseFile(io::YamlNode& root, const std::optional<io::YamlNode>& node,
     root.applyOverride(path + "=" + fs::relative(file, fs::absolute(folder)).generic_string());
 }
 
+// The body's, the posture's and each muscle file's `file:` (io::SourceKeys).
 void rebaseFiles(io::YamlNode& root, const std::string& folder) {
-    if (auto body = root.find("body")) rebaseFile(root, body->find("file"), "body.file", folder);
-    if (auto posture = root.find("posture"))
-        rebaseFile(root, posture->find("file"), "posture.file", folder);
-    if (auto musculature = root.find("musculature")) {
+    const io::ExperimentKeys& keys = io::getExperimentKeys();
+    const std::string& file = io::getSourceKeys().file;
+    for (const std::string& section : {keys.body, keys.posture})
+        if (auto s = root.find(section))
+            rebaseFile(root, s->find(file), section + "." + file, folder);
+    if (auto musculature = root.find(keys.musculature)) {
         const std::vector<io::YamlNode> entries = musculature->elements();
         for (std::size_t i = 0; i < entries.size(); ++i)
-            rebaseFile(root, entries[i].find("file"), "musculature[" + std::to_string(i) + "].file",
-                       folder);
+            rebaseFile(root, entries[i].find(file),
+                       keys.musculature + "[" + std::to_string(i) + "]." + file, folder);
     }
 }
 
@@ -45,7 +49,7 @@ std::string makeBestExperiment(const FitProblem& problem, const std::vector<doub
     for (const std::string& o : changes) header += "#   " + o + "   (the fit's set:)\n";
     for (const std::string& o : fitted) header += "#   " + o + "   (fitted)\n";
     changes.insert(changes.end(), fitted.begin(), fitted.end());
-    changes.push_back("name=" + problem.name + "_best");
+    changes.push_back(io::getExperimentKeys().name + "=" + problem.name + "_best");
     for (const std::string& o : changes) root.applyOverride(o);
     return header + root.dump();
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "io/did_you_mean.h"
+#include "io/experiment_schema.h"
+#include "io/muscle_parameter_schema.h"
 #include "io/musculature_loader.h"
 #include "study/muscle_selector.h"
 
@@ -42,12 +44,14 @@ namespace {
 // The shorthand's paths: one layer of muscle_parameters for all or a group, else one per muscle.
 std::vector<std::string> makeParameterPaths(const std::string& parameter,
                                             const MuscleSelection& s) {
-    if (s.kind == MuscleSelection::Kind::All) return {"muscle_parameters.all." + parameter};
+    const io::MuscleParameterPartKeys& parts = io::getMuscleParameterParts();
+    const std::string layer = io::getExperimentKeys().muscle_parameters + ".";
+    if (s.kind == MuscleSelection::Kind::All) return {layer + parts.all + "." + parameter};
     if (s.kind == MuscleSelection::Kind::Group)
-        return {"muscle_parameters.groups." + s.group + "." + parameter};
+        return {layer + parts.groups + "." + s.group + "." + parameter};
     std::vector<std::string> paths;
     for (const std::string& id : s.ids)
-        paths.push_back("muscle_parameters.muscles." + id + "." + parameter);
+        paths.push_back(layer + parts.muscles + "." + id + "." + parameter);
     return paths;
 }
 
@@ -191,9 +195,9 @@ Design parseAblation(const io::YamlNode& node, const BaseExperiment& base) {
     if (a.units.empty())
         node.fail(base.experiment.name + " has no " +
                   (a.by == "group" ? "muscle group" : "muscle") + " to leave out");
-    if (auto control = base.root.find("control")) {
+    if (auto control = base.root.find(io::getExperimentKeys().control)) {
         a.base_has_control = true;
-        if (auto set = control->find("set"))
+        if (auto set = control->find(io::getControlKeys().set))
             for (const auto& [path, value] : set->entries())
                 a.control_overrides.push_back(path + "=" + value.text());
     }
