@@ -1,4 +1,4 @@
-// The vehicle pulse as an inertial load (ATB C cards; docs/simbody-notes.md section 4): a free
+// The vehicle pulse as an inertial load (ATB C cards; docs/simbody-notes.md section 2): a free
 // body against the analytic double integral of -a(t), and the equivalence principle on a
 // pendulum chain.
 

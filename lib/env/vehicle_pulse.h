@@ -1,7 +1,7 @@
 #pragma once
 // The vehicle's prescribed acceleration (ATB C cards, option 2) as an inertial load. The vehicle
 // frame is Ground and does not rotate, so in it every body feels the d'Alembert force -m_i a(t) at
-// its centre of mass and nothing else (docs/simbody-notes.md section 4);
+// its centre of mass and nothing else (docs/simbody-notes.md section 2);
 // all kinematics are then relative to the vehicle.
 
 #include <vector>

@@ -2,7 +2,7 @@
 // The surroundings of the body as plain data, in SI: ATB-style functions, planes with their
 // contacts, belts, a vehicle acceleration pulse and segments held fixed in the vehicle.
 // The vehicle frame is Ground (the pulse acts as an inertial load, docs/simbody-notes.md section
-// 4), so its segment name is "vehicle" (an alias of "ground").
+// 2), so its segment name is "vehicle" (an alias of "ground").
 
 #include <limits>
 #include <optional>
