@@ -72,6 +72,20 @@ TEST(StudyLoader, FactorThatNeverLoadsFailsEarly) {
     EXPECT_TRUE(contains(e, "did you mean 'duration'")) << e;
 }
 
+// Verify a sampled range with a bare 0 at one end (zero needs no unit) and a bare number at the
+// other fails at load time: every case between them would be a time without its unit.
+TEST(StudyLoader, SampledRangeWithoutAUnitFailsEarly) {
+    const std::string e = loadError(
+        "design: {kind: latin_hypercube, samples: 2, seed: 1,\n"
+        "         factors: [{parameter: del, min: 0, max: 0.1}]}\n");
+    EXPECT_TRUE(contains(e, "bad.yaml:3:")) << e;
+    EXPECT_TRUE(contains(e, "the values between min and max do not give a valid experiment")) << e;
+    EXPECT_TRUE(contains(e, "expected a time with its unit")) << e;
+    EXPECT_EQ(loadError("design: {kind: latin_hypercube, samples: 2, seed: 1,\n"
+                        "         factors: [{parameter: del, min: 0 s, max: 0.1 s}]}\n"),
+              "");
+}
+
 // Verify the design's structure rules: grid vs sampled keys, a seed, ranges, one variation.
 TEST(StudyLoader, DesignStructureRules) {
     EXPECT_TRUE(

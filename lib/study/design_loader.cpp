@@ -127,11 +127,13 @@ void parseFactorValues(const io::YamlNode& node, DesignKind kind, Factor& f) {
     f.unit = loUnit;
 }
 
-// The values tried, in order, to show that the factor's paths can be set at all.
+// The values tried, in order, to show that the factor's paths can be set at all. A sampled
+// factor's cases lie between min and max, so its midpoint is tried: its ends alone would let a
+// range without a unit through when one end is a bare 0, which needs none.
 std::vector<std::string> getProbeValues(const Factor& f, DesignKind kind) {
     if (kind == DesignKind::Grid) return f.values;
     const std::string unit = f.unit.empty() ? "" : " " + f.unit;
-    return {std::to_string(f.min) + unit, std::to_string(f.max) + unit};
+    return {std::to_string(0.5 * (f.min + f.max)) + unit};
 }
 
 }  // namespace
@@ -146,7 +148,12 @@ void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind
         if (!error) return;
         if (!firstError) firstError = error;
     }
-    node.fail("no value of this factor gives a valid experiment; with the first: " + *firstError);
+    node.fail(kind == DesignKind::Grid
+                  ? "no value of this factor gives a valid experiment; with the first: " +
+                        *firstError
+                  : "the values between min and max do not give a valid experiment; at their "
+                    "midpoint: " +
+                        *firstError);
 }
 
 namespace {

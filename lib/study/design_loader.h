@@ -17,8 +17,9 @@ namespace atb::study {
 //          factors: [{path: P, min: a, max: b}, ...]}
 // A factor may instead be {parameter: fmu | ftyp1 | rectim | del | ..., muscles: all |
 // group:<name> | region:<name> | <id> | [ids]}, which sets muscle_parameters.all, .groups.<name>
-// or .muscles.<id> of the base experiment. Each factor must load with at least one of its
-// values (a typo in a path fails here, not in every case).
+// or .muscles.<id> of the base experiment. Each grid factor must load with at least one of its
+// values, a sampled one at the midpoint of its range (a typo in a path, or a range without a
+// unit, fails here, not in every case).
 // Or design: {kind: ablation, by: group | muscle, only: true}: the cases of study.h's Ablation,
 // the units taken from the base's muscles and its control from the base's control.set.
 Design parseDesign(const io::YamlNode& node, const BaseExperiment& base);
@@ -30,7 +31,8 @@ std::uint64_t parseSeed(const io::YamlNode& node);
 void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Factor& f);
 // "0.05 s" -> 0.05 and "s"; a plain number has no unit.
 std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node);
-// Fails at `node` if no value of the factor (grid: its values; sampled: min, max) loads.
+// Fails at `node` if no value of the factor loads (grid: none of its values; sampled: the
+// midpoint of min and max).
 void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind,
                       const BaseExperiment& base);
 
