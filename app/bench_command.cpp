@@ -204,12 +204,13 @@ int benchCommand(const std::vector<std::string>& args) {
     if (cli.has("--integrators")) return benchIntegrators(cli);
     const long evaluations = static_cast<long>(cli.getNumber("--evaluations", 2e6));
     if (evaluations < 1) throw UsageError("--evaluations must be >= 1");
-    std::printf("muscle laws (pure functions): %.1f ns per evaluation (%ld calls)\n",
-                benchmarkLawEvaluation(evaluations), evaluations);
+    // The experiment first: bad input is refused before anything is measured.
     const std::string file =
         cli.get("--experiment").value_or(getExperimentsFolder() + "elbow_eccentric_60lb.yaml");
-    std::fflush(stdout);
     const Experiment experiment = io::loadExperimentFile(file, cli.getAll("--set"));
+    std::printf("muscle laws (pure functions): %.1f ns per evaluation (%ld calls)\n",
+                benchmarkLawEvaluation(evaluations), evaluations);
+    std::fflush(stdout);
     const sim::ModelSystem model(experiment);
     if (!model.getMuscles().empty())
         std::printf("muscle dynamics (%s, path + laws, uncached): %.1f ns per evaluation\n",

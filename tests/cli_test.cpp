@@ -181,6 +181,15 @@ TEST(CliTopLevel, UnknownOptionExitsTwo) {
     }
 }
 
+// bench refuses a bad experiment (exit 2, the file named) before it measures anything.
+TEST(CliTopLevel, BenchRefusesABadExperimentBeforeMeasuring) {
+    const CommandResult r =
+        runAtb({"bench", "--experiment", "no_such_experiment.yaml", "--evaluations", "10"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(contains(r.err, "no_such_experiment.yaml")) << r.err;
+    EXPECT_EQ(r.out, "");
+}
+
 // ---- muscle-eval ----------------------------------------------------------------------------
 
 // muscle-eval prints exactly one line: one JSON object.
