@@ -12,6 +12,7 @@ namespace {
 
 const char* kHelp =
     "usage: atb fit FIT.yaml [-o DIR] [-j N] [--set PATH=VALUE ...] [--fresh] [--quiet]\n"
+    "               [--no-plots]\n"
     "\n"
     "Identifies free parameters of an experiment (any --set path, or a muscle parameter per\n"
     "muscle, group or region, with bounds and a start) against targets: weighted squared\n"
@@ -26,7 +27,9 @@ const char* kHelp =
     "\n"
     "  -o DIR             parent folder of the results (default results)\n"
     "  -j N               worker threads (default: the machine's cores)\n"
-    "  --set PATH=VALUE   override a value of the base experiment for every evaluation\n"
+    "  --set PATH=VALUE   override a value of the base experiment for every evaluation; a path\n"
+    "                     starting with parameters, targets, curve or optimizer changes the fit\n"
+    "                     file itself (repeatable)\n"
     "  --fresh            ignore an earlier history.csv and run every evaluation\n"
     "  --quiet            no line per evaluation\n"
     "  --no-plots         do not plot the history into DIR/<fit>/plots/ (see atb plot --help)\n";

@@ -22,6 +22,7 @@ namespace {
 
 const char* kHelp =
     "usage: atb run FILE.yaml|DECK.lin [-o DIR] [--set PATH=VALUE ...] [--report-at TIMES]\n"
+    "               [--no-plots]\n"
     "\n"
     "Runs the experiment (or an ATB V.3 deck, converted as atb import-deck does; --set needs the\n"
     "imported YAML) and writes DIR/<name>/ with timeseries.csv, summary.json and\n"
@@ -34,9 +35,10 @@ const char* kHelp =
     "\n"
     "  -o DIR             parent folder of the results\n"
     "  --set PATH=VALUE   override one value of the file, e.g. --set simulation.duration='0.2 s'\n"
-    "                     or --set muscle_parameters.all.fmu=80 (repeatable)\n"
-    "  --no-plots         no pictures (DIR/<name>/pictures/, atb draw) and replay page\n"
-    "                     (DIR/<name>/replay.html, atb replay)\n"
+    "                     or --set muscle_parameters.all.fmu=80 (repeatable; a dimensional\n"
+    "                     value names its unit unless the file declares units:)\n"
+    "  --no-plots         no plots (DIR/<name>/plots/, atb plot), pictures (pictures/, atb\n"
+    "                     draw) and replay page (replay.html, atb replay)\n"
     "A deck's metrics (summary.json, terminal) are the peak H.1 accelerometer resultants (g) and\n"
     "belt forces (N), and at the report times the H.3 displacements from the start (mm) and the\n"
     "H.6 yaw, pitch, roll (deg) relative to the vehicle:\n";

@@ -9,6 +9,7 @@ namespace {
 
 const char* kHelp =
     "usage: atb sensitivity STUDY.yaml [-o DIR] [-j N] [--set PATH=VALUE ...] [--fresh] [--quiet]\n"
+    "                       [--no-plots]\n"
     "\n"
     "Runs an origin/insertion sensitivity study (report VII.B; a study file with a 'sensitivity:'\n"
     "section, e.g. experiments/sensitivity_eccentric_60lb.yaml): each case moves the muscles'\n"

@@ -12,6 +12,7 @@ namespace {
 
 const char* kHelp =
     "usage: atb sweep STUDY.yaml [-o DIR] [-j N] [--set PATH=VALUE ...] [--fresh] [--quiet]\n"
+    "                 [--no-plots]\n"
     "\n"
     "Runs every case of a study (a grid, latin_hypercube or random design over values of its\n"
     "base experiment, an ablation of its muscle groups or muscles, or an origin/insertion\n"
@@ -28,7 +29,9 @@ const char* kHelp =
     "  -o DIR             parent folder of the results (default results)\n"
     "  -j N               worker threads per process (default: the machine's cores, shared\n"
     "                     between the MPI ranks on it)\n"
-    "  --set PATH=VALUE   override a value of the base experiment for every case (repeatable)\n"
+    "  --set PATH=VALUE   override a value of the base experiment for every case; a path\n"
+    "                     starting with design or sensitivity changes the study itself,\n"
+    "                     e.g. --set 'design.factors[0].values=[100]' (repeatable)\n"
     "  --fresh            ignore an earlier summary.csv and run every case\n"
     "  --quiet            no progress display or per-case log\n"
     "  --no-plots         do not plot the results into DIR/<study>/plots/ (see atb plot --help)\n";
