@@ -134,6 +134,31 @@ TEST(RunPeaks, NoRowsNoPeaks) {
     EXPECT_EQ(formatPeaks(p), "");
 }
 
+// Verify a run that does not record segment H (an imported deck's H cards record points) takes
+// the head's displacement from its poses (seg.H.x|y|z) when H is simulated, and has none when H
+// only stands in its posture.
+TEST(RunPeaks, HeadFromThePosesWhenSimulatedButNotRecorded) {
+    const TimeSeries full = makeSeries();
+    TimeSeries series = full, poses;
+    for (TimeSeries* t : {&series, &poses}) t->rows.assign(full.rows.size(), {});
+    poses.columns = {"time", "seg.H.x", "seg.H.y", "seg.H.z"};
+    series.columns.resize(8);
+    for (std::size_t r = 0; r < full.rows.size(); ++r) {
+        series.rows[r].assign(full.rows[r].begin(), full.rows[r].begin() + 8);
+        poses.rows[r] = {full.rows[r][0], full.rows[r][8], full.rows[r][9], full.rows[r][10]};
+    }
+    EXPECT_FALSE(findRunPeaks(series).head.has_value());
+    EXPECT_FALSE(findRunPeaks(series, poses, {"RUA", "RLA"}).head.has_value());
+    const RunPeaks p = findRunPeaks(series, poses, {"LT", "H"});
+    ASSERT_TRUE(p.head.has_value());
+    EXPECT_DOUBLE_EQ(p.head->peak_m, 5);
+    EXPECT_DOUBLE_EQ(p.head->peak_time_s, 0.2);
+    EXPECT_DOUBLE_EQ(p.head->final_m, 3);
+    const std::string json = makePeaksJson(p).dump(0);
+    EXPECT_TRUE(contains(json, R"("quantity": "poses.csv seg.H.x, .y, .z from the first sample")"))
+        << json;
+}
+
 MetricSpec makeSpec(const std::string& quantity, double scale = 1) {
     MetricSpec m;
     m.name = "m";

@@ -30,7 +30,7 @@ JsonValue makePeakList(const std::vector<Peak>& peaks) {
 
 JsonValue makeDisplacementJson(const Displacement& d) {
     JsonValue::Object o{{"segment", d.segment},
-                        {"quantity", "segment." + d.segment + ".x, .y, .z from the first sample"},
+                        {"quantity", d.columns + " from the first sample"},
                         {"unit", "m"},
                         {"peak", d.peak_m},
                         {"peak_time_s", d.peak_time_s},

@@ -68,7 +68,7 @@ JsonValue makeSummary(const Experiment& e, const SimulationResult& r) {
     o.emplace_back("realizations", r.statistics.realizations);
     o.emplace_back("muscles", makeMuscles(e, r));
     o.emplace_back("metrics", makeMetrics(r.metrics));
-    o.emplace_back("peaks", makePeaksJson(findRunPeaks(r.series)));
+    o.emplace_back("peaks", makePeaksJson(findRunPeaks(r.series, r.poses, e.selection.segments)));
     o.emplace_back("warnings", JsonValue::fromStrings(r.warnings));
     return JsonValue(std::move(o));
 }

@@ -1,5 +1,6 @@
 #include "sim/run_peaks.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace atb::sim {
@@ -33,11 +34,12 @@ std::vector<Peak> findPeaks(const TimeSeries& series, const std::string& prefix,
     return peaks;
 }
 
-std::optional<Displacement> findDisplacement(const TimeSeries& series, const std::string& segment) {
+// The displacement of the point whose vehicle-frame coordinates are the columns <prefix>.x|y|z.
+std::optional<Displacement> findDisplacement(const TimeSeries& series, const std::string& prefix) {
     int axes[3];
     const char* names[] = {".x", ".y", ".z"};
     for (int i = 0; i < 3; ++i)
-        if ((axes[i] = series.findColumn("segment." + segment + names[i])) < 0) return std::nullopt;
+        if ((axes[i] = series.findColumn(prefix + names[i])) < 0) return std::nullopt;
     const auto calcOffset = [&](std::size_t row, double* d) {
         for (int i = 0; i < 3; ++i) d[i] = series.rows[row][axes[i]] - series.rows[0][axes[i]];
         return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -46,7 +48,7 @@ std::optional<Displacement> findDisplacement(const TimeSeries& series, const std
     double d[3];
     for (std::size_t r = 0; r < series.rows.size(); ++r) distance.push_back(calcOffset(r, d));
     Displacement out;
-    out.segment = segment;
+    out.columns = prefix + ".x, .y, .z";
     const PeakLocation at = findPeak(distance);
     out.peak_m = distance[at.index];
     out.peak_time_s = series.rows[at.index][0];
@@ -56,9 +58,24 @@ std::optional<Displacement> findDisplacement(const TimeSeries& series, const std
     return out;
 }
 
+std::optional<Displacement> findHeadDisplacement(const TimeSeries& series, const TimeSeries& poses,
+                                                 const std::vector<std::string>& simulated) {
+    const std::string head = "H";
+    std::optional<Displacement> d = findDisplacement(series, "segment." + head);
+    const bool simulatedHead =
+        std::find(simulated.begin(), simulated.end(), head) != simulated.end();
+    if (!d && simulatedHead && poses.rows.size() == series.rows.size()) {
+        d = findDisplacement(poses, "seg." + head);
+        if (d) d->columns = "poses.csv " + d->columns;
+    }
+    if (d) d->segment = head;
+    return d;
+}
+
 }  // namespace
 
-RunPeaks findRunPeaks(const TimeSeries& series) {
+RunPeaks findRunPeaks(const TimeSeries& series, const TimeSeries& poses,
+                      const std::vector<std::string>& simulated_segments) {
     RunPeaks p;
     if (series.rows.empty()) return p;
     p.belts = findPeaks(series, "belt.", ".max_force", "N");
@@ -66,7 +83,7 @@ RunPeaks findRunPeaks(const TimeSeries& series) {
     p.segment_contacts = findPeaks(series, "segment_contact.", ".force", "N");
     p.accelerometers = findPeaks(series, "accel.", ".resultant_g", "g");
     p.muscles = findPeaks(series, "muscle.", ".force", "N");
-    p.head = findDisplacement(series, "H");
+    p.head = findHeadDisplacement(series, poses, simulated_segments);
     return p;
 }
 

@@ -25,7 +25,8 @@ struct Peak {
 // The head's centre of mass relative to the vehicle, from its position at the first sample.
 struct Displacement {
     std::string segment;
-    double peak_m = 0;  // the largest distance from the start
+    std::string columns;  // where it is read: "segment.H.x, .y, .z" or "poses.csv seg.H.x, .y, .z"
+    double peak_m = 0;    // the largest distance from the start
     double peak_time_s = 0;
     PeakPlace peak_place = PeakPlace::Inside;
     double final_m = 0;                 // the distance at the last sample
@@ -39,10 +40,15 @@ struct RunPeaks {
     std::vector<Peak> segment_contacts;
     std::vector<Peak> accelerometers;
     std::vector<Peak> muscles;
-    std::optional<Displacement> head;  // when segment H is among the recorded segments
+    std::optional<Displacement> head;  // when segment H is recorded or simulated
 };
 
-// Empty lists (and no head) for a series without rows.
-RunPeaks findRunPeaks(const TimeSeries& series);
+// Empty lists (and no head) for a series without rows. The head's displacement is read from the
+// series' segment.H.x|y|z (outputs.segments); without them, when H is one of
+// `simulated_segments`, from the run's poses (poses.csv's seg.H.x|y|z, the same centre of mass in
+// the vehicle frame), so that an imported deck, whose H cards record points, still has it. A
+// head that is not simulated has none: it stays where the posture puts it.
+RunPeaks findRunPeaks(const TimeSeries& series, const TimeSeries& poses = {},
+                      const std::vector<std::string>& simulated_segments = {});
 
 }  // namespace atb::sim

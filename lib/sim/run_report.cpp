@@ -115,7 +115,7 @@ std::string formatCase(const Experiment& e, const SimulationResult& r) {
                       std::to_string(r.statistics.steps) + " integrator steps\n";
     if (!r.completed) out += "  error: " + r.error + "\n";
     out += formatMetrics(r.metrics, "metric");
-    out += formatPeaks(findRunPeaks(r.series));
+    out += formatPeaks(findRunPeaks(r.series, r.poses, e.selection.segments));
     std::string tripped;
     int count = 0;
     for (const auto& [id, trips] : r.statistics.reflex_trips)
