@@ -37,6 +37,7 @@ metrics:
   - name: brachialis_f_held
     quantity: muscle.brachialis_r.f
     at: 30 s
+    reference_note: "not in the report: the held F/FSCALE that eqs. 55-56 take"
   - name: endurance_time_s
     quantity: time
     when: {quantity: muscle.brachialis_r.fatigue_dose, rises_above: 1}
