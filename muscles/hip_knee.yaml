@@ -20,7 +20,7 @@
 region: hip_knee
 table: 8
 source: "Freivalds (1988), Incorporation of active elements into the ATB model, Appendix E, Table 8; anatomy and areas Table 3"
-units: {length: in, force: lbf}
+units: {length: in, force: lbf, time: s}
 side: right
 defaults:            # per-file motor-unit defaults; experiments may override per muscle
   variant: freivalds

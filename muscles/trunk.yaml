@@ -21,7 +21,7 @@
 region: trunk
 table: 10
 source: "Freivalds (1988), Incorporation of active elements into the ATB model, Appendix E, Table 10; anatomy and areas Table 5"
-units: {length: in, force: lbf}
+units: {length: in, force: lbf, time: s}
 side: right
 defaults:            # per-file motor-unit defaults; experiments may override per muscle
   variant: freivalds
