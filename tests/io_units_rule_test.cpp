@@ -90,6 +90,18 @@ TEST(UnitsRule, BeltPointsWithoutAUnitNeedTheirUnits) {
         << e;
 }
 
+// Verify a function without y_unit is dimensionless, so a pulse refuses it and says which keys
+// give a function its units.
+TEST(UnitsRule, PulseFunctionWithoutItsUnitIsRefused) {
+    const std::string e =
+        loadError(kEccentric, {"environment={functions: {p: {table: [[0, 0], [1, 2]], x_unit: s}}, "
+                               "pulse: {direction: [0, 1, 0], acceleration: p}}"});
+    EXPECT_TRUE(contains(e,
+                         "function 'p' maps time to dimensionless, but this needs time to "
+                         "acceleration (a function's x_unit and y_unit give its units"))
+        << e;
+}
+
 // Verify zero needs no unit, and that the values with units convert as before.
 TEST(UnitsRule, ZeroNeedsNoUnit) {
     const Experiment e =

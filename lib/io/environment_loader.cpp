@@ -124,9 +124,11 @@ NamedFunction resolveFunction(const YamlNode& ref, const FunctionTable& table, D
     const TypedFunction& t = it->second;
     const bool xOk = t.named.function.kind == Function1D::Kind::Constant || t.x_dimension == x;
     if (!xOk || t.y_dimension != y)
-        ref.fail("function '" + name + "' maps " + getDimensionName(t.x_dimension) + " to " +
-                 getDimensionName(t.y_dimension) + ", but this needs " + getDimensionName(x) +
-                 " to " + getDimensionName(y));
+        ref.fail(
+            "function '" + name + "' maps " + getDimensionName(t.x_dimension) + " to " +
+            getDimensionName(t.y_dimension) + ", but this needs " + getDimensionName(x) + " to " +
+            getDimensionName(y) +
+            " (a function's x_unit and y_unit give its units; without them it is dimensionless)");
     return t.named;
 }
 
