@@ -102,7 +102,7 @@ joints:
 
 // One muscle between the two links of kSmallBody, for errors inside a muscle file.
 const std::string kSmallMuscles = R"(region: test
-units: {length: in, force: lbf}
+units: {length: in, force: lbf, time: s}
 side: right
 muscles:
   - muscle: flexor

@@ -102,6 +102,25 @@ TEST(UnitsRule, PulseFunctionWithoutItsUnitIsRefused) {
         << e;
 }
 
+// Verify a body or muscle file must declare every kind of unit its numbers have: a body file
+// without its angle unit, or a muscle file without its time unit (RECTIM, DEL), is refused
+// naming the kind, where an undeclared kind used to be taken as SI.
+TEST(UnitsRule, DataFilesDeclareEveryKindTheyUse) {
+    const TempFolder t;
+    std::string body = testing::readFile(kSource + "/bodies/gebod_50th_male.yaml");
+    const std::string units = "units: {length: in, force: lbf, time: s, angle: deg}";
+    ASSERT_NE(body.find(units), std::string::npos);
+    body.replace(body.find(units), units.size(), "units: {length: in, force: lbf, time: s}");
+    const std::string noAngle = loadError(kEccentric, {"body.file=" + t.write("body.yaml", body)});
+    EXPECT_TRUE(contains(noAngle, "field 'units'")) << noAngle;
+    EXPECT_TRUE(contains(noAngle, "missing 'angle'")) << noAngle;
+    const std::string noTime = loadError(
+        kEccentric, {"musculature=[{inline: {region: t, units: {length: in, force: lbf}, side: "
+                     "right, muscles: [{muscle: m, fscale: 10, origin: {segment: RUA, point: [0, "
+                     "0, 0]}, insertion: {segment: RLA, point: [0, 0, 1]}}]}}]"});
+    EXPECT_TRUE(contains(noTime, "missing 'time'")) << noTime;
+}
+
 // Verify zero needs no unit, and that the values with units convert as before.
 TEST(UnitsRule, ZeroNeedsNoUnit) {
     const Experiment e =

@@ -259,7 +259,8 @@ Body loadBody(const YamlNode& root) {
     std::vector<std::string> keys = getFieldKeys(getBodyLabelFields());
     for (const std::string& k : {getUnitsKey(), lists.segments, lists.joints}) keys.push_back(k);
     root.checkKeys(keys);
-    const UnitSystem units = UnitSystem::parse(root.at(getUnitsKey()));
+    const UnitSystem units =
+        UnitSystem::parse(root.at(getUnitsKey()), {"length", "force", "time", "angle"});
     Body body;
     parseLabels(root, getBodyLabelFields(), body);
     body.source_file = root.file();

@@ -232,7 +232,7 @@ Musculature loadMuscleFile(const YamlNode& root, const Body& body,
     std::vector<std::string> allowed = keys.getAll();
     allowed.push_back(getMuscleListKey());
     root.checkKeys(allowed);
-    const UnitSystem u = UnitSystem::parse(root.at(keys.units));
+    const UnitSystem u = UnitSystem::parse(root.at(keys.units), {"length", "force", "time"});
     const Side published = parseSide(root.at(keys.side));
     const MuscleSpec defaults = parseDefaults(root, u);
     std::vector<FileMuscle> fileMuscles;

@@ -278,8 +278,14 @@ Vector3 parseVector3Quantity(const YamlNode& node, Dimension d) {
     return {parseQuantity(items[0], d), parseQuantity(items[1], d), parseQuantity(items[2], d)};
 }
 
-UnitSystem UnitSystem::parse(const YamlNode& units) {
+UnitSystem UnitSystem::parse(const YamlNode& units, const std::vector<std::string>& needed) {
     units.checkKeys({"length", "force", "time", "angle"});
+    for (const std::string& kind : needed)
+        if (!units.has(kind))
+            units.fail("missing '" + kind +
+                       "': a body or muscle file declares the unit of every "
+                       "kind its numbers have (a bare number is not taken as SI), e.g. " +
+                       describeSIUnitSystem());
     UnitSystem u;
     u.length_m = parseBaseUnit(units, "length", Dimension::Length);
     u.force_N = parseBaseUnit(units, "force", Dimension::Force);

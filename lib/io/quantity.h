@@ -69,14 +69,15 @@ Vector3 parseVector3Quantity(const YamlNode& node, Dimension d);
 std::string getSIUnitName(Dimension d);
 
 // The base units a data file declares: `units: {length: in, force: lbf, time: s, angle: deg}`.
-// Each derived quantity's factor to SI follows from the four.
+// Each derived quantity's factor to SI follows from the four. Every kind of `needed` (the kinds
+// the file's numbers have) must be declared: a bare number is never taken as SI.
 struct UnitSystem {
     double length_m = 1;
     double force_N = 1;
     double time_s = 1;
     double angle_rad = 1;
 
-    static UnitSystem parse(const YamlNode& units);
+    static UnitSystem parse(const YamlNode& units, const std::vector<std::string>& needed);
     double mass() const;                     // weight given as a force: mass = weight / g0
     double inertia() const;                  // force * time^2 * length
     double torquePerAngle(int power) const;  // force * length / angle^power

@@ -8,7 +8,7 @@ musculature:
     inline:
       region: test
       side: right
-      units: {length: in, force: lbf}
+      units: {length: in, force: lbf, time: s}
       groups: [{name: g}]
       muscles:
         - {muscle: m, group: g, fscale: 10, origin: {segment: RUA, point: [-0.64, -0.41, 5.04]},
