@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -29,14 +30,21 @@ const char* kHelp =
     "\n"
     "  -o DIR             folder for the YAML file (created if missing)\n";
 
+// "1 belt", "4 belts".
+std::string count(std::size_t n, const std::string& thing) {
+    return std::to_string(n) + " " + thing + (n == 1 ? "" : "s");
+}
+
 void printSummary(const deck::DeckConversion& c, const std::string& path) {
     const Experiment& e = c.experiment;
-    std::printf(
-        "wrote %s: %zu segments, %zu joints, %zu planes, %zu contacts, %zu belts, %zu "
-        "muscles, %zu metrics\n",
-        path.c_str(), e.body.segments.size(), e.body.joints.size(), e.environment.planes.size(),
-        e.environment.contacts.size(), e.environment.belts.size(), e.musculature.muscles.size(),
-        e.metrics.size());
+    std::printf("wrote %s: %s, %s, %s, %s, %s, %s, %s\n", path.c_str(),
+                count(e.body.segments.size(), "segment").c_str(),
+                count(e.body.joints.size(), "joint").c_str(),
+                count(e.environment.planes.size(), "plane").c_str(),
+                count(e.environment.contacts.size(), "contact").c_str(),
+                count(e.environment.belts.size(), "belt").c_str(),
+                count(e.musculature.muscles.size(), "muscle").c_str(),
+                count(e.metrics.size(), "metric").c_str());
     const std::vector<const deck::ConversionNote*> unsupported =
         c.report.getNotes(deck::NoteKind::Unsupported);
     std::printf("  %zu notes exact, %zu approximated; ",
@@ -81,9 +89,11 @@ int importDeckCommand(const std::vector<std::string>& args) {
                         "the experiment name from the deck's file name");
     const std::filesystem::path out =
         std::filesystem::path(outDir) / (conversion.experiment.name + ".yaml");
+    const bool replaces = std::filesystem::exists(out);
     io::writeReplaceableFile(out.string(), deck::writeDeckExperimentYaml(conversion),
                              deck::kDeckExperimentSignature);
     printSummary(conversion, out.string());
+    if (replaces) std::printf("  (this replaced the earlier import %s)\n", out.string().c_str());
     return 0;
 }
 
