@@ -83,6 +83,13 @@ set: {simulation.duration: 0.02 s}
 design: {kind: grid, factors: [{parameter: fmu, values: [80, 90]}]}
 )");
     EXPECT_EQ(runAtb(folder, "sweep " + valid + " --quiet -o " + folder.path("out")).exit_code, 0);
+    const std::string one = folder.write("one.yaml", "base: " + kEccentric + R"(
+set: {simulation.duration: 0.02 s}
+design: {kind: grid, factors: [{parameter: fmu, values: [80]}]}
+)");
+    const Outcome single = runAtb(folder, "sweep " + one + " --quiet -o " + folder.path("out"));
+    EXPECT_TRUE(contains(single.output, "one: 1 case: 1 completed")) << single.output;
+    EXPECT_TRUE(contains(single.output, "  1 case run (0 from an earlier run)")) << single.output;
 }
 
 }  // namespace

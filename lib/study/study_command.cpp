@@ -19,17 +19,19 @@ namespace {
 
 std::string formatRunReport(const Study& study, const StudyRunReport& r) {
     char text[1024];
-    std::snprintf(text, sizeof text, "%s: %d cases: %d completed, %d failed, %d invalid\n",
-                  study.name.c_str(), r.total, r.completed, r.failed, r.invalid);
+    std::snprintf(text, sizeof text, "%s: %d case%s: %d completed, %d failed, %d invalid\n",
+                  study.name.c_str(), r.total, r.total == 1 ? "" : "s", r.completed, r.failed,
+                  r.invalid);
     std::string out = text;
     if (r.run == 0) {
         out += "  every case was finished by an earlier run (--fresh runs them again)\n";
     } else {
-        std::snprintf(text, sizeof text,
-                      "  %d cases run (%d from an earlier run) in %.2f s on %d rank%s x %d thread%s"
-                      " = %.2f cases/s\n",
-                      r.run, r.resumed, r.wall_s, r.ranks, r.ranks == 1 ? "" : "s", r.threads,
-                      r.threads == 1 ? "" : "s", r.getCasesPerSecond());
+        std::snprintf(
+            text, sizeof text,
+            "  %d case%s run (%d from an earlier run) in %.2f s on %d rank%s x %d thread%s"
+            " = %.2f cases/s\n",
+            r.run, r.run == 1 ? "" : "s", r.resumed, r.wall_s, r.ranks, r.ranks == 1 ? "" : "s",
+            r.threads, r.threads == 1 ? "" : "s", r.getCasesPerSecond());
         out += text;
     }
     return out + "  summary: " + r.folder + "/summary.csv\n";
