@@ -287,9 +287,15 @@ Vector3 parseVector3Quantity(const YamlNode& node, Dimension d) {
     return {parseQuantity(items[0], d), parseQuantity(items[1], d), parseQuantity(items[2], d)};
 }
 
-UnitSystem UnitSystem::parse(const YamlNode& units) {
+UnitSystem UnitSystem::parse(const YamlNode& units, std::initializer_list<Dimension> needed) {
     units.checkKeys(
         getUnitKeys({Dimension::Length, Dimension::Force, Dimension::Time, Dimension::Angle}));
+    for (Dimension d : needed)
+        if (!units.has(getDimensionName(d)))
+            units.fail("missing '" + getDimensionName(d) +
+                       "': a body or muscle file declares the unit of every "
+                       "kind its numbers have (a bare number is not taken as SI), e.g. " +
+                       describeSIUnitSystem());
     UnitSystem u;
     u.length_m = parseBaseUnit(units, Dimension::Length);
     u.force_N = parseBaseUnit(units, Dimension::Force);

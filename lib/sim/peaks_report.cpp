@@ -36,7 +36,7 @@ JsonValue makeDisplacementJson(const Displacement& d) {
     const io::SummaryPeakKeys& k = io::getSummaryPeakKeys();
     const io::SummaryMetricKeys& m = io::getSummaryMetricKeys();
     JsonValue::Object o{{k.segment, d.segment},
-                        {k.quantity, "segment." + d.segment + ".x, .y, .z from the first sample"},
+                        {k.quantity, d.columns + " from the first sample"},
                         {m.unit, "m"},
                         {k.peak, d.peak_m},
                         {k.peak_time_s, d.peak_time_s},

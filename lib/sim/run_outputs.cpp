@@ -72,7 +72,8 @@ JsonValue makeSummary(const Experiment& e, const SimulationResult& r) {
     o.emplace_back(keys.realizations, r.statistics.realizations);
     o.emplace_back(keys.muscles, makeMuscles(e, r));
     o.emplace_back(keys.metrics, makeMetrics(r.metrics));
-    o.emplace_back(keys.peaks, makePeaksJson(findRunPeaks(r.series)));
+    o.emplace_back(keys.peaks,
+                   makePeaksJson(findRunPeaks(r.series, r.poses, e.selection.segments)));
     o.emplace_back(keys.warnings, JsonValue::fromStrings(r.warnings));
     return JsonValue(std::move(o));
 }
