@@ -7,6 +7,7 @@
 #include "deck/deck_reader.h"
 #include "io/experiment_loader.h"
 #include "io/installed_data.h"
+#include "model/enum_names.h"
 #include "sim/metric_agreement.h"
 #include "muscle/force_terms.h"
 #include "muscle/motor_units.h"
@@ -26,13 +27,13 @@ const char* kHelp =
     "and with segment contacts (4) one evaluation of their force element and of one pair.\n"
     "\n"
     "usage: atb bench --integrators [--experiment FILE.yaml|DECK.lin] [--set PATH=VALUE ...]\n"
-    "                 [--implicit-accuracy A]\n"
+    "                 [--implicit-accuracy A] [--implicit-integrator NAME]\n"
     "\n"
     "Runs each experiment (default: lateral_2gy with its control, lat2g.lin, human.lin and\n"
-    "elbow_eccentric_60lb) with rk_merson and with implicit_damping back to back, at the file's\n"
-    "accuracy (implicit_damping at A if given), and prints steps, realizations, us per\n"
-    "realization, wall s per simulated s and the\n"
-    "ratios rk_merson / implicit_damping; then both runs' metrics against rk_merson at accuracy\n"
+    "elbow_eccentric_60lb) with rk_merson and with implicit_damping (or NAME:\n"
+    "implicit_damping_ark4) back to back, at the file's accuracy (the implicit one at A if\n"
+    "given), and prints steps, realizations, us per realization, wall s per simulated s and the\n"
+    "ratios rk_merson / implicit; then both runs' metrics against rk_merson at accuracy\n"
     "1e-6 (largest differences: angles deg, displacements mm, other metrics %).\n";
 
 // The default experiments: an installed atb's (io/installed_data.h), else the checkout's; ends
@@ -145,25 +146,26 @@ void printAgreement(const char* integrator, const sim::SimulationResult& r,
         sim::isWithin(a) ? "within 0.1 deg, 1 mm, 1 %" : "OUTSIDE 0.1 deg, 1 mm, 1 %");
 }
 
-// rk_merson and implicit_damping back to back on one case, as ratios, and their accuracy.
-bool compareIntegrators(const BenchCase& c, double implicitAccuracy) {
+// rk_merson and the implicit integrator `implicit` back to back on one case, as ratios, and their
+// accuracy.
+bool compareIntegrators(const BenchCase& c, IntegratorKind implicit, double implicitAccuracy) {
     const double accuracy = c.experiment.simulation.accuracy;
     if (!(implicitAccuracy > 0)) implicitAccuracy = accuracy;
-    std::printf("%s (%.3f s, rk_merson accuracy %g, implicit_damping accuracy %g):\n",
-                c.label.c_str(), c.experiment.simulation.duration_s, accuracy, implicitAccuracy);
+    const char* name = getEnumName(getIntegratorNames(), implicit).c_str();
+    std::printf("%s (%.3f s, rk_merson accuracy %g, %s accuracy %g):\n", c.label.c_str(),
+                c.experiment.simulation.duration_s, accuracy, name, implicitAccuracy);
     std::fflush(stdout);
     const sim::SimulationResult rk =
         runWith(c.experiment, IntegratorKind::RungeKuttaMerson, accuracy);
     printRun("rk_merson", rk);
     std::fflush(stdout);
-    const sim::SimulationResult id =
-        runWith(c.experiment, IntegratorKind::ImplicitDamping, implicitAccuracy);
-    printRun("implicit_damping", id);
+    const sim::SimulationResult id = runWith(c.experiment, implicit, implicitAccuracy);
+    printRun(name, id);
     const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
     std::printf(
-        "  ratio rk_merson / implicit_damping: steps %.2f, realizations %.2f, us per realization "
+        "  ratio rk_merson / %s: steps %.2f, realizations %.2f, us per realization "
         "%.2f, wall %.2f\n",
-        ratio(rk.statistics.steps, id.statistics.steps),
+        name, ratio(rk.statistics.steps, id.statistics.steps),
         ratio(rk.statistics.realizations, id.statistics.realizations),
         ratio(rk.statistics.wall_s / rk.statistics.realizations,
               id.statistics.wall_s / id.statistics.realizations),
@@ -172,7 +174,7 @@ bool compareIntegrators(const BenchCase& c, double implicitAccuracy) {
     const sim::SimulationResult reference =
         runWith(c.experiment, IntegratorKind::RungeKuttaMerson, 1e-6);
     printAgreement("rk_merson", rk, reference);
-    printAgreement("implicit_damping", id, reference);
+    printAgreement(name, id, reference);
     return rk.completed && id.completed && reference.completed;
 }
 
@@ -188,18 +190,28 @@ int benchIntegrators(const CliArgs& cli) {
     const double implicitAccuracy = cli.getNumber("--implicit-accuracy", 0);
     if (cli.has("--implicit-accuracy") && !(implicitAccuracy > 0))
         throw UsageError("--implicit-accuracy must be > 0");
+    const std::string implicitName = cli.get("--implicit-integrator").value_or("implicit_damping");
+    IntegratorKind implicit = IntegratorKind::ImplicitDamping;
+    if (implicitName == "implicit_damping_ark4")
+        implicit = IntegratorKind::ImplicitDampingArk4;
+    else if (implicitName != "implicit_damping")
+        throw UsageError(
+            "--implicit-integrator must be implicit_damping or implicit_damping_ark4, "
+            "not '" +
+            implicitName + "'");
     bool ok = true;
     for (const std::string& file : files)
         for (const BenchCase& c : loadBenchCases(file, cli.getAll("--set")))
-            ok = compareIntegrators(c, implicitAccuracy) && ok;
+            ok = compareIntegrators(c, implicit, implicitAccuracy) && ok;
     return ok ? 0 : 1;
 }
 
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args) {
-    const CliArgs cli(args, {"--experiment", "--evaluations", "--implicit-accuracy"},
-                      {"--help", "--integrators"}, {"--set"});
+    const CliArgs cli(
+        args, {"--experiment", "--evaluations", "--implicit-accuracy", "--implicit-integrator"},
+        {"--help", "--integrators"}, {"--set"});
     if (cli.has("--help")) return std::fputs(kHelp, stdout), 0;
     if (cli.has("--integrators")) return benchIntegrators(cli);
     const long evaluations = static_cast<long>(cli.getNumber("--evaluations", 2e6));

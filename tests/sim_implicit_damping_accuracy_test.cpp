@@ -38,9 +38,9 @@ sim::SimulationResult runWith(Experiment e, IntegratorKind kind, double accuracy
 }
 
 // Every angle, position and force column of the two runs, row by row.
-void expectAgreement(const Experiment& e, double force_fraction = 0.01, double angle_deg = 0.1) {
-    const sim::SimulationResult run =
-        runWith(e, IntegratorKind::ImplicitDamping, e.simulation.accuracy);
+void expectAgreement(const Experiment& e, double force_fraction = 0.01, double angle_deg = 0.1,
+                     IntegratorKind kind = IntegratorKind::ImplicitDamping) {
+    const sim::SimulationResult run = runWith(e, kind, e.simulation.accuracy);
     const sim::SimulationResult reference = runWith(e, IntegratorKind::RungeKuttaMerson, 1e-6);
     ASSERT_EQ(run.series.rows.size(), reference.series.rows.size());
     int compared = 0;
@@ -71,6 +71,13 @@ TEST(ImplicitDampingAccuracy, LateralTwoGWithMusclesAgreesWithRkMersonAt1e6) {
     expectAgreement(
         io::loadExperimentPlan(kExperiments + "lateral_2gy.yaml", {"simulation.duration=40 ms"})
             .main);
+}
+
+TEST(ImplicitDampingAccuracy, LateralTwoGWithMusclesAgreesWithRkMersonAt1e6WithTheArk4Scheme) {
+    expectAgreement(
+        io::loadExperimentPlan(kExperiments + "lateral_2gy.yaml", {"simulation.duration=40 ms"})
+            .main,
+        0.01, 0.1, IntegratorKind::ImplicitDampingArk4);
 }
 
 TEST(ImplicitDampingAccuracy, LateralTwoGControlAgreesWithRkMersonAt1e6) {

@@ -17,10 +17,12 @@ namespace {
 
 using SimTK::Vec3;
 
-// F = -k x - c v along the slider's x axis, reporting its damping c as a point block.
+// F = -k x - c v along the slider's x axis, reporting its damping c and stiffness k as a point
+// block, both times `reported` (1: the exact Jacobian).
 class SpringDamper : public SimTK::Force::Custom::Implementation, public ForceJacobianSource {
 public:
-    SpringDamper(SimTK::MobilizedBody body, double k, double c) : m_body(body), m_k(k), m_c(c) {}
+    SpringDamper(SimTK::MobilizedBody body, double k, double c, double reported = 1)
+        : m_body(body), m_k(k), m_c(c), m_reported(reported) {}
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
         const double x = m_body.getOneQ(s, 0), v = m_body.getOneU(s, 0);
@@ -33,15 +35,15 @@ public:
     bool dependsOnlyOnPositions() const override { return false; }
     void addForceJacobian(const SimTK::State& s, ForceJacobian& jacobian) const override {
         SimTK::Mat33 C(0), S(0);
-        C(0, 0) = m_c;
-        S(0, 0) = m_k;
+        C(0, 0) = m_reported * m_c;
+        S(0, 0) = m_reported * m_k;
         jacobian.addPointBlock(m_body, m_body.getMatterSubsystem().getGround(),
                                m_body.getBodyOriginLocation(s), C, S);
     }
 
 private:
     SimTK::MobilizedBody m_body;
-    double m_k, m_c;
+    double m_k, m_c, m_reported;
 };
 
 // A 1 kg slider from x0 = 1 at rest.
@@ -52,11 +54,11 @@ struct SliderRig {
     SimTK::MobilizedBody::Slider slider;
     const SpringDamper* element = nullptr;
 
-    SliderRig(double k, double c)
+    SliderRig(double k, double c, double reported = 1)
         : slider(matter.Ground(), SimTK::Transform(),
                  SimTK::Body::Rigid(SimTK::MassProperties(1.0, Vec3(0), SimTK::UnitInertia(1))),
                  SimTK::Transform()) {
-        auto* e = new SpringDamper(slider, k, c);
+        auto* e = new SpringDamper(slider, k, c, reported);
         SimTK::Force::Custom(forces, e);
         element = e;
     }
@@ -73,6 +75,12 @@ double calcOverdampedX(double k, double c, double t) {
     const double root = std::sqrt(c * c / 4 - k);
     const double r1 = -c / 2 + root, r2 = -c / 2 - root;
     return (r2 * std::exp(r1 * t) - r1 * std::exp(r2 * t)) / (r2 - r1);
+}
+
+// The underdamped x(t) = e^{-zeta w t} (cos w_d t + zeta w / w_d sin w_d t) from x = 1 at rest.
+double calcUnderdampedX(double k, double c, double t) {
+    const double decay = c / 2, wd = std::sqrt(k - decay * decay);
+    return std::exp(-decay * t) * (std::cos(wd * t) + decay / wd * std::sin(wd * t));
 }
 
 constexpr double kStiffK = 1e4;  // N/m
@@ -113,9 +121,55 @@ TEST(ImplicitDampingIntegrator, ConvergesAtLeastAtFirstOrderOnAStepLadder) {
     for (std::size_t i = 0; i + 1 < errors.size(); ++i) EXPECT_GT(errors[i] / errors[i + 1], 1.9);
 }
 
-TEST(ImplicitDampingIntegrator, EnergyNeverGrowsWithDampingOn) {
+// The errors at t_end on the ladder h, h/2, h/4, the step fixed by the maximum step (an accuracy
+// no step can miss).
+std::vector<double> calcLadderErrors(ImplicitScheme scheme, double k, double c, double reported,
+                                     double h, double t_end,
+                                     double (*exact)(double, double, double)) {
+    std::vector<double> errors;
+    for (double step : {h, h / 2, h / 4}) {
+        SliderRig rig(k, c, reported);
+        ImplicitDampingIntegrator integ(rig.system, {rig.element}, 1e6, step, scheme);
+        integ.initialize(rig.makeState());
+        integ.stepTo(t_end);
+        EXPECT_NEAR(integ.getNumStepsTaken(), std::lround(t_end / step), 1);
+        errors.push_back(std::abs(rig.getX(integ.getState()) - exact(k, c, t_end)));
+    }
+    return errors;
+}
+
+// ARK4(3)6L[2]SA on a stiff slider (k = 5e5 N/m, c = 1e4 N s/m: the slow mode -50 1/s, the
+// fast one -9950 1/s, h c / m from 100 down to 25) to 0.1 s: observed order 4 (16x per
+// halving). L is exact here, so the scheme is its ESDIRK on the slow mode with the fast one
+// damped out.
+TEST(ImplicitDampingIntegrator, AdditiveSchemeConvergesAtFourthOrderOnAStiffSlider) {
+    const std::vector<double> errors =
+        calcLadderErrors(ImplicitScheme::Ark436L2SA, 5e5, kStiffC, 1, 0.01, 0.1, calcOverdampedX);
+    for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
+        EXPECT_GT(errors[i] / errors[i + 1], 11) << "rung " << i << ": " << errors[i];
+        EXPECT_LT(errors[i] / errors[i + 1], 22) << "rung " << i << ": " << errors[i];
+    }
+}
+
+// Both schemes keep their order with a Jacobian 0.4 times the true one (a W-method's property;
+// for the additive scheme the split is an identity for any L): ROS34PW2 order 3 (8x per
+// halving), ARK4(3)6L[2]SA order 4 (16x), on a lightly damped oscillator (w = 20 rad/s).
+TEST(ImplicitDampingIntegrator, BothSchemesKeepTheirOrderWithAWrongJacobian) {
+    const std::vector<double> ros =
+        calcLadderErrors(ImplicitScheme::Ros34pw2, 400, 4, 0.4, 0.01, 0.5, calcUnderdampedX);
+    const std::vector<double> ark =
+        calcLadderErrors(ImplicitScheme::Ark436L2SA, 400, 4, 0.4, 0.01, 0.5, calcUnderdampedX);
+    for (std::size_t i = 0; i + 1 < ros.size(); ++i) {
+        EXPECT_GT(ros[i] / ros[i + 1], 6) << "ROS34PW2, rung " << i << ": " << ros[i];
+        EXPECT_LT(ros[i] / ros[i + 1], 11) << "ROS34PW2, rung " << i << ": " << ros[i];
+        EXPECT_GT(ark[i] / ark[i + 1], 11) << "ARK, rung " << i << ": " << ark[i];
+        EXPECT_LT(ark[i] / ark[i + 1], 22) << "ARK, rung " << i << ": " << ark[i];
+    }
+}
+
+void checkEnergyNeverGrowsWithDampingOn(ImplicitScheme scheme) {
     SliderRig rig(1e4, 1e3);  // underdamped in the spring, stiff in the damper
-    ImplicitDampingIntegrator integ(rig.system, {rig.element}, 1e-4, 0);
+    ImplicitDampingIntegrator integ(rig.system, {rig.element}, 1e-4, 0, scheme);
     integ.initialize(rig.makeState());
     double previous = rig.system.calcEnergy(integ.getState());
     for (int k = 1; k <= 200; ++k) {
@@ -125,6 +179,14 @@ TEST(ImplicitDampingIntegrator, EnergyNeverGrowsWithDampingOn) {
         previous = energy;
     }
     EXPECT_LT(previous, 0.05 * 0.5 * 1e4);  // the slow mode e^{-10 t}: about 2 % left at 0.2 s
+}
+
+TEST(ImplicitDampingIntegrator, EnergyNeverGrowsWithDampingOn) {
+    checkEnergyNeverGrowsWithDampingOn(ImplicitScheme::Ros34pw2);
+}
+
+TEST(ImplicitDampingIntegrator, EnergyNeverGrowsWithDampingOnWithTheAdditiveScheme) {
+    checkEnergyNeverGrowsWithDampingOn(ImplicitScheme::Ark436L2SA);
 }
 
 // A double pendulum whose tip is held to Ground by a ball constraint (a closed loop), with a
@@ -150,7 +212,7 @@ private:
     double m_c;
 };
 
-TEST(ImplicitDampingIntegrator, KeepsAClosedLoopClosed) {
+void checkKeepsAClosedLoopClosed(ImplicitScheme scheme) {
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
     SimTK::GeneralForceSubsystem forces(system);
@@ -173,13 +235,21 @@ TEST(ImplicitDampingIntegrator, KeepsAClosedLoopClosed) {
     system.realize(s, SimTK::Stage::Position);
     SimTK::Assembler(system).setAccuracy(1e-12).assemble(s);
     const double accuracy = 1e-4;
-    ImplicitDampingIntegrator integ(system, {damper}, accuracy, 0);
+    ImplicitDampingIntegrator integ(system, {damper}, accuracy, 0, scheme);
     integ.initialize(s);
     for (int k = 1; k <= 200; ++k) {
         integ.stepTo(k * 0.01);
         ASSERT_LT(integ.getState().getQErr().normInf(), accuracy) << "t = " << k * 0.01;
     }
     EXPECT_GT(integ.getNumStepsTaken(), 0);
+}
+
+TEST(ImplicitDampingIntegrator, KeepsAClosedLoopClosed) {
+    checkKeepsAClosedLoopClosed(ImplicitScheme::Ros34pw2);
+}
+
+TEST(ImplicitDampingIntegrator, KeepsAClosedLoopClosedWithTheAdditiveScheme) {
+    checkKeepsAClosedLoopClosed(ImplicitScheme::Ark436L2SA);
 }
 
 // Fires once when the slider, pushed by a constant force from rest, passes x*.
@@ -204,7 +274,7 @@ private:
     double m_x;
 };
 
-TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindow) {
+void checkFiresAnEventAtItsTimeToTheLocalizationWindow(ImplicitScheme scheme) {
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
     SimTK::GeneralForceSubsystem forces(system);
@@ -216,7 +286,7 @@ TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindow) {
     auto* event = new PassEvent(slider, 0.5);
     system.addEventHandler(event);
     const double accuracy = 1e-4;
-    ImplicitDampingIntegrator integ(system, {}, accuracy, 0);
+    ImplicitDampingIntegrator integ(system, {}, accuracy, 0, scheme);
     integ.initialize(system.realizeTopology());
     for (int k = 1; k <= 10; ++k) integ.stepTo(k * 0.1);
     ASSERT_EQ(event->times.size(), 1u);
@@ -227,13 +297,21 @@ TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindow) {
     EXPECT_GE(event->times[0] - 0.5, -1e-12);
 }
 
+TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindow) {
+    checkFiresAnEventAtItsTimeToTheLocalizationWindow(ImplicitScheme::Ros34pw2);
+}
+
+TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindowWithTheAdditiveScheme) {
+    checkFiresAnEventAtItsTimeToTheLocalizationWindow(ImplicitScheme::Ark436L2SA);
+}
+
 // The state at each output time does not depend on the output times: every 1 ms against every
 // 10 ms, the steps are the same (they cross the output times), the states at the common times
 // identical, and the time is the output time exactly.
-TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheOutputTimes) {
+void checkOutputsAtTheirTimesWhateverTheOutputTimes(ImplicitScheme scheme) {
     SliderRig fine(1e4, 50), coarse(1e4, 50);
-    ImplicitDampingIntegrator a(fine.system, {fine.element}, 1e-5, 0);
-    ImplicitDampingIntegrator b(coarse.system, {coarse.element}, 1e-5, 0);
+    ImplicitDampingIntegrator a(fine.system, {fine.element}, 1e-5, 0, scheme);
+    ImplicitDampingIntegrator b(coarse.system, {coarse.element}, 1e-5, 0, scheme);
     a.initialize(fine.makeState());
     b.initialize(coarse.makeState());
     for (int k = 1; k <= 10; ++k) {
@@ -248,12 +326,20 @@ TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheOutputTimes) {
     EXPECT_EQ(a.getNumStepsTaken(), b.getNumStepsTaken());
 }
 
+TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheOutputTimes) {
+    checkOutputsAtTheirTimesWhateverTheOutputTimes(ImplicitScheme::Ros34pw2);
+}
+
+TEST(ImplicitDampingIntegrator, OutputsAtTheirTimesWhateverTheOutputTimesWithTheAdditiveScheme) {
+    checkOutputsAtTheirTimesWhateverTheOutputTimes(ImplicitScheme::Ark436L2SA);
+}
+
 // Steps of some 10 ms cross the 1 ms outputs (fewer steps than outputs), and every output, an
 // interpolated state, is the analytic overdamped x(t) to the accuracy.
-TEST(ImplicitDampingIntegrator, InterpolatesTheOutputsThatStepsCross) {
+void checkInterpolatesTheOutputsThatStepsCross(ImplicitScheme scheme) {
     SliderRig rig(kStiffK, kStiffC);
     const double accuracy = 1e-4;
-    ImplicitDampingIntegrator integ(rig.system, {rig.element}, accuracy, 0);
+    ImplicitDampingIntegrator integ(rig.system, {rig.element}, accuracy, 0, scheme);
     integ.setFinalTime(0.5);
     integ.initialize(rig.makeState());
     for (int k = 1; k <= 500; ++k) {
@@ -265,6 +351,14 @@ TEST(ImplicitDampingIntegrator, InterpolatesTheOutputsThatStepsCross) {
     }
     EXPECT_LT(integ.getNumStepsTaken(), 100);
     EXPECT_THROW(integ.stepTo(0.2), std::invalid_argument);  // before the last step's start
+}
+
+TEST(ImplicitDampingIntegrator, InterpolatesTheOutputsThatStepsCross) {
+    checkInterpolatesTheOutputsThatStepsCross(ImplicitScheme::Ros34pw2);
+}
+
+TEST(ImplicitDampingIntegrator, InterpolatesTheOutputsThatStepsCrossWithTheAdditiveScheme) {
+    checkInterpolatesTheOutputsThatStepsCross(ImplicitScheme::Ark436L2SA);
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ const EnumNames<IntegratorKind>& getIntegratorNames() {
         {IntegratorKind::RungeKutta3, "rk3"},
         {IntegratorKind::RungeKuttaFeldberg, "rk_feldberg"},
         {IntegratorKind::CPodes, "cpodes"},
-        {IntegratorKind::ImplicitDamping, "implicit_damping"}};
+        {IntegratorKind::ImplicitDamping, "implicit_damping"},
+        {IntegratorKind::ImplicitDampingArk4, "implicit_damping_ark4"}};
     return names;
 }
 

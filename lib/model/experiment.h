@@ -67,13 +67,15 @@ struct Loading {
     std::vector<AddedMass> added_masses;
 };
 
-// ImplicitDamping: sim/implicit_damping_integrator.h (ROS2, implicit in the stiff dampers).
+// ImplicitDamping: sim/implicit_damping_integrator.h (ROS34PW2, implicit in the stiff dampers);
+// ImplicitDampingArk4 the same integrator with its fourth-order additive scheme (ARK4(3)6L[2]SA).
 enum class IntegratorKind {
     RungeKuttaMerson,
     RungeKutta3,
     RungeKuttaFeldberg,
     CPodes,
-    ImplicitDamping
+    ImplicitDamping,
+    ImplicitDampingArk4
 };
 
 struct SimulationSettings {

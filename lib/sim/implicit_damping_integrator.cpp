@@ -6,7 +6,9 @@
 #include <string>
 #include <utility>
 
+#include "sim/additive_runge_kutta_tableau.h"
 #include "sim/hermite_interpolant.h"
+#include "sim/stage_vector_ops.h"
 
 namespace atb::sim {
 
@@ -70,12 +72,12 @@ RosenbrockTableau makeRos34pw2() {
 }
 
 const RosenbrockTableau kMethod = makeRos34pw2();
-const double kGamma = kMethod.gamma;
-// Step-size controller for an error estimate of order h^3: after a rejection h_new = h
-// max(kMinShrink, kSafety error^(-1/3)); after an accepted step Gustafsson's predictive
-// controller (Hairer and Wanner, Solving ODEs II, IV.8, (8.21)) where it asks for less, h_new =
-// kSafety h (h / h_prev) (error_prev / error^2)^(1/3), then at most kMaxGrowth times h, and not
-// above h right after a rejection.
+// Step-size controller for an error estimate of order h^(p+1) (p = 2 for ROS34PW2, 3 for
+// ARK4(3)6L[2]SA; calcErrorRoot): after a rejection h_new = h max(kMinShrink, kSafety
+// error^(-1/(p+1))); after an accepted step Gustafsson's predictive controller (Hairer and
+// Wanner, Solving ODEs II, IV.8, (8.21)) where it asks for less, h_new = kSafety h (h / h_prev)
+// (error_prev / error^2)^(1/(p+1)), then at most kMaxGrowth times h, and not above h right after
+// a rejection.
 constexpr double kSafety = 0.9;
 constexpr double kMaxGrowth = 5;
 constexpr double kMinShrink = 0.1;
@@ -84,23 +86,6 @@ constexpr double kMinStep_s = 1e-12;
 constexpr double kBracketBuffer = 0.1;
 // Steps between fresh Jacobians (prepareStepStart).
 constexpr int kJacobianSteps = 5;
-
-// y += a x on the vectors' contiguous data: SimTK's element access keeps its debug checks in the
-// Debian build (about 30 instructions an element), and a step adds some 20 vectors of length ny.
-void addScaled(Vector& y, double a, const Vector& x) {
-    const int n = x.size();
-    if (n == 0) return;
-    double* py = &y[0];
-    const double* px = &x[0];
-    for (int i = 0; i < n; ++i) py[i] += a * px[i];
-}
-
-void scale(Vector& y, double a) {
-    const int n = y.size();
-    if (n == 0) return;
-    double* py = &y[0];
-    for (int i = 0; i < n; ++i) py[i] *= a;
-}
 
 // Simbody's relative scaling of u and z: min(w_i, 1/|y_i|).
 Vector calcRelativeScaling(const Vector& y, const Vector& w) {
@@ -160,11 +145,13 @@ Matrix calcConstraintRows(const SimTK::SimbodyMatterSubsystem& matter, const Sta
 
 ImplicitDampingIntegrator::ImplicitDampingIntegrator(
     const SimTK::MultibodySystem& system, std::vector<const ForceJacobianSource*> sources,
-    double accuracy, double max_step_s)
+    double accuracy, double max_step_s, ImplicitScheme scheme)
     : m_system(system),
       m_sources(std::move(sources)),
       m_accuracy(accuracy),
       m_maxStep(max_step_s),
+      m_scheme(scheme),
+      m_gamma(scheme == ImplicitScheme::Ros34pw2 ? kMethod.gamma : getArk436L2SA().gamma),
       m_hNext(system.getDefaultTimeScale() / 10) {  // Simbody's first trial step
     if (!(accuracy > 0)) throw std::invalid_argument("implicit_damping: accuracy must be > 0");
 }
@@ -236,7 +223,7 @@ void ImplicitDampingIntegrator::factorize(double h) {
     const int nc = m_constraintRows.nrow();
     const int n = nu + nc;
     std::vector<double> W(static_cast<std::size_t>(n * n), 0.0);  // row-major, as D and K
-    const double gh = kGamma * h;
+    const double gh = m_gamma * h;
     const double* pM = m_M.getContiguousScalarData();  // column-major; M is symmetric anyway
     for (int i = 0; i < nu; ++i)
         for (int l = 0; l < nu; ++l) {
@@ -263,7 +250,7 @@ Vector ImplicitDampingIntegrator::solveStage(const Vector& F) const {
     const State& s0 = m_state;
     const int nq = s0.getNQ(), nu = s0.getNU();
     const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
-    const double gh = kGamma * m_factoredStep;
+    const double gh = m_gamma * m_factoredStep;
     const Vector F_u = F(nq, nu);
     Vector w;
     matter.multiplyByNInv(s0, false, F(0, nq), w);
@@ -336,10 +323,13 @@ void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents
     realize(s);
 }
 
-// One ROS34PW2 step from m_state to time t1 into `kept`; false if its error norm exceeds 1
-// (then `kept` is not finished) unless `anyError`.
+// One step from m_state to time t1 into `kept`; false if its error norm exceeds 1 (then `kept`
+// is not finished) unless `anyError`. The ROS34PW2 step is here, the ARK4(3)6L[2]SA step in
+// sim/implicit_damping_additive_step.cpp.
 bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& errorNorm,
                                             bool anyError) {
+    if (m_scheme == ImplicitScheme::Ark436L2SA)
+        return attemptAdditiveStep(t1, kept, errorNorm, anyError);
     const State& s0 = m_state;
     const double t0 = s0.getTime();
     const double h = t1 - t0;
@@ -355,18 +345,12 @@ bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& 
         } else {
             Vector y = y0;
             for (int j = 0; j < i; ++j) addScaled(y, kMethod.a[i][j], u[j]);
-            out.updTime() = kMethod.time[i] == 1 ? t1 : t0 + kMethod.time[i] * h;
-            out.updY() = y;
-            m_system.realize(out, Stage::Time);
-            m_system.prescribeQ(out);
-            m_system.realize(out, Stage::Position);
-            m_system.prescribeU(out);
-            realize(out);
+            realizeStage(out, kMethod.time[i] == 1 ? t1 : t0 + kMethod.time[i] * h, y);
             rhs = out.getYDot();
         }
         for (int j = 0; j < i; ++j) addScaled(rhs, kMethod.c[i][j] / h, u[j]);
         u[i] = solveStage(rhs);
-        scale(u[i], kGamma * h);
+        scale(u[i], m_gamma * h);
     }
     // The stiff filter of the error estimate (Shampine; Hairer and Wanner, Solving ODEs II,
     // IV.8): the estimate through (I - gamma h A)^-1. On a damped mode in its quasi-steady state
@@ -378,12 +362,38 @@ bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& 
         addScaled(error, kMethod.error[j], u[j]);
         addScaled(y1, kMethod.m[j], u[j]);
     }
+    return finishAttempt(t1, y1, error, kept, errorNorm, anyError);
+}
+
+// A stage's state: time t, y, the prescribed motion, realized to Stage::Acceleration (not
+// projected: the stages' constraint errors are of the step's order).
+void ImplicitDampingIntegrator::realizeStage(State& s, double t, const Vector& y) {
+    s.updTime() = t;
+    s.updY() = y;
+    m_system.realize(s, Stage::Time);
+    m_system.prescribeQ(s);
+    m_system.realize(s, Stage::Position);
+    m_system.prescribeU(s);
+    realize(s);
+}
+
+// The end of an attempted step to t1 with solution y1 and raw error estimate `error`: the
+// estimate's norm after the stiff filter, and, if the step is accepted (or `anyError`), `kept`
+// finished at (t1, y1).
+bool ImplicitDampingIntegrator::finishAttempt(double t1, const Vector& y1, const Vector& error,
+                                              KeptState& kept, double& errorNorm, bool anyError) {
     errorNorm = calcErrorNorm(solveStage(error));
     if (errorNorm > 1 && !anyError) return false;
+    State& out = kept.state;
     out.updTime() = t1;
     out.updY() = y1;
     finishState(out);
     return true;
+}
+
+// x^(1/(p+1)) for the scheme's error estimate of order h^(p+1).
+double ImplicitDampingIntegrator::calcErrorRoot(double x) const {
+    return m_scheme == ImplicitScheme::Ros34pw2 ? std::cbrt(x) : std::sqrt(std::sqrt(x));
 }
 
 // The accepted step cut back to end at t1 < its end (an event's bracket), into `kept`, and the
@@ -501,16 +511,16 @@ void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>
     bool rejected = false;
     while (!attemptStep(clipped && h == remaining ? stop : t0 + h, m_trial, errorNorm)) {
         rejected = true;
-        h *= std::max(kMinShrink, kSafety * std::cbrt(1 / errorNorm));
+        h *= std::max(kMinShrink, kSafety * calcErrorRoot(1 / errorNorm));
         if (h < kMinStep_s)
             throw std::runtime_error(
                 "implicit_damping: step size below 1e-12 s at t = " + std::to_string(t0) + " s");
     }
     const double error = std::max(errorNorm, 1e-10);
-    double factor = kSafety * std::cbrt(1 / error);
+    double factor = kSafety * calcErrorRoot(1 / error);
     if (m_previousStep > 0)
-        factor = std::min(
-            factor, kSafety * (h / m_previousStep) * std::cbrt(m_previousError / (error * error)));
+        factor = std::min(factor, kSafety * (h / m_previousStep) *
+                                      calcErrorRoot(m_previousError / (error * error)));
     factor = std::clamp(factor, kMinShrink, rejected ? 1.0 : kMaxGrowth);
     m_previousStep = h;
     m_previousError = std::max(error, 1e-2);

@@ -46,12 +46,20 @@
 
 namespace atb::sim {
 
+// The step's scheme: ROS34PW2 (above) or ARK4(3)6L[2]SA (sim/additive_runge_kutta_tableau.h),
+// an additive Runge-Kutta pair of order 4 (embedded order 3) on the split
+// f = (f - L (y - y0)) + L (y - y0), L the same frozen Jacobian A, its first part explicit, its
+// second by an ESDIRK (gamma = 1/4): order 4 for any L, every implicit stage one solve with W,
+// five new stage realizations a step where ROS34PW2 takes three (docs/integrator.md, "Fourth-order
+// round").
+enum class ImplicitScheme { Ros34pw2, Ark436L2SA };
+
 class ImplicitDampingIntegrator {
 public:
     // @param max_step_s  0 for no limit
     ImplicitDampingIntegrator(const SimTK::MultibodySystem& system,
                               std::vector<const ForceJacobianSource*> sources, double accuracy,
-                              double max_step_s);
+                              double max_step_s, ImplicitScheme scheme = ImplicitScheme::Ros34pw2);
 
     // Projects the State onto the constraints and realizes it to Stage::Acceleration.
     void initialize(const SimTK::State& s);
@@ -93,6 +101,11 @@ private:
     void factorize(double h);
     SimTK::Vector solveStage(const SimTK::Vector& F) const;
     bool attemptStep(double t1, KeptState& kept, double& errorNorm, bool anyError = false);
+    bool attemptAdditiveStep(double t1, KeptState& kept, double& errorNorm, bool anyError);
+    bool finishAttempt(double t1, const SimTK::Vector& y1, const SimTK::Vector& error,
+                       KeptState& kept, double& errorNorm, bool anyError);
+    void realizeStage(SimTK::State& s, double t, const SimTK::Vector& y);
+    double calcErrorRoot(double x) const;
     void retakeStep(double t1, KeptState& kept);
     double calcErrorNorm(const SimTK::Vector& error) const;
     void realize(SimTK::State& s);
@@ -104,6 +117,8 @@ private:
     std::vector<const ForceJacobianSource*> m_sources;
     double m_accuracy;
     double m_maxStep;
+    ImplicitScheme m_scheme;
+    double m_gamma;  // the scheme's diagonal: W = M + gamma h D + (gamma h)^2 K
     double m_hNext;
     double m_finalTime = SimTK::Infinity;
     std::vector<double> m_stopTimes;  // increasing

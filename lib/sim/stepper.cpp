@@ -73,7 +73,10 @@ public:
     ImplicitDampingStepper(const SimTK::MultibodySystem& system, const SimulationSettings& settings,
                            std::vector<const ForceJacobianSource*> sources,
                            std::vector<double> stop_times_s)
-        : m_integrator(system, std::move(sources), settings.accuracy, settings.max_step_s) {
+        : m_integrator(system, std::move(sources), settings.accuracy, settings.max_step_s,
+                       settings.integrator == IntegratorKind::ImplicitDampingArk4
+                           ? ImplicitScheme::Ark436L2SA
+                           : ImplicitScheme::Ros34pw2) {
         m_integrator.setFinalTime(settings.duration_s);  // the steps cross the other outputs
         m_integrator.setStopTimes(std::move(stop_times_s));
     }
@@ -98,7 +101,8 @@ std::unique_ptr<Stepper> makeStepper(const SimTK::MultibodySystem& system,
                                      const SimulationSettings& settings,
                                      std::vector<const ForceJacobianSource*> sources,
                                      std::vector<double> stop_times_s) {
-    if (settings.integrator == IntegratorKind::ImplicitDamping)
+    if (settings.integrator == IntegratorKind::ImplicitDamping ||
+        settings.integrator == IntegratorKind::ImplicitDampingArk4)
         return std::make_unique<ImplicitDampingStepper>(system, settings, std::move(sources),
                                                         std::move(stop_times_s));
     return std::make_unique<SimbodyStepper>(system, settings);
