@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "fit/fit_keys.h"
 #include "fit/target_curve.h"
 #include "io/did_you_mean.h"
 #include "io/experiment_loader.h"
@@ -11,6 +12,7 @@
 #include "io/yaml_node.h"
 #include "model/input_error.h"
 #include "study/base_experiment.h"
+#include "study/design_keys.h"
 #include "study/design_loader.h"
 #include "study/study_loader.h"
 #include "study/text_hash.h"
@@ -29,25 +31,29 @@ bool contains(const std::vector<std::string>& items, const std::string& item) {
 // A bound or start: a number in the unit of min.
 double parseInUnit(const io::YamlNode& node, const std::string& unit) {
     const auto [value, u] = study::parseNumberAndUnit(node);
-    if (u != unit) node.fail("must have the same unit as min ('" + unit + "')");
+    if (u != unit)
+        node.fail("must have the same unit as " + study::getFactorKeys().min + " ('" + unit + "')");
     return value;
 }
 
 FreeParameter parseParameter(const io::YamlNode& node, const study::BaseExperiment& base) {
-    node.checkKeys({"name", "path", "parameter", "muscles", "min", "max", "start"});
+    const study::FactorKeys& keys = study::getFactorKeys();
+    const std::string& start = getFitParameterKeys().start;
+    node.checkKeys({keys.name, keys.path, keys.parameter, keys.muscles, keys.min, keys.max, start});
     FreeParameter p;
     study::Factor& f = p.factor;
     study::parseFactorTarget(node, base, f);
-    if (auto name = node.find("name")) f.name = name->asString();
+    if (auto name = node.find(keys.name)) f.name = name->asString();
     if (f.name.empty() || f.name.find_first_of(",\"\n") != std::string::npos)
         node.fail("a parameter name is a CSV column: not empty, no commas, quotes or line breaks");
-    const auto [lo, unit] = study::parseNumberAndUnit(node.at("min"));
+    const auto [lo, unit] = study::parseNumberAndUnit(node.at(keys.min));
     f.min = lo;
     f.unit = unit;
-    f.max = parseInUnit(node.at("max"), unit);
-    if (!(f.max > f.min)) node.at("max").fail("must be greater than min");
-    p.start = parseInUnit(node.at("start"), unit);
-    if (p.start < f.min || p.start > f.max) node.at("start").fail("must lie within [min, max]");
+    f.max = parseInUnit(node.at(keys.max), unit);
+    if (!(f.max > f.min)) node.at(keys.max).fail("must be greater than " + keys.min);
+    p.start = parseInUnit(node.at(start), unit);
+    if (p.start < f.min || p.start > f.max)
+        node.at(start).fail("must lie within [" + keys.min + ", " + keys.max + "]");
     study::checkFactorLoads(node, f, study::DesignKind::LatinHypercube, base);
     return p;
 }
@@ -59,7 +65,8 @@ std::vector<FreeParameter> parseParameters(const io::YamlNode& node,
     for (const io::YamlNode& p : node.elements()) {
         out.push_back(parseParameter(p, base));
         if (contains(names, out.back().factor.name))
-            p.fail("two parameters named '" + out.back().factor.name + "'; give one a 'name'");
+            p.fail("two parameters named '" + out.back().factor.name + "'; give one a '" +
+                   study::getFactorKeys().name + "'");
         names.push_back(out.back().factor.name);
     }
     if (out.empty()) node.fail("expected at least one parameter");
@@ -76,18 +83,19 @@ std::vector<std::string> getTargetNames(const ExperimentPlan& plan) {
 
 std::vector<MetricTarget> parseTargets(const io::YamlNode& node, const ExperimentPlan& plan,
                                        bool& needsControl) {
+    const TargetKeys& keys = getTargetKeys();
     const std::vector<std::string> known = getTargetNames(plan);
     std::vector<MetricTarget> out;
     for (const io::YamlNode& t : node.elements()) {
-        t.checkKeys({"metric", "value", "weight"});
-        MetricTarget target{t.at("metric").asString(), t.at("value").asDouble(), 1};
+        t.checkKeys({keys.metric, keys.value, keys.weight});
+        const io::YamlNode metric = t.at(keys.metric);
+        MetricTarget target{metric.asString(), t.at(keys.value).asDouble(), 1};
         if (!contains(known, target.metric))
-            t.at("metric").fail("not a metric or comparison of " + plan.main.name +
-                                io::didYouMean(target.metric, known));
+            metric.fail("not a metric or comparison of " + plan.main.name +
+                        io::didYouMean(target.metric, known));
         for (const MetricTarget& other : out)
-            if (other.metric == target.metric)
-                t.at("metric").fail("this metric has a target already");
-        if (auto w = t.find("weight")) target.weight = w->asDoubleIn(0, 1e12);
+            if (other.metric == target.metric) metric.fail("this metric has a target already");
+        if (auto w = t.find(keys.weight)) target.weight = w->asDoubleIn(0, 1e12);
         for (const ComparisonSpec& c : plan.comparisons)
             if (c.name == target.metric) needsControl = true;
         out.push_back(target);
@@ -96,12 +104,14 @@ std::vector<MetricTarget> parseTargets(const io::YamlNode& node, const Experimen
 }
 
 CurveTarget parseCurve(const io::YamlNode& node, const study::BaseExperiment& base) {
-    node.checkKeys({"quantity", "file", "weight"});
-    study::checkColumn(node.at("quantity"), base);
-    const io::YamlNode file = node.at("file");
+    const CurveKeys& keys = getCurveKeys();
+    node.checkKeys({keys.quantity, keys.file, keys.weight});
+    const io::YamlNode quantity = node.at(keys.quantity);
+    study::checkColumn(quantity, base);
+    const io::YamlNode file = node.at(keys.file);
     CurveTarget curve = loadTargetCurveFile(file, file.resolveRelativePath(file.asString()));
-    curve.quantity = node.at("quantity").asString();
-    if (auto w = node.find("weight")) curve.weight = w->asDoubleIn(0, 1e12);
+    curve.quantity = quantity.asString();
+    if (auto w = node.find(keys.weight)) curve.weight = w->asDoubleIn(0, 1e12);
     return curve;
 }
 
@@ -123,21 +133,22 @@ LocalMethod parseLocal(const io::YamlNode& node) {
 }
 
 OptimizerSettings parseOptimizer(const io::YamlNode& node) {
-    node.checkKeys({"global", "global_evaluations", "local", "local_evaluations", "seed",
-                    "local_step", "x_tolerance", "penalty"});
+    const OptimizerKeys& keys = getOptimizerKeys();
+    node.checkKeys({keys.global, keys.global_evaluations, keys.local, keys.local_evaluations,
+                    keys.seed, keys.local_step, keys.x_tolerance, keys.penalty});
     OptimizerSettings s;
-    if (auto g = node.find("global")) s.global = parseGlobal(*g);
-    if (auto l = node.find("local")) s.local = parseLocal(*l);
-    if (auto n = node.find("global_evaluations")) s.global_evaluations = n->asInt();
-    if (auto n = node.find("local_evaluations")) s.local_evaluations = n->asInt();
-    if (s.global_evaluations < 1) node.at("global_evaluations").fail("expected at least 1");
-    if (s.local_evaluations < 1) node.at("local_evaluations").fail("expected at least 1");
-    if (auto seed = node.find("seed")) s.seed = study::parseSeed(*seed);
-    if (auto step = node.find("local_step")) s.local_step = step->asDoubleIn(1e-6, 0.5);
-    if (auto tol = node.find("x_tolerance")) s.x_tolerance = tol->asDoubleIn(0, 0.5);
-    if (auto p = node.find("penalty")) s.penalty = p->asDoubleIn(1e-12, 1e300);
+    if (auto g = node.find(keys.global)) s.global = parseGlobal(*g);
+    if (auto l = node.find(keys.local)) s.local = parseLocal(*l);
+    if (auto n = node.find(keys.global_evaluations)) s.global_evaluations = n->asInt();
+    if (auto n = node.find(keys.local_evaluations)) s.local_evaluations = n->asInt();
+    if (s.global_evaluations < 1) node.at(keys.global_evaluations).fail("expected at least 1");
+    if (s.local_evaluations < 1) node.at(keys.local_evaluations).fail("expected at least 1");
+    if (auto seed = node.find(keys.seed)) s.seed = study::parseSeed(*seed);
+    if (auto step = node.find(keys.local_step)) s.local_step = step->asDoubleIn(1e-6, 0.5);
+    if (auto tol = node.find(keys.x_tolerance)) s.x_tolerance = tol->asDoubleIn(0, 0.5);
+    if (auto p = node.find(keys.penalty)) s.penalty = p->asDoubleIn(1e-12, 1e300);
     if (s.global == GlobalMethod::None && s.local == LocalMethod::None)
-        node.fail("global and local are both none: nothing would be searched");
+        node.fail(keys.global + " and " + keys.local + " are both none: nothing would be searched");
     return s;
 }
 
@@ -181,27 +192,29 @@ std::string calcDefinitionHash(const FitProblem& p) {
 FitProblem loadFitFile(const std::string& path, const std::vector<std::string>& overrides) {
     io::YamlNode root = io::YamlNode::loadFile(path);
     io::checkInputKind(root, {io::InputKind::Fit}, "a fit");
-    const std::vector<std::string> baseOverrides =
-        study::applyOwnOverrides(root, overrides, {"parameters", "targets", "curve", "optimizer"});
-    root.checkKeys(
-        {"name", "description", "base", "set", "parameters", "targets", "curve", "optimizer"});
+    const FitKeys& keys = getFitKeys();
+    const std::vector<std::string> baseOverrides = study::applyOwnOverrides(
+        root, overrides, {keys.parameters, keys.targets, keys.curve, keys.optimizer});
+    root.checkKeys({keys.name, keys.description, keys.base, keys.set, keys.parameters, keys.targets,
+                    keys.curve, keys.optimizer});
     FitProblem p;
     p.file = path;
     p.name = study::parseName(root);
-    if (auto d = root.find("description")) p.description = d->asString();
-    const io::YamlNode baseNode = root.at("base");
+    if (auto d = root.find(keys.description)) p.description = d->asString();
+    const io::YamlNode baseNode = root.at(keys.base);
     p.base_file = baseNode.resolveRelativePath(baseNode.asString());
     p.base_text_hash = study::hashBaseFile(baseNode, p.base_file);
-    if (auto set = root.find("set")) p.common_overrides = study::parseCommonOverrides(*set);
+    if (auto set = root.find(keys.set)) p.common_overrides = study::parseCommonOverrides(*set);
     p.common_overrides.insert(p.common_overrides.end(), baseOverrides.begin(), baseOverrides.end());
     const study::BaseExperiment base = study::loadBaseExperiment(p.base_file, p.common_overrides);
     const ExperimentPlan plan = io::loadExperimentPlan(p.base_file, p.common_overrides);
-    p.parameters = parseParameters(root.at("parameters"), base);
-    if (auto t = root.find("targets")) p.targets = parseTargets(*t, plan, p.needs_control);
-    if (auto c = root.find("curve")) p.curve = parseCurve(*c, base);
+    p.parameters = parseParameters(root.at(keys.parameters), base);
+    if (auto t = root.find(keys.targets)) p.targets = parseTargets(*t, plan, p.needs_control);
+    if (auto c = root.find(keys.curve)) p.curve = parseCurve(*c, base);
     if (p.targets.empty() && !p.curve)
-        throw InputError(path + ": a fit needs 'targets' or a 'curve' to aim at");
-    if (auto o = root.find("optimizer")) p.optimizer = parseOptimizer(*o);
+        throw InputError(path + ": a fit needs '" + keys.targets + "' or a '" + keys.curve +
+                         "' to aim at");
+    if (auto o = root.find(keys.optimizer)) p.optimizer = parseOptimizer(*o);
     p.definition_hash = calcDefinitionHash(p);
     return p;
 }

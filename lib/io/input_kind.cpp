@@ -2,28 +2,38 @@
 
 #include <algorithm>
 
+#include "fit/fit_keys.h"
 #include "io/experiment_schema.h"
 #include "io/input_error.h"
+#include "study/study_keys.h"
 
 namespace atb::io {
 
 namespace {
 
 struct KindDescription {
-    const char* what;     // "a study (it has 'base' and 'design')"
-    const char* command;  // the command that runs it
+    std::string what;     // "a study (it has 'base' and 'design')"
+    std::string command;  // the command that runs it
 };
 
+// "(it has 'base' and 'design')"
+std::string describeKeys(const std::string& first, const std::string& second) {
+    return "(it has '" + first + (second.empty() ? "" : "' and '" + second) + "')";
+}
+
 KindDescription describe(InputKind kind) {
+    const study::StudyKeys& study = study::getStudyKeys();
     switch (kind) {
         case InputKind::Experiment:
-            return {"an experiment (it has 'body')", "atb run"};
+            return {"an experiment " + describeKeys(getExperimentKeys().body, ""), "atb run"};
         case InputKind::Design:
-            return {"a study (it has 'base' and 'design')", "atb sweep"};
+            return {"a study " + describeKeys(study.base, study.design), "atb sweep"};
         case InputKind::Sensitivity:
-            return {"a sensitivity study (it has 'base' and 'sensitivity')", "atb sensitivity"};
+            return {"a sensitivity study " + describeKeys(study.base, study.sensitivity),
+                    "atb sensitivity"};
         case InputKind::Fit:
-            return {"a fit (it has 'base' and 'parameters')", "atb fit"};
+            return {"a fit " + describeKeys(fit::getFitKeys().base, fit::getFitKeys().parameters),
+                    "atb fit"};
         case InputKind::Unknown:
             break;
     }
@@ -34,11 +44,13 @@ KindDescription describe(InputKind kind) {
 
 InputKind findInputKind(const YamlNode& root) {
     if (!root.isMap()) return InputKind::Unknown;
-    if (root.has("base")) {
-        if (root.has("design")) return InputKind::Design;
-        if (root.has("sensitivity")) return InputKind::Sensitivity;
-        if (root.has("parameters")) return InputKind::Fit;
+    const study::StudyKeys& study = study::getStudyKeys();
+    const fit::FitKeys& fit = fit::getFitKeys();
+    if (root.has(study.base)) {
+        if (root.has(study.design)) return InputKind::Design;
+        if (root.has(study.sensitivity)) return InputKind::Sensitivity;
     }
+    if (root.has(fit.base) && root.has(fit.parameters)) return InputKind::Fit;
     if (root.has(getExperimentKeys().body)) return InputKind::Experiment;
     return InputKind::Unknown;
 }

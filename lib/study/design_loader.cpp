@@ -6,6 +6,7 @@
 #include "io/experiment_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/musculature_loader.h"
+#include "study/design_keys.h"
 #include "study/muscle_selector.h"
 
 namespace atb::study {
@@ -68,25 +69,28 @@ std::string describeSelection(const std::optional<io::YamlNode>& muscles) {
 }  // namespace
 
 void parseFactorTarget(const io::YamlNode& node, const BaseExperiment& base, Factor& f) {
-    if (node.has("path") == node.has("parameter"))
-        node.fail("a factor needs exactly one of 'path' or 'parameter'");
-    if (auto path = node.find("path")) {
+    const FactorKeys& keys = getFactorKeys();
+    if (node.has(keys.path) == node.has(keys.parameter))
+        node.fail("a factor needs exactly one of '" + keys.path + "' or '" + keys.parameter + "'");
+    if (auto path = node.find(keys.path)) {
         f.paths =
             path->isSequence() ? path->asStringList() : std::vector<std::string>{path->asString()};
         if (f.paths.empty()) path->fail("expected at least one path");
-        if (node.has("muscles"))
-            node.at("muscles").fail("'muscles' goes with 'parameter', not 'path'");
+        if (node.has(keys.muscles))
+            node.at(keys.muscles)
+                .fail("'" + keys.muscles + "' goes with '" + keys.parameter + "', not '" +
+                      keys.path + "'");
         f.name = f.paths.front();
-        if (f.paths.size() > 1 && !node.has("name"))
-            node.fail("a factor with several paths needs a 'name'");
+        if (f.paths.size() > 1 && !node.has(keys.name))
+            node.fail("a factor with several paths needs a '" + keys.name + "'");
         return;
     }
-    const io::YamlNode parameter = node.at("parameter");
+    const io::YamlNode parameter = node.at(keys.parameter);
     f.name = parameter.asString();
-    const std::vector<std::string>& keys = io::getMuscleParameterKeys();
-    if (std::find(keys.begin(), keys.end(), f.name) == keys.end())
-        parameter.fail("unknown muscle parameter" + io::didYouMean(f.name, keys));
-    const std::optional<io::YamlNode> muscles = node.find("muscles");
+    const std::vector<std::string>& parameters = io::getMuscleParameterKeys();
+    if (std::find(parameters.begin(), parameters.end(), f.name) == parameters.end())
+        parameter.fail("unknown muscle parameter" + io::didYouMean(f.name, parameters));
+    const std::optional<io::YamlNode> muscles = node.find(keys.muscles);
     const MuscleSelection selection =
         muscles ? parseMuscleSelection(*muscles, base.experiment) : MuscleSelection{};
     f.paths = makeParameterPaths(f.name, selection);
@@ -113,19 +117,25 @@ std::pair<double, std::string> parseNumberAndUnit(const io::YamlNode& node) {
 namespace {
 
 void parseFactorValues(const io::YamlNode& node, DesignKind kind, Factor& f) {
+    const FactorKeys& keys = getFactorKeys();
     if (kind == DesignKind::Grid) {
-        if (node.has("min") || node.has("max"))
-            node.fail("a grid factor takes 'values', not 'min'/'max'");
-        for (const io::YamlNode& v : node.at("values").elements()) f.values.push_back(v.text());
-        if (f.values.empty()) node.at("values").fail("expected at least one value");
+        if (node.has(keys.min) || node.has(keys.max))
+            node.fail("a grid factor takes '" + keys.values + "', not '" + keys.min + "'/'" +
+                      keys.max + "'");
+        for (const io::YamlNode& v : node.at(keys.values).elements()) f.values.push_back(v.text());
+        if (f.values.empty()) node.at(keys.values).fail("expected at least one value");
         return;
     }
-    if (node.has("values"))
-        node.at("values").fail("a sampled factor takes 'min' and 'max', not 'values'");
-    const auto [lo, loUnit] = parseNumberAndUnit(node.at("min"));
-    const auto [hi, hiUnit] = parseNumberAndUnit(node.at("max"));
-    if (loUnit != hiUnit) node.at("max").fail("must have the same unit as min ('" + loUnit + "')");
-    if (!(hi > lo)) node.at("max").fail("must be greater than min");
+    if (node.has(keys.values))
+        node.at(keys.values)
+            .fail("a sampled factor takes '" + keys.min + "' and '" + keys.max + "', not '" +
+                  keys.values + "'");
+    const auto [lo, loUnit] = parseNumberAndUnit(node.at(keys.min));
+    const io::YamlNode max = node.at(keys.max);
+    const auto [hi, hiUnit] = parseNumberAndUnit(max);
+    if (loUnit != hiUnit)
+        max.fail("must have the same unit as " + keys.min + " ('" + loUnit + "')");
+    if (!(hi > lo)) max.fail("must be greater than " + keys.min);
     f.min = lo;
     f.max = hi;
     f.unit = loUnit;
@@ -156,10 +166,12 @@ void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind
 namespace {
 
 Factor parseFactor(const io::YamlNode& node, DesignKind kind, const BaseExperiment& base) {
-    node.checkKeys({"name", "path", "parameter", "muscles", "values", "min", "max"});
+    const FactorKeys& keys = getFactorKeys();
+    node.checkKeys(
+        {keys.name, keys.path, keys.parameter, keys.muscles, keys.values, keys.min, keys.max});
     Factor f;
     parseFactorTarget(node, base, f);
-    if (auto name = node.find("name")) f.name = name->asString();
+    if (auto name = node.find(keys.name)) f.name = name->asString();
     if (f.name.empty() || f.name.find_first_of(",\"\n") != std::string::npos)
         node.fail("a factor name is a CSV column: not empty, no commas, quotes or line breaks");
     parseFactorValues(node, kind, f);
@@ -184,12 +196,14 @@ std::vector<AblationUnit> findAblationUnits(const Experiment& e, bool by_group) 
 
 // design: {kind: ablation, by: group | muscle, only: true | false}
 Design parseAblation(const io::YamlNode& node, const BaseExperiment& base) {
-    node.checkKeys({"kind", "by", "only"});
+    const DesignKeys& keys = getDesignKeys();
+    node.checkKeys({keys.kind, keys.by, keys.only});
     Ablation a;
-    a.by = node.at("by").asString();
+    a.by = node.at(keys.by).asString();
     if (a.by != "group" && a.by != "muscle")
-        node.at("by").fail("expected group or muscle" + io::didYouMean(a.by, {"group", "muscle"}));
-    if (auto only = node.find("only")) a.only = only->asBool();
+        node.at(keys.by).fail("expected group or muscle" +
+                              io::didYouMean(a.by, {"group", "muscle"}));
+    if (auto only = node.find(keys.only)) a.only = only->asBool();
     a.muscles = getMuscleIds(base.experiment);
     a.units = findAblationUnits(base.experiment, a.by == "group");
     if (a.units.empty())
@@ -210,24 +224,26 @@ Design parseAblation(const io::YamlNode& node, const BaseExperiment& base) {
 }  // namespace
 
 Design parseDesign(const io::YamlNode& node, const BaseExperiment& base) {
-    if (parseKind(node.at("kind")) == DesignKind::Ablation) return parseAblation(node, base);
-    node.checkKeys({"kind", "samples", "seed", "factors"});
+    const DesignKeys& keys = getDesignKeys();
+    if (parseKind(node.at(keys.kind)) == DesignKind::Ablation) return parseAblation(node, base);
+    node.checkKeys({keys.kind, keys.samples, keys.seed, keys.factors});
     Design d;
-    d.kind = parseKind(node.at("kind"));
+    d.kind = parseKind(node.at(keys.kind));
     if (d.kind == DesignKind::Grid) {
-        for (const char* key : {"samples", "seed"})
-            if (node.has(key)) node.at(key).fail("a grid has no " + std::string(key));
+        for (const std::string& key : {keys.samples, keys.seed})
+            if (node.has(key)) node.at(key).fail("a grid has no " + key);
     } else {
-        d.samples = node.at("samples").asInt();
-        if (d.samples < 1) node.at("samples").fail("expected at least 1 sample");
-        d.seed = parseSeed(node.at("seed"));
+        d.samples = node.at(keys.samples).asInt();
+        if (d.samples < 1) node.at(keys.samples).fail("expected at least 1 sample");
+        d.seed = parseSeed(node.at(keys.seed));
     }
-    const io::YamlNode factors = node.at("factors");
+    const io::YamlNode factors = node.at(keys.factors);
     std::vector<std::string> names;
     for (const io::YamlNode& f : factors.elements()) {
         d.factors.push_back(parseFactor(f, d.kind, base));
         if (std::find(names.begin(), names.end(), d.factors.back().name) != names.end())
-            f.fail("two factors named '" + d.factors.back().name + "'; give one a 'name'");
+            f.fail("two factors named '" + d.factors.back().name + "'; give one a '" +
+                   getFactorKeys().name + "'");
         names.push_back(d.factors.back().name);
     }
     if (d.factors.empty()) factors.fail("expected at least one factor");

@@ -5,6 +5,7 @@
 #include "io/did_you_mean.h"
 #include "io/folder_name.h"
 #include "study/muscle_selector.h"
+#include "study/sensitivity_keys.h"
 
 namespace atb::study {
 
@@ -33,16 +34,18 @@ double parseFraction(const std::optional<io::YamlNode>& node) {
 
 std::vector<SensitivityCase> parseCases(const io::YamlNode& node) {
     std::vector<SensitivityCase> cases;
+    const SensitivityCaseKeys& keys = getSensitivityCaseKeys();
     for (const io::YamlNode& c : node.elements()) {
-        c.checkKeys({"id", "origin", "insertion"});
-        SensitivityCase sc{c.at("id").asString(), parseFraction(c.find("origin")),
-                           parseFraction(c.find("insertion"))};
+        c.checkKeys({keys.id, keys.origin, keys.insertion});
+        const io::YamlNode id = c.at(keys.id);
+        SensitivityCase sc{id.asString(), parseFraction(c.find(keys.origin)),
+                           parseFraction(c.find(keys.insertion))};
         if (const std::optional<std::string> problem = io::findFolderNameProblem(sc.id))
-            c.at("id").fail(*problem);
+            id.fail(*problem);
         if (sc.id.find_first_of(",\"") != std::string::npos)
-            c.at("id").fail("the id is a CSV field: no commas or quotes");
+            id.fail("the " + keys.id + " is a CSV field: no commas or quotes");
         for (const SensitivityCase& earlier : cases)
-            if (earlier.id == sc.id) c.at("id").fail("two cases with this id");
+            if (earlier.id == sc.id) id.fail("two cases with this " + keys.id);
         cases.push_back(sc);
     }
     if (cases.size() < 2) node.fail("expected at least two cases (one is the control)");
@@ -58,34 +61,38 @@ std::pair<double, double> parseAngleRange(const io::YamlNode& node) {
 }
 
 void parseReference(const io::YamlNode& node, Sensitivity& s) {
-    node.checkKeys({"average_percent", "max_percent", "note"});
-    if (auto a = node.find("average_percent")) s.reference_average_percent = a->asDoubleIn(0, 1000);
-    if (auto m = node.find("max_percent")) s.reference_max_percent = m->asDoubleIn(0, 1000);
-    if (auto n = node.find("note")) s.reference_note = n->asString();
+    const SensitivityReferenceKeys& keys = getSensitivityReferenceKeys();
+    node.checkKeys({keys.average_percent, keys.max_percent, keys.note});
+    if (auto a = node.find(keys.average_percent))
+        s.reference_average_percent = a->asDoubleIn(0, 1000);
+    if (auto m = node.find(keys.max_percent)) s.reference_max_percent = m->asDoubleIn(0, 1000);
+    if (auto n = node.find(keys.note)) s.reference_note = n->asString();
 }
 
 }  // namespace
 
 Sensitivity parseSensitivity(const io::YamlNode& node, const BaseExperiment& base) {
-    node.checkKeys(
-        {"joint", "muscles", "direction", "angle", "control", "angle_range", "cases", "reference"});
+    const SensitivityKeys& keys = getSensitivityKeys();
+    node.checkKeys({keys.joint, keys.muscles, keys.direction, keys.angle, keys.control,
+                    keys.angle_range, keys.cases, keys.reference});
     Sensitivity s;
-    s.joint = parseJoint(node.at("joint"), base.experiment.body);
-    const std::optional<io::YamlNode> muscles = node.find("muscles");
+    s.joint = parseJoint(node.at(keys.joint), base.experiment.body);
+    const std::optional<io::YamlNode> muscles = node.find(keys.muscles);
     s.muscles = muscles ? parseMuscleSelection(*muscles, base.experiment).ids
                         : getMuscleIds(base.experiment);
-    if (auto d = node.find("direction")) s.towards_joint = parseTowards(*d);
-    checkColumn(node.at("angle"), base);
-    s.angle_column = node.at("angle").asString();
-    s.cases = parseCases(node.at("cases"));
-    const io::YamlNode control = node.at("control");
+    if (auto d = node.find(keys.direction)) s.towards_joint = parseTowards(*d);
+    const io::YamlNode angle = node.at(keys.angle);
+    checkColumn(angle, base);
+    s.angle_column = angle.asString();
+    s.cases = parseCases(node.at(keys.cases));
+    const io::YamlNode control = node.at(keys.control);
     s.control = control.asString();
     std::vector<std::string> ids;
     for (const SensitivityCase& c : s.cases) ids.push_back(c.id);
     if (std::find(ids.begin(), ids.end(), s.control) == ids.end())
         control.fail("not one of the cases" + io::didYouMean(s.control, ids));
-    if (auto r = node.find("angle_range")) s.angle_range = parseAngleRange(*r);
-    if (auto r = node.find("reference")) parseReference(*r, s);
+    if (auto r = node.find(keys.angle_range)) s.angle_range = parseAngleRange(*r);
+    if (auto r = node.find(keys.reference)) parseReference(*r, s);
     return s;
 }
 

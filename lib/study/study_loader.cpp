@@ -12,6 +12,7 @@
 #include "study/base_experiment.h"
 #include "study/design_loader.h"
 #include "study/sensitivity_loader.h"
+#include "study/study_keys.h"
 #include "study/text_hash.h"
 
 namespace atb::study {
@@ -29,13 +30,14 @@ void appendUnique(std::vector<std::string>& items, const std::string& item) {
 }  // namespace
 
 std::string parseName(const io::YamlNode& root) {
-    const std::optional<io::YamlNode> node = root.find("name");
+    const std::string& key = getStudyKeys().name;
+    const std::optional<io::YamlNode> node = root.find(key);
     const std::string name =
         node ? node->asString() : std::filesystem::path(root.file()).stem().string();
     if (const std::optional<std::string> problem = io::findFolderNameProblem(name)) {
         if (node) node->fail(*problem);
         throw InputError(root.file() + ": the file name is the study's folder name (" + *problem +
-                         "): give a 'name'");
+                         "): give a '" + key + "'");
     }
     return name;
 }
@@ -72,9 +74,10 @@ std::vector<std::string> parseMetrics(const std::optional<io::YamlNode>& node,
 }
 
 void parseOutputs(const io::YamlNode& node, const BaseExperiment& base, Study& study) {
-    node.checkKeys({"per_case", "columns"});
-    if (auto p = node.find("per_case")) study.per_case_outputs = p->asBool();
-    if (auto columns = node.find("columns"))
+    const StudyOutputKeys& keys = getStudyOutputKeys();
+    node.checkKeys({keys.per_case, keys.columns});
+    if (auto p = node.find(keys.per_case)) study.per_case_outputs = p->asBool();
+    if (auto columns = node.find(keys.columns))
         for (const io::YamlNode& c : columns->elements()) {
             checkColumn(c, base);
             appendUnique(study.curve_columns, c.asString());
@@ -89,10 +92,12 @@ std::vector<std::string> getSensitivityColumns(const Sensitivity& s) {
 }
 
 void parseVariation(const io::YamlNode& root, const BaseExperiment& base, Study& study) {
-    if (root.has("design") == root.has("sensitivity"))
-        throw InputError(root.file() + ": a study needs exactly one of 'design' or 'sensitivity'");
-    if (auto d = root.find("design")) study.design = parseDesign(*d, base);
-    if (auto s = root.find("sensitivity")) {
+    const StudyKeys& keys = getStudyKeys();
+    if (root.has(keys.design) == root.has(keys.sensitivity))
+        throw InputError(root.file() + ": a study needs exactly one of '" + keys.design + "' or '" +
+                         keys.sensitivity + "'");
+    if (auto d = root.find(keys.design)) study.design = parseDesign(*d, base);
+    if (auto s = root.find(keys.sensitivity)) {
         study.sensitivity = parseSensitivity(*s, base);
         study.curve_columns = getSensitivityColumns(*study.sensitivity);
     }
@@ -117,23 +122,24 @@ std::vector<std::string> applyOwnOverrides(io::YamlNode& root,
 Study loadStudyFile(const std::string& path, const std::vector<std::string>& overrides) {
     io::YamlNode root = io::YamlNode::loadFile(path);
     io::checkInputKind(root, {io::InputKind::Design, io::InputKind::Sensitivity}, "a study");
+    const StudyKeys& keys = getStudyKeys();
     const std::vector<std::string> baseOverrides =
-        applyOwnOverrides(root, overrides, {"design", "sensitivity"});
-    root.checkKeys(
-        {"name", "description", "base", "set", "design", "sensitivity", "metrics", "outputs"});
+        applyOwnOverrides(root, overrides, {keys.design, keys.sensitivity});
+    root.checkKeys({keys.name, keys.description, keys.base, keys.set, keys.design, keys.sensitivity,
+                    keys.metrics, keys.outputs});
     Study study;
     study.name = parseName(root);
-    if (auto d = root.find("description")) study.description = d->asString();
-    const io::YamlNode baseNode = root.at("base");
+    if (auto d = root.find(keys.description)) study.description = d->asString();
+    const io::YamlNode baseNode = root.at(keys.base);
     study.base_file = baseNode.resolveRelativePath(baseNode.asString());
     study.base_text_hash = hashBaseFile(baseNode, study.base_file);
-    if (auto set = root.find("set")) study.common_overrides = parseCommonOverrides(*set);
+    if (auto set = root.find(keys.set)) study.common_overrides = parseCommonOverrides(*set);
     study.common_overrides.insert(study.common_overrides.end(), baseOverrides.begin(),
                                   baseOverrides.end());
     const BaseExperiment base = loadBaseExperiment(study.base_file, study.common_overrides);
     parseVariation(root, base, study);
-    study.metrics = parseMetrics(root.find("metrics"), base.experiment);
-    if (auto o = root.find("outputs")) parseOutputs(*o, base, study);
+    study.metrics = parseMetrics(root.find(keys.metrics), base.experiment);
+    if (auto o = root.find(keys.outputs)) parseOutputs(*o, base, study);
     if (!study.curve_columns.empty() && !contains(study.curve_columns, "time"))
         study.curve_columns.insert(study.curve_columns.begin(), "time");
     return study;
