@@ -211,5 +211,31 @@ TEST(FitLoader, RejectsAStartOutsideTheBoundsAndAnUnknownMetric) {
     }
 }
 
+// Verify a mistyped optimizer method is named with the one meant and the known ones, and a fit
+// with nothing to aim at names both keys that would give it an aim.
+TEST(FitLoader, NamesUnknownMethodsAndAMissingAim) {
+    const testing::TempFolder tmp;
+    const std::string head =
+        "base: " + kElbow + "\nparameters:\n  - {parameter: fmu, min: 30, max: 100, start: 50}\n";
+    const auto loadError = [&](const std::string& rest) {
+        try {
+            fit::loadFitFile(tmp.write("c.yaml", head + rest));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string aim = "targets: [{metric: flexor_force_N, value: 1}]\n";
+    const std::string global = loadError(aim + "optimizer: {global: crs}\n");
+    EXPECT_NE(global.find("c.yaml:5"), std::string::npos) << global;
+    EXPECT_NE(global.find("'crs': unknown global method"), std::string::npos) << global;
+    EXPECT_NE(global.find("known: crs2, isres, mlsl_lds, none"), std::string::npos) << global;
+    EXPECT_NE(global.find("(did you mean 'crs2'?)"), std::string::npos) << global;
+    const std::string local = loadError(aim + "optimizer: {local: sbplex}\n");
+    EXPECT_NE(local.find("did you mean 'sbplx'?"), std::string::npos) << local;
+    EXPECT_NE(loadError("").find("a fit needs 'targets' or a 'curve' to aim at"),
+              std::string::npos);
+}
+
 }  // namespace
 }  // namespace atb

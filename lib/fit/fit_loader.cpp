@@ -5,8 +5,10 @@
 #include <filesystem>
 
 #include "fit/fit_keys.h"
+#include "fit/optimizer_method_names.h"
 #include "fit/target_curve.h"
 #include "io/did_you_mean.h"
+#include "io/enum_parse.h"
 #include "io/experiment_loader.h"
 #include "io/input_kind.h"
 #include "io/yaml_node.h"
@@ -20,9 +22,6 @@
 namespace atb::fit {
 
 namespace {
-
-const std::vector<std::string> kGlobalMethods{"crs2", "isres", "mlsl_lds", "none"};
-const std::vector<std::string> kLocalMethods{"bobyqa", "sbplx", "none"};
 
 bool contains(const std::vector<std::string>& items, const std::string& item) {
     return std::find(items.begin(), items.end(), item) != items.end();
@@ -115,30 +114,15 @@ CurveTarget parseCurve(const io::YamlNode& node, const study::BaseExperiment& ba
     return curve;
 }
 
-GlobalMethod parseGlobal(const io::YamlNode& node) {
-    const std::string m = node.asString();
-    if (m == "crs2") return GlobalMethod::Crs2;
-    if (m == "isres") return GlobalMethod::Isres;
-    if (m == "mlsl_lds") return GlobalMethod::MlslLds;
-    if (m == "none") return GlobalMethod::None;
-    node.fail("unknown global method" + io::describeUnknownName(m, kGlobalMethods));
-}
-
-LocalMethod parseLocal(const io::YamlNode& node) {
-    const std::string m = node.asString();
-    if (m == "bobyqa") return LocalMethod::Bobyqa;
-    if (m == "sbplx") return LocalMethod::Sbplx;
-    if (m == "none") return LocalMethod::None;
-    node.fail("unknown local method" + io::describeUnknownName(m, kLocalMethods));
-}
-
 OptimizerSettings parseOptimizer(const io::YamlNode& node) {
     const OptimizerKeys& keys = getOptimizerKeys();
     node.checkKeys({keys.global, keys.global_evaluations, keys.local, keys.local_evaluations,
                     keys.seed, keys.local_step, keys.x_tolerance, keys.penalty});
     OptimizerSettings s;
-    if (auto g = node.find(keys.global)) s.global = parseGlobal(*g);
-    if (auto l = node.find(keys.local)) s.local = parseLocal(*l);
+    if (auto g = node.find(keys.global))
+        s.global = io::parseEnum(*g, getGlobalMethodNames(), "global method");
+    if (auto l = node.find(keys.local))
+        s.local = io::parseEnum(*l, getLocalMethodNames(), "local method");
     if (auto n = node.find(keys.global_evaluations)) s.global_evaluations = n->asInt();
     if (auto n = node.find(keys.local_evaluations)) s.local_evaluations = n->asInt();
     if (s.global_evaluations < 1) node.at(keys.global_evaluations).fail("expected at least 1");

@@ -3,25 +3,20 @@
 #include <algorithm>
 
 #include "io/did_you_mean.h"
+#include "io/enum_parse.h"
 #include "io/experiment_schema.h"
 #include "io/muscle_parameter_schema.h"
 #include "io/musculature_loader.h"
 #include "study/design_keys.h"
+#include "study/design_kind_names.h"
 #include "study/muscle_selector.h"
 
 namespace atb::study {
 
 namespace {
 
-const std::vector<std::string> kDesignKinds{"grid", "latin_hypercube", "random", "ablation"};
-
 DesignKind parseKind(const io::YamlNode& node) {
-    const std::string kind = node.asString();
-    if (kind == "grid") return DesignKind::Grid;
-    if (kind == "latin_hypercube") return DesignKind::LatinHypercube;
-    if (kind == "random") return DesignKind::Random;
-    if (kind == "ablation") return DesignKind::Ablation;
-    node.fail("unknown design kind" + io::describeUnknownName(kind, kDesignKinds));
+    return io::parseEnum(node, getDesignKindNames(), "design kind");
 }
 
 }  // namespace
