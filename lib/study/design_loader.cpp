@@ -157,12 +157,12 @@ void checkFactorLoads(const io::YamlNode& node, const Factor& f, DesignKind kind
         if (!error) return;
         if (!firstError) firstError = error;
     }
+    const FactorKeys& keys = getFactorKeys();
     node.fail(kind == DesignKind::Grid
                   ? "no value of this factor gives a valid experiment; with the first: " +
                         *firstError
-                  : "the values between min and max do not give a valid experiment; at their "
-                    "midpoint: " +
-                        *firstError);
+                  : "the values between " + keys.min + " and " + keys.max +
+                        " do not give a valid experiment; at their midpoint: " + *firstError);
 }
 
 namespace {
