@@ -82,7 +82,56 @@ double calcTorsionTorque(const JointKinematics& k, const Joint& joint, double ps
     return p.spring + p.stop;
 }
 
+// One spring's arguments: its angle against the stops and d|angle|/dt against the dissipation
+// factor's saturation (which acts beyond the stop, or everywhere without one, unless ED = 1).
+void appendSpringArguments(double angle_rad, double rate_rad_per_s, const JointSpring& spring,
+                           bool by_function, const std::vector<double>& stops,
+                           std::vector<sim::LawArgument>& out) {
+    static const std::vector<double> saturation{-1 / kDissipationRateGain_s_per_rad,
+                                                1 / kDissipationRateGain_s_per_rad};
+    const bool stopped = spring.stop_angle_rad > 0;
+    const bool beyond = !stopped || std::abs(angle_rad) >= spring.stop_angle_rad;
+    const double widening = angle_rad == 0 ? 0.0 : std::copysign(rate_rad_per_s, angle_rad);
+    // Both start a stiff branch: the stop's spring, and the band where X rises steeply.
+    out.push_back({sim::CornerKind::JointStop, angle_rad, &stops, stopped && !by_function, true});
+    out.push_back({sim::CornerKind::JointStopRate, widening, &saturation,
+                   beyond && !by_function && spring.energy_dissipation != 1, true});
+}
+
 }  // namespace
+
+JointResistance::JointResistance(const BodyKinematicsCache& kinematics,
+                                 std::vector<JointFrames> joints)
+    : m_kinematics(kinematics), m_joints(std::move(joints)) {
+    for (const JointFrames& j : m_joints) m_corners.push_back(makeJointCorners(*j.joint));
+}
+
+JointResistance::JointCorners JointResistance::makeJointCorners(const Joint& joint) {
+    const double flexureStop = joint.flexure.stop_angle_rad;
+    const double torsionStop = joint.torsion.stop_angle_rad;
+    JointCorners c;
+    if (flexureStop > 0) c.flexure = {flexureStop};
+    if (torsionStop > 0) c.torsion = {-torsionStop, torsionStop};
+    c.coulomb = {joint.damping.coulomb_full_velocity_rad_per_s};
+    return c;
+}
+
+void JointResistance::appendLawArguments(const SimTK::State& s,
+                                         std::vector<sim::LawArgument>& out) const {
+    const BodyKinematics kinematics = m_kinematics.getKinematics(s);
+    for (std::size_t i = 0; i < m_joints.size(); ++i) {
+        const Joint& joint = *m_joints[i].joint;
+        const JointKinematics k = calcJointKinematics(kinematics, m_joints[i]);
+        const JointCorners& c = m_corners[i];
+        appendSpringArguments(k.angles.flexure_rad, ~k.w_J1J2_J1 * getFlexureAxis(k), joint.flexure,
+                              joint.flexure_function.has_value(), c.flexure, out);
+        if (joint.type == JointType::Ball)
+            appendSpringArguments(k.angles.torsion_rad, ~k.w_J1J2_J1 * k.R_J1J2.z(), joint.torsion,
+                                  joint.torsion_function.has_value(), c.torsion, out);
+        out.push_back({sim::CornerKind::JointCoulomb, k.w_J1J2_J1.norm(), &c.coulomb,
+                       joint.damping.coulomb_Nm > 0, false});
+    }
+}
 
 PassiveJointTorque calcPassiveJointTorqueParts(const JointKinematics& k, const Joint& joint) {
     const Vec3 axis_J1 = getFlexureAxis(k);

@@ -13,6 +13,7 @@
 #include "body/joint_torque_laws.h"
 #include "model/body.h"
 #include "sim/force_jacobian.h"
+#include "sim/law_corners.h"
 
 namespace atb::body {
 
@@ -55,11 +56,11 @@ PassiveJointTorque calcPassiveJointTorqueParts(const JointKinematics& k, const J
 SimTK::Vec3 calcPassiveJointTorque(const JointKinematics& k, const Joint& joint);
 
 class JointResistance : public SimTK::Force::Custom::Implementation,
-                        public sim::ForceJacobianSource {
+                        public sim::ForceJacobianSource,
+                        public sim::LawCornerSource {
 public:
     // Reads the bodies' kinematics from `kinematics` (it must outlive the force).
-    JointResistance(const BodyKinematicsCache& kinematics, std::vector<JointFrames> joints)
-        : m_kinematics(kinematics), m_joints(std::move(joints)) {}
+    JointResistance(const BodyKinematicsCache& kinematics, std::vector<JointFrames> joints);
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
@@ -73,10 +74,23 @@ public:
     // (viscous and smoothed Coulomb damping, the stop's dissipation factor X) and the flexure and
     // torsion springs' slopes.
     void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
+    // Per joint (sim/law_corners.h): the flexure's (and a ball's torsion's) stop angle and the
+    // stop's dissipation factor saturating at d|angle|/dt = +-0.1 rad/s (acting beyond the stop,
+    // or everywhere without one), and the Coulomb friction's full strength.
+    void appendLawArguments(const SimTK::State& s,
+                            std::vector<sim::LawArgument>& out) const override;
 
 private:
+    // A joint's law corners: the stops in the flexure and torsion angles, the dissipation
+    // factor's in d|angle|/dt, the Coulomb friction's in the angular speed.
+    struct JointCorners {
+        std::vector<double> flexure, torsion, coulomb;
+    };
+    static JointCorners makeJointCorners(const Joint& joint);
+
     const BodyKinematicsCache& m_kinematics;
     std::vector<JointFrames> m_joints;
+    std::vector<JointCorners> m_corners;
 };
 
 }  // namespace atb::body

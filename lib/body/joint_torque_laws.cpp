@@ -7,9 +7,6 @@ namespace atb::body {
 
 namespace {
 
-// EFUNCT's gain from the rate of |θ| to Q: Q saturates at |d|θ|/dt| = 0.1 rad/s.
-constexpr double kDissipationRateGain_s_per_rad = 10;
-
 // Below this, sin θ (for the flexure axis) or 1 + cos θ (for the torsion) counts as zero.
 constexpr double kDegenerateTolerance = 1e-12;
 

@@ -19,6 +19,9 @@ namespace atb::body {
 // A 3x3 matrix stored by rows: m[i][j] is the entry in row i, column j (0-based).
 using Matrix3 = std::array<std::array<double, 3>, 3>;
 
+// EFUNCT's gain from the rate of |θ| to Q: Q saturates at |d|θ|/dt| = 0.1 rad/s.
+constexpr double kDissipationRateGain_s_per_rad = 10;
+
 // The energy-dissipation factor X of ATB EFUNCT, the scale applied to the stop torque:
 //     X = ½ [1 + ED + Q (1 − ED)],   Q = clamp(SIGN(10·θ̇, θ·θ̇), −1, 1),
 // where Fortran SIGN(a, b) is |a| with the sign of b, so Q = 10·|θ̇|·sign(θ·θ̇) = 10·d|θ|/dt

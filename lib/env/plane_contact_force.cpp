@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "env/function1d.h"
+#include "env/function_corners.h"
 
 namespace atb::env {
 
@@ -98,7 +99,30 @@ ContactState calcPairState(const body::BodyKinematics& kinematics, const Contact
     return c;
 }
 
+// Two sorted lists of corners as one, without repeats.
+std::vector<double> mergeCorners(std::vector<double> into, const std::vector<double>& more) {
+    into.insert(into.end(), more.begin(), more.end());
+    std::sort(into.begin(), into.end());
+    into.erase(std::unique(into.begin(), into.end()), into.end());
+    return into;
+}
+
 }  // namespace
+
+PlaneContactForce::PairCorners PlaneContactForce::makePairCorners(const ContactLaw& law) {
+    PairCorners c;
+    std::vector<double> deflection = calcFunctionCorners(law.force.function);
+    if (law.damping)
+        deflection = mergeCorners(deflection, calcFunctionCorners(law.damping->function));
+    deflection = mergeCorners(deflection, calcFunctionCorners(law.friction.function));
+    for (double d : deflection)
+        if (d > 0) c.deflection.push_back(d);
+    if (law.damping && law.rate_factor) c.rate = calcFunctionCorners(law.rate_factor->function);
+    if (law.rate_force)
+        c.rate = mergeCorners(c.rate, calcFunctionCorners(law.rate_force->function));
+    c.sliding = {law.friction_velocity_m_per_s};
+    return c;
+}
 
 Vec3 calcRelativeVelocity(const body::BodyKinematics& kinematics, const MobilizedBody& a,
                           const MobilizedBody& b, const Vec3& p_G) {
@@ -117,7 +141,10 @@ PlaneContactForce::PlaneContactForce(const SimTK::GeneralForceSubsystem& forces,
                                      const body::BodyKinematicsCache& kinematics,
                                      std::vector<ContactPair> pairs)
     : m_kinematics(kinematics), m_pairs(std::move(pairs)), m_memory(forces) {
-    for (const ContactPair& pair : m_pairs) validatePair(pair);
+    for (const ContactPair& pair : m_pairs) {
+        validatePair(pair);
+        m_corners.push_back(makePairCorners(*pair.spec));
+    }
 }
 
 void PlaneContactForce::realizeTopology(State& s) const {
@@ -193,6 +220,31 @@ void PlaneContactForce::addForceJacobian(const State& s, sim::ForceJacobian& jac
             pair.segment_body, pair.plane_body, c.point_G,
             sim::calcNegativeSlope(force_G, v0_G, 1e-3 * pair.spec->friction_velocity_m_per_s),
             sim::calcNegativeSlope(displacedForce_G, Vec3(0), kDisplacementStep_m));
+    }
+}
+
+void PlaneContactForce::appendLawArguments(const State& s,
+                                           std::vector<sim::LawArgument>& out) const {
+    const body::BodyKinematics kinematics = m_kinematics.getKinematics(s);
+    for (std::size_t i = 0; i < m_pairs.size(); ++i) {
+        const ContactPair& pair = m_pairs[i];
+        const PairGeometry g = calcPairGeometry(kinematics, pair);
+        const double d = g.penetration.deflection_m;
+        const Vec3 v_G =
+            calcRelativeVelocity(kinematics, pair.segment_body, pair.plane_body, g.p_G_deepest);
+        const double rate = -~g.normal_G * v_G;  // as calcPairState's
+        const Vec3 point_G = g.p_G_deepest + pair.spec->contact_point_fraction * d * g.normal_G;
+        const Vec3 v_point_G =
+            calcRelativeVelocity(kinematics, pair.segment_body, pair.plane_body, point_G);
+        const double sliding = (v_point_G - (~g.normal_G * v_point_G) * g.normal_G).norm();
+        const PairCorners& c = m_corners[i];
+        // The onset and the rate factor's nodes (its 0: the damper acting from there on) are
+        // stiff branches' starts; the force table's nodes and the friction's end are not.
+        out.push_back(
+            {sim::CornerKind::ContactOnset, d, &sim::getZeroCorner(), g.penetration.inside, true});
+        out.push_back({sim::CornerKind::ContactForceTable, d, &c.deflection, g.in_contact, false});
+        out.push_back({sim::CornerKind::ContactRateTable, rate, &c.rate, g.in_contact, true});
+        out.push_back({sim::CornerKind::ContactFriction, sliding, &c.sliding, g.in_contact, false});
     }
 }
 

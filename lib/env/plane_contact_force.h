@@ -23,6 +23,7 @@
 #include "env/unloading_memory.h"
 #include "model/environment.h"
 #include "sim/force_jacobian.h"
+#include "sim/law_corners.h"
 
 namespace atb::env {
 
@@ -58,7 +59,8 @@ void applyForceAtGroundPoint(const body::BodyKinematics& kinematics,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces);
 
 class PlaneContactForce : public SimTK::Force::Custom::Implementation,
-                          public sim::ForceJacobianSource {
+                          public sim::ForceJacobianSource,
+                          public sim::LawCornerSource {
 public:
     // `forces` is the subsystem the element is added to (for its State variables); the bodies'
     // kinematics are read from `kinematics` (it must outlive the force).
@@ -88,10 +90,23 @@ public:
     // Per pair in contact a point block: -dF/dv of the normal force's rate terms and the
     // friction at the contact point, and -dF/dx of F(d) and the friction, by central differences.
     void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
+    // Per pair (sim/law_corners.h): the onset (deflection 0), the nodes of F(d) and C(d) in the
+    // deflection, the rate factor's nodes in the deflection rate and the friction's full
+    // strength in the sliding speed; all but the onset act only in contact.
+    void appendLawArguments(const SimTK::State& s,
+                            std::vector<sim::LawArgument>& out) const override;
 
 private:
+    // A pair's law corners: in the deflection (F(d), C(d)), in its rate (h, k) and in the
+    // sliding speed (v_full).
+    struct PairCorners {
+        std::vector<double> deflection, rate, sliding;
+    };
+    static PairCorners makePairCorners(const ContactLaw& law);
+
     const body::BodyKinematicsCache& m_kinematics;
     std::vector<ContactPair> m_pairs;
+    std::vector<PairCorners> m_corners;
     UnloadingMemoryVariable m_memory;
 };
 

@@ -18,6 +18,7 @@
 #include "muscle/force_terms.h"
 #include "muscle/motor_units.h"
 #include "sim/force_jacobian.h"
+#include "sim/law_corners.h"
 
 namespace atb::muscle {
 
@@ -71,7 +72,8 @@ struct MuscleDynamics {
 };
 
 class MuscleForceImpl : public SimTK::Force::Custom::Implementation,
-                        public sim::ForceJacobianSource {
+                        public sim::ForceJacobianSource,
+                        public sim::LawCornerSource {
 public:
     // The bodies' kinematics are read from `kinematics` (it must outlive the force).
     MuscleForceImpl(const SimTK::GeneralForceSubsystem& forces,
@@ -121,6 +123,9 @@ public:
     void realizeDynamics(const SimTK::State& s) const override;
     // A path block: dF/dldot of f_v and f_DE, dF/dl of f_l and f_PE (sim/force_jacobian.h).
     void addForceJacobian(const SimTK::State& s, sim::ForceJacobian& jacobian) const override;
+    // f_DE's corner at zero lengthening speed and f_PE's at zero strain (sim/law_corners.h).
+    void appendLawArguments(const SimTK::State& s,
+                            std::vector<sim::LawArgument>& out) const override;
 
 private:
     enum ZSlot {
