@@ -167,6 +167,9 @@ ImplicitDampingIntegrator::ImplicitDampingIntegrator(
       m_maxStep(max_step_s),
       m_hNext(system.getDefaultTimeScale() / 10) {  // Simbody's first trial step
     if (!(accuracy > 0)) throw std::invalid_argument("implicit_damping: accuracy must be > 0");
+    for (const ForceJacobianSource* source : m_sources)
+        if (const auto* corners = dynamic_cast<const LawCornerSource*>(source))
+            m_cornerSources.push_back(corners);
 }
 
 void ImplicitDampingIntegrator::realize(State& s) {
@@ -205,30 +208,68 @@ void ImplicitDampingIntegrator::initialize(const State& s) {
     m_trial.events = m_bracket.events = m_output.events = -1;
     m_current = &m_state;
     m_last.t0 = m_last.t1 = m_state.getTime();
-    prepareStepStart(true);
+    m_startArguments.clear();
+    prepareStepStart(true, true);
 }
 
 // M, the constraint rows and the force Jacobians cost several realizations to form, so they
 // are kept for kJacobianSteps steps (a W-method keeps its order with any A; only the
 // stability margin of the modes they describe changes slowly with the configuration) and
-// formed afresh after an event (which may lock a joint or change the forces' laws).
-void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian) {
+// formed afresh after an event (which may lock a joint or change the forces' laws); the force
+// blocks alone also after a step that ended just past a stiff branch's corner (`refreshForces`).
+void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian, bool refreshForces) {
     const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
     const State& s = m_state;
     if (refreshJacobian || ++m_jacobianAge >= kJacobianSteps) {
         matter.calcM(s, m_M);
         m_constraintRows = calcConstraintRows(matter, s);
-        ForceJacobian jacobian(matter, s);
-        for (const ForceJacobianSource* source : m_sources) source->addForceJacobian(s, jacobian);
-        m_D = jacobian.getRowMajorD();
-        m_K = jacobian.getRowMajorK();
+        calcForceBlocks();
         m_jacobianAge = 0;
-        m_factoredStep = -1;
+    } else if (refreshForces) {
+        calcForceBlocks();
     }
     m_uScale = calcRelativeScaling(s.getU(), s.getUWeights());
     m_zScale = calcRelativeScaling(s.getZ(), s.getZWeights());
     m_witnesses = s.getEventTriggers();
     if (refreshJacobian || m_jacobianAge == 0) m_system.calcEventTriggerInfo(s, m_triggerInfo);
+    std::vector<LawArgument> arguments = calcLawArguments(s);
+    if (!m_startArguments.empty())
+        m_acceptedCorners.add(findCornerCrossings(m_startArguments, arguments));
+    m_previousArguments = std::move(m_startArguments);
+    m_previousArgumentsTime = m_last.t0;
+    m_startArguments = std::move(arguments);
+}
+
+void ImplicitDampingIntegrator::calcForceBlocks() {
+    ForceJacobian jacobian(m_system.getMatterSubsystem(), m_state);
+    for (const ForceJacobianSource* source : m_sources) source->addForceJacobian(m_state, jacobian);
+    m_D = jacobian.getRowMajorD();
+    m_K = jacobian.getRowMajorK();
+    m_factoredStep = -1;
+}
+
+std::vector<LawArgument> ImplicitDampingIntegrator::calcLawArguments(const State& s) const {
+    std::vector<LawArgument> arguments;
+    for (const LawCornerSource* source : m_cornerSources) source->appendLawArguments(s, arguments);
+    return arguments;
+}
+
+// The step h from m_state, or shorter to end at the first corner of a stiff branch that the
+// laws' arguments, extrapolated linearly from the last step, cross inside it (at least 0.1 h).
+// At, not past it: past it, the last stage would see the stiff branch the step start's Jacobian
+// lacks; at it, the next step's Jacobian (fresh, its central differences straddling the
+// corner) has half its slope at least.
+double ImplicitDampingIntegrator::calcCornerStep(double h) const {
+    const double t0 = m_state.getTime();
+    if (m_previousArguments.size() != m_startArguments.size() || !(m_previousArgumentsTime < t0))
+        return h;
+    std::vector<LawArgument> predicted = m_startArguments;
+    const double scale = h / (t0 - m_previousArgumentsTime);
+    for (std::size_t i = 0; i < predicted.size(); ++i)
+        predicted[i].x += scale * (m_startArguments[i].x - m_previousArguments[i].x);
+    const auto first = findFirstCrossing(findCornerCrossings(m_startArguments, predicted, true));
+    if (!first) return h;
+    return h * std::max(first->fraction, kMinShrink);
 }
 
 void ImplicitDampingIntegrator::factorize(double h) {
@@ -379,7 +420,11 @@ bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& 
         addScaled(y1, kMethod.m[j], u[j]);
     }
     errorNorm = calcErrorNorm(solveStage(error));
-    if (errorNorm > 1 && !anyError) return false;
+    if (errorNorm > 1 && !anyError) {
+        // `out` holds the last stage, at t1: the corners the attempt crossed.
+        m_rejectedCorners.add(findCornerCrossings(m_startArguments, calcLawArguments(out)));
+        return false;
+    }
     out.updTime() = t1;
     out.updY() = y1;
     finishState(out);
@@ -497,6 +542,9 @@ void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>
     double h = std::min(m_hNext, m_maxStep > 0 ? m_maxStep : SimTK::Infinity);
     const bool clipped = h >= remaining;
     if (clipped) h = remaining;
+    const double hCorner = calcCornerStep(h);
+    const bool cornerCut = hCorner < h;
+    h = hCorner;
     double errorNorm = 0;
     bool rejected = false;
     while (!attemptStep(clipped && h == remaining ? stop : t0 + h, m_trial, errorNorm)) {
@@ -514,8 +562,11 @@ void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>
     factor = std::clamp(factor, kMinShrink, rejected ? 1.0 : kMaxGrowth);
     m_previousStep = h;
     m_previousError = std::max(error, 1e-2);
-    // A step cut short to land on a stop time says nothing against the longer step.
-    m_hNext = clipped && h == remaining ? std::max(m_hNext, h * factor) : h * factor;
+    // A step cut short to land on a stop time or a corner says nothing against the longer step.
+    m_hNext = (clipped && h == remaining) || (cornerCut && !rejected)
+                  ? std::max(m_hNext, h * factor)
+                  : h * factor;
+    if (cornerCut) ++m_cornerSteps;
     ++m_steps;
     const State& end = m_trial.state;
     m_last.t0 = t0;
@@ -531,7 +582,7 @@ void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>
         ++m_events;
         m_previousStep = 0;  // the predictive controller's history ends at a handled event
     }
-    prepareStepStart(handled);
+    prepareStepStart(handled, cornerCut);
     if (afterStep) afterStep(m_steps, m_state.getTime());
 }
 

@@ -35,14 +35,19 @@
 // the witness's localization window (Simbody's rule); the step is then re-taken once to the
 // bracket's upper end (an event often marks a kink of the forces, which the interpolant of the
 // longer step smears) and System::handleEvents runs there.
+// Corners of the force laws (sim/law_corners.h): where one that starts a stiff branch lies, by
+// its argument's trend over the last step, inside the next step, that step ends just past it and
+// the next starts with fresh force blocks (the frozen ones lack the branch's slope).
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "simbody_headers.h"
 
 #include "sim/dense_lu.h"
 #include "sim/force_jacobian.h"
+#include "sim/law_corners.h"
 
 namespace atb::sim {
 
@@ -69,6 +74,11 @@ public:
 
     long getNumStepsTaken() const { return m_steps; }
     long getNumRealizations() const { return m_realizations; }
+    // The rejected attempts and the accepted steps, by the kinds of law corner they crossed
+    // (sim/law_corners.h), and the steps ended just past a corner of a stiff branch.
+    const CornerCounts& getRejectedCorners() const { return m_rejectedCorners; }
+    const CornerCounts& getAcceptedCorners() const { return m_acceptedCorners; }
+    long getNumCornerSteps() const { return m_cornerSteps; }
 
 private:
     // A State kept between steps, with the number of events handled before the step start it
@@ -85,7 +95,10 @@ private:
 
     void takeStep(const std::function<void(long, double)>& afterStep);
     double calcNextStop(double t) const;
-    void prepareStepStart(bool refreshJacobian);
+    void prepareStepStart(bool refreshJacobian, bool refreshForces);
+    void calcForceBlocks();
+    std::vector<LawArgument> calcLawArguments(const SimTK::State& s) const;
+    double calcCornerStep(double h) const;
     void copyStart(const SimTK::State& start, long startEvents, KeptState& out) const;
     void interpolate(const SimTK::State& start, long startEvents, double t, KeptState& out);
     void projectState(SimTK::State& s);
@@ -102,6 +115,7 @@ private:
 
     const SimTK::MultibodySystem& m_system;
     std::vector<const ForceJacobianSource*> m_sources;
+    std::vector<const LawCornerSource*> m_cornerSources;  // those of m_sources with corners
     double m_accuracy;
     double m_maxStep;
     double m_hNext;
@@ -131,6 +145,12 @@ private:
     double m_factoredStep = -1;
     int m_jacobianAge = 0;
     DenseLU m_W;
+
+    // The laws' arguments at the step start and at the one before (its time).
+    std::vector<LawArgument> m_startArguments, m_previousArguments;
+    double m_previousArgumentsTime = 0;
+    CornerCounts m_rejectedCorners, m_acceptedCorners;
+    long m_cornerSteps = 0;
 
     long m_steps = 0;
     long m_realizations = 0;
