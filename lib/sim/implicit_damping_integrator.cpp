@@ -216,7 +216,7 @@ void ImplicitDampingIntegrator::initialize(const State& s) {
 // are kept for kJacobianSteps steps (a W-method keeps its order with any A; only the
 // stability margin of the modes they describe changes slowly with the configuration) and
 // formed afresh after an event (which may lock a joint or change the forces' laws); the force
-// blocks alone also after a step that ended just past a stiff branch's corner (`refreshForces`).
+// blocks alone also after a step that ended at a stiff branch's corner (`refreshForces`).
 void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian, bool refreshForces) {
     const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
     const State& s = m_state;
@@ -268,6 +268,8 @@ double ImplicitDampingIntegrator::calcCornerStep(double h) const {
     for (std::size_t i = 0; i < predicted.size(); ++i)
         predicted[i].x += scale * (m_startArguments[i].x - m_previousArguments[i].x);
     const auto first = findFirstCrossing(findCornerCrossings(m_startArguments, predicted, true));
+    // A corner at the start (the last step ended at it, to round-off) still cuts to 0.1 h: a
+    // short first step on the stiff branch (measured: fewer realizations than none).
     if (!first) return h;
     return h * std::max(first->fraction, kMinShrink);
 }

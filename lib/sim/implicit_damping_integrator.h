@@ -36,7 +36,7 @@
 // bracket's upper end (an event often marks a kink of the forces, which the interpolant of the
 // longer step smears) and System::handleEvents runs there.
 // Corners of the force laws (sim/law_corners.h): where one that starts a stiff branch lies, by
-// its argument's trend over the last step, inside the next step, that step ends just past it and
+// its argument's trend over the last step, inside the next step, that step ends at it and
 // the next starts with fresh force blocks (the frozen ones lack the branch's slope).
 
 #include <functional>
@@ -75,7 +75,7 @@ public:
     long getNumStepsTaken() const { return m_steps; }
     long getNumRealizations() const { return m_realizations; }
     // The rejected attempts and the accepted steps, by the kinds of law corner they crossed
-    // (sim/law_corners.h), and the steps ended just past a corner of a stiff branch.
+    // (sim/law_corners.h), and the steps ended at a corner of a stiff branch.
     const CornerCounts& getRejectedCorners() const { return m_rejectedCorners; }
     const CornerCounts& getAcceptedCorners() const { return m_acceptedCorners; }
     long getNumCornerSteps() const { return m_cornerSteps; }

@@ -6,7 +6,7 @@
 // attempts by the kinds of corner they crossed, and where a corner starts a stiff branch (a stop,
 // a damper switching on: the step start's frozen Jacobian lacks its slope, so a step across it
 // is explicit in it and its error jumps) and the argument's trend over the last step puts it
-// inside the next, that step ends just past it. ATB's laws are not changed: the corners are
+// inside the next, that step ends at it. ATB's laws are not changed: the corners are
 // only read.
 
 #include <array>
