@@ -95,6 +95,7 @@ ContactState calcPairState(const body::BodyKinematics& kinematics, const Contact
         calcRelativeVelocity(kinematics, pair.segment_body, pair.plane_body, c.point_G);
     c.force_G =
         calcPairForce(spec, memory, c.deflection_m, c.deflection_rate_m_per_s, g.normal_G, v_G);
+    c.friction_G = c.force_G - c.normal_force_N * g.normal_G;
     return c;
 }
 

@@ -43,7 +43,8 @@ struct ContactState {
     double deflection_m = 0;
     double deflection_rate_m_per_s = 0;
     double normal_force_N = 0;
-    SimTK::Vec3 force_G{0};  // the total force on the segment (normal plus friction) [N]
+    SimTK::Vec3 force_G{0};     // the total force on the segment (normal plus friction) [N]
+    SimTK::Vec3 friction_G{0};  // its friction part, in the plane [N]
     SimTK::Vec3 point_G{0};  // where it acts: the deepest point + fraction d n [m]
 };
 

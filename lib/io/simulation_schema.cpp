@@ -5,8 +5,9 @@
 namespace atb::io {
 
 const SimulationKeys& getSimulationKeys() {
-    static const SimulationKeys keys{"integrator", "duration", "output_interval", "max_wall_time",
-                                     "max_steps",  "min_step", "max_output_rows"};
+    static const SimulationKeys keys{"integrator", "duration",   "output_interval",
+                                     "fixed_step", "step_floor", "max_wall_time",
+                                     "max_steps",  "min_step",   "max_output_rows"};
     return keys;
 }
 
@@ -28,6 +29,10 @@ const std::vector<SimulationField>& getSimulationFields() {
          [](S& s, double x) { s.accuracy = x; }, nullptr},
         {"max_step", Kind::PositiveTime, 0, 0, [](const S& s) { return s.max_step_s; },
          [](S& s, double x) { s.max_step_s = x; }, [](const S& s) { return s.max_step_s > 0; }},
+        {keys.fixed_step, Kind::PositiveTime, 0, 0, [](const S& s) { return s.fixed_step_s; },
+         [](S& s, double x) { s.fixed_step_s = x; }, [](const S& s) { return s.fixed_step_s > 0; }},
+        {keys.step_floor, Kind::PositiveTime, 0, 0, [](const S& s) { return s.step_floor_s; },
+         [](S& s, double x) { s.step_floor_s = x; }, [](const S& s) { return s.step_floor_s > 0; }},
         {keys.max_wall_time, Kind::PositiveTime, 0, 0,
          [](const S& s) { return s.limits.max_wall_time_s; },
          [](S& s, double x) { s.limits.max_wall_time_s = x; }, nullptr},

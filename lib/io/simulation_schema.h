@@ -30,6 +30,8 @@ struct SimulationKeys {
     std::string integrator;
     std::string duration;
     std::string output_interval;
+    std::string fixed_step;
+    std::string step_floor;
     std::string max_wall_time;
     std::string max_steps;
     std::string min_step;

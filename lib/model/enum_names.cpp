@@ -15,9 +15,11 @@ const EnumNames<Side>& getSideNames() {
 const EnumNames<IntegratorKind>& getIntegratorNames() {
     static const EnumNames<IntegratorKind> names{
         {IntegratorKind::RungeKuttaMerson, "rk_merson"},
+        {IntegratorKind::RungeKutta2, "rk2"},
         {IntegratorKind::RungeKutta3, "rk3"},
         {IntegratorKind::RungeKuttaFeldberg, "rk_feldberg"},
         {IntegratorKind::CPodes, "cpodes"},
+        {IntegratorKind::ExplicitEuler, "explicit_euler"},
         {IntegratorKind::ImplicitDamping, "implicit_damping"},
         {IntegratorKind::ImplicitDampingArk4, "implicit_damping_ark4"}};
     return names;

@@ -71,9 +71,11 @@ struct Loading {
 // ImplicitDampingArk4 the same integrator with its fourth-order additive scheme (ARK4(3)6L[2]SA).
 enum class IntegratorKind {
     RungeKuttaMerson,
+    RungeKutta2,
     RungeKutta3,
     RungeKuttaFeldberg,
     CPodes,
+    ExplicitEuler,
     ImplicitDamping,
     ImplicitDampingArk4
 };
@@ -83,7 +85,9 @@ struct SimulationSettings {
     double output_interval_s = 0.001;
     IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
     double accuracy = 1e-6;
-    double max_step_s = 0;  // 0: no limit
+    double max_step_s = 0;    // 0: no limit
+    double fixed_step_s = 0;  // > 0: every step this long, accepted whatever its error estimate
+    double step_floor_s = 0;  // > 0: no step shorter; one that long is accepted whatever its error
     RunLimits limits;
 };
 

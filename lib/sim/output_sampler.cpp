@@ -229,7 +229,7 @@ void OutputSampler::addYawPitchRollColumns(const std::string& prefix,
         });
 }
 
-// Per plane contact: the normal force (N) and deflection (m).
+// Per plane contact: the normal force (N), deflection (m) and friction force in Ground (N).
 void OutputSampler::addContactColumns() {
     const env::PlaneContactForce* contacts = m_model.getContacts();
     if (!contacts) return;
@@ -242,6 +242,10 @@ void OutputSampler::addContactColumns() {
         add(p + "deflection", [contacts, i](const State& s) {
             return contacts->calcContactState(s, i).deflection_m;
         });
+        for (int axis = 0; axis < 3; ++axis)
+            add(p + "friction." + "xyz"[axis], [contacts, i, axis](const State& s) {
+                return contacts->calcContactState(s, i).friction_G[axis];
+            });
     }
 }
 

@@ -45,6 +45,9 @@ private:
                                                              const SimulationSettings& settings) {
         std::unique_ptr<SimTK::Integrator> integ;
         switch (settings.integrator) {
+            case IntegratorKind::RungeKutta2:
+                integ.reset(new SimTK::RungeKutta2Integrator(system));
+                break;
             case IntegratorKind::RungeKutta3:
                 integ.reset(new SimTK::RungeKutta3Integrator(system));
                 break;
@@ -54,12 +57,20 @@ private:
             case IntegratorKind::CPodes:
                 integ.reset(new SimTK::CPodesIntegrator(system));
                 break;
+            case IntegratorKind::ExplicitEuler:
+                integ.reset(new SimTK::ExplicitEulerIntegrator(system));
+                break;
             default:
                 integ.reset(new SimTK::RungeKuttaMersonIntegrator(system));
                 break;
         }
         integ->setAccuracy(settings.accuracy);
         if (settings.max_step_s > 0) integ->setMaximumStepSize(settings.max_step_s);
+        // Simbody accepts a step at its minimum size whatever its error estimate, so a floor
+        // is where the steps stop being repeated, and a fixed step is never repeated; both are
+        // still shortened to land on an output or event time.
+        if (settings.step_floor_s > 0) integ->setMinimumStepSize(settings.step_floor_s);
+        if (settings.fixed_step_s > 0) integ->setFixedStepSize(settings.fixed_step_s);
         return integ;
     }
 
