@@ -45,7 +45,7 @@ struct ContactState {
     double normal_force_N = 0;
     SimTK::Vec3 force_G{0};     // the total force on the segment (normal plus friction) [N]
     SimTK::Vec3 friction_G{0};  // its friction part, in the plane [N]
-    SimTK::Vec3 point_G{0};  // where it acts: the deepest point + fraction d n [m]
+    SimTK::Vec3 point_G{0};     // where it acts: the deepest point + fraction d n [m]
 };
 
 // Shared by the contact force elements: the velocity of a's material point at the Ground
