@@ -77,6 +77,15 @@ TEST(WholeBody, SettlesStablyInTheSeat) {
     }
     EXPECT_LT(std::sqrt(moved2), 0.03);
     EXPECT_GT(last[r.series.findColumn("contact.seat_cushion.LT.force")], 50.0);
+    // The cushion's friction (mu = 2 at every deflection) stays within mu N.
+    const int normal = r.series.findColumn("contact.seat_cushion.LT.force"),
+              fx = r.series.findColumn("contact.seat_cushion.LT.friction.x");
+    ASSERT_GE(fx, 0);
+    for (const std::vector<double>& row : r.series.rows)
+        EXPECT_LE(std::hypot(row[fx], row[fx + 1], row[fx + 2]), 2 * row[normal] + 1e-9)
+            << "t = " << row[0];
+    // At rest on the tilted cushion it is what holds the pelvis from sliding down it.
+    EXPECT_GT(std::hypot(last[fx], last[fx + 1], last[fx + 2]), 10.0);
     const int ke = r.series.findColumn("energy.kinetic"),
               pe = r.series.findColumn("energy.potential");
     const double e0 = first[ke] + first[pe];
