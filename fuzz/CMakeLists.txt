@@ -23,6 +23,9 @@ list(APPEND ATB_FUZZ_LIB_SOURCES ${PROJECT_SOURCE_DIR}/lib/body/posture.cpp
 # The reference tables an experiment's `references:` names, read at load time (io/reference_loader.h).
 list(APPEND ATB_FUZZ_LIB_SOURCES ${PROJECT_SOURCE_DIR}/lib/compare/reference_table.cpp
   ${PROJECT_SOURCE_DIR}/lib/compare/column_pairing.cpp ${PROJECT_SOURCE_DIR}/lib/compare/column_unit.cpp)
+# The study and fit files' keys, which the input-kind detection reads (io/input_kind.h).
+list(APPEND ATB_FUZZ_LIB_SOURCES ${PROJECT_SOURCE_DIR}/lib/study/study_keys.cpp
+  ${PROJECT_SOURCE_DIR}/lib/study/design_keys.cpp ${PROJECT_SOURCE_DIR}/lib/fit/fit_keys.cpp)
 add_library(atbinput_fuzz STATIC ${ATB_FUZZ_LIB_SOURCES})
 target_include_directories(atbinput_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(atbinput_fuzz PUBLIC SimTKsimbody yaml-cpp)
