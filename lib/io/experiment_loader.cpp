@@ -559,10 +559,8 @@ SimulationSettings parseSimulation(const YamlNode& node) {
         node.at(keys.output_interval).fail("must not exceed the duration");
     if (auto i = node.find(keys.integrator))
         s.integrator = parseEnum(*i, getIntegratorNames(), "integrator");
-    const bool implicit = s.integrator == IntegratorKind::ImplicitDamping ||
-                          s.integrator == IntegratorKind::ImplicitDampingArk4;
     for (const std::string& key : {keys.fixed_step, keys.step_floor})
-        if (implicit && node.has(key))
+        if (isImplicitDamping(s.integrator) && node.has(key))
             node.at(key).fail("needs one of Simbody's integrators, not " +
                               getEnumName(getIntegratorNames(), s.integrator));
     checkOutputRows(node, s);

@@ -80,6 +80,11 @@ enum class IntegratorKind {
     ImplicitDampingArk4
 };
 
+// The project's own integrator (sim/implicit_damping_integrator.h), with either scheme.
+inline bool isImplicitDamping(IntegratorKind kind) {
+    return kind == IntegratorKind::ImplicitDamping || kind == IntegratorKind::ImplicitDampingArk4;
+}
+
 struct SimulationSettings {
     double duration_s = 0.5;
     double output_interval_s = 0.001;

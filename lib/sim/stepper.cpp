@@ -112,8 +112,7 @@ std::unique_ptr<Stepper> makeStepper(const SimTK::MultibodySystem& system,
                                      const SimulationSettings& settings,
                                      std::vector<const ForceJacobianSource*> sources,
                                      std::vector<double> stop_times_s) {
-    if (settings.integrator == IntegratorKind::ImplicitDamping ||
-        settings.integrator == IntegratorKind::ImplicitDampingArk4)
+    if (isImplicitDamping(settings.integrator))
         return std::make_unique<ImplicitDampingStepper>(system, settings, std::move(sources),
                                                         std::move(stop_times_s));
     return std::make_unique<SimbodyStepper>(system, settings);
