@@ -32,8 +32,10 @@ const char* kHelp =
     "Runs each experiment (default: lateral_2gy with its control, lat2g.lin, human.lin and\n"
     "elbow_eccentric_60lb) with rk_merson and with implicit_damping (or NAME:\n"
     "implicit_damping_ark4) back to back, at the file's accuracy (the implicit one at A if\n"
-    "given), and prints steps, realizations, us per realization, wall s per simulated s and the\n"
-    "ratios rk_merson / implicit; then both runs' metrics against rk_merson at accuracy\n"
+    "given), and prints steps, realizations, us per realization, wall s per simulated s, a\n"
+    "line of each run's work (rejected attempts; for the implicit one its realizations by\n"
+    "purpose, corner steps, refreshes and events) and the ratios rk_merson / implicit; then\n"
+    "both runs' metrics against rk_merson at accuracy\n"
     "1e-6 (largest differences: angles deg, displacements mm, other metrics %).\n";
 
 // The default experiments: an installed atb's (io/installed_data.h), else the checkout's; ends
@@ -134,6 +136,7 @@ void printRun(const char* integrator, const sim::SimulationResult& r) {
         "  %-17s %s %6ld steps %7ld realizations %6.1f us each %7.3f s wall per simulated s\n",
         integrator, r.completed ? "ok    " : "FAILED", st.steps, st.realizations,
         st.wall_s / static_cast<double>(st.realizations) * 1e6, st.wall_s / st.simulated_s);
+    std::printf("  %-17s %s\n", "", sim::describeIntegratorWork(st.work, st.steps).c_str());
 }
 
 void printAgreement(const char* integrator, const sim::SimulationResult& r,

@@ -13,12 +13,33 @@ const SummaryKeys& getSummaryKeys() {
                                   "wall_time_s",
                                   "integrator_steps",
                                   "realizations",
+                                  "integrator_work",
                                   "muscles",
                                   "metrics",
                                   "peaks",
                                   "warnings",
                                   "control",
                                   "comparisons"};
+    return keys;
+}
+
+const SummaryIntegratorWorkKeys& getSummaryIntegratorWorkKeys() {
+    static const SummaryIntegratorWorkKeys keys{"attempts",
+                                                "rejected_attempts",
+                                                "error_test_failures",
+                                                "projections",
+                                                "realizations_by_purpose",
+                                                "accepted_stages",
+                                                "rejected_stages",
+                                                "step_ends",
+                                                "outputs",
+                                                "event_brackets",
+                                                "retaken_steps",
+                                                "after_events",
+                                                "corner_steps",
+                                                "force_jacobian_refreshes",
+                                                "mass_matrix_refreshes",
+                                                "events"};
     return keys;
 }
 

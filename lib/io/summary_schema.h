@@ -19,6 +19,7 @@ struct SummaryKeys {
     std::string wall_time_s;
     std::string integrator_steps;
     std::string realizations;
+    std::string integrator_work;
     std::string muscles;
     std::string metrics;
     std::string peaks;
@@ -34,6 +35,28 @@ struct SummaryMuscleKeys {
     std::string peak_force_N;
     std::string clasp_knife_trips;
     std::string note;
+};
+
+// The parts of `integrator_work` (sim/integrator_work_json.cpp): every integrator's attempts,
+// Simbody's projections, and the implicit-damping integrator's realizations by purpose (under
+// realizations_by_purpose) and its other work.
+struct SummaryIntegratorWorkKeys {
+    std::string attempts;
+    std::string rejected_attempts;
+    std::string error_test_failures;
+    std::string projections;
+    std::string realizations_by_purpose;
+    std::string accepted_stages;
+    std::string rejected_stages;
+    std::string step_ends;
+    std::string outputs;
+    std::string event_brackets;
+    std::string retaken_steps;
+    std::string after_events;
+    std::string corner_steps;
+    std::string force_jacobian_refreshes;
+    std::string mass_matrix_refreshes;
+    std::string events;
 };
 
 // A metric of `metrics` or a comparison of `comparisons` (under its name).
@@ -69,6 +92,7 @@ struct SummaryPeakKeys {
 };
 
 const SummaryKeys& getSummaryKeys();
+const SummaryIntegratorWorkKeys& getSummaryIntegratorWorkKeys();
 const SummaryMuscleKeys& getSummaryMuscleKeys();
 const SummaryMetricKeys& getSummaryMetricKeys();
 const SummaryPeakKeys& getSummaryPeakKeys();

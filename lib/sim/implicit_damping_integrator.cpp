@@ -159,8 +159,8 @@ ImplicitDampingIntegrator::ImplicitDampingIntegrator(
             m_cornerSources.push_back(corners);
 }
 
-void ImplicitDampingIntegrator::realize(State& s) {
-    if (s.getSystemStage() < Stage::Acceleration) ++m_realizations;
+void ImplicitDampingIntegrator::realize(State& s, long& purpose) {
+    if (s.getSystemStage() < Stage::Acceleration) ++purpose;
     m_system.realize(s, Stage::Acceleration);
 }
 
@@ -180,15 +180,15 @@ void ImplicitDampingIntegrator::projectState(State& s) {
 
 // A step's end: projected, the auto-update discrete variables of the new step start swapped in
 // (their updates are computed from the configuration at Stage::Position), then realized.
-void ImplicitDampingIntegrator::finishState(State& s) {
+void ImplicitDampingIntegrator::finishState(State& s, long& purpose) {
     projectState(s);
     s.autoUpdateDiscreteVariables();
-    realize(s);
+    realize(s, purpose);
 }
 
 void ImplicitDampingIntegrator::initialize(const State& s) {
     m_state = s;
-    finishState(m_state);
+    finishState(m_state, m_realizationCounts.step_ends);
     m_autoUpdateVariables = findAutoUpdateVariables(m_state);
     m_events = 0;
     m_previousStep = 0;
@@ -209,6 +209,7 @@ void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian, bool refr
     const State& s = m_state;
     if (refreshJacobian || ++m_jacobianAge >= kJacobianSteps) {
         matter.calcM(s, m_M);
+        ++m_massRefreshes;
         m_constraintRows = calcConstraintRows(matter, s);
         calcForceBlocks();
         m_jacobianAge = 0;
@@ -233,6 +234,7 @@ void ImplicitDampingIntegrator::calcForceBlocks() {
     m_D = jacobian.getRowMajorD();
     m_K = jacobian.getRowMajorK();
     m_factoredStep = -1;
+    ++m_forceRefreshes;
 }
 
 std::vector<LawArgument> ImplicitDampingIntegrator::calcLawArguments(const State& s) const {
@@ -354,7 +356,7 @@ void ImplicitDampingIntegrator::copyStart(const State& start, long startEvents,
 // `out`: the Hermite interpolant of its ends, projected and realized with the start's discrete
 // variables (as the step's stages were), like Simbody's interpolated states.
 void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents, double t,
-                                            KeptState& out) {
+                                            KeptState& out, long& purpose) {
     copyStart(start, startEvents, out);
     State& s = out.state;
     s.updTime() = t;
@@ -363,7 +365,7 @@ void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents
                            &m_last.y1[0], &m_last.f1[0], m_last.y0.size()};
     calcHermiteInterpolation(step, t, &y[0]);
     projectState(s);
-    realize(s);
+    realize(s, purpose);
 }
 
 // One step from m_state to time t1 into `kept`; false if its error norm exceeds 1 (then `kept`
@@ -417,24 +419,29 @@ void ImplicitDampingIntegrator::realizeStage(State& s, double t, const Vector& y
     m_system.prescribeQ(s);
     m_system.realize(s, Stage::Position);
     m_system.prescribeU(s);
-    realize(s);
+    realize(s, m_attemptStages);
 }
 
 // The end of an attempted step to t1 with solution y1 and raw error estimate `error`: the
-// estimate's norm after the stiff filter, and, if the step is accepted (or `anyError`), `kept`
-// finished at (t1, y1).
+// estimate's norm after the stiff filter, and, if the step is accepted (or `anyError`, a
+// re-taken step), `kept` finished at (t1, y1). The attempt's stage realizations are booked here.
 bool ImplicitDampingIntegrator::finishAttempt(double t1, const Vector& y1, const Vector& error,
                                               KeptState& kept, double& errorNorm, bool anyError) {
     errorNorm = calcErrorNorm(solveStage(error));
     State& out = kept.state;
+    RealizationCounts& counts = m_realizationCounts;
+    const long stages = std::exchange(m_attemptStages, 0);
     if (errorNorm > 1 && !anyError) {
+        counts.rejected_stages += stages;
+        ++m_rejectedAttempts;
         // `out` holds the last stage, at t1: the corners the attempt crossed.
         m_rejectedCorners.add(findCornerCrossings(m_startArguments, calcLawArguments(out)));
         return false;
     }
+    (anyError ? counts.retaken_steps : counts.accepted_stages) += stages;
     out.updTime() = t1;
     out.updY() = y1;
-    finishState(out);
+    finishState(out, anyError ? counts.retaken_steps : counts.step_ends);
     return true;
 }
 
@@ -497,7 +504,7 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
             estimate = std::min(estimate, tLow + width * wLow[i] / (wLow[i] - wHigh[i]));
         estimate =
             std::clamp(estimate, tLow + kBracketBuffer * width, tHigh - kBracketBuffer * width);
-        interpolate(m_state, m_events, estimate, m_bracket);
+        interpolate(m_state, m_events, estimate, m_bracket, m_realizationCounts.event_brackets);
         const Vector w = calcWitnesses(m_bracket.state);
         const std::vector<int> now = findTriggered(m_witnesses, w);
         if (now.empty()) {
@@ -518,7 +525,7 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
     if (results.getExitStatus() == SimTK::HandleEventsResults::Failed)
         throw std::runtime_error("implicit_damping: an event handler failed at t = " +
                                  std::to_string(end.getTime()) + ": " + results.getMessage());
-    realize(end);
+    realize(end, m_realizationCounts.after_events);
     return true;
 }
 
@@ -532,8 +539,14 @@ void ImplicitDampingIntegrator::stepTo(double time_s,
         m_current = &m_state;
         return;
     }
-    interpolate(m_trial.state, m_trial.events, time_s, m_output);  // m_trial: the step's start
+    // m_trial: the step's start
+    interpolate(m_trial.state, m_trial.events, time_s, m_output, m_realizationCounts.outputs);
     m_current = &m_output.state;
+}
+
+ImplicitDampingWork ImplicitDampingIntegrator::getWork() const {
+    return {m_realizationCounts, m_rejectedAttempts, m_cornerSteps,
+            m_forceRefreshes,    m_massRefreshes,    m_events};
 }
 
 void ImplicitDampingIntegrator::setStopTimes(std::vector<double> times_s) {

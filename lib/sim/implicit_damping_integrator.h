@@ -47,6 +47,7 @@
 
 #include "sim/dense_lu.h"
 #include "sim/force_jacobian.h"
+#include "sim/integrator_work.h"
 #include "sim/law_corners.h"
 
 namespace atb::sim {
@@ -81,7 +82,10 @@ public:
     const SimTK::State& getState() const { return *m_current; }
 
     long getNumStepsTaken() const { return m_steps; }
-    long getNumRealizations() const { return m_realizations; }
+    long getNumRealizations() const { return m_realizationCounts.getTotal(); }
+    // Where the realizations went, the rejected attempts, the corner steps, the refreshes of the
+    // force blocks and of M, and the events handled (sim/integrator_work.h).
+    ImplicitDampingWork getWork() const;
     // The rejected attempts and the accepted steps, by the kinds of law corner they crossed
     // (sim/law_corners.h), and the steps ended at a corner of a stiff branch.
     const CornerCounts& getRejectedCorners() const { return m_rejectedCorners; }
@@ -108,9 +112,10 @@ private:
     std::vector<LawArgument> calcLawArguments(const SimTK::State& s) const;
     double calcCornerStep(double h) const;
     void copyStart(const SimTK::State& start, long startEvents, KeptState& out) const;
-    void interpolate(const SimTK::State& start, long startEvents, double t, KeptState& out);
+    void interpolate(const SimTK::State& start, long startEvents, double t, KeptState& out,
+                     long& purpose);
     void projectState(SimTK::State& s);
-    void finishState(SimTK::State& s);
+    void finishState(SimTK::State& s, long& purpose);
     void factorize(double h);
     SimTK::Vector solveStage(const SimTK::Vector& F) const;
     bool attemptStep(double t1, KeptState& kept, double& errorNorm, bool anyError = false);
@@ -121,7 +126,9 @@ private:
     double calcErrorRoot(double x) const;
     void retakeStep(double t1, KeptState& kept);
     double calcErrorNorm(const SimTK::Vector& error) const;
-    void realize(SimTK::State& s);
+    // Realizes s to Stage::Acceleration, counting it in `purpose` (one of m_realizationCounts',
+    // or m_attemptStages) if that realized anything.
+    void realize(SimTK::State& s, long& purpose);
     SimTK::Vector calcWitnesses(const SimTK::State& s) const;
     std::vector<int> findTriggered(const SimTK::Vector& before, const SimTK::Vector& after) const;
     bool localizeAndHandleEvents(KeptState& kept);
@@ -168,7 +175,9 @@ private:
     long m_cornerSteps = 0;
 
     long m_steps = 0;
-    long m_realizations = 0;
+    RealizationCounts m_realizationCounts;
+    long m_attemptStages = 0;  // the stages realized in the attempt, booked in finishAttempt
+    long m_rejectedAttempts = 0, m_forceRefreshes = 0, m_massRefreshes = 0;
 };
 
 }  // namespace atb::sim

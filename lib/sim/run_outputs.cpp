@@ -7,6 +7,7 @@
 #include "io/output_folder.h"
 #include "io/summary_schema.h"
 #include "sim/geometry_writer.h"
+#include "sim/integrator_work_json.h"
 #include "sim/peaks_report.h"
 
 namespace atb::sim {
@@ -70,6 +71,8 @@ JsonValue makeSummary(const Experiment& e, const SimulationResult& r) {
     o.emplace_back(keys.wall_time_s, r.statistics.wall_s);
     o.emplace_back(keys.integrator_steps, r.statistics.steps);
     o.emplace_back(keys.realizations, r.statistics.realizations);
+    o.emplace_back(keys.integrator_work,
+                   makeIntegratorWorkJson(r.statistics.work, r.statistics.steps));
     o.emplace_back(keys.muscles, makeMuscles(e, r));
     o.emplace_back(keys.metrics, makeMetrics(r.metrics));
     o.emplace_back(keys.peaks,

@@ -50,6 +50,7 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     result.statistics.simulated_s = result.series.rows.empty() ? 0 : result.series.rows.back()[0];
     result.statistics.steps = stepper->getNumStepsTaken();
     result.statistics.realizations = stepper->getNumRealizations();
+    result.statistics.work = stepper->getWork();
     for (std::size_t i = 0; i < model.getMuscles().size(); ++i)
         result.statistics.reflex_trips.emplace_back(model.getMuscles()[i]->getConfig().id,
                                                     model.getReflexes()[i]->getNumberOfTrips());

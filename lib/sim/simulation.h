@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/integrator_work.h"
 #include "sim/metrics.h"
 #include "sim/model_system.h"
 #include "sim/time_series.h"
@@ -18,6 +19,7 @@ struct RunStatistics {
     double wall_s = 0;
     long steps = 0;
     long realizations = 0;
+    IntegratorWork work;  // attempts, rejections and, for implicit_damping, where realizations went
     std::vector<std::pair<std::string, int>> reflex_trips;  // muscle id, clasp-knife trips
 };
 

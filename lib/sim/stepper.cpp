@@ -39,6 +39,16 @@ public:
     long getNumRealizations() const override {
         return m_initialized ? m_integrator->getNumRealizations() : 0;
     }
+    // What Simbody counts: its attempts include those failed for other reasons than the error
+    // test (convergence, realization, projection).
+    IntegratorWork getWork() const override {
+        IntegratorWork work;
+        if (!m_initialized) return work;
+        work.attempts = m_integrator->getNumStepsAttempted();
+        work.error_test_failures = m_integrator->getNumErrorTestFailures();
+        work.projections = m_integrator->getNumProjections();
+        return work;
+    }
 
 private:
     static std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::MultibodySystem& system,
@@ -101,6 +111,12 @@ public:
     const SimTK::State& getState() const override { return m_integrator.getState(); }
     long getNumStepsTaken() const override { return m_integrator.getNumStepsTaken(); }
     long getNumRealizations() const override { return m_integrator.getNumRealizations(); }
+    // Every rejection of the implicit-damping integrator is its error test's.
+    IntegratorWork getWork() const override {
+        const ImplicitDampingWork work = m_integrator.getWork();
+        return {m_integrator.getNumStepsTaken() + work.rejected_attempts, work.rejected_attempts,
+                std::nullopt, work};
+    }
 
 private:
     ImplicitDampingIntegrator m_integrator;

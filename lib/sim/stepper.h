@@ -13,6 +13,7 @@
 
 #include "model/experiment.h"
 #include "sim/force_jacobian.h"
+#include "sim/integrator_work.h"
 #include "sim/run_budget.h"
 
 namespace atb::sim {
@@ -25,6 +26,7 @@ public:
     virtual const SimTK::State& getState() const = 0;
     virtual long getNumStepsTaken() const = 0;
     virtual long getNumRealizations() const = 0;
+    virtual IntegratorWork getWork() const = 0;
 };
 
 // `sources` are the force elements that report a velocity Jacobian and `stop_times_s` the times
