@@ -35,8 +35,8 @@ const char* kHelp =
     "given), and prints steps, realizations, us per realization, wall s per simulated s, a\n"
     "line of each run's work (rejected attempts; for the implicit one its realizations by\n"
     "purpose, corner steps, refreshes and events) and the ratios rk_merson / implicit; then\n"
-    "both runs' metrics against rk_merson at accuracy\n"
-    "1e-6 (largest differences: angles deg, displacements mm, other metrics %).\n";
+    "both runs' metrics against rk_merson at accuracy 1e-6 (largest differences: angles deg,\n"
+    "displacements mm, other metrics %).\n";
 
 // The default experiments: an installed atb's (io/installed_data.h), else the checkout's; ends
 // in '/'.

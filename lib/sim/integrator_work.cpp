@@ -22,9 +22,9 @@ std::string formatImplicitDamping(const ImplicitDampingWork& w) {
     const RealizationCounts& r = w.realizations;
     char line[400];
     std::snprintf(line, sizeof line,
-                  "; realizations: stages %ld accepted + %ld rejected, %ld step ends, %ld outputs, "
-                  "%ld event brackets, %ld re-taken, %ld after events; %ld corner steps, %ld force "
-                  "Jacobian and %ld M refreshes, %ld events",
+                  "; realizations: stages %ld accepted + %ld rejected, step ends %ld, outputs %ld, "
+                  "event brackets %ld, re-taken steps %ld, after events %ld; corner steps %ld, "
+                  "refreshes: force Jacobian %ld, M %ld; events %ld",
                   r.accepted_stages, r.rejected_stages, r.step_ends, r.outputs, r.event_brackets,
                   r.retaken_steps, r.after_events, w.corner_steps, w.force_jacobian_refreshes,
                   w.mass_matrix_refreshes, w.events);
@@ -35,7 +35,7 @@ std::string formatImplicitDamping(const ImplicitDampingWork& w) {
 
 std::string describeIntegratorWork(const IntegratorWork& work, long steps) {
     std::string line = formatRejections(work, steps);
-    if (work.projections) line += ", " + std::to_string(*work.projections) + " projections";
+    if (work.projections) line += ", projections " + std::to_string(*work.projections);
     if (work.implicit_damping) line += formatImplicitDamping(*work.implicit_damping);
     return line;
 }
