@@ -199,9 +199,9 @@ TEST(IntegratorWork, RejectedAttemptsAreAttemptsMinusStepsForImplicitDamping) {
 // attempts and their rejections with either integrator, the realizations by purpose adding up
 // to `realizations` with implicit_damping only, Simbody's projections with RK-Merson only.
 YAML::Node runSummary(const std::string& integrator) {
-    const Experiment e =
-        io::loadExperimentFile(std::string(ATB_SOURCE_DIR) + "/experiments/elbow_eccentric_60lb.yaml",
-                               {"simulation.duration=0.05 s", "simulation.integrator=" + integrator});
+    const Experiment e = io::loadExperimentFile(
+        std::string(ATB_SOURCE_DIR) + "/experiments/elbow_eccentric_60lb.yaml",
+        {"simulation.duration=0.05 s", "simulation.integrator=" + integrator});
     const SimulationResult r = testing::runToTheEnd(e);
     return YAML::Load(makeSummary(e, r).dump());
 }
@@ -219,8 +219,8 @@ TEST(IntegratorWork, SummaryJsonCarriesIt) {
         sum += w["realizations_by_purpose"][purpose].as<long>();
     EXPECT_EQ(sum, implicit["realizations"].as<long>());
     EXPECT_GT(w["realizations_by_purpose"]["outputs"].as<long>(), 0);
-    for (const char* key : {"corner_steps", "force_jacobian_refreshes", "mass_matrix_refreshes",
-                            "events"})
+    for (const char* key :
+         {"corner_steps", "force_jacobian_refreshes", "mass_matrix_refreshes", "events"})
         EXPECT_TRUE(w[key].IsScalar()) << key;
     EXPECT_FALSE(w["projections"].IsDefined());
 

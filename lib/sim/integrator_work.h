@@ -33,8 +33,8 @@ struct ImplicitDampingWork {
 };
 
 struct IntegratorWork {
-    long attempts = 0;             // steps attempted: the accepted and the rejected ones
-    long error_test_failures = 0;  // attempts rejected by the error test
+    long attempts = 0;                // steps attempted: the accepted and the rejected ones
+    long error_test_failures = 0;     // attempts rejected by the error test
     std::optional<long> projections;  // Simbody's integrators: Q and U projections that moved y
     std::optional<ImplicitDampingWork> implicit_damping;  // the implicit-damping integrators
 };
