@@ -230,5 +230,38 @@ TEST(JointLoads, ReversedJointReportsTheLoadOnItsDistalSegment) {
     }
 }
 
+// Verify implicit_damping's outputs, most interpolated inside its steps, carry the accelerations
+// of their own states: the pendulum released from horizontal, at pitch p (about the pin's y axis)
+// on its way down, turns at alpha_y = -m g l cos p / I_p at every output. Without the columns of
+// accelerations the same run realizes its outputs only to Stage::Dynamics (partial realizations)
+// and its angles are the same.
+TEST(AngularOutputs, ImplicitDampingOutputsCarryTheAccelerationsOfTheirStates) {
+    Experiment e = makePendulum(0);
+    e.simulation.integrator = IntegratorKind::ImplicitDamping;
+    e.simulation.accuracy = 1e-4;
+    e.simulation.duration_s = 0.2;
+    e.angular_outputs = {{"B"}};
+    const SimulationResult r = runToTheEnd(e);
+    EXPECT_LT(r.statistics.steps, static_cast<long>(r.series.rows.size()) / 2);
+    EXPECT_EQ(r.statistics.partial_realizations, 0);
+    const double I_p = kIyyB_kgm2 + kMassB_kg * kArmB_m * kArmB_m;
+    for (std::size_t i = 0; i < r.series.rows.size(); ++i) {
+        const double p = deg(getValue(r, i, "angular.B.vehicle.pitch_deg"));
+        EXPECT_NEAR(getValue(r, i, "angular.B.vehicle.aly"),
+                    -kMassB_kg * kG * kArmB_m * std::cos(p) / I_p, 1e-9)
+            << "t = " << getValue(r, i, "time");
+    }
+    EXPECT_LT(getValue(r, r.series.rows.size() - 1, "angular.B.vehicle.pitch_deg"), -20);
+    e.angular_outputs.clear();
+    e.joint_loads.clear();
+    const SimulationResult withoutAccelerations = runToTheEnd(e);
+    EXPECT_GT(withoutAccelerations.statistics.partial_realizations,
+              static_cast<long>(r.series.rows.size()) / 2);
+    ASSERT_EQ(withoutAccelerations.series.rows.size(), r.series.rows.size());
+    for (std::size_t i = 0; i < r.series.rows.size(); ++i)
+        EXPECT_EQ(getValue(withoutAccelerations, i, "joint.J.angle_deg"),
+                  getValue(r, i, "joint.J.angle_deg"));
+}
+
 }  // namespace
 }  // namespace atb::sim

@@ -295,6 +295,8 @@ void checkFiresAnEventAtItsTimeToTheLocalizationWindow(ImplicitScheme scheme) {
     const double window = accuracy * system.getDefaultTimeScale() * 0.1;
     EXPECT_LE(event->times[0] - 0.5, window + 1e-12);
     EXPECT_GE(event->times[0] - 0.5, -1e-12);
+    // The bracket's states, realized only to the trigger's Stage::Position.
+    EXPECT_GT(integ.getNumPartialRealizations(), 0);
 }
 
 TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindow) {
@@ -359,6 +361,41 @@ TEST(ImplicitDampingIntegrator, InterpolatesTheOutputsThatStepsCross) {
 
 TEST(ImplicitDampingIntegrator, InterpolatesTheOutputsThatStepsCrossWithTheAdditiveScheme) {
     checkInterpolatesTheOutputsThatStepsCross(ImplicitScheme::Ark436L2SA);
+}
+
+// Outputs that need no accelerations (setOutputStage(Stage::Dynamics)): the same steps and the
+// same states and forces at every output time as with the default Stage::Acceleration; the
+// interpolated ones (most: the steps cross the outputs) realized only to Stage::Dynamics, each one
+// partial realization instead of a full one.
+TEST(ImplicitDampingIntegrator, RealizesTheInterpolatedOutputsOnlyToTheOutputStage) {
+    SliderRig full(kStiffK, kStiffC), partial(kStiffK, kStiffC);
+    ImplicitDampingIntegrator a(full.system, {full.element}, 1e-4, 0);
+    ImplicitDampingIntegrator b(partial.system, {partial.element}, 1e-4, 0);
+    b.setOutputStage(SimTK::Stage::Dynamics);
+    a.setFinalTime(0.1);
+    b.setFinalTime(0.1);
+    a.initialize(full.makeState());
+    b.initialize(partial.makeState());
+    long interpolated = 0;
+    for (int k = 1; k <= 100; ++k) {
+        a.stepTo(k * 1e-3);
+        b.stepTo(k * 1e-3);
+        const SimTK::State &sa = a.getState(), &sb = b.getState();
+        ASSERT_EQ(sa.getSystemStage(), SimTK::Stage::Acceleration);
+        if (sb.getSystemStage() < SimTK::Stage::Acceleration) {
+            EXPECT_EQ(sb.getSystemStage(), SimTK::Stage::Dynamics);
+            ++interpolated;
+        }
+        EXPECT_EQ(full.getX(sa), partial.getX(sb)) << "t = " << k * 1e-3;
+        EXPECT_EQ(full.slider.getOneU(sa, 0), partial.slider.getOneU(sb, 0));
+        EXPECT_EQ(full.system.getRigidBodyForces(sa, SimTK::Stage::Dynamics)[1][1],
+                  partial.system.getRigidBodyForces(sb, SimTK::Stage::Dynamics)[1][1]);
+    }
+    EXPECT_GT(interpolated, 80);
+    EXPECT_EQ(a.getNumStepsTaken(), b.getNumStepsTaken());
+    EXPECT_EQ(a.getNumPartialRealizations(), 0);
+    EXPECT_EQ(b.getNumPartialRealizations(), interpolated);
+    EXPECT_EQ(a.getNumRealizations() - b.getNumRealizations(), interpolated);
 }
 
 }  // namespace

@@ -164,6 +164,15 @@ void ImplicitDampingIntegrator::realize(State& s) {
     m_system.realize(s, Stage::Acceleration);
 }
 
+// Realizes a projected s (at Stage::Velocity) to `stage`: below Stage::Acceleration it skips
+// Simbody's forward dynamics (over half a realization's cost on the 2 g body) and counts as a
+// partial realization.
+void ImplicitDampingIntegrator::realizeTo(State& s, Stage stage) {
+    if (stage >= Stage::Acceleration) return realize(s);
+    ++m_partialRealizations;
+    m_system.realize(s, stage);
+}
+
 // Prescribed motion and projection onto the constraints to accuracy / 10 (Simbody's default
 // constraint tolerance), realized to Stage::Velocity.
 void ImplicitDampingIntegrator::projectState(State& s) {
@@ -190,6 +199,10 @@ void ImplicitDampingIntegrator::initialize(const State& s) {
     m_state = s;
     finishState(m_state);
     m_autoUpdateVariables = findAutoUpdateVariables(m_state);
+    m_triggerStage = Stage::LowestValid;
+    for (Stage g = Stage::LowestValid; g <= Stage::Acceleration; ++g)
+        if (m_state.getNEventTriggersByStage(g) > 0) m_triggerStage = g;
+    m_bracket.stage = m_triggerStage;
     m_events = 0;
     m_previousStep = 0;
     m_trial.events = m_bracket.events = m_output.events = -1;
@@ -351,8 +364,8 @@ void ImplicitDampingIntegrator::copyStart(const State& start, long startEvents,
 }
 
 // The last step's state at time t (its start `start`, made after `startEvents` events) into
-// `out`: the Hermite interpolant of its ends, projected and realized with the start's discrete
-// variables (as the step's stages were), like Simbody's interpolated states.
+// `out`: the Hermite interpolant of its ends, projected and realized to out.stage with the
+// start's discrete variables (as the step's stages were), like Simbody's interpolated states.
 void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents, double t,
                                             KeptState& out) {
     copyStart(start, startEvents, out);
@@ -363,7 +376,7 @@ void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents
                            &m_last.y1[0], &m_last.f1[0], m_last.y0.size()};
     calcHermiteInterpolation(step, t, &y[0]);
     projectState(s);
-    realize(s);
+    realizeTo(s, out.stage);
 }
 
 // One step from m_state to time t1 into `kept`; false if its error norm exceeds 1 (then `kept`
@@ -456,8 +469,17 @@ void ImplicitDampingIntegrator::retakeStep(double t1, KeptState& kept) {
     m_last.f1 = kept.state.getYDot();
 }
 
+// All witnesses, in the State's order (by stage), from a State realized to the triggers' highest
+// stage (an event's bracket) or further.
 Vector ImplicitDampingIntegrator::calcWitnesses(const State& s) const {
-    return s.getEventTriggers();
+    Vector w(s.getNEventTriggers());
+    int at = 0;
+    for (Stage g = Stage::LowestValid; g <= m_triggerStage; ++g) {
+        const Vector& byStage = s.getEventTriggersByStage(g);
+        if (byStage.size() > 0) w(at, byStage.size()) = byStage;
+        at += byStage.size();
+    }
+    return w;
 }
 
 // The triggers whose sign changed from `before` to `after` in a direction they watch.

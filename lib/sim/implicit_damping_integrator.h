@@ -24,9 +24,10 @@
 //
 // Steps cross the stepTo() times as Simbody's integrators' steps do: a state inside the last
 // step is its cubic Hermite interpolant (sim/hermite_interpolant.h) from the step's ends and
-// their derivatives, projected onto the constraints and realized, with the step start's discrete
-// variables; steps end only at the final time (setFinalTime), at the stop times (setStopTimes),
-// at events and at the maximum step.
+// their derivatives, projected onto the constraints and realized (to the stage its reader needs:
+// setOutputStage, or the triggers' highest stage for an event's bracket), with the step start's
+// discrete variables; steps end only at the final time (setFinalTime), at the stop times
+// (setStopTimes), at events and at the maximum step.
 // So the internal steps, and the states at every output time, do not depend on the output
 // times. The auto-update discrete variables are swapped in at every step start, as Simbody's
 // integrators do. Triggered events: the witnesses' signs at both ends of each accepted step are
@@ -68,6 +69,9 @@ public:
 
     // Projects the State onto the constraints and realizes it to Stage::Acceleration.
     void initialize(const SimTK::State& s);
+    // The stage a state inside a step at a stepTo() time is realized to (Stage::Acceleration
+    // unless set; at least Stage::Velocity): what its reader needs (sim/output_sampler.h).
+    void setOutputStage(SimTK::Stage stage) { m_output.stage = stage; }
     // No step ends past this time (by default none is set).
     void setFinalTime(double time_s) { m_finalTime = time_s; }
     // Steps end at each of these times (corners of the forcing in time, sim/forcing_stop_times.h)
@@ -78,10 +82,15 @@ public:
     // the run); getState() is then the state at exactly `time_s`, interpolated if a step crossed
     // it. Throws std::runtime_error if the step size falls below the minimum.
     void stepTo(double time_s, const std::function<void(long, double)>& afterStep = {});
+    // Realized to Stage::Acceleration at a step's end, to the output stage inside a step.
     const SimTK::State& getState() const { return *m_current; }
 
     long getNumStepsTaken() const { return m_steps; }
+    // Realizations to Stage::Acceleration, as Simbody's integrators count theirs.
     long getNumRealizations() const { return m_realizations; }
+    // Realizations that stopped below Stage::Acceleration: states at output times and event
+    // brackets that needed no accelerations (setOutputStage, the triggers' highest stage).
+    long getNumPartialRealizations() const { return m_partialRealizations; }
     // The rejected attempts and the accepted steps, by the kinds of law corner they crossed
     // (sim/law_corners.h), and the steps ended at a corner of a stiff branch.
     const CornerCounts& getRejectedCorners() const { return m_rejectedCorners; }
@@ -90,10 +99,11 @@ public:
 
 private:
     // A State kept between steps, with the number of events handled before the step start it
-    // was last made from (copyStart).
+    // was last made from (copyStart), and the stage interpolate() realizes it to.
     struct KeptState {
         SimTK::State state;
         long events = -1;
+        SimTK::Stage stage = SimTK::Stage::Acceleration;
     };
     // The last accepted step, for its interpolated states: its ends and their derivatives.
     struct StepEnds {
@@ -122,6 +132,7 @@ private:
     void retakeStep(double t1, KeptState& kept);
     double calcErrorNorm(const SimTK::Vector& error) const;
     void realize(SimTK::State& s);
+    void realizeTo(SimTK::State& s, SimTK::Stage stage);
     SimTK::Vector calcWitnesses(const SimTK::State& s) const;
     std::vector<int> findTriggered(const SimTK::Vector& before, const SimTK::Vector& after) const;
     bool localizeAndHandleEvents(KeptState& kept);
@@ -157,6 +168,7 @@ private:
     std::vector<double> m_D, m_K;  // row-major nu x nu (sim/force_jacobian.h)
     SimTK::Vector m_uScale, m_zScale, m_witnesses;
     SimTK::Array_<SimTK::EventTriggerInfo> m_triggerInfo;
+    SimTK::Stage m_triggerStage = SimTK::Stage::Acceleration;  // the triggers' highest stage
     double m_factoredStep = -1;
     int m_jacobianAge = 0;
     DenseLU m_W;
@@ -169,6 +181,7 @@ private:
 
     long m_steps = 0;
     long m_realizations = 0;
+    long m_partialRealizations = 0;
 };
 
 }  // namespace atb::sim

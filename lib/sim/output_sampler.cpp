@@ -97,9 +97,15 @@ OutputSampler::OutputSampler(const ModelSystem& model) : m_model(model) {
     for (const SumOutput& sum : model.getExperiment().sums) addSum(sum);
 }
 
-void OutputSampler::add(const std::string& column, Probe probe) {
+void OutputSampler::add(const std::string& column, Probe probe, SimTK::Stage stage) {
     m_columns.push_back(column);
     m_probes.push_back(std::move(probe));
+    m_stages.push_back(stage);
+    m_requiredStage = std::max(m_requiredStage, stage);
+}
+
+void OutputSampler::addAcceleration(const std::string& column, Probe probe) {
+    add(column, std::move(probe), SimTK::Stage::Acceleration);
 }
 
 void OutputSampler::addMuscleColumns(const muscle::MuscleForceImpl& m) {
@@ -313,8 +319,8 @@ void OutputSampler::addAccelerometer(const AccelerometerOutput& a) {
     const std::string p = "accel." + a.name + ".";
     const char* axes[] = {"x_g", "y_g", "z_g"};
     for (int i = 0; i < 3; ++i)
-        add(p + axes[i], [read_B, i](const State& s) { return read_B(s)[i]; });
-    add(p + "resultant_g", [read_B](const State& s) { return read_B(s).norm(); });
+        addAcceleration(p + axes[i], [read_B, i](const State& s) { return read_B(s)[i]; });
+    addAcceleration(p + "resultant_g", [read_B](const State& s) { return read_B(s).norm(); });
 }
 
 // The segment's angular velocity relative to the reference (rad/s) and its angular acceleration
@@ -337,14 +343,15 @@ void OutputSampler::addAngularColumns(const AngularOutput& a) {
     for (int i = 0; i < 3; ++i)
         add(p + "w" + axes[i], [w_R, i](const State& s) { return w_R(s)[i]; });
     for (int i = 0; i < 3; ++i)
-        add(p + "al" + axes[i], [alpha_R, i](const State& s) { return alpha_R(s)[i]; });
+        addAcceleration(p + "al" + axes[i], [alpha_R, i](const State& s) { return alpha_R(s)[i]; });
     addYawPitchRollColumns(p, [body, ref](const State& s) {
         return ~calcReferenceRotationInGround(s, ref) * body.getBodyRotation(s);
     });
 }
 
 // The force (N) and moment (N m) the joint applies to its distal segment at the joint centre
-// (ATB H.9), in the axes of the named segment or the vehicle.
+// (ATB H.9), in the axes of the named segment or the vehicle: from the mobilizer's reaction or
+// the constraint forces, so at Stage::Acceleration.
 void OutputSampler::addJointLoadColumns(const JointLoadOutput& load) {
     const Experiment& e = m_model.getExperiment();
     const body::SimulatedJoint* joint = m_model.getBody().findJoint(*e.body.findJoint(load.joint));
@@ -357,9 +364,9 @@ void OutputSampler::addJointLoadColumns(const JointLoadOutput& load) {
     const std::string p = "joint_load." + load.joint + "." + load.axes + ".";
     const char* axes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i)
-        add(p + "f" + axes[i], [F_R, i](const State& s) { return F_R(s)[1][i]; });
+        addAcceleration(p + "f" + axes[i], [F_R, i](const State& s) { return F_R(s)[1][i]; });
     for (int i = 0; i < 3; ++i)
-        add(p + "m" + axes[i], [F_R, i](const State& s) { return F_R(s)[0][i]; });
+        addAcceleration(p + "m" + axes[i], [F_R, i](const State& s) { return F_R(s)[0][i]; });
 }
 
 // Position (m) of a station from the reference's origin, and its velocity (m/s) and acceleration
@@ -380,7 +387,7 @@ void OutputSampler::addStationColumns(const std::string& prefix, const SimTK::Mo
     for (int i = 0; i < 3; ++i) {
         add(prefix + axes[i], [p_R, i](const State& s) { return p_R(s)[i]; });
         add(prefix + "v" + axes[i], [v_R, i](const State& s) { return v_R(s)[i]; });
-        add(prefix + "a" + axes[i], [a_R, i](const State& s) { return a_R(s)[i]; });
+        addAcceleration(prefix + "a" + axes[i], [a_R, i](const State& s) { return a_R(s)[i]; });
     }
 }
 
@@ -407,12 +414,17 @@ void OutputSampler::addSum(const SumOutput& sum) {
         parts.push_back(static_cast<std::size_t>(it - m_columns.begin()));
     }
     std::vector<Probe> probes;
-    for (std::size_t i : parts) probes.push_back(m_probes[i]);
-    add(sum.name, [probes](const State& s) {
+    SimTK::Stage stage = SimTK::Stage::Dynamics;
+    for (std::size_t i : parts) {
+        probes.push_back(m_probes[i]);
+        stage = std::max(stage, m_stages[i]);
+    }
+    Probe probe = [probes](const State& s) {
         double total = 0;
         for (const Probe& p : probes) total += p(s);
         return total;
-    });
+    };
+    add(sum.name, std::move(probe), stage);
 }
 
 std::vector<double> OutputSampler::sample(const State& s) const {

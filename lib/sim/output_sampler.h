@@ -28,12 +28,19 @@ public:
     explicit OutputSampler(const ModelSystem& model);
 
     const std::vector<std::string>& getColumns() const { return m_columns; }
-    // One row; the State must be realized to Stage::Acceleration.
+    // The stage a State must be realized to for sample(): the highest its columns need,
+    // Stage::Acceleration with a column of accelerations (segment and point accelerations,
+    // accelerometers, angular accelerations, joint loads), otherwise Stage::Dynamics (the
+    // muscles' and contacts' forces).
+    SimTK::Stage getRequiredStage() const { return m_requiredStage; }
+    // One row; the State must be realized to getRequiredStage().
     std::vector<double> sample(const SimTK::State& s) const;
 
 private:
     using Probe = std::function<double(const SimTK::State&)>;
-    void add(const std::string& column, Probe probe);
+    // `stage`: the stage the probe needs (at most).
+    void add(const std::string& column, Probe probe, SimTK::Stage stage = SimTK::Stage::Dynamics);
+    void addAcceleration(const std::string& column, Probe probe);  // a column of accelerations
     void addMuscleColumns(const muscle::MuscleForceImpl& m);
     void addJointColumns(const body::SimulatedJoint& j);
     void addSegmentAngle(const SegmentAngleOutput& a);
@@ -56,6 +63,8 @@ private:
     const ModelSystem& m_model;
     std::vector<std::string> m_columns;
     std::vector<Probe> m_probes;
+    std::vector<SimTK::Stage> m_stages;  // each probe's
+    SimTK::Stage m_requiredStage = SimTK::Stage::Dynamics;
 };
 
 }  // namespace atb::sim

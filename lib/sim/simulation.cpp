@@ -27,10 +27,12 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     const std::unique_ptr<Stepper> stepper =
         makeStepper(model.getSystem(), e.simulation, model.getForceJacobianSources(),
                     calcForcingStopTimes(e.environment, e.simulation.duration_s));
+    // The pose sampler needs Stage::Position, the progress and the metrics (from the rows) nothing
+    // more: the States are realized as far as the sampler's columns need.
+    stepper->setOutputStage(sampler.getRequiredStage());
     RunBudget budget(e.simulation.limits, e.simulation.duration_s);
     try {
         stepper->initialize(model.makeInitialState());
-        model.getSystem().realize(stepper->getState(), SimTK::Stage::Acceleration);
         result.series.rows.push_back(sampler.sample(stepper->getState()));
         result.poses.rows.push_back(poses.sample(stepper->getState()));
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
@@ -38,7 +40,6 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
             const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
             stepper->stepTo(t, budget);
             const SimTK::State& s = stepper->getState();
-            model.getSystem().realize(s, SimTK::Stage::Acceleration);
             result.series.rows.push_back(sampler.sample(s));
             result.poses.rows.push_back(poses.sample(s));
             if (progress) progress(s.getTime());
@@ -50,6 +51,7 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     result.statistics.simulated_s = result.series.rows.empty() ? 0 : result.series.rows.back()[0];
     result.statistics.steps = stepper->getNumStepsTaken();
     result.statistics.realizations = stepper->getNumRealizations();
+    result.statistics.partial_realizations = stepper->getNumPartialRealizations();
     for (std::size_t i = 0; i < model.getMuscles().size(); ++i)
         result.statistics.reflex_trips.emplace_back(model.getMuscles()[i]->getConfig().id,
                                                     model.getReflexes()[i]->getNumberOfTrips());

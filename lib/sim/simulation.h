@@ -17,7 +17,8 @@ struct RunStatistics {
     double simulated_s = 0;
     double wall_s = 0;
     long steps = 0;
-    long realizations = 0;
+    long realizations = 0;                                  // to Stage::Acceleration
+    long partial_realizations = 0;                          // below it (sim/stepper.h)
     std::vector<std::pair<std::string, int>> reflex_trips;  // muscle id, clasp-knife trips
 };
 

@@ -10,14 +10,19 @@ namespace {
 class SimbodyStepper : public Stepper {
 public:
     SimbodyStepper(const SimTK::MultibodySystem& system, const SimulationSettings& settings)
-        : m_integrator(makeIntegrator(system, settings)), m_stepper(system, *m_integrator) {
+        : m_system(system),
+          m_integrator(makeIntegrator(system, settings)),
+          m_stepper(system, *m_integrator) {
         m_stepper.setReportAllSignificantStates(true);
         m_integrator->setInternalStepLimit(RunBudget::kStepsPerCheck);
     }
 
+    // Simbody's integrators realize their States to Stage::Acceleration, whatever the outputs need.
+    void setOutputStage(SimTK::Stage) override {}
     void initialize(const SimTK::State& s) override {
         m_stepper.initialize(s);
         m_initialized = true;
+        m_system.realize(getState(), SimTK::Stage::Acceleration);
     }
     // TimeStepper::stepTo(t) in pieces: it returns after every RunBudget::kStepsPerCheck steps
     // and every event (setReportAllSignificantStates), without changing the integration, so that
@@ -26,10 +31,12 @@ public:
         for (;;) {
             const SimTK::Integrator::SuccessfulStepStatus status = m_stepper.stepTo(time_s);
             budget.checkProgress(m_integrator->getNumStepsTaken(), m_integrator->getTime());
-            if (status == SimTK::Integrator::EndOfSimulation) return;
-            if (status == SimTK::Integrator::ReachedReportTime && m_integrator->getTime() >= time_s)
-                return;
+            if (status == SimTK::Integrator::EndOfSimulation ||
+                (status == SimTK::Integrator::ReachedReportTime &&
+                 m_integrator->getTime() >= time_s))
+                break;
         }
+        m_system.realize(getState(), SimTK::Stage::Acceleration);
     }
     const SimTK::State& getState() const override { return m_integrator->getState(); }
     // An uninitialised Simbody integrator aborts on these queries.
@@ -39,6 +46,7 @@ public:
     long getNumRealizations() const override {
         return m_initialized ? m_integrator->getNumRealizations() : 0;
     }
+    long getNumPartialRealizations() const override { return 0; }
 
 private:
     static std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::MultibodySystem& system,
@@ -74,6 +82,7 @@ private:
         return integ;
     }
 
+    const SimTK::MultibodySystem& m_system;
     std::unique_ptr<SimTK::Integrator> m_integrator;
     SimTK::TimeStepper m_stepper;
     bool m_initialized = false;
@@ -91,6 +100,7 @@ public:
         m_integrator.setFinalTime(settings.duration_s);  // the steps cross the other outputs
         m_integrator.setStopTimes(std::move(stop_times_s));
     }
+    void setOutputStage(SimTK::Stage stage) override { m_integrator.setOutputStage(stage); }
     void initialize(const SimTK::State& s) override { m_integrator.initialize(s); }
     void stepTo(double time_s, RunBudget& budget) override {
         m_integrator.stepTo(time_s, [&budget](long steps, double t) {
@@ -101,6 +111,9 @@ public:
     const SimTK::State& getState() const override { return m_integrator.getState(); }
     long getNumStepsTaken() const override { return m_integrator.getNumStepsTaken(); }
     long getNumRealizations() const override { return m_integrator.getNumRealizations(); }
+    long getNumPartialRealizations() const override {
+        return m_integrator.getNumPartialRealizations();
+    }
 
 private:
     ImplicitDampingIntegrator m_integrator;

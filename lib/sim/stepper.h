@@ -1,8 +1,10 @@
 #pragma once
 // What the output loop of sim/simulation.cpp needs from an integrator: start from a State, advance
-// to an output time exactly (events handled on the way), and the State there, realized to
-// Stage::Acceleration, checking the run's budget on the way (at least every
-// RunBudget::kStepsPerCheck steps, so that a stalled integration ends). Two implementations:
+// to an output time exactly (events handled on the way), and the State there, realized to at
+// least the output stage (setOutputStage: what the outputs read, Stage::Acceleration unless set;
+// Simbody's integrators' States are always realized to Stage::Acceleration, implicit_damping's
+// interpolated ones only to the output stage), checking the run's budget on the way (at least
+// every RunBudget::kStepsPerCheck steps, so that a stalled integration ends). Two implementations:
 // Simbody's own integrators under a TimeStepper (rk_merson, rk3, rk_feldberg, cpodes) and the
 // implicit-damping integrator (sim/implicit_damping_integrator.h).
 
@@ -20,11 +22,15 @@ namespace atb::sim {
 class Stepper {
 public:
     virtual ~Stepper() = default;
+    virtual void setOutputStage(SimTK::Stage stage) = 0;
     virtual void initialize(const SimTK::State& s) = 0;
     virtual void stepTo(double time_s, RunBudget& budget) = 0;
     virtual const SimTK::State& getState() const = 0;
     virtual long getNumStepsTaken() const = 0;
-    virtual long getNumRealizations() const = 0;
+    virtual long getNumRealizations() const = 0;  // to Stage::Acceleration
+    // Realizations that stopped below Stage::Acceleration (implicit_damping's outputs and event
+    // brackets that needed no accelerations); not in getNumRealizations().
+    virtual long getNumPartialRealizations() const = 0;
 };
 
 // `sources` are the force elements that report a velocity Jacobian and `stop_times_s` the times
