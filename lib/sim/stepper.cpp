@@ -17,7 +17,9 @@ public:
         m_integrator->setInternalStepLimit(RunBudget::kStepsPerCheck);
     }
 
-    // Simbody's integrators realize their States to Stage::Acceleration, whatever the outputs need.
+    // The output States are realized to Stage::Acceleration whatever the outputs need, as before
+    // the outputs said what they need (Simbody's Runge-Kutta integrators realize their
+    // interpolated States to Stage::Velocity only).
     void setOutputStage(SimTK::Stage) override {}
     void initialize(const SimTK::State& s) override {
         m_stepper.initialize(s);

@@ -2,9 +2,10 @@
 // What the output loop of sim/simulation.cpp needs from an integrator: start from a State, advance
 // to an output time exactly (events handled on the way), and the State there, realized to at
 // least the output stage (setOutputStage: what the outputs read, Stage::Acceleration unless set;
-// Simbody's integrators' States are always realized to Stage::Acceleration, implicit_damping's
-// interpolated ones only to the output stage), checking the run's budget on the way (at least
-// every RunBudget::kStepsPerCheck steps, so that a stalled integration ends). Two implementations:
+// implicit_damping realizes its interpolated States only to it, the Simbody stepper all States to
+// Stage::Acceleration whatever it is; Simbody's Runge-Kutta integrators leave their interpolated
+// ones at Stage::Velocity), checking the run's budget on the way (at least every
+// RunBudget::kStepsPerCheck steps, so that a stalled integration ends). Two implementations:
 // Simbody's own integrators under a TimeStepper (rk_merson, rk3, rk_feldberg, cpodes) and the
 // implicit-damping integrator (sim/implicit_damping_integrator.h).
 
@@ -27,7 +28,10 @@ public:
     virtual void stepTo(double time_s, RunBudget& budget) = 0;
     virtual const SimTK::State& getState() const = 0;
     virtual long getNumStepsTaken() const = 0;
-    virtual long getNumRealizations() const = 0;  // to Stage::Acceleration
+    // To Stage::Acceleration. Simbody's count leaves out the interpolated output States (the
+    // stepper realizes them from Stage::Velocity on), the implicit-damping integrator's holds
+    // those it realizes to Stage::Acceleration.
+    virtual long getNumRealizations() const = 0;
     // Realizations that stopped below Stage::Acceleration (implicit_damping's outputs and event
     // brackets that needed no accelerations); not in getNumRealizations().
     virtual long getNumPartialRealizations() const = 0;
