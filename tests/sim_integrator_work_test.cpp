@@ -117,7 +117,10 @@ TEST(IntegratorWork, ImplicitDampingRealizationsAddUpByPurpose) {
     EXPECT_EQ(rig.element->evaluations, integ.getNumRealizations());
     EXPECT_EQ(w.events, 3);
     EXPECT_GT(w.rejected_attempts, 0);
-    EXPECT_GT(r.event_brackets, 0);
+    // The kick's witness is at Stage::Position, so its brackets stop there.
+    EXPECT_EQ(r.event_brackets, 0);
+    EXPECT_GT(w.partial_realizations.event_brackets, 0);
+    EXPECT_EQ(w.partial_realizations.getTotal(), w.partial_realizations.event_brackets);
     EXPECT_EQ(r.accepted_stages, 3 * steps);
     EXPECT_EQ(r.rejected_stages, 3 * w.rejected_attempts);
     EXPECT_EQ(r.step_ends, steps + 1);  // and the initial state
@@ -218,7 +221,9 @@ TEST(IntegratorWork, SummaryJsonCarriesIt) {
                                 "event_brackets", "retaken_steps", "after_events"})
         sum += w["realizations_by_purpose"][purpose].as<long>();
     EXPECT_EQ(sum, implicit["realizations"].as<long>());
-    EXPECT_GT(w["realizations_by_purpose"]["outputs"].as<long>(), 0);
+    // The elbow's columns need no accelerations: its outputs stop at Stage::Dynamics.
+    EXPECT_EQ(w["realizations_by_purpose"]["outputs"].as<long>(), 0);
+    EXPECT_GT(w["partial_realizations_by_purpose"]["outputs"].as<long>(), 0);
     for (const char* key :
          {"corner_steps", "force_jacobian_refreshes", "mass_matrix_refreshes", "events"})
         EXPECT_TRUE(w[key].IsScalar()) << key;

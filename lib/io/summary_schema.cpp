@@ -3,23 +3,12 @@
 namespace atb::io {
 
 const SummaryKeys& getSummaryKeys() {
-    static const SummaryKeys keys{"experiment",
-                                  "description",
-                                  "source_file",
-                                  "status",
-                                  "error",
-                                  "requested_duration_s",
-                                  "simulated_time_s",
-                                  "wall_time_s",
-                                  "integrator_steps",
-                                  "realizations",
-                                  "integrator_work",
-                                  "muscles",
-                                  "metrics",
-                                  "peaks",
-                                  "warnings",
-                                  "control",
-                                  "comparisons"};
+    static const SummaryKeys keys{"experiment",       "description",     "source_file",
+                                  "status",           "error",           "requested_duration_s",
+                                  "simulated_time_s", "wall_time_s",     "integrator_steps",
+                                  "realizations",     "integrator_work", "muscles",
+                                  "metrics",          "peaks",           "warnings",
+                                  "control",          "comparisons"};
     return keys;
 }
 
@@ -29,6 +18,7 @@ const SummaryIntegratorWorkKeys& getSummaryIntegratorWorkKeys() {
                                                 "error_test_failures",
                                                 "projections",
                                                 "realizations_by_purpose",
+                                                "partial_realizations_by_purpose",
                                                 "accepted_stages",
                                                 "rejected_stages",
                                                 "step_ends",

@@ -39,13 +39,15 @@ struct SummaryMuscleKeys {
 
 // The parts of `integrator_work` (sim/integrator_work_json.cpp): every integrator's attempts,
 // Simbody's projections, and the implicit-damping integrator's realizations by purpose (under
-// realizations_by_purpose) and its other work.
+// realizations_by_purpose, those below Stage::Acceleration under partial_realizations_by_purpose)
+// and its other work.
 struct SummaryIntegratorWorkKeys {
     std::string attempts;
     std::string rejected_attempts;
     std::string error_test_failures;
     std::string projections;
     std::string realizations_by_purpose;
+    std::string partial_realizations_by_purpose;  // below Stage::Acceleration, the same parts
     std::string accepted_stages;
     std::string rejected_stages;
     std::string step_ends;

@@ -164,6 +164,14 @@ void ImplicitDampingIntegrator::realize(State& s, long& purpose) {
     m_system.realize(s, Stage::Acceleration);
 }
 
+// Below Stage::Acceleration a realization skips Simbody's forward dynamics (over half its cost on
+// the 2 g body).
+void ImplicitDampingIntegrator::realizeTo(State& s, Stage stage, long RealizationCounts::*purpose) {
+    if (stage >= Stage::Acceleration) return realize(s, m_realizationCounts.*purpose);
+    ++(m_partialCounts.*purpose);
+    m_system.realize(s, stage);
+}
+
 // Prescribed motion and projection onto the constraints to accuracy / 10 (Simbody's default
 // constraint tolerance), realized to Stage::Velocity.
 void ImplicitDampingIntegrator::projectState(State& s) {
@@ -190,6 +198,10 @@ void ImplicitDampingIntegrator::initialize(const State& s) {
     m_state = s;
     finishState(m_state, m_realizationCounts.step_ends);
     m_autoUpdateVariables = findAutoUpdateVariables(m_state);
+    m_triggerStage = Stage::LowestValid;
+    for (Stage g = Stage::LowestValid; g <= Stage::Acceleration; ++g)
+        if (m_state.getNEventTriggersByStage(g) > 0) m_triggerStage = g;
+    m_bracket.stage = m_triggerStage;
     m_events = 0;
     m_previousStep = 0;
     m_trial.events = m_bracket.events = m_output.events = -1;
@@ -353,10 +365,10 @@ void ImplicitDampingIntegrator::copyStart(const State& start, long startEvents,
 }
 
 // The last step's state at time t (its start `start`, made after `startEvents` events) into
-// `out`: the Hermite interpolant of its ends, projected and realized with the start's discrete
-// variables (as the step's stages were), like Simbody's interpolated states.
+// `out`: the Hermite interpolant of its ends, projected and realized to out.stage with the
+// start's discrete variables (as the step's stages were), like Simbody's interpolated states.
 void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents, double t,
-                                            KeptState& out, long& purpose) {
+                                            KeptState& out, long RealizationCounts::*purpose) {
     copyStart(start, startEvents, out);
     State& s = out.state;
     s.updTime() = t;
@@ -365,7 +377,7 @@ void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents
                            &m_last.y1[0], &m_last.f1[0], m_last.y0.size()};
     calcHermiteInterpolation(step, t, &y[0]);
     projectState(s);
-    realize(s, purpose);
+    realizeTo(s, out.stage, purpose);
 }
 
 // One step from m_state to time t1 into `kept`; false if its error norm exceeds 1 (then `kept`
@@ -463,8 +475,17 @@ void ImplicitDampingIntegrator::retakeStep(double t1, KeptState& kept) {
     m_last.f1 = kept.state.getYDot();
 }
 
+// All witnesses, in the State's order (by stage), from a State realized to the triggers' highest
+// stage (an event's bracket) or further.
 Vector ImplicitDampingIntegrator::calcWitnesses(const State& s) const {
-    return s.getEventTriggers();
+    Vector w(s.getNEventTriggers());
+    int at = 0;
+    for (Stage g = Stage::LowestValid; g <= m_triggerStage; ++g) {
+        const Vector& byStage = s.getEventTriggersByStage(g);
+        if (byStage.size() > 0) w(at, byStage.size()) = byStage;
+        at += byStage.size();
+    }
+    return w;
 }
 
 // The triggers whose sign changed from `before` to `after` in a direction they watch.
@@ -504,7 +525,7 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
             estimate = std::min(estimate, tLow + width * wLow[i] / (wLow[i] - wHigh[i]));
         estimate =
             std::clamp(estimate, tLow + kBracketBuffer * width, tHigh - kBracketBuffer * width);
-        interpolate(m_state, m_events, estimate, m_bracket, m_realizationCounts.event_brackets);
+        interpolate(m_state, m_events, estimate, m_bracket, &RealizationCounts::event_brackets);
         const Vector w = calcWitnesses(m_bracket.state);
         const std::vector<int> now = findTriggered(m_witnesses, w);
         if (now.empty()) {
@@ -540,13 +561,14 @@ void ImplicitDampingIntegrator::stepTo(double time_s,
         return;
     }
     // m_trial: the step's start
-    interpolate(m_trial.state, m_trial.events, time_s, m_output, m_realizationCounts.outputs);
+    interpolate(m_trial.state, m_trial.events, time_s, m_output, &RealizationCounts::outputs);
     m_current = &m_output.state;
 }
 
 ImplicitDampingWork ImplicitDampingIntegrator::getWork() const {
-    return {m_realizationCounts, m_rejectedAttempts, m_cornerSteps,
-            m_forceRefreshes,    m_massRefreshes,    m_events};
+    return {
+        m_realizationCounts, m_partialCounts, m_rejectedAttempts, m_cornerSteps, m_forceRefreshes,
+        m_massRefreshes,     m_events};
 }
 
 void ImplicitDampingIntegrator::setStopTimes(std::vector<double> times_s) {

@@ -20,14 +20,16 @@ std::string formatRejections(const IntegratorWork& work, long steps) {
 
 std::string formatImplicitDamping(const ImplicitDampingWork& w) {
     const RealizationCounts& r = w.realizations;
-    char line[400];
+    const RealizationCounts& p = w.partial_realizations;
+    char line[480];
     std::snprintf(line, sizeof line,
                   "; realizations: stages %ld accepted + %ld rejected, step ends %ld, outputs %ld, "
-                  "event brackets %ld, re-taken steps %ld, after events %ld; corner steps %ld, "
-                  "refreshes: force Jacobian %ld, M %ld; events %ld",
+                  "event brackets %ld, re-taken steps %ld, after events %ld; below Acceleration: "
+                  "outputs %ld, event brackets %ld; corner steps %ld, refreshes: force Jacobian "
+                  "%ld, M %ld; events %ld",
                   r.accepted_stages, r.rejected_stages, r.step_ends, r.outputs, r.event_brackets,
-                  r.retaken_steps, r.after_events, w.corner_steps, w.force_jacobian_refreshes,
-                  w.mass_matrix_refreshes, w.events);
+                  r.retaken_steps, r.after_events, p.outputs, p.event_brackets, w.corner_steps,
+                  w.force_jacobian_refreshes, w.mass_matrix_refreshes, w.events);
     return line;
 }
 

@@ -25,6 +25,9 @@ struct RealizationCounts {
 
 struct ImplicitDampingWork {
     RealizationCounts realizations;
+    // Realizations that stopped below Stage::Acceleration, not in `realizations`: the output
+    // times and event brackets whose columns and witnesses need no accelerations.
+    RealizationCounts partial_realizations;
     long rejected_attempts = 0;
     long corner_steps = 0;              // steps ended at a corner of a stiff force law
     long force_jacobian_refreshes = 0;  // the force elements' D and K blocks formed

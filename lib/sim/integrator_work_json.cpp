@@ -29,6 +29,8 @@ JsonValue makeIntegratorWorkJson(const IntegratorWork& work, long steps) {
     if (work.projections) o.emplace_back(keys.projections, *work.projections);
     if (const std::optional<ImplicitDampingWork>& w = work.implicit_damping) {
         o.emplace_back(keys.realizations_by_purpose, makeRealizationsByPurpose(w->realizations));
+        o.emplace_back(keys.partial_realizations_by_purpose,
+                       makeRealizationsByPurpose(w->partial_realizations));
         o.emplace_back(keys.corner_steps, w->corner_steps);
         o.emplace_back(keys.force_jacobian_refreshes, w->force_jacobian_refreshes);
         o.emplace_back(keys.mass_matrix_refreshes, w->mass_matrix_refreshes);

@@ -27,10 +27,12 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
     const std::unique_ptr<Stepper> stepper =
         makeStepper(model.getSystem(), e.simulation, model.getForceJacobianSources(),
                     calcForcingStopTimes(e.environment, e.simulation.duration_s));
+    // The pose sampler needs Stage::Position, the progress and the metrics (from the rows) nothing
+    // more: the States are realized as far as the sampler's columns need.
+    stepper->setOutputStage(sampler.getRequiredStage());
     RunBudget budget(e.simulation.limits, e.simulation.duration_s);
     try {
         stepper->initialize(model.makeInitialState());
-        model.getSystem().realize(stepper->getState(), SimTK::Stage::Acceleration);
         result.series.rows.push_back(sampler.sample(stepper->getState()));
         result.poses.rows.push_back(poses.sample(stepper->getState()));
         const long outputs = std::lround(e.simulation.duration_s / e.simulation.output_interval_s);
@@ -38,7 +40,6 @@ SimulationResult runSimulation(const ModelSystem& model, const ProgressCallback&
             const double t = std::min(k * e.simulation.output_interval_s, e.simulation.duration_s);
             stepper->stepTo(t, budget);
             const SimTK::State& s = stepper->getState();
-            model.getSystem().realize(s, SimTK::Stage::Acceleration);
             result.series.rows.push_back(sampler.sample(s));
             result.poses.rows.push_back(poses.sample(s));
             if (progress) progress(s.getTime());
