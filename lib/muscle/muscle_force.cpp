@@ -15,6 +15,13 @@ namespace {
 constexpr double kRecruitmentReached = 1e-9;
 // At an event, a recruitment this close to its command is set onto it and holds.
 constexpr double kRecruitmentSnap = 1e-6;
+// A moving recruitment that has passed its command by at most this much of its ramp has reached
+// it: the event's localization leaves it up to a window (accuracy x 10 ms, so 0.1 ms at
+// accuracy 1e-2) past the crossing. Turning it back instead made it chatter about its command, an
+// event every window (hundreds at accuracy 5e-3 on lateral_2gy). A command that jumps past the
+// recruitment (a delay's end, inhibition) moves it further than this, except in the ramp's
+// first millisecond.
+constexpr double kRecruitmentReachedWithin_s = 1e-3;
 
 // The value of a discrete variable or cache entry whose type is known from its allocation, without
 // the checked downcast (a dynamic_cast in the Debian Simbody build, which keeps its debug checks):
@@ -70,7 +77,9 @@ void MuscleForceImpl::updateRecruitmentDirection(State& s) const {
     const double command = calcCommand(s.getTime());
     const double gap = command - getRawRecruitment(s);
     int& direction = SimTK::Value<int>::updDowncast(s.updDiscreteVariable(sx, m_recruitDirection));
-    if (std::abs(gap) <= kRecruitmentSnap) {
+    const bool passed = direction * gap <= 0 &&
+                        std::abs(gap) * m_config.command.rectim_s <= kRecruitmentReachedWithin_s;
+    if (std::abs(gap) <= kRecruitmentSnap || (direction != 0 && passed)) {
         s.updZ(sx)[m_z0 + kRecruitment] = command;
         direction = 0;
     } else {
