@@ -175,6 +175,32 @@ TEST(MuscleForce, PowerBalanceOnPendulum) {
     EXPECT_GT(maxWork, 0.1);  // the muscle did real work, so the check has teeth
 }
 
+// Verify that a moving recruitment the event finds past its command holds there: the event is
+// localized up to a window (accuracy x 10 ms) after the crossing, 50 us (5e-4 of the ramp at
+// RECTIM 0.1 s) at accuracy 5e-3, and turning it back made it chatter about its command. A
+// command that jumps below a rising recruitment (inhibition) still turns it back, at its ramp.
+TEST(MuscleForce, RecruitmentPastItsCommandAtTheEventHoldsOnIt) {
+    MuscleForceConfig config = makeConfig(100.0, 0.2, false);
+    config.inhibited_from_s = 0.5;
+    SliderRig rig(config, true);
+    State s = rig.makeState(0.2);
+    ASSERT_EQ(s.getNZ(), 6);  // the muscle's states only, recruitment first
+    ASSERT_EQ(rig.muscle->getRecruitmentDirection(s), 1);
+    s.updTime() = 0.10005;
+    s.updZ()[0] = 1 + 5e-4;
+    ASSERT_EQ(rig.muscle->getRawRecruitment(s), 1 + 5e-4);
+    rig.muscle->updateRecruitmentDirection(s);
+    EXPECT_EQ(rig.muscle->getRecruitmentDirection(s), 0);
+    EXPECT_EQ(rig.muscle->getRawRecruitment(s), 1.0);
+
+    State inhibited = rig.makeState(0.2);
+    inhibited.updTime() = 0.5;
+    inhibited.updZ()[0] = 0.5;
+    rig.muscle->updateRecruitmentDirection(inhibited);
+    EXPECT_EQ(rig.muscle->getRecruitmentDirection(inhibited), -1);
+    EXPECT_EQ(rig.muscle->getRawRecruitment(inhibited), 0.5);
+}
+
 // Verify the states stay within their bounds from rest through full recruitment, to within ten
 // times the integrator's accuracy (RK-Merson's local error control lets the exponential
 // approach at the end of the ramp overshoot by a few 1e-6 at accuracy 1e-6).

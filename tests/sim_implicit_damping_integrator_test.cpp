@@ -305,6 +305,106 @@ TEST(ImplicitDampingIntegrator, FiresAnEventAtItsTimeToTheLocalizationWindowWith
     checkFiresAnEventAtItsTimeToTheLocalizationWindow(ImplicitScheme::Ark436L2SA);
 }
 
+// A push of `force` along the slider's x axis while its discrete variable is on.
+class SwitchedPush : public SimTK::Force::Custom::Implementation {
+public:
+    SwitchedPush(const SimTK::GeneralForceSubsystem& forces, SimTK::MobilizedBody body,
+                 double force)
+        : m_forces(forces), m_body(body), m_force(force) {}
+    void realizeTopology(SimTK::State& s) const override {
+        m_on = s.allocateDiscreteVariable(m_forces.getMySubsystemIndex(), SimTK::Stage::Dynamics,
+                                          new SimTK::Value<bool>(true));
+    }
+    void switchOff(SimTK::State& s) const {
+        SimTK::Value<bool>::updDowncast(
+            s.updDiscreteVariable(m_forces.getMySubsystemIndex(), m_on)) = false;
+    }
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
+        if (SimTK::Value<bool>::downcast(
+                s.getDiscreteVariable(m_forces.getMySubsystemIndex(), m_on)))
+            m_body.applyForceToBodyPoint(s, Vec3(0), Vec3(m_force, 0, 0), bodyForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    const SimTK::GeneralForceSubsystem& m_forces;
+    SimTK::MobilizedBody m_body;
+    double m_force;
+    mutable SimTK::DiscreteVariableIndex m_on;
+};
+
+// Switches the push off when the slider passes x*, recording the state it was handed.
+class ReleaseEvent : public SimTK::TriggeredEventHandler {
+public:
+    ReleaseEvent(SimTK::MobilizedBody body, const SwitchedPush& push, double x)
+        : SimTK::TriggeredEventHandler(SimTK::Stage::Position), m_body(body), m_push(push),
+          m_x(x) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(true);
+        getTriggerInfo().setTriggerOnFallingSignTransition(false);
+    }
+    SimTK::Real getValue(const SimTK::State& s) const override {
+        return m_body.getOneQ(s, 0) - m_x;
+    }
+    void handleEvent(SimTK::State& s, SimTK::Real, bool& terminate) const override {
+        t = s.getTime();
+        x = m_body.getOneQ(s, 0);
+        v = m_body.getOneU(s, 0);
+        ++calls;
+        m_push.switchOff(s);
+        terminate = false;
+    }
+    mutable double t = 0, x = 0, v = 0;
+    mutable int calls = 0;
+
+private:
+    SimTK::MobilizedBody m_body;
+    const SwitchedPush& m_push;
+    double m_x;
+};
+
+// The step with the event ends at the interpolated state at the bracket's upper end (no step is
+// re-taken): on x = a t^2 / 2 (a = 4 m/s^2), which the cubic interpolant and the steps reproduce,
+// the handler gets x = 2 t_e^2 and v = 4 t_e at its time t_e (within the window after
+// t* = 0.5 s), and from there the slider coasts, so at every later output x = x_e + v_e (t - t_e).
+void checkEndsTheEventStepAtTheInterpolatedState(ImplicitScheme scheme) {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    SimTK::MobilizedBody::Slider slider(
+        matter.Ground(), SimTK::Transform(),
+        SimTK::Body::Rigid(SimTK::MassProperties(2.0, Vec3(0), SimTK::UnitInertia(1))),
+        SimTK::Transform());
+    auto* push = new SwitchedPush(forces, slider, 8);
+    SimTK::Force::Custom(forces, push);
+    auto* event = new ReleaseEvent(slider, *push, 0.5);
+    system.addEventHandler(event);
+    const double accuracy = 1e-4;
+    ImplicitDampingIntegrator integ(system, {}, accuracy, 0, scheme);
+    integ.initialize(system.realizeTopology());
+    const double window = accuracy * system.getDefaultTimeScale() * 0.1;
+    for (int k = 1; k <= 10; ++k) {
+        integ.stepTo(k * 0.1);
+        const double t = k * 0.1, x = slider.getOneQ(integ.getState(), 0);
+        if (t < 0.5) EXPECT_NEAR(x, 2 * t * t, 1e-9) << "t = " << t;
+        if (t > 0.5 + window)
+            EXPECT_NEAR(x, event->x + event->v * (t - event->t), 1e-9) << "t = " << t;
+    }
+    ASSERT_EQ(event->calls, 1);
+    EXPECT_GE(event->t - 0.5, -1e-12);
+    EXPECT_LE(event->t - 0.5, window + 1e-12);
+    EXPECT_NEAR(event->x, 2 * event->t * event->t, 1e-9);
+    EXPECT_NEAR(event->v, 4 * event->t, 1e-9);
+}
+
+TEST(ImplicitDampingIntegrator, EndsTheEventStepAtTheInterpolatedState) {
+    checkEndsTheEventStepAtTheInterpolatedState(ImplicitScheme::Ros34pw2);
+}
+
+TEST(ImplicitDampingIntegrator, EndsTheEventStepAtTheInterpolatedStateWithTheAdditiveScheme) {
+    checkEndsTheEventStepAtTheInterpolatedState(ImplicitScheme::Ark436L2SA);
+}
+
 // The state at each output time does not depend on the output times: every 1 ms against every
 // 10 ms, the steps are the same (they cross the output times), the states at the common times
 // identical, and the time is the output time exactly.
