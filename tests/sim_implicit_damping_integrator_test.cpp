@@ -363,11 +363,11 @@ private:
     double m_x;
 };
 
-// The step with the event ends at the interpolated state at the bracket's upper end (no step is
-// re-taken): on x = a t^2 / 2 (a = 4 m/s^2), which the cubic interpolant and the steps reproduce,
-// the handler gets x = 2 t_e^2 and v = 4 t_e at its time t_e (within the window after
+// The step with the event ends at the bracket's upper end and the handler's change of the law
+// acts from there: on x = a t^2 / 2 (a = 4 m/s^2), which the steps and the interpolant
+// reproduce, the handler gets x = 2 t_e^2 and v = 4 t_e at its time t_e (within the window after
 // t* = 0.5 s), and from there the slider coasts, so at every later output x = x_e + v_e (t - t_e).
-void checkEndsTheEventStepAtTheInterpolatedState(ImplicitScheme scheme) {
+void checkHandsTheEventItsStateAndGoesOnFromIt(ImplicitScheme scheme) {
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
     SimTK::GeneralForceSubsystem forces(system);
@@ -397,12 +397,12 @@ void checkEndsTheEventStepAtTheInterpolatedState(ImplicitScheme scheme) {
     EXPECT_NEAR(event->v, 4 * event->t, 1e-9);
 }
 
-TEST(ImplicitDampingIntegrator, EndsTheEventStepAtTheInterpolatedState) {
-    checkEndsTheEventStepAtTheInterpolatedState(ImplicitScheme::Ros34pw2);
+TEST(ImplicitDampingIntegrator, HandsTheEventItsStateAndGoesOnFromIt) {
+    checkHandsTheEventItsStateAndGoesOnFromIt(ImplicitScheme::Ros34pw2);
 }
 
-TEST(ImplicitDampingIntegrator, EndsTheEventStepAtTheInterpolatedStateWithTheAdditiveScheme) {
-    checkEndsTheEventStepAtTheInterpolatedState(ImplicitScheme::Ark436L2SA);
+TEST(ImplicitDampingIntegrator, HandsTheEventItsStateAndGoesOnFromItWithTheAdditiveScheme) {
+    checkHandsTheEventItsStateAndGoesOnFromIt(ImplicitScheme::Ark436L2SA);
 }
 
 // The state at each output time does not depend on the output times: every 1 ms against every

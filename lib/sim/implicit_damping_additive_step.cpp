@@ -18,7 +18,8 @@
 
 namespace atb::sim {
 
-bool ImplicitDampingIntegrator::attemptAdditiveStep(double t1, KeptState& kept, double& errorNorm) {
+bool ImplicitDampingIntegrator::attemptAdditiveStep(double t1, KeptState& kept, double& errorNorm,
+                                                    bool anyError) {
     constexpr int kStages = AdditiveRungeKuttaTableau::kStages;
     const AdditiveRungeKuttaTableau& ark = getArk436L2SA();
     const SimTK::State& s0 = m_state;
@@ -50,7 +51,7 @@ bool ImplicitDampingIntegrator::attemptAdditiveStep(double t1, KeptState& kept, 
         addScaled(y1, h * ark.b[i], F[i]);
         addScaled(error, h * (ark.b[i] - ark.bEmbedded[i]), F[i]);
     }
-    return finishAttempt(t1, y1, error, kept, errorNorm);
+    return finishAttempt(t1, y1, error, kept, errorNorm, anyError);
 }
 
 }  // namespace atb::sim

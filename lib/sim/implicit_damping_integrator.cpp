@@ -201,10 +201,9 @@ void ImplicitDampingIntegrator::initialize(const State& s) {
 
 // M, the constraint rows and the force Jacobians cost several realizations to form, so they
 // are kept for kJacobianSteps steps (a W-method keeps its order with any A; only the
-// stability margin of the modes they describe changes slowly with the configuration); the force
-// blocks alone are formed afresh after an event (which may change the forces' laws; takeStep
-// refreshes the constraint rows then, for a joint lock) and after a step that ended at a stiff
-// branch's corner (`refreshForces`).
+// stability margin of the modes they describe changes slowly with the configuration) and
+// formed afresh after an event (which may lock a joint or change the forces' laws); the force
+// blocks alone also after a step that ended at a stiff branch's corner (`refreshForces`).
 void ImplicitDampingIntegrator::prepareStepStart(bool refreshJacobian, bool refreshForces) {
     const SimTK::SimbodyMatterSubsystem& matter = m_system.getMatterSubsystem();
     const State& s = m_state;
@@ -368,10 +367,12 @@ void ImplicitDampingIntegrator::interpolate(const State& start, long startEvents
 }
 
 // One step from m_state to time t1 into `kept`; false if its error norm exceeds 1 (then `kept`
-// is not finished). The ROS34PW2 step is here, the ARK4(3)6L[2]SA step in
+// is not finished) unless `anyError`. The ROS34PW2 step is here, the ARK4(3)6L[2]SA step in
 // sim/implicit_damping_additive_step.cpp.
-bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& errorNorm) {
-    if (m_scheme == ImplicitScheme::Ark436L2SA) return attemptAdditiveStep(t1, kept, errorNorm);
+bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& errorNorm,
+                                            bool anyError) {
+    if (m_scheme == ImplicitScheme::Ark436L2SA)
+        return attemptAdditiveStep(t1, kept, errorNorm, anyError);
     const State& s0 = m_state;
     const double t0 = s0.getTime();
     const double h = t1 - t0;
@@ -404,7 +405,7 @@ bool ImplicitDampingIntegrator::attemptStep(double t1, KeptState& kept, double& 
         addScaled(error, kMethod.error[j], u[j]);
         addScaled(y1, kMethod.m[j], u[j]);
     }
-    return finishAttempt(t1, y1, error, kept, errorNorm);
+    return finishAttempt(t1, y1, error, kept, errorNorm, anyError);
 }
 
 // A stage's state: time t, y, the prescribed motion, realized to Stage::Acceleration (not
@@ -420,13 +421,13 @@ void ImplicitDampingIntegrator::realizeStage(State& s, double t, const Vector& y
 }
 
 // The end of an attempted step to t1 with solution y1 and raw error estimate `error`: the
-// estimate's norm after the stiff filter, and, if the step is accepted, `kept` finished at
-// (t1, y1).
+// estimate's norm after the stiff filter, and, if the step is accepted (or `anyError`), `kept`
+// finished at (t1, y1).
 bool ImplicitDampingIntegrator::finishAttempt(double t1, const Vector& y1, const Vector& error,
-                                              KeptState& kept, double& errorNorm) {
+                                              KeptState& kept, double& errorNorm, bool anyError) {
     errorNorm = calcErrorNorm(solveStage(error));
     State& out = kept.state;
-    if (errorNorm > 1) {
+    if (errorNorm > 1 && !anyError) {
         // `out` holds the last stage, at t1: the corners the attempt crossed.
         m_rejectedCorners.add(findCornerCrossings(m_startArguments, calcLawArguments(out)));
         return false;
@@ -440,6 +441,21 @@ bool ImplicitDampingIntegrator::finishAttempt(double t1, const Vector& y1, const
 // x^(1/(p+1)) for the scheme's error estimate of order h^(p+1).
 double ImplicitDampingIntegrator::calcErrorRoot(double x) const {
     return m_scheme == ImplicitScheme::Ros34pw2 ? std::cbrt(x) : std::sqrt(std::sqrt(x));
+}
+
+// The accepted step cut back to end at t1 < its end (an event's bracket), into `kept`, and the
+// dense output's end with it. Re-taken, not interpolated: the interpolant's velocities are off
+// by up to 2-3 times the accuracy at lateral_2gy's events (the cubic's end slopes carry the
+// stiff damped modes' h lambda), where the re-taken step's error estimate is 0.1-0.3, and the
+// state at an event starts what follows (an output's does not). Not for a kink: the latch acts
+// only once handled (docs/integrator.md, "Cheaper events"). A shorter step than an accepted one
+// is kept whatever its error estimate.
+void ImplicitDampingIntegrator::retakeStep(double t1, KeptState& kept) {
+    double errorNorm = 0;
+    attemptStep(t1, kept, errorNorm, true);
+    m_last.t1 = t1;
+    m_last.y1 = kept.state.getY();
+    m_last.f1 = kept.state.getYDot();
 }
 
 Vector ImplicitDampingIntegrator::calcWitnesses(const State& s) const {
@@ -462,12 +478,9 @@ std::vector<int> ImplicitDampingIntegrator::findTriggered(const Vector& before,
 
 // `kept` is the accepted step from m_state (m_last). If triggers changed sign over it, the
 // earliest such time is bracketed on the step's interpolated states (regula falsi on the
-// triggered witnesses, kept kBracketBuffer inside the bracket; one realization each), the step
-// ends at the bracket's upper end with the interpolated state there (as Simbody's integrators
-// back up; `kept` takes it, the dense output stays the whole step's, so the outputs before the
-// event lie on the curve the event's state came from) and the System's handlers run on it. Not
-// re-taken: the laws' event witnesses mark no kink of the law the step integrated (the latch
-// acts only once handled; docs/integrator.md, "Events"), and a re-take cost four realizations.
+// triggered witnesses, kept kBracketBuffer inside the bracket; one realization each, where a
+// re-taken step costs four), the step is re-taken once to the bracket's upper end and the
+// System's handlers run on its end.
 bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
     State& end = kept.state;
     Vector wHigh = calcWitnesses(end);
@@ -496,12 +509,9 @@ bool ImplicitDampingIntegrator::localizeAndHandleEvents(KeptState& kept) {
             tHigh = estimate;
             wHigh = w;
             triggered = now;
-            std::swap(end, m_bracket.state);  // both made from m_state after m_events events
         }
     }
-    // A bracket state carries the step start's auto-update variables: the step end's are swapped
-    // in (realized with the handlers' changes below).
-    if (tHigh < m_last.t1) end.autoUpdateDiscreteVariables();
+    if (tHigh < end.getTime()) retakeStep(tHigh, kept);
     SimTK::Array_<SimTK::EventId> ids;
     for (int i : triggered) ids.push_back(m_triggerInfo[i].getEventId());
     SimTK::HandleEventsResults results;
@@ -585,11 +595,8 @@ void ImplicitDampingIntegrator::takeStep(const std::function<void(long, double)>
     if (handled) {
         ++m_events;
         m_previousStep = 0;  // the predictive controller's history ends at a handled event
-        // An event changes laws (a latch, a recruitment's direction) or the locked mobilities,
-        // not q: the force blocks and the constraint rows are formed afresh, M is kept.
-        m_constraintRows = calcConstraintRows(m_system.getMatterSubsystem(), m_state);
     }
-    prepareStepStart(false, handled || cornerCut);
+    prepareStepStart(handled, cornerCut);
     if (afterStep) afterStep(m_steps, m_state.getTime());
 }
 

@@ -32,9 +32,9 @@
 // integrators do. Triggered events: the witnesses' signs at both ends of each accepted step are
 // compared with their trigger masks; a transition is localized by regula falsi on the step's
 // interpolated states until the bracket is narrower than accuracy x the System's time scale x
-// the witness's localization window (Simbody's rule); the step then ends at the bracket's upper
-// end with the interpolated state there, as Simbody's integrators back up, and
-// System::handleEvents runs on it.
+// the witness's localization window (Simbody's rule); the step is then re-taken once to the
+// bracket's upper end (the interpolant's velocities are off by more than the accuracy there,
+// retakeStep) and System::handleEvents runs there.
 // Corners of the force laws (sim/law_corners.h): where one that starts a stiff branch lies, by
 // its argument's trend over the last step, inside the next step, that step ends at it and
 // the next starts with fresh force blocks (the frozen ones lack the branch's slope).
@@ -113,12 +113,13 @@ private:
     void finishState(SimTK::State& s);
     void factorize(double h);
     SimTK::Vector solveStage(const SimTK::Vector& F) const;
-    bool attemptStep(double t1, KeptState& kept, double& errorNorm);
-    bool attemptAdditiveStep(double t1, KeptState& kept, double& errorNorm);
+    bool attemptStep(double t1, KeptState& kept, double& errorNorm, bool anyError = false);
+    bool attemptAdditiveStep(double t1, KeptState& kept, double& errorNorm, bool anyError);
     bool finishAttempt(double t1, const SimTK::Vector& y1, const SimTK::Vector& error,
-                       KeptState& kept, double& errorNorm);
+                       KeptState& kept, double& errorNorm, bool anyError);
     void realizeStage(SimTK::State& s, double t, const SimTK::Vector& y);
     double calcErrorRoot(double x) const;
+    void retakeStep(double t1, KeptState& kept);
     double calcErrorNorm(const SimTK::Vector& error) const;
     void realize(SimTK::State& s);
     SimTK::Vector calcWitnesses(const SimTK::State& s) const;
