@@ -16,11 +16,11 @@ constexpr double kRecruitmentReached = 1e-9;
 // At an event, a recruitment this close to its command is set onto it and holds.
 constexpr double kRecruitmentSnap = 1e-6;
 // A moving recruitment that has passed its command by at most this much of its ramp has reached
-// it: the event's localization leaves it up to a window (accuracy x 10 ms, so 0.1 ms at
-// accuracy 1e-2) past the crossing. Turning it back instead made it chatter about its command, an
-// event every window (hundreds at accuracy 5e-3 on lateral_2gy). A command that jumps past the
-// recruitment (a delay's end, inhibition) moves it further than this, except in the ramp's
-// first millisecond.
+// it: the event's localization leaves it up to a window (accuracy x 10 ms, so at most 1 ms at
+// the largest accuracy the loader accepts, 0.1) past the crossing. Turning it back instead made
+// it chatter about its command, an event every window (hundreds at accuracy 5e-3 on
+// lateral_2gy). A command that jumps past the recruitment (a delay's end, inhibition) moves it
+// further than this, except in the ramp's first millisecond.
 constexpr double kRecruitmentReachedWithin_s = 1e-3;
 
 // The value of a discrete variable or cache entry whose type is known from its allocation, without
