@@ -444,12 +444,12 @@ double ImplicitDampingIntegrator::calcErrorRoot(double x) const {
 }
 
 // The accepted step cut back to end at t1 < its end (an event's bracket), into `kept`, and the
-// dense output's end with it. Re-taken, not interpolated: the interpolant's velocities are off
-// by up to 2-3 times the accuracy at lateral_2gy's events (the cubic's end slopes carry the
-// stiff damped modes' h lambda), where the re-taken step's error estimate is 0.1-0.3, and the
-// state at an event starts what follows (an output's does not). Not for a kink: the latch acts
-// only once handled (docs/integrator.md, "Cheaper events"). A shorter step than an accepted one
-// is kept whatever its error estimate.
+// dense output's end with it. Re-taken, not interpolated: at lateral_2gy's events, where the
+// muscle forces rise fastest, the interpolant's velocities are 1-3 times the accuracy off
+// (error norm; the step's error control bounds its end, not the cubic's inside), the re-taken
+// step's own estimate 0.1-0.3, and the state at an event starts what follows (an output's does
+// not). Not for a kink: the latch acts only once handled (docs/integrator.md, "Cheaper events").
+// A shorter step than an accepted one is kept whatever its error estimate.
 void ImplicitDampingIntegrator::retakeStep(double t1, KeptState& kept) {
     double errorNorm = 0;
     attemptStep(t1, kept, errorNorm, true);
