@@ -34,8 +34,8 @@
 // compared with their trigger masks; a transition is localized by regula falsi on the step's
 // interpolated states until the bracket is narrower than accuracy x the System's time scale x
 // the witness's localization window (Simbody's rule); the step is then re-taken once to the
-// bracket's upper end (an event often marks a kink of the forces, which the interpolant of the
-// longer step smears) and System::handleEvents runs there.
+// bracket's upper end (the interpolant's velocities are off by more than the accuracy there,
+// retakeStep) and System::handleEvents runs there.
 // Corners of the force laws (sim/law_corners.h): where one that starts a stiff branch lies, by
 // its argument's trend over the last step, inside the next step, that step ends at it and
 // the next starts with fresh force blocks (the frozen ones lack the branch's slope).
