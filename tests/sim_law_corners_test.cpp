@@ -104,15 +104,16 @@ TEST(FunctionCorners, TableNodesPolynomialRangeEndsNoneForAConstant) {
 // A constant push F0 along a 1 kg slider from rest and a stiff damper that acts beyond the speed
 // v_c, F = F0 - c (v - v_c) for v > v_c: the slider reaches v_c at t* = m v_c / F0 with its speed
 // rising linearly, then the damper holds it near v_c. The damper's corner starts a stiff branch
-// (c m / F0 is 1 ms against t* = 0.5 s); it is reported as one that ends steps, or not.
+// (c m / F0 is 1 ms against t* = 0.5 s); it is reported as one that ends steps, or not, and as
+// the stop's dissipation band or another kind of corner.
 class PushAgainstDamper : public SimTK::Force::Custom::Implementation,
                           public ForceJacobianSource,
                           public LawCornerSource {
 public:
     static constexpr double kPush_N = 1, kSpeed_m_per_s = 0.5, kDamping_N_s_per_m = 1e3;
 
-    PushAgainstDamper(SimTK::MobilizedBody body, bool endsSteps)
-        : m_body(body), m_endsSteps(endsSteps) {}
+    PushAgainstDamper(SimTK::MobilizedBody body, bool endsSteps, CornerKind kind)
+        : m_body(body), m_endsSteps(endsSteps), m_kind(kind) {}
     static double calcForce(double v) {
         return kPush_N - kDamping_N_s_per_m * std::max(v - kSpeed_m_per_s, 0.0);
     }
@@ -133,12 +134,13 @@ public:
     void appendLawArguments(const SimTK::State& s, std::vector<LawArgument>& out) const override {
         static const std::vector<double> corner{kSpeed_m_per_s};
         out.push_back(
-            {CornerKind::JointStopRate, m_body.getOneU(s, 0), &corner, true, m_endsSteps});
+            {m_kind, m_body.getOneU(s, 0), &corner, true, m_endsSteps});
     }
 
 private:
     SimTK::MobilizedBody m_body;
     bool m_endsSteps;
+    CornerKind m_kind;
 };
 
 struct DamperRig {
@@ -148,11 +150,11 @@ struct DamperRig {
     SimTK::MobilizedBody::Slider slider;
     const PushAgainstDamper* element = nullptr;
 
-    explicit DamperRig(bool endsSteps)
+    DamperRig(bool endsSteps, CornerKind kind)
         : slider(matter.Ground(), SimTK::Transform(),
                  SimTK::Body::Rigid(SimTK::MassProperties(1.0, Vec3(0), SimTK::UnitInertia(1))),
                  SimTK::Transform()) {
-        auto* e = new PushAgainstDamper(slider, endsSteps);
+        auto* e = new PushAgainstDamper(slider, endsSteps, kind);
         SimTK::Force::Custom(forces, e);
         element = e;
     }
@@ -174,19 +176,29 @@ struct DamperRun {
     long rejected = 0, rejectedAcrossCorner = 0, cornerSteps = 0, realizations = 0;
 };
 
-DamperRun runAgainstDamper(bool endsSteps) {
-    DamperRig rig(endsSteps);
-    ImplicitDampingIntegrator integ(rig.system, {rig.element}, 1e-6, 0);
+DamperRun runAgainstDamper(bool endsSteps, CornerKind kind = CornerKind::JointStopRate,
+                           double maxStep_s = 0, double accuracy = 1e-6) {
+    DamperRig rig(endsSteps, kind);
+    ImplicitDampingIntegrator integ(rig.system, {rig.element}, accuracy, maxStep_s);
     integ.initialize(rig.system.realizeTopology());
     DamperRun run;
     integ.stepTo(0.6, [&](long, double t) { run.stepEnds_s.push_back(t); });
     run.x_end = rig.slider.getOneQ(integ.getState(), 0);
     const CornerCounts& rejected = integ.getRejectedCorners();
     run.rejected = rejected.attempts;
-    run.rejectedAcrossCorner = rejected.by_kind[static_cast<int>(CornerKind::JointStopRate)];
+    run.rejectedAcrossCorner = rejected.by_kind[static_cast<int>(kind)];
     run.cornerSteps = integ.getNumCornerSteps();
     run.realizations = integ.getNumRealizations();
     return run;
+}
+
+// The index of the step end nearest the corner's time.
+std::size_t findCornerStepEnd(const DamperRun& run) {
+    const auto at =
+        std::min_element(run.stepEnds_s.begin(), run.stepEnds_s.end(), [](double a, double b) {
+            return std::abs(a - kCornerTime_s) < std::abs(b - kCornerTime_s);
+        });
+    return static_cast<std::size_t>(at - run.stepEnds_s.begin());
 }
 
 TEST(ImplicitDampingCorners, AStepPredictedToCrossAStiffBranchEndsAtItsCorner) {
@@ -194,11 +206,7 @@ TEST(ImplicitDampingCorners, AStepPredictedToCrossAStiffBranchEndsAtItsCorner) {
     EXPECT_GE(run.cornerSteps, 1);
     // The speed is linear in t before t*, so its trend puts the corner exactly: the step that
     // would cross it ends at t* (to round-off).
-    const auto at =
-        std::min_element(run.stepEnds_s.begin(), run.stepEnds_s.end(), [](double a, double b) {
-            return std::abs(a - kCornerTime_s) < std::abs(b - kCornerTime_s);
-        });
-    EXPECT_NEAR(*at, kCornerTime_s, 1e-12);
+    EXPECT_NEAR(run.stepEnds_s[findCornerStepEnd(run)], kCornerTime_s, 1e-12);
     EXPECT_NEAR(run.x_end, calcDampedX(0.6), 1e-5);
 }
 
@@ -210,6 +218,32 @@ TEST(ImplicitDampingCorners, EndingStepsAtTheCornerCostsFewerRejectionsAtTheSame
     EXPECT_LT(ending.rejected, crossing.rejected);
     EXPECT_LT(ending.realizations, crossing.realizations);
     EXPECT_NEAR(crossing.x_end, calcDampedX(0.6), 1e-5);
+}
+
+// The first step on the entered branch is 0.1 of the controller's proposal for the stop's band and
+// 0.5 for the other corners (getFirstStepFraction). With the steps capped at 11 ms (so that the
+// proposal at the corner is the cap, not the error-free ramp's growth) the two runs are the same
+// up to the corner, their first steps past it are 1.1 and 5.5 ms, and the damper (its time
+// constant m / c = 1 ms) is integrated to the analytic x either way, without a rejection.
+TEST(ImplicitDampingCorners, TheFirstStepPastACornerIsHalfTheProposalExceptOnTheStopsBand) {
+    EXPECT_DOUBLE_EQ(getFirstStepFraction(CornerKind::JointStopRate), 0.1);
+    EXPECT_DOUBLE_EQ(getFirstStepFraction(CornerKind::ContactRateTable), 0.5);
+    const DamperRun band = runAgainstDamper(true, CornerKind::JointStopRate, 1.1e-2, 1e-4);
+    const DamperRun rate = runAgainstDamper(true, CornerKind::ContactRateTable, 1.1e-2, 1e-4);
+    const std::size_t i = findCornerStepEnd(band);
+    ASSERT_EQ(findCornerStepEnd(rate), i);
+    ASSERT_LT(i + 1, band.stepEnds_s.size());
+    ASSERT_LT(i + 1, rate.stepEnds_s.size());
+    EXPECT_NEAR(band.stepEnds_s[i], kCornerTime_s, 1e-12);
+    EXPECT_EQ(rate.stepEnds_s[i], band.stepEnds_s[i]);
+    const double bandStep = band.stepEnds_s[i + 1] - band.stepEnds_s[i];
+    const double rateStep = rate.stepEnds_s[i + 1] - rate.stepEnds_s[i];
+    EXPECT_NEAR(bandStep, 1.1e-3, 1e-12);
+    EXPECT_NEAR(rateStep / bandStep, 5, 1e-6);
+    EXPECT_EQ(band.rejected, 0);
+    EXPECT_EQ(rate.rejected, 0);
+    EXPECT_NEAR(band.x_end, calcDampedX(0.6), 1e-5);
+    EXPECT_NEAR(rate.x_end, calcDampedX(0.6), 1e-5);
 }
 
 }  // namespace

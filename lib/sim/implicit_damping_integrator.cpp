@@ -242,7 +242,9 @@ std::vector<LawArgument> ImplicitDampingIntegrator::calcLawArguments(const State
 }
 
 // The step h from m_state, or shorter to end at the first corner of a stiff branch that the
-// laws' arguments, extrapolated linearly from the last step, cross inside it (at least 0.1 h).
+// laws' arguments, extrapolated linearly from the last step, cross inside it (at least 0.1 h;
+// a corner within 0.1 h of the start is the one the last step ended at: then the first step on
+// its branch, getFirstStepFraction).
 // At, not past it: past it, the last stage would see the stiff branch the step start's Jacobian
 // lacks; at it, the next step's Jacobian (fresh, its central differences straddling the
 // corner) has half its slope at least.
@@ -255,10 +257,12 @@ double ImplicitDampingIntegrator::calcCornerStep(double h) const {
     for (std::size_t i = 0; i < predicted.size(); ++i)
         predicted[i].x += scale * (m_startArguments[i].x - m_previousArguments[i].x);
     const auto first = findFirstCrossing(findCornerCrossings(m_startArguments, predicted, true));
-    // A corner at the start (the last step ended at it, to round-off) still cuts to 0.1 h: a
-    // short first step on the stiff branch (measured: fewer realizations than none).
+    // A corner at the start (the last step ended at it, to round-off) still cuts the step: a
+    // short first step on the stiff branch (measured: fewer realizations than none), 0.1 h on
+    // the stop's dissipation band, half the proposal on the less stiff branches.
     if (!first) return h;
-    return h * std::max(first->fraction, kMinShrink);
+    if (first->fraction < kMinShrink) return h * getFirstStepFraction(first->kind);
+    return h * first->fraction;
 }
 
 void ImplicitDampingIntegrator::factorize(double h) {

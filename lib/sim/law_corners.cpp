@@ -29,6 +29,10 @@ const char* getCornerKindName(CornerKind kind) {
     return "?";
 }
 
+double getFirstStepFraction(CornerKind kind) {
+    return kind == CornerKind::JointStopRate ? 0.1 : 0.5;
+}
+
 const std::vector<double>& getZeroCorner() {
     static const std::vector<double> zero{0.0};
     return zero;
