@@ -243,8 +243,8 @@ std::vector<LawArgument> ImplicitDampingIntegrator::calcLawArguments(const State
 
 // The step h from m_state, or shorter to end at the first corner of a stiff branch that the
 // laws' arguments, extrapolated linearly from the last step, cross inside it (at least 0.1 h;
-// a corner within 0.1 h of the start is the one the last step ended at: then the first step on
-// its branch, getFirstStepFraction).
+// a corner within 0.1 h of the start, mostly the one the last step ended at, is crossed by the
+// first step on its branch, getFirstStepFraction).
 // At, not past it: past it, the last stage would see the stiff branch the step start's Jacobian
 // lacks; at it, the next step's Jacobian (fresh, its central differences straddling the
 // corner) has half its slope at least.

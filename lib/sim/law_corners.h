@@ -31,11 +31,12 @@ enum class CornerKind {
 constexpr int kNumCornerKinds = 9;
 const char* getCornerKindName(CornerKind kind);
 
-// The first step on a stiff branch whose corner the last step ended at, as a fraction of the
-// error controller's proposal (the integrator's calcCornerStep): the stop's dissipation band 0.1,
-// the other corners that end steps (stop, contact onset, the rate table's nodes) 0.5. Measured on
-// lateral_2gy (docs/integrator.md, "Corner steps at loose accuracy"): at 0.1 the band's first
-// steps have a median error norm of 0.04, the others' 0.0015 to 0.006.
+// The first step on a stiff branch whose corner lies within 0.1 of the step from its start
+// (mostly: the last step ended at it), as a fraction of the error controller's proposal (the
+// integrator's calcCornerStep): the stop's dissipation band 0.1, the other corners that end
+// steps (stop, contact onset, the rate table's nodes) 0.5. Measured on lateral_2gy
+// (docs/integrator.md, "Corner steps at loose accuracy"): at 0.1 the band's first steps have a
+// median error norm of 0.04, the others' 0.0015 to 0.006.
 double getFirstStepFraction(CornerKind kind);
 
 // One law's argument at one instant: its value x, the law's corners in x (sorted, owned by the
