@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/implicit_damping_integrator.h"
+#include "support/free_slider.h"
 #include "sim/force_jacobian.h"
 
 namespace atb::sim {
@@ -275,13 +276,10 @@ private:
 };
 
 void checkFiresAnEventAtItsTimeToTheLocalizationWindow(ImplicitScheme scheme) {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    SimTK::MobilizedBody::Slider slider(
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(2.0, Vec3(0), SimTK::UnitInertia(1))),
-        SimTK::Transform());
+    testing::FreeSlider rig(2.0);
+    SimTK::MultibodySystem& system = rig.system;
+    SimTK::GeneralForceSubsystem& forces = rig.forces;
+    const SimTK::MobilizedBody::Slider& slider = rig.slider;
     SimTK::Force::ConstantForce(forces, slider, Vec3(0), Vec3(8, 0, 0));  // a = 4 m/s^2
     auto* event = new PassEvent(slider, 0.5);
     system.addEventHandler(event);
@@ -340,8 +338,7 @@ private:
 class ReleaseEvent : public SimTK::TriggeredEventHandler {
 public:
     ReleaseEvent(SimTK::MobilizedBody body, const SwitchedPush& push, double x)
-        : SimTK::TriggeredEventHandler(SimTK::Stage::Position), m_body(body), m_push(push),
-          m_x(x) {
+        : SimTK::TriggeredEventHandler(SimTK::Stage::Position), m_body(body), m_push(push), m_x(x) {
         getTriggerInfo().setTriggerOnRisingSignTransition(true);
         getTriggerInfo().setTriggerOnFallingSignTransition(false);
     }
@@ -370,13 +367,10 @@ private:
 // reproduce, the handler gets x = 2 t_e^2 and v = 4 t_e at its time t_e (within the window after
 // t* = 0.5 s), and from there the slider coasts, so at every later output x = x_e + v_e (t - t_e).
 void checkHandsTheEventItsStateAndGoesOnFromIt(ImplicitScheme scheme) {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    SimTK::MobilizedBody::Slider slider(
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(2.0, Vec3(0), SimTK::UnitInertia(1))),
-        SimTK::Transform());
+    testing::FreeSlider rig(2.0);
+    SimTK::MultibodySystem& system = rig.system;
+    SimTK::GeneralForceSubsystem& forces = rig.forces;
+    const SimTK::MobilizedBody::Slider& slider = rig.slider;
     auto* push = new SwitchedPush(forces, slider, 8);
     SimTK::Force::Custom(forces, push);
     auto* event = new ReleaseEvent(slider, *push, 0.5);

@@ -13,6 +13,7 @@
 
 #include "atb_test_paths.h"
 #include "io/experiment_loader.h"
+#include "support/free_slider.h"
 #include "sim/implicit_damping_integrator.h"
 #include "sim/run_budget.h"
 #include "sim/run_outputs.h"
@@ -80,17 +81,10 @@ private:
 };
 
 // A 1 kg slider from x = 1 at rest on the spring-damper (damping c), with the kick if `kicked`.
-struct SliderRig {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
-    SimTK::MobilizedBody::Slider slider{
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(1.0, Vec3(0), SimTK::UnitInertia(1))),
-        SimTK::Transform()};
+struct SliderRig : testing::FreeSlider {
     const CountedSpringDamper* element = nullptr;
 
-    explicit SliderRig(bool kicked, double c = kC) {
+    explicit SliderRig(bool kicked, double c = kC) : FreeSlider(1.0) {
         auto* e = new CountedSpringDamper(slider, c);
         SimTK::Force::Custom(forces, e);
         element = e;

@@ -133,8 +133,7 @@ public:
     }
     void appendLawArguments(const SimTK::State& s, std::vector<LawArgument>& out) const override {
         static const std::vector<double> corner{kSpeed_m_per_s};
-        out.push_back(
-            {m_kind, m_body.getOneU(s, 0), &corner, true, m_endsSteps});
+        out.push_back({m_kind, m_body.getOneU(s, 0), &corner, true, m_endsSteps});
     }
 
 private:

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "support/free_slider.h"
 #include "sim/run_budget.h"
 #include "sim/stepper.h"
 
@@ -18,15 +19,8 @@ constexpr double kDuration = 0.1;    // s
 constexpr double kStep = 2e-3;       // s: h omega = 0.2, far too coarse for the accuracy below
 constexpr double kAccuracy = 1e-12;  // the adaptive steps would be a small fraction of kStep
 
-struct SpringSliderRig {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
-    SimTK::MobilizedBody::Slider slider{
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(1.0, Vec3(0), SimTK::UnitInertia(1))),
-        SimTK::Transform()};
-    SpringSliderRig() {
+struct SpringSliderRig : testing::FreeSlider {
+    SpringSliderRig() : FreeSlider(1.0) {
         SimTK::Force::MobilityLinearSpring(forces, slider, SimTK::MobilizerQIndex(0),
                                            kOmega * kOmega, 0);
     }
