@@ -11,7 +11,9 @@
 #include "experiment.h"
 #include "io/input_file.h"
 #include "io/output_folder.h"
+#include "io/summary_schema.h"
 #include "plot/result_table.h"
+#include "sim/integrator_work_json.h"
 #include "sim/plan_run.h"
 #include "sim/run_outputs.h"
 #include "tables.h"
@@ -97,6 +99,8 @@ py::dict makeStatistics(const sim::RunStatistics& s) {
     d["wall_time_s"] = s.wall_s;
     d["steps"] = s.steps;
     d["realizations"] = s.realizations;
+    d[py::str(io::getSummaryKeys().integrator_work)] =
+        toPython(sim::makeIntegratorWorkJson(s.work, s.steps));
     d["clasp_knife_trips"] = trips;
     return d;
 }
@@ -188,6 +192,8 @@ Result readCaseFolder(const std::filesystem::path& folder) {
     result.statistics["wall_time_s"] = getOr(summary, "wall_time_s");
     result.statistics["steps"] = getOr(summary, "integrator_steps");
     result.statistics["realizations"] = getOr(summary, "realizations");
+    const char* work = io::getSummaryKeys().integrator_work.c_str();
+    result.statistics[work] = getOr(summary, work);
     result.timeseries = py::cast(Table::fromResultTable(series));
     result.summary = summary;
     return result;

@@ -75,6 +75,31 @@ def test_load_result_reads_the_cli_folder(lateral_cli, lateral_run):
     assert loaded.metrics.keys() == lateral_run.metrics.keys()
     assert [m.unit for m in loaded.metrics.values()] == [m.unit for m in lateral_run.metrics.values()]
     assert loaded.statistics["steps"] == lateral_run.statistics["steps"]
+    assert loaded.statistics["integrator_work"] == lateral_run.statistics["integrator_work"]
+
+
+IMPLICIT_DAMPING_WORK = {"realizations_by_purpose", "partial_realizations_by_purpose",
+                         "corner_steps", "force_jacobian_refreshes", "mass_matrix_refreshes",
+                         "events"}
+
+
+@pytest.mark.parametrize("integrator", ["implicit_damping", "rk_merson"])
+def test_integrator_work_accounts_for_the_steps_and_realizations(integrator):
+    result = atb.run(EXPERIMENTS / "elbow_isometric.yaml",
+                     set={**ELBOW_SET, "simulation.integrator": integrator})
+    statistics = result.statistics
+    work = statistics["integrator_work"]
+    assert work == result.summary["integrator_work"]
+    assert work["attempts"] >= statistics["steps"] > 0
+    assert work["rejected_attempts"] == work["attempts"] - statistics["steps"]
+    assert 0 <= work["error_test_failures"] <= work["rejected_attempts"]
+    if integrator == "implicit_damping":
+        assert IMPLICIT_DAMPING_WORK <= work.keys() and "projections" not in work
+        assert sum(work["realizations_by_purpose"].values()) == statistics["realizations"]
+        # Three stages an accepted attempt (docs/outputs-summary.md).
+        assert work["realizations_by_purpose"]["accepted_stages"] == 3 * statistics["steps"]
+    else:
+        assert not IMPLICIT_DAMPING_WORK & work.keys() and work["projections"] >= 0
 
 
 def test_an_input_error_raises_with_the_cli_file_line_message(tmp_path):
